@@ -1,2 +1,43 @@
-//! core
-pub mod prelude {}
+//! `resonance-core`: systems, exact linear responses and trajectories.
+//!
+//! A system holds named constants, coordinates, speeds and measurements
+//! ([`Parameters`]) behind the [`System`] trait; linear systems ([`SingleDoFLinearSystem`],
+//! [`MultiDoFLinearSystem`]) add canonical coefficients and exact responses, returned as a
+//! [`Trajectory`] on a [`Sampling`] grid.
+
+pub mod error;
+pub mod linear;
+// issue 5: `pub mod nonlinear;` (and its submodules) goes here.
+pub mod parameters;
+mod response;
+pub mod sampling;
+// issue 6: `pub mod plot;` (and drawing modules) goes here.
+pub mod system;
+pub mod systems;
+pub mod trajectory;
+
+pub use error::{Error, Result};
+pub use linear::{
+    CanonicalMatrices, DampingRegime, LinearSystem, MultiDoFLinearSystem, SingleDoFLinearSystem,
+};
+// issue 5 re-exports go here.
+pub use parameters::{Group, Parameters};
+pub use sampling::Sampling;
+// issue 6 re-exports go here.
+pub use system::System;
+pub use trajectory::{Column, Trajectory};
+
+/// The names a typical program needs.
+pub mod prelude {
+    pub use crate::{
+        DampingRegime, LinearSystem, MultiDoFLinearSystem, Sampling, SingleDoFLinearSystem, System,
+        Trajectory,
+    };
+    // issue 3 prelude names go here.
+    pub use nalgebra::{dmatrix, dvector, DMatrix, DVector};
+    // issue 4 prelude names go here.
+    pub use std::f64::consts::PI;
+    // issue 5 prelude names go here.
+    pub use crate::Error;
+    // issue 6 prelude names go here.
+}

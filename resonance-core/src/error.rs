@@ -1,0 +1,273 @@
+//! The one error type of `resonance-core`.
+//!
+//! Every variant carries the offending name or value, and every message says how to fix
+//! the mistake, because the people reading them are students in the middle of a homework.
+
+use thiserror::Error;
+
+/// The result type of this crate.
+pub type Result<T, E = Error> = std::result::Result<T, E>;
+
+/// What can go wrong when building, simulating or reading a system.
+#[derive(Debug, Error)]
+#[non_exhaustive]
+pub enum Error {
+    /// A name broke the naming rules (see [`resonance_sym::names::check_name`]).
+    #[error(transparent)]
+    Name(#[from] resonance_sym::Error),
+
+    /// A function, measurement or lookup asked for a name the system does not have.
+    #[error("unknown name '{name}' in {context}{}; the system has: {}", did_you_mean(.suggestion), resonance_sym::names::list(.available))]
+    UnknownName {
+        /// The name that was asked for.
+        name: String,
+        /// Where it was asked for ("the canonical coefficients function", ...).
+        context: String,
+        /// The closest existing name, if one is close.
+        suggestion: Option<String>,
+        /// Every name that would have been accepted there.
+        available: Vec<String>,
+    },
+
+    /// A name is already used by another constant, coordinate, speed or measurement.
+    #[error("'{name}' is already a {existing}: names must be unique across constants, coordinates, speeds and measurements; choose another name, or remove the {existing} first")]
+    NameTaken {
+        /// The name that clashed.
+        name: String,
+        /// What the name already is ("constant", ...).
+        existing: &'static str,
+    },
+
+    // Forced single-DoF responses and frequency response (issue 3) add variants here.
+    /// A single-DoF system was given a second coordinate or speed.
+    #[error("this single degree of freedom system already has the {what} '{existing}'; it can have only one, so remove '{existing}' before adding '{name}', or use a MultiDoFLinearSystem")]
+    SecondCoordinate {
+        /// "coordinate" or "speed".
+        what: &'static str,
+        /// The one it already has.
+        existing: String,
+        /// The one that was refused.
+        name: String,
+    },
+
+    /// A value given or computed is NaN or infinite.
+    #[error("{what} is {value}, but it must be a finite number; check for a division by zero or an overflow")]
+    NonFinite {
+        /// What was not finite, for example "constant 'm'".
+        what: String,
+        /// The value.
+        value: f64,
+    },
+
+    /// A canonical coefficients function read a name that changes with time.
+    #[error("the canonical coefficients function reads the {group} '{name}', but coefficients may depend only on constants and on measurements of constants; the state and time enter through the equation itself, so use a nonlinear system if a coefficient must vary")]
+    NotAConstant {
+        /// The name that was refused.
+        name: String,
+        /// What it is: "coordinate", "speed", "time" or "measurement of the state".
+        group: &'static str,
+    },
+
+    /// A name cannot be removed while a function reads it.
+    #[error("'{name}' cannot be removed: {user} reads it; remove or replace that first")]
+    InUse {
+        /// The name that was to be removed.
+        name: String,
+        /// Who reads it, for example "the measurement 'KE'".
+        user: String,
+    },
+
+    /// A measurement that reads itself.
+    #[error("the measurement '{name}' reads itself; a measurement may read only constants, coordinates, speeds, time and measurements added before it")]
+    MeasurementCycle {
+        /// The measurement.
+        name: String,
+    },
+
+    /// A linear system was simulated before its equations were given.
+    #[error("no canonical coefficients function is set; attach one with set_canonical_coefficients (for example `sys.set_canonical_coefficients([\"m\", \"c\", \"k\"], |[m, c, k]| (m, c, k))`)")]
+    MissingCoefficients,
+
+    // Multi-DoF forcing, receptance and modal analysis (issue 4) add variants here.
+    /// The coordinates and speeds are not paired one to one.
+    #[error("there are {coordinates} coordinates and {speeds} speeds; there must be one speed for each coordinate (speed i is the time derivative of coordinate i), so add the missing ones")]
+    SpeedCountMismatch {
+        /// How many coordinates.
+        coordinates: usize,
+        /// How many speeds.
+        speeds: usize,
+    },
+
+    /// A mass (or a diagonal entry of the mass matrix) is zero or negative.
+    #[error("the mass{} is {value}, but it must be positive; check the mass constant and the canonical coefficients function", row_text(.row))]
+    NonPositiveMass {
+        /// The value.
+        value: f64,
+        /// The row of the mass matrix, for many degrees of freedom.
+        row: Option<usize>,
+    },
+
+    /// The mass matrix cannot be inverted reliably.
+    #[error("the mass matrix is singular or ill-conditioned (reciprocal condition number {rcond:e}, below 1e-12): every coordinate needs inertia; check for a zero row, a missing mass or two coordinates that describe the same motion")]
+    SingularMass {
+        /// The reciprocal condition number (smallest over largest singular value).
+        rcond: f64,
+    },
+
+    /// A matrix has the wrong shape.
+    #[error("the {matrix} matrix is {rows}x{cols}, but it must be {n}x{n} (a row and a column for each of the {n} coordinates)")]
+    Shape {
+        /// "mass", "damping" or "stiffness".
+        matrix: &'static str,
+        /// Its rows.
+        rows: usize,
+        /// Its columns.
+        cols: usize,
+        /// The number of coordinates.
+        n: usize,
+    },
+
+    /// A period was asked of a motion that does not oscillate.
+    #[error("the free response does not oscillate ({regime}), so it has no period{hint}")]
+    NoPeriod {
+        /// The damping regime.
+        regime: crate::DampingRegime,
+        /// What to do about it.
+        hint: &'static str,
+    },
+
+    // Nonlinear systems and ODE integration (issue 5) add variants here.
+    /// A frequency or ratio was asked of a system that does not have one.
+    #[error("{what} is undefined: {why}")]
+    Undefined {
+        /// What was asked for.
+        what: &'static str,
+        /// Why it does not exist.
+        why: String,
+    },
+
+    /// The final time is before the initial time.
+    #[error("the final time {final_time} s is before the initial time {initial_time} s; give a final time at or after the initial time")]
+    FinalBeforeInitial {
+        /// The initial time.
+        initial_time: f64,
+        /// The final time.
+        final_time: f64,
+    },
+
+    /// A time is not finite.
+    #[error("the {which} time is {value}, but it must be a finite number of seconds")]
+    BadTime {
+        /// "initial" or "final".
+        which: &'static str,
+        /// The value.
+        value: f64,
+    },
+
+    /// The sample rate is not a positive finite number.
+    #[error("the sample rate is {rate} Hz, but it must be a positive finite number of samples per second (the default is 100)")]
+    BadSampleRate {
+        /// The value.
+        rate: f64,
+    },
+
+    /// A trajectory would be too large to hold.
+    #[error("this trajectory would have {samples} samples of {columns} columns ({cells:e} values), more than the limit of 2e8; lower the sample rate or shorten the time span")]
+    TooLarge {
+        /// Number of samples.
+        samples: f64,
+        /// Number of columns.
+        columns: usize,
+        /// samples x columns.
+        cells: f64,
+    },
+
+    /// A response grew past what a float can hold, or a measurement gave NaN.
+    #[error("the {what} became {value} at t = {time} s; the response grows without bound (an unstable system) or a function divides by zero there, so check the equations or simulate a shorter time span")]
+    Overflow {
+        /// Which quantity.
+        what: String,
+        /// The value.
+        value: f64,
+        /// When.
+        time: f64,
+    },
+
+    /// A system without coordinates was simulated.
+    #[error(
+        "the system has no coordinates; add one with set_coordinate and its speed with set_speed"
+    )]
+    NoCoordinates,
+
+    /// A column asked of a trajectory does not exist.
+    #[error("the trajectory has no column '{name}'{}; its columns are: {}", did_you_mean(.suggestion), resonance_sym::names::list(.available))]
+    UnknownColumn {
+        /// The name asked for.
+        name: String,
+        /// The closest column, if one is close.
+        suggestion: Option<String>,
+        /// Every column.
+        available: Vec<String>,
+    },
+
+    // Plots and drawings (issue 6) add variants here.
+    /// A trajectory column of that name exists already.
+    #[error("the trajectory already has a column '{name}'; give the new column another name")]
+    ColumnTaken {
+        /// The name.
+        name: String,
+    },
+
+    /// A column's length does not match the time index.
+    #[error(
+        "the column '{name}' has {got} values, but the trajectory has {expected} sample times"
+    )]
+    ColumnLength {
+        /// The name.
+        name: String,
+        /// Its length.
+        got: usize,
+        /// The number of samples.
+        expected: usize,
+    },
+
+    /// Writing a file failed.
+    #[error("could not write {path}: {source}")]
+    Io {
+        /// The file.
+        path: String,
+        /// Why.
+        #[source]
+        source: std::io::Error,
+    },
+
+    /// Writing CSV failed.
+    #[error("could not write CSV: {0}")]
+    Csv(#[from] csv::Error),
+}
+
+fn did_you_mean(suggestion: &Option<String>) -> String {
+    match suggestion {
+        Some(s) => format!(" (did you mean '{s}'?)"),
+        None => String::new(),
+    }
+}
+
+fn row_text(row: &Option<usize>) -> String {
+    match row {
+        Some(r) => format!(" in row {r} of the mass matrix"),
+        None => String::new(),
+    }
+}
+
+/// Checks that `value` is finite, naming it as `what` otherwise.
+pub(crate) fn finite(what: impl FnOnce() -> String, value: f64) -> Result<f64> {
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(Error::NonFinite {
+            what: what(),
+            value,
+        })
+    }
+}

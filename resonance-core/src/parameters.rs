@@ -1,0 +1,599 @@
+//! The named quantities of a system: constants, coordinates, speeds and measurements.
+//!
+//! Values live in plain vectors indexed by position. A function attached to a system
+//! names its arguments once; they are resolved here to [`Slot`]s at that moment, so an
+//! evaluation only copies numbers from known positions and never looks a name up.
+
+use std::sync::Arc;
+
+use resonance_sym::names;
+
+use crate::error::{finite, Error, Result};
+
+/// The four kinds of named quantity a system holds.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Group {
+    /// A parameter that does not change during a simulation (mass, stiffness, ...).
+    Constant,
+    /// A generalized coordinate (a position or an angle).
+    Coordinate,
+    /// The time derivative of the coordinate at the same position.
+    Speed,
+    /// A named function of the other quantities and `time`.
+    Measurement,
+}
+
+impl Group {
+    /// The word used in messages.
+    pub fn word(self) -> &'static str {
+        match self {
+            Group::Constant => "constant",
+            Group::Coordinate => "coordinate",
+            Group::Speed => "speed",
+            Group::Measurement => "measurement",
+        }
+    }
+}
+
+/// Where an argument of an attached function comes from: resolved once, read many times.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Slot {
+    /// The constant at this position.
+    Constant(usize),
+    /// The coordinate at this position.
+    Coordinate(usize),
+    /// The speed at this position.
+    Speed(usize),
+    /// The measurement at this position.
+    Measurement(usize),
+    /// The simulation time.
+    Time,
+}
+
+impl Slot {
+    fn group(self) -> Option<(Group, usize)> {
+        match self {
+            Slot::Constant(i) => Some((Group::Constant, i)),
+            Slot::Coordinate(i) => Some((Group::Coordinate, i)),
+            Slot::Speed(i) => Some((Group::Speed, i)),
+            Slot::Measurement(i) => Some((Group::Measurement, i)),
+            Slot::Time => None,
+        }
+    }
+
+    fn with_index(self, i: usize) -> Slot {
+        match self {
+            Slot::Constant(_) => Slot::Constant(i),
+            Slot::Coordinate(_) => Slot::Coordinate(i),
+            Slot::Speed(_) => Slot::Speed(i),
+            Slot::Measurement(_) => Slot::Measurement(i),
+            Slot::Time => Slot::Time,
+        }
+    }
+}
+
+/// A scalar function of resolved arguments, shareable between threads and clones.
+pub type ScalarFn = Arc<dyn Fn(&[f64]) -> f64 + Send + Sync>;
+
+#[derive(Clone, Debug)]
+struct Named {
+    name: String,
+    value: f64,
+    unit: Option<String>,
+}
+
+#[derive(Clone)]
+struct Measurement {
+    name: String,
+    unit: Option<String>,
+    slots: Vec<Slot>,
+    func: ScalarFn,
+    /// Whether it depends, directly or through other measurements, on the state or time.
+    varies: bool,
+}
+
+/// The argument list of a function attached to the system, kept so that removing a name
+/// it reads can be refused, and so that positions stay right when other names go.
+#[derive(Clone, Debug)]
+struct Binding {
+    label: String,
+    slots: Vec<Slot>,
+}
+
+/// The values of the time-varying quantities at one instant.
+#[derive(Clone, Copy, Debug)]
+pub struct Frame<'a> {
+    /// The time in seconds.
+    pub time: f64,
+    /// The coordinates, in order.
+    pub coordinates: &'a [f64],
+    /// The speeds, in order.
+    pub speeds: &'a [f64],
+    /// The measurements computed so far, in order.
+    pub measurements: &'a [f64],
+}
+
+/// The named quantities of a system, in insertion order within each group.
+///
+/// This is the storage behind every [`System`](crate::System); students use it through the
+/// system's methods (`set_constant`, `add_measurement`, ...).
+#[derive(Clone, Default)]
+pub struct Parameters {
+    constants: Vec<Named>,
+    coordinates: Vec<Named>,
+    speeds: Vec<Named>,
+    measurements: Vec<Measurement>,
+    bindings: Vec<Binding>,
+    max_coordinates: Option<usize>,
+}
+
+impl Parameters {
+    /// Empty storage for a system with any number of coordinates.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Empty storage for a system of at most `n` coordinates (1 for single-DoF systems).
+    pub fn with_max_coordinates(n: usize) -> Self {
+        Self {
+            max_coordinates: Some(n),
+            ..Self::default()
+        }
+    }
+
+    fn list(&self, group: Group) -> &Vec<Named> {
+        match group {
+            Group::Constant => &self.constants,
+            Group::Coordinate => &self.coordinates,
+            Group::Speed => &self.speeds,
+            Group::Measurement => unreachable!("measurements are stored separately"),
+        }
+    }
+
+    fn list_mut(&mut self, group: Group) -> &mut Vec<Named> {
+        match group {
+            Group::Constant => &mut self.constants,
+            Group::Coordinate => &mut self.coordinates,
+            Group::Speed => &mut self.speeds,
+            Group::Measurement => unreachable!("measurements are stored separately"),
+        }
+    }
+
+    /// Which group `name` belongs to, and its position there.
+    pub fn find(&self, name: &str) -> Option<(Group, usize)> {
+        for group in [Group::Constant, Group::Coordinate, Group::Speed] {
+            if let Some(i) = self.list(group).iter().position(|n| n.name == name) {
+                return Some((group, i));
+            }
+        }
+        self.measurements
+            .iter()
+            .position(|m| m.name == name)
+            .map(|i| (Group::Measurement, i))
+    }
+
+    fn set(&mut self, group: Group, name: &str, value: f64) -> Result<()> {
+        match self.find(name) {
+            Some((g, i)) if g == group => {
+                self.list_mut(group)[i].value =
+                    finite(|| format!("{} '{name}'", group.word()), value)?;
+                return Ok(());
+            }
+            Some((g, _)) => {
+                return Err(Error::NameTaken {
+                    name: name.to_string(),
+                    existing: g.word(),
+                })
+            }
+            None => {}
+        }
+        names::check_name(name, group.word())?;
+        finite(|| format!("{} '{name}'", group.word()), value)?;
+        if group != Group::Constant {
+            if let (Some(max), Some(existing)) = (self.max_coordinates, self.list(group).first()) {
+                if self.list(group).len() >= max {
+                    return Err(Error::SecondCoordinate {
+                        what: group.word(),
+                        existing: existing.name.clone(),
+                        name: name.to_string(),
+                    });
+                }
+            }
+        }
+        self.list_mut(group).push(Named {
+            name: name.to_string(),
+            value,
+            unit: None,
+        });
+        Ok(())
+    }
+
+    /// Sets constant `name`, adding it if new.
+    pub fn set_constant(&mut self, name: &str, value: f64) -> Result<()> {
+        self.set(Group::Constant, name, value)
+    }
+
+    /// Sets coordinate `name` (its initial value), adding it if new.
+    pub fn set_coordinate(&mut self, name: &str, value: f64) -> Result<()> {
+        self.set(Group::Coordinate, name, value)
+    }
+
+    /// Sets speed `name` (its initial value), adding it if new.
+    pub fn set_speed(&mut self, name: &str, value: f64) -> Result<()> {
+        self.set(Group::Speed, name, value)
+    }
+
+    /// Gives `name` a unit such as `"kg"` or `"rad"`, shown when printing and in trajectories.
+    pub fn set_unit(&mut self, name: &str, unit: &str) -> Result<()> {
+        let unit = Some(unit.to_string());
+        match self.find(name) {
+            Some((Group::Measurement, i)) => self.measurements[i].unit = unit,
+            Some((g, i)) => self.list_mut(g)[i].unit = unit,
+            None => return Err(self.unknown(name, "set_unit", self.all_names())),
+        }
+        Ok(())
+    }
+
+    /// The unit of `name`: its own, or for a speed its coordinate's per second.
+    pub fn unit(&self, name: &str) -> Result<Option<String>> {
+        match self.find(name) {
+            Some((Group::Measurement, i)) => Ok(self.measurements[i].unit.clone()),
+            Some((Group::Speed, i)) => Ok(self.speed_unit(i)),
+            Some((g, i)) => Ok(self.list(g)[i].unit.clone()),
+            None => Err(self.unknown(name, "unit", self.all_names())),
+        }
+    }
+
+    pub(crate) fn coordinate_unit(&self, i: usize) -> Option<String> {
+        self.coordinates.get(i).and_then(|c| c.unit.clone())
+    }
+
+    pub(crate) fn speed_unit(&self, i: usize) -> Option<String> {
+        let own = self.speeds.get(i).and_then(|s| s.unit.clone());
+        own.or_else(|| self.coordinate_unit(i).map(|u| format!("{u}/s")))
+    }
+
+    pub(crate) fn acceleration_unit(&self, i: usize) -> Option<String> {
+        self.coordinate_unit(i).map(|u| format!("{u}/s^2"))
+    }
+
+    pub(crate) fn measurement_unit(&self, i: usize) -> Option<String> {
+        self.measurements[i].unit.clone()
+    }
+
+    fn get(&self, group: Group, name: &str) -> Result<f64> {
+        match self.find(name) {
+            Some((g, i)) if g == group => Ok(self.list(g)[i].value),
+            _ => Err(self.unknown(
+                name,
+                &format!("the {}s", group.word()),
+                self.names(group).map(str::to_string).collect(),
+            )),
+        }
+    }
+
+    /// The value of constant `name`.
+    pub fn constant(&self, name: &str) -> Result<f64> {
+        self.get(Group::Constant, name)
+    }
+
+    /// The current (initial) value of coordinate `name`.
+    pub fn coordinate(&self, name: &str) -> Result<f64> {
+        self.get(Group::Coordinate, name)
+    }
+
+    /// The current (initial) value of speed `name`.
+    pub fn speed(&self, name: &str) -> Result<f64> {
+        self.get(Group::Speed, name)
+    }
+
+    /// The value of measurement `name`, computed afresh at the current state and `time = 0`.
+    pub fn measurement(&self, name: &str) -> Result<f64> {
+        match self.find(name) {
+            Some((Group::Measurement, i)) => Ok(self.measure_now()[i]),
+            _ => Err(self.unknown(
+                name,
+                "the measurements",
+                self.names(Group::Measurement).map(str::to_string).collect(),
+            )),
+        }
+    }
+
+    /// The names of one group, in order.
+    pub fn names(&self, group: Group) -> Box<dyn Iterator<Item = &str> + '_> {
+        match group {
+            Group::Measurement => Box::new(self.measurements.iter().map(|m| m.name.as_str())),
+            g => Box::new(self.list(g).iter().map(|n| n.name.as_str())),
+        }
+    }
+
+    /// The values of one group, in order (measurements computed afresh).
+    pub fn values(&self, group: Group) -> Vec<f64> {
+        match group {
+            Group::Measurement => self.measure_now(),
+            g => self.list(g).iter().map(|n| n.value).collect(),
+        }
+    }
+
+    /// How many names a group holds.
+    pub fn count(&self, group: Group) -> usize {
+        match group {
+            Group::Measurement => self.measurements.len(),
+            g => self.list(g).len(),
+        }
+    }
+
+    /// The states: every coordinate, then every speed, with their values.
+    pub fn states(&self) -> Vec<(&str, f64)> {
+        self.coordinates
+            .iter()
+            .chain(&self.speeds)
+            .map(|n| (n.name.as_str(), n.value))
+            .collect()
+    }
+
+    fn all_names(&self) -> Vec<String> {
+        [
+            Group::Constant,
+            Group::Coordinate,
+            Group::Speed,
+            Group::Measurement,
+        ]
+        .into_iter()
+        .flat_map(|g| self.names(g).map(str::to_string).collect::<Vec<_>>())
+        .collect()
+    }
+
+    fn unknown(&self, name: &str, context: &str, available: Vec<String>) -> Error {
+        let suggestion =
+            names::closest(name, available.iter().map(String::as_str)).map(str::to_string);
+        Error::UnknownName {
+            name: name.to_string(),
+            context: context.to_string(),
+            suggestion,
+            available,
+        }
+    }
+
+    /// Resolves argument names to slots for the function called `context`.
+    ///
+    /// `time` is accepted in any case, as the original does.
+    pub fn resolve(&self, context: &str, arguments: &[&str]) -> Result<Vec<Slot>> {
+        arguments
+            .iter()
+            .map(|&name| {
+                if name.eq_ignore_ascii_case("time") {
+                    return Ok(Slot::Time);
+                }
+                match self.find(name) {
+                    Some((Group::Constant, i)) => Ok(Slot::Constant(i)),
+                    Some((Group::Coordinate, i)) => Ok(Slot::Coordinate(i)),
+                    Some((Group::Speed, i)) => Ok(Slot::Speed(i)),
+                    Some((Group::Measurement, i)) => Ok(Slot::Measurement(i)),
+                    None => {
+                        let mut available = self.all_names();
+                        available.push("time".to_string());
+                        Err(self.unknown(name, context, available))
+                    }
+                }
+            })
+            .collect()
+    }
+
+    /// Whether a slot's value can change during a simulation.
+    pub fn varies(&self, slot: Slot) -> bool {
+        match slot {
+            Slot::Constant(_) => false,
+            Slot::Measurement(i) => self.measurements[i].varies,
+            _ => true,
+        }
+    }
+
+    /// Resolves the arguments of a function of constants only (canonical coefficients),
+    /// registers them under `label` and returns the slots.
+    pub fn bind_constants(&mut self, label: &str, arguments: &[&str]) -> Result<Vec<Slot>> {
+        let slots = self.resolve(&format!("the {label}"), arguments)?;
+        for (&name, &slot) in arguments.iter().zip(&slots) {
+            let group = match slot {
+                Slot::Coordinate(_) => Some("coordinate"),
+                Slot::Speed(_) => Some("speed"),
+                Slot::Time => Some("time"),
+                s if self.varies(s) => Some("measurement of the state"),
+                _ => None,
+            };
+            if let Some(group) = group {
+                return Err(Error::NotAConstant {
+                    name: name.to_string(),
+                    group,
+                });
+            }
+        }
+        self.bind(label, slots.clone());
+        Ok(slots)
+    }
+
+    /// Registers the slots of an attached function under `label`, replacing an older one.
+    pub fn bind(&mut self, label: &str, slots: Vec<Slot>) {
+        self.bindings.retain(|b| b.label != label);
+        self.bindings.push(Binding {
+            label: label.to_string(),
+            slots,
+        });
+    }
+
+    /// The slots registered under `label`, if any.
+    pub fn binding(&self, label: &str) -> Option<&[Slot]> {
+        self.bindings
+            .iter()
+            .find(|b| b.label == label)
+            .map(|b| b.slots.as_slice())
+    }
+
+    /// Adds measurement `name`, a function of the named `arguments`.
+    pub fn add_measurement<const N: usize, F>(
+        &mut self,
+        name: &str,
+        arguments: [&str; N],
+        f: F,
+    ) -> Result<()>
+    where
+        F: Fn([f64; N]) -> f64 + Send + Sync + 'static,
+    {
+        if let Some((g, _)) = self.find(name) {
+            return Err(Error::NameTaken {
+                name: name.to_string(),
+                existing: g.word(),
+            });
+        }
+        names::check_name(name, "measurement")?;
+        if arguments.contains(&name) {
+            return Err(Error::MeasurementCycle {
+                name: name.to_string(),
+            });
+        }
+        let slots = self.resolve(&format!("the measurement '{name}'"), &arguments)?;
+        let varies = slots.iter().any(|&s| self.varies(s));
+        let func: ScalarFn = Arc::new(move |args: &[f64]| {
+            let mut a = [0.0; N];
+            a.copy_from_slice(args);
+            f(a)
+        });
+        self.measurements.push(Measurement {
+            name: name.to_string(),
+            unit: None,
+            slots,
+            func,
+            varies,
+        });
+        Ok(())
+    }
+
+    /// Removes `name` from whichever group holds it, unless a function reads it.
+    pub fn remove(&mut self, name: &str) -> Result<()> {
+        let Some((group, index)) = self.find(name) else {
+            return Err(self.unknown(name, "remove", self.all_names()));
+        };
+        let uses = |slots: &[Slot]| slots.iter().any(|s| s.group() == Some((group, index)));
+        if let Some(m) = self.measurements.iter().find(|m| uses(&m.slots)) {
+            return Err(Error::InUse {
+                name: name.to_string(),
+                user: format!("the measurement '{}'", m.name),
+            });
+        }
+        if let Some(b) = self.bindings.iter().find(|b| uses(&b.slots)) {
+            return Err(Error::InUse {
+                name: name.to_string(),
+                user: format!("the {}", b.label),
+            });
+        }
+        match group {
+            Group::Measurement => {
+                self.measurements.remove(index);
+            }
+            g => {
+                self.list_mut(g).remove(index);
+            }
+        }
+        let shift = |slot: &mut Slot| {
+            if let Some((g, i)) = slot.group() {
+                if g == group && i > index {
+                    *slot = slot.with_index(i - 1);
+                }
+            }
+        };
+        self.measurements
+            .iter_mut()
+            .flat_map(|m| m.slots.iter_mut())
+            .for_each(shift);
+        self.bindings
+            .iter_mut()
+            .flat_map(|b| b.slots.iter_mut())
+            .for_each(shift);
+        Ok(())
+    }
+
+    /// Copies the values of `slots` at `frame` into `out` (cleared first).
+    pub fn gather(&self, slots: &[Slot], frame: &Frame<'_>, out: &mut Vec<f64>) {
+        out.clear();
+        out.extend(slots.iter().map(|&slot| match slot {
+            Slot::Constant(i) => self.constants[i].value,
+            Slot::Coordinate(i) => frame.coordinates[i],
+            Slot::Speed(i) => frame.speeds[i],
+            Slot::Measurement(i) => frame.measurements[i],
+            Slot::Time => frame.time,
+        }));
+    }
+
+    /// The current coordinate and speed values.
+    pub fn state_values(&self) -> (Vec<f64>, Vec<f64>) {
+        (
+            self.coordinates.iter().map(|n| n.value).collect(),
+            self.speeds.iter().map(|n| n.value).collect(),
+        )
+    }
+
+    fn measure_now(&self) -> Vec<f64> {
+        let (q, u) = self.state_values();
+        let mut out = vec![0.0; self.measurements.len()];
+        self.measure(0.0, &q, &u, &mut out, &mut Vec::new());
+        out
+    }
+
+    /// Computes every measurement at one instant into `out`, in order.
+    ///
+    /// Measurements read only names that existed when they were added, so insertion order
+    /// is an evaluation order.
+    pub fn measure(
+        &self,
+        time: f64,
+        coordinates: &[f64],
+        speeds: &[f64],
+        out: &mut [f64],
+        scratch: &mut Vec<f64>,
+    ) {
+        for (i, m) in self.measurements.iter().enumerate() {
+            let frame = Frame {
+                time,
+                coordinates,
+                speeds,
+                measurements: &out[..i],
+            };
+            self.gather(&m.slots, &frame, scratch);
+            out[i] = (m.func)(scratch);
+        }
+    }
+
+    /// Lines `name = value [unit]` of one group, as the printed system shows them.
+    pub(crate) fn display_lines(&self, group: Group) -> Vec<String> {
+        let unit = |u: Option<String>| u.map(|u| format!(" [{u}]")).unwrap_or_default();
+        match group {
+            Group::Measurement => {
+                let values = self.measure_now();
+                self.measurements
+                    .iter()
+                    .zip(values)
+                    .map(|(m, v)| format!("{} = {v:.5}{}", m.name, unit(m.unit.clone())))
+                    .collect()
+            }
+            Group::Speed => self
+                .speeds
+                .iter()
+                .enumerate()
+                .map(|(i, s)| {
+                    let coordinate = self.coordinates.get(i).map_or("?", |c| c.name.as_str());
+                    format!(
+                        "{} = d({coordinate})/dt = {:.5}{}",
+                        s.name,
+                        s.value,
+                        unit(self.speed_unit(i))
+                    )
+                })
+                .collect(),
+            g => self
+                .list(g)
+                .iter()
+                .map(|n| format!("{} = {:.5}{}", n.name, n.value, unit(n.unit.clone())))
+                .collect(),
+        }
+    }
+}

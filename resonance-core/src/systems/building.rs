@@ -1,0 +1,69 @@
+use nalgebra::{DMatrix, Matrix4};
+
+use crate::error::Result;
+use crate::linear::MultiDoFLinearSystem;
+use crate::system::System;
+
+/// A four-story building as a shear-frame chain: floor masses `m1..m4` 4000 kg, story
+/// stiffnesses `k1..k4` 5000 N/m, no damping, floor displacements `x1..x4` starting at
+/// 0.001, 0.010, 0.020, 0.025 m (the original's `FourStoryBuildingSystem`).
+///
+/// ```
+/// use resonance_core::prelude::*;
+/// let mut building = resonance_core::systems::four_story_building();
+/// let t = building.free_response(10.0)?;
+/// assert_eq!(t.column("x4")?[0], 0.025);
+/// # Ok::<(), resonance_core::Error>(())
+/// ```
+pub fn four_story_building() -> MultiDoFLinearSystem {
+    build().expect("the built-in defaults are valid")
+}
+
+fn build() -> Result<MultiDoFLinearSystem> {
+    let mut sys = MultiDoFLinearSystem::named("FourStoryBuildingSystem");
+    for i in 1..=4 {
+        sys.set_constant(&format!("m{i}"), 4000.0)?;
+        sys.set_unit(&format!("m{i}"), "kg")?;
+    }
+    for i in 1..=4 {
+        sys.set_constant(&format!("k{i}"), 5000.0)?;
+        sys.set_unit(&format!("k{i}"), "N/m")?;
+    }
+    for (i, x0) in [0.001, 0.010, 0.020, 0.025].into_iter().enumerate() {
+        sys.set_coordinate(&format!("x{}", i + 1), x0)?;
+        sys.set_unit(&format!("x{}", i + 1), "m")?;
+    }
+    for i in 1..=4 {
+        sys.set_speed(&format!("v{i}"), 0.0)?;
+    }
+    sys.set_canonical_matrices(
+        ["m1", "m2", "m3", "m4", "k1", "k2", "k3", "k4"],
+        |[m1, m2, m3, m4, k1, k2, k3, k4]| {
+            let mass = DMatrix::from_diagonal(&nalgebra::dvector![m1, m2, m3, m4]);
+            let stiffness = Matrix4::new(
+                k1 + k2,
+                -k2,
+                0.0,
+                0.0, //
+                -k2,
+                k2 + k3,
+                -k3,
+                0.0, //
+                0.0,
+                -k3,
+                k3 + k4,
+                -k4, //
+                0.0,
+                0.0,
+                -k4,
+                k4,
+            );
+            (
+                mass,
+                DMatrix::zeros(4, 4),
+                DMatrix::from_iterator(4, 4, stiffness.iter().copied()),
+            )
+        },
+    )?;
+    Ok(sys)
+}

@@ -1,0 +1,32 @@
+use crate::error::Result;
+use crate::linear::SingleDoFLinearSystem;
+use crate::system::System;
+
+/// A mass on a spring and a viscous damper: `mass` 1 kg, `damping` 0 kg/s, `stiffness`
+/// 100 N/m, coordinate `position` 0 m and speed `velocity` 0 m/s (the original's
+/// `MassSpringDamperSystem`).
+///
+/// ```
+/// let sys = resonance_core::systems::mass_spring_damper();
+/// assert_eq!(sys.period().unwrap(), 0.6283185307179586);
+/// ```
+pub fn mass_spring_damper() -> SingleDoFLinearSystem {
+    build().expect("the built-in defaults are valid")
+}
+
+fn build() -> Result<SingleDoFLinearSystem> {
+    let mut sys = SingleDoFLinearSystem::named("MassSpringDamperSystem");
+    for (name, value, unit) in [
+        ("mass", 1.0, "kg"),
+        ("damping", 0.0, "kg/s"),
+        ("stiffness", 100.0, "N/m"),
+    ] {
+        sys.set_constant(name, value)?;
+        sys.set_unit(name, unit)?;
+    }
+    sys.set_coordinate("position", 0.0)?;
+    sys.set_unit("position", "m")?;
+    sys.set_speed("velocity", 0.0)?;
+    sys.set_canonical_coefficients(["mass", "damping", "stiffness"], |[m, c, k]| (m, c, k))?;
+    Ok(sys)
+}

@@ -1,0 +1,7 @@
+//! Built-in systems of the course, with the original's defaults and units.
+
+mod building;
+mod mass_spring_damper;
+
+pub use building::four_story_building;
+pub use mass_spring_damper::mass_spring_damper;

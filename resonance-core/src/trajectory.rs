@@ -1,0 +1,227 @@
+//! Trajectories: sampled time histories with named, unit-carrying columns.
+
+use std::io::Write;
+use std::path::Path;
+
+use resonance_sym::names;
+
+use crate::error::{Error, Result};
+
+/// One named column of a trajectory.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Column {
+    /// The column name (`x`, `x_acc`, `v`, a measurement, `forcing_function`, ...).
+    pub name: String,
+    /// Its unit, when known (`m`, `m/s`, `m/s^2`, ...).
+    pub unit: Option<String>,
+    /// One value per sample time.
+    pub values: Vec<f64>,
+}
+
+/// A response sampled on a time grid: the time index and columns in the order
+/// `x1, x1_acc, x2, x2_acc, ..., v1, v2, ..., measurements..., forcing columns...`.
+///
+/// ```
+/// use resonance_core::Trajectory;
+/// let mut t = Trajectory::new(vec![0.0, 0.5, 1.0]);
+/// t.push_column("x", Some("m"), vec![1.0, 0.5, 0.25]).unwrap();
+/// assert_eq!(t.column("x").unwrap()[2], 0.25);
+/// assert_eq!(t.to_csv_string().unwrap(), "time,x\n0,1\n0.5,0.5\n1,0.25\n");
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub struct Trajectory {
+    time: Vec<f64>,
+    columns: Vec<Column>,
+}
+
+impl Trajectory {
+    /// An empty table on these sample times (in seconds).
+    pub fn new(time: Vec<f64>) -> Self {
+        Self {
+            time,
+            columns: Vec::new(),
+        }
+    }
+
+    /// The sample times in seconds.
+    pub fn time(&self) -> &[f64] {
+        &self.time
+    }
+
+    /// The number of samples.
+    pub fn len(&self) -> usize {
+        self.time.len()
+    }
+
+    /// Whether there are no samples.
+    pub fn is_empty(&self) -> bool {
+        self.time.is_empty()
+    }
+
+    /// The columns, in order.
+    pub fn columns(&self) -> &[Column] {
+        &self.columns
+    }
+
+    /// The column names, in order.
+    pub fn column_names(&self) -> Vec<&str> {
+        self.columns.iter().map(|c| c.name.as_str()).collect()
+    }
+
+    fn find(&self, name: &str) -> Result<&Column> {
+        self.columns.iter().find(|c| c.name == name).ok_or_else(|| {
+            let available: Vec<String> = self.columns.iter().map(|c| c.name.clone()).collect();
+            Error::UnknownColumn {
+                name: name.to_string(),
+                suggestion: names::closest(name, available.iter().map(String::as_str))
+                    .map(str::to_string),
+                available,
+            }
+        })
+    }
+
+    /// The values of column `name`.
+    pub fn column(&self, name: &str) -> Result<&[f64]> {
+        self.find(name).map(|c| c.values.as_slice())
+    }
+
+    /// The unit of column `name`, if known.
+    pub fn unit(&self, name: &str) -> Result<Option<&str>> {
+        self.find(name).map(|c| c.unit.as_deref())
+    }
+
+    /// Appends a column; its length must match the time index and its name be new.
+    pub fn push_column(&mut self, name: &str, unit: Option<&str>, values: Vec<f64>) -> Result<()> {
+        if self.columns.iter().any(|c| c.name == name) {
+            return Err(Error::ColumnTaken {
+                name: name.to_string(),
+            });
+        }
+        if values.len() != self.time.len() {
+            return Err(Error::ColumnLength {
+                name: name.to_string(),
+                got: values.len(),
+                expected: self.time.len(),
+            });
+        }
+        self.columns.push(Column {
+            name: name.to_string(),
+            unit: unit.map(str::to_string),
+            values,
+        });
+        Ok(())
+    }
+
+    /// The samples with `start <= time <= end`, every column kept.
+    pub fn between(&self, start: f64, end: f64) -> Trajectory {
+        let first = self.time.partition_point(|&t| t < start);
+        let last = self.time.partition_point(|&t| t <= end).max(first);
+        Trajectory {
+            time: self.time[first..last].to_vec(),
+            columns: self
+                .columns
+                .iter()
+                .map(|c| Column {
+                    values: c.values[first..last].to_vec(),
+                    ..c.clone()
+                })
+                .collect(),
+        }
+    }
+
+    /// Writes CSV with a `time,<columns...>` header; floats in their shortest form that
+    /// reads back to the same number.
+    pub fn write_csv_to<W: Write>(&self, writer: W) -> Result<()> {
+        let mut w = csv::Writer::from_writer(writer);
+        let mut header = vec!["time"];
+        header.extend(self.columns.iter().map(|c| c.name.as_str()));
+        w.write_record(&header)?;
+        let mut row: Vec<String> = Vec::with_capacity(self.columns.len() + 1);
+        for (i, t) in self.time.iter().enumerate() {
+            row.clear();
+            row.push(t.to_string());
+            row.extend(self.columns.iter().map(|c| c.values[i].to_string()));
+            w.write_record(&row)?;
+        }
+        w.flush().map_err(|source| Error::Io {
+            path: "the CSV output".to_string(),
+            source,
+        })?;
+        Ok(())
+    }
+
+    /// The CSV text (see [`Trajectory::write_csv_to`]).
+    pub fn to_csv_string(&self) -> Result<String> {
+        let mut buffer = Vec::new();
+        self.write_csv_to(&mut buffer)?;
+        Ok(String::from_utf8(buffer).expect("CSV of numbers and identifiers is UTF-8"))
+    }
+
+    /// Writes the CSV to a file.
+    pub fn write_csv(&self, path: impl AsRef<Path>) -> Result<()> {
+        let path = path.as_ref();
+        let file = std::fs::File::create(path).map_err(|source| Error::Io {
+            path: path.display().to_string(),
+            source,
+        })?;
+        self.write_csv_to(std::io::BufWriter::new(file))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn sample() -> Trajectory {
+        let mut t = Trajectory::new(vec![0.0, 0.1, 0.2, 0.30000000000000004]);
+        t.push_column("x", Some("m"), vec![1.0, 2.0, 3.0, 1e-300])
+            .unwrap();
+        t.push_column("v", Some("m/s"), vec![0.1, -2.5, f64::MIN_POSITIVE, 4.0])
+            .unwrap();
+        t
+    }
+
+    #[test]
+    fn csv_round_trips_floats() {
+        let text = sample().to_csv_string().unwrap();
+        let mut reader = csv::Reader::from_reader(text.as_bytes());
+        assert_eq!(reader.headers().unwrap(), vec!["time", "x", "v"]);
+        let rows: Vec<Vec<f64>> = reader
+            .records()
+            .map(|r| r.unwrap().iter().map(|s| s.parse().unwrap()).collect())
+            .collect();
+        assert_eq!(rows[3], vec![0.30000000000000004, 1e-300, 4.0]);
+        assert_eq!(rows[2][2], f64::MIN_POSITIVE);
+    }
+
+    #[test]
+    fn slicing_and_lookup() {
+        let t = sample();
+        let s = t.between(0.05, 0.2);
+        assert_eq!(s.time(), &[0.1, 0.2]);
+        assert_eq!(s.column("v").unwrap(), &[-2.5, f64::MIN_POSITIVE]);
+        assert_eq!(s.unit("x").unwrap(), Some("m"));
+        assert!(t.between(5.0, 6.0).is_empty());
+        assert_eq!(
+            t.column("X").unwrap_err().to_string(),
+            "the trajectory has no column 'X' (did you mean 'x'?); its columns are: x, v"
+        );
+    }
+
+    #[test]
+    fn push_refusals() {
+        let mut t = sample();
+        assert_eq!(
+            t.push_column("x", None, vec![0.0; 4])
+                .unwrap_err()
+                .to_string(),
+            "the trajectory already has a column 'x'; give the new column another name"
+        );
+        assert_eq!(
+            t.push_column("y", None, vec![0.0; 3])
+                .unwrap_err()
+                .to_string(),
+            "the column 'y' has 3 values, but the trajectory has 4 sample times"
+        );
+    }
+}
