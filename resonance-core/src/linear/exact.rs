@@ -71,20 +71,48 @@ pub fn sdof_state(sigma: f64, kappa: f64, x0: f64, v0: f64, tau: f64) -> (f64, f
     (a * e1 + b * e2, a * r1 * e1 + b * r2 * e2)
 }
 
-/// The free response of `m x'' + c x' + k x = 0` on `times`, with x(times[0]) = x0 and
-/// x'(times[0]) = v0: positions, speeds and accelerations.
+/// Samples per block: inside a block every sample is one exact transition away from the
+/// block's first state, so rounding does not build up sample after sample.
+const BLOCK: usize = 64;
+
+/// The free response of `m x'' + c x' + k x = 0` on the evenly spaced `times`, with
+/// `x = x0` and `x' = v0` at the first time: positions, speeds and accelerations.
+///
+/// Each block starts from the closed form evaluated at its own time; the samples inside
+/// it apply the closed-form transition matrices Phi(j h), computed once, so the cost is a
+/// few multiplications per sample while the error stays at the closed form's.
 pub fn sdof_free(m: f64, c: f64, k: f64, x0: f64, v0: f64, times: &[f64]) -> [Vec<f64>; 3] {
     let (sigma, kappa) = (c / (2.0 * m), k / m);
+    let n = times.len();
     let t0 = times.first().copied().unwrap_or(0.0);
-    let mut x = Vec::with_capacity(times.len());
-    let mut v = Vec::with_capacity(times.len());
-    let mut a = Vec::with_capacity(times.len());
-    for &t in times {
-        let (xi, vi) = sdof_state(sigma, kappa, x0, v0, t - t0);
-        x.push(xi);
-        v.push(vi);
-        a.push(-2.0 * sigma * vi - kappa * xi);
+    let h = if n > 1 {
+        (times[n - 1] - t0) / (n - 1) as f64
+    } else {
+        0.0
+    };
+    // Phi(j h) = [[x from x0, x from v0], [v from x0, v from v0]].
+    let phi: Vec<[f64; 4]> = (0..BLOCK.min(n))
+        .map(|j| {
+            let tau = j as f64 * h;
+            let (xx, vx) = sdof_state(sigma, kappa, 1.0, 0.0, tau);
+            let (xv, vv) = sdof_state(sigma, kappa, 0.0, 1.0, tau);
+            [xx, xv, vx, vv]
+        })
+        .collect();
+    let mut x = Vec::with_capacity(n);
+    let mut v = Vec::with_capacity(n);
+    for start in (0..n).step_by(BLOCK) {
+        let (xs, vs) = sdof_state(sigma, kappa, x0, v0, start as f64 * h);
+        for p in &phi[..BLOCK.min(n - start)] {
+            x.push(p[0] * xs + p[1] * vs);
+            v.push(p[2] * xs + p[3] * vs);
+        }
     }
+    let a = x
+        .iter()
+        .zip(&v)
+        .map(|(x, v)| -2.0 * sigma * v - kappa * x)
+        .collect();
     [x, v, a]
 }
 
@@ -99,37 +127,83 @@ pub fn state_matrix(minv_k: &DMatrix<f64>, minv_c: &DMatrix<f64>) -> DMatrix<f64
     a
 }
 
-/// The free response of x' = A x on the evenly spaced `times`, from `x0` at `times[0]`:
-/// one exact transition matrix e^(A h) for the step h, applied sample after sample
-/// (exact for any A, defective ones included). Returns one vector per state, plus the
-/// derivative of every state.
-pub fn transition_free(
-    a: &DMatrix<f64>,
-    x0: &DVector<f64>,
-    times: &[f64],
-) -> (Vec<Vec<f64>>, Vec<Vec<f64>>) {
+/// The free response of x' = A x on the evenly spaced `times`, from `x0` at the first time
+/// (exact for any A, defective ones included): one history per state.
+///
+/// The transition matrices e^(A j h), j = 1..64, are computed once; each block of 64
+/// samples then follows from the block's first state with no rounding carried from sample
+/// to sample inside the block. Coefficients are stored so that every inner loop runs along
+/// contiguous time samples, which the compiler vectorizes.
+pub fn transition_free(a: &DMatrix<f64>, x0: &DVector<f64>, times: &[f64]) -> Vec<Vec<f64>> {
     let s = a.nrows();
-    let mut states = vec![Vec::with_capacity(times.len()); s];
-    let mut rates = vec![Vec::with_capacity(times.len()); s];
-    let h = if times.len() > 1 {
-        times[1] - times[0]
+    let n = times.len();
+    let h = if n > 1 {
+        (times[n - 1] - times[0]) / (n - 1) as f64
     } else {
         0.0
     };
+    let block = BLOCK.min(n.saturating_sub(1)).max(1);
     let phi = (a * h).exp();
-    let mut x = x0.clone();
-    let mut next = DVector::zeros(s);
-    let mut dx = DVector::zeros(s);
-    for k in 0..times.len() {
-        if k > 0 {
-            next.gemv(1.0, &phi, &x, 0.0);
-            std::mem::swap(&mut x, &mut next);
-        }
-        dx.gemv(1.0, a, &x, 0.0);
+    // coefficients[(i * s + l) * block + j] = (e^(A (j + 1) h))[(i, l)]
+    let mut coefficients = vec![0.0; s * s * block];
+    let mut power = phi.clone();
+    for j in 0..block {
         for i in 0..s {
-            states[i].push(x[i]);
-            rates[i].push(dx[i]);
+            for l in 0..s {
+                coefficients[(i * s + l) * block + j] = power[(i, l)];
+            }
+        }
+        power = &phi * &power;
+    }
+    let mut states = vec![vec![0.0; n]; s];
+    if n == 0 {
+        return states;
+    }
+    for (history, &x) in states.iter_mut().zip(x0.iter()) {
+        history[0] = x;
+    }
+    let mut start = vec![0.0; s];
+    let mut first = 0;
+    while first + 1 < n {
+        let count = block.min(n - 1 - first);
+        for (value, history) in start.iter_mut().zip(&states) {
+            *value = history[first];
+        }
+        for (i, history) in states.iter_mut().enumerate() {
+            let out = &mut history[first + 1..first + 1 + count];
+            out.fill(0.0);
+            for (l, &x) in start.iter().enumerate() {
+                let c = &coefficients[(i * s + l) * block..(i * s + l) * block + count];
+                for (o, c) in out.iter_mut().zip(c) {
+                    *o += c * x;
+                }
+            }
+        }
+        first += count;
+    }
+    states
+}
+
+/// `rows * histories`: output history i is the sum over j of rows[(i, j)] times history j
+/// (for example the accelerations from the lower rows of the state matrix). Works through
+/// the samples in cache-sized chunks.
+pub fn combine(rows: &DMatrix<f64>, histories: &[Vec<f64>]) -> Vec<Vec<f64>> {
+    const CHUNK: usize = 512;
+    let n = histories.first().map_or(0, Vec::len);
+    let mut out = vec![vec![0.0; n]; rows.nrows()];
+    for start in (0..n).step_by(CHUNK) {
+        let end = (start + CHUNK).min(n);
+        for (i, o) in out.iter_mut().enumerate() {
+            let o = &mut o[start..end];
+            for (j, history) in histories.iter().enumerate() {
+                let c = rows[(i, j)];
+                if c != 0.0 {
+                    for (o, x) in o.iter_mut().zip(&history[start..end]) {
+                        *o += c * x;
+                    }
+                }
+            }
         }
     }
-    (states, rates)
+    out
 }

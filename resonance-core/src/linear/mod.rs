@@ -76,7 +76,7 @@ impl CanonicalMatrices {
         if n > 1 {
             let sv = mass.singular_values();
             let rcond = sv.min() / sv.max();
-            if !(rcond >= MIN_MASS_RCOND) {
+            if rcond.is_nan() || rcond < MIN_MASS_RCOND {
                 return Err(Error::SingularMass { rcond });
             }
         }
@@ -141,9 +141,9 @@ pub fn free_response<S: LinearSystem + ?Sized>(sys: &S, sampling: Sampling) -> R
     } else {
         let a = matrices.state_matrix();
         let start = DVector::from_iterator(2 * n, x0.iter().chain(&v0).copied());
-        let (mut states, mut rates) = exact::transition_free(&a, &start, &times);
+        let mut states = exact::transition_free(&a, &start, &times);
+        let accelerations = exact::combine(&a.rows(n, n).clone_owned(), &states);
         let speeds = states.split_off(n);
-        let accelerations = rates.split_off(n);
         StateHistory {
             times,
             coordinates: states,
