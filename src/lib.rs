@@ -11,3 +11,8 @@ pub use resonance_core::*;
 pub mod prelude {
     pub use resonance_core::prelude::*;
 }
+
+/// The README's Rust examples, compiled and run as doc tests so they stay true.
+#[doc = include_str!("../README.md")]
+#[cfg(doctest)]
+pub struct ReadmeDoctests;

@@ -411,3 +411,24 @@ fn matrix_errors() {
     );
     assert!(build(DMatrix::identity(2, 2), k).free_response(1.0).is_ok());
 }
+
+#[test]
+fn csv_file_errors_name_the_path() {
+    let mut sys = tutorial();
+    let t = sys.free_response(0.02).unwrap();
+    let missing = std::env::temp_dir()
+        .join("resonance-no-such-dir")
+        .join("x.csv");
+    let message = err(t.write_csv(&missing));
+    assert!(
+        message.starts_with(&format!("could not write {}: ", missing.display())),
+        "{message}"
+    );
+    let ok = std::env::temp_dir().join(format!("resonance-free-{}.csv", std::process::id()));
+    t.write_csv(&ok).unwrap();
+    let text = std::fs::read_to_string(&ok).unwrap();
+    std::fs::remove_file(&ok).unwrap();
+    assert_eq!(text.lines().next(), Some("time,x,x_acc,v"));
+    assert_eq!(text.lines().count(), 4);
+    assert!(text.lines().nth(1).unwrap().starts_with("0,1,"));
+}
