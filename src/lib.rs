@@ -11,3 +11,8 @@ pub use resonance_core::*;
 pub mod prelude {
     pub use resonance_core::prelude::*;
 }
+
+// issue 3: the README's examples run as doctests.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeDoctests;

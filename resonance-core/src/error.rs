@@ -39,6 +39,67 @@ pub enum Error {
     },
 
     // Forced single-DoF responses and frequency response (issue 3) add variants here.
+    /// A frequency (or frequency ratio) argument is negative, or zero where a period is
+    /// needed.
+    #[error("the argument `{argument}` is {value}{unit}, but it must be {requirement}")]
+    BadFrequency {
+        /// The argument, for example `frequency` or `frequencies[3]`.
+        argument: String,
+        /// The value.
+        value: f64,
+        /// " rad/s", or "" for a frequency ratio.
+        unit: &'static str,
+        /// What it must be, for example "positive (the fundamental of the Fourier series)".
+        requirement: &'static str,
+    },
+
+    /// A physical argument (mass, eccentricity, damping ratio) is negative.
+    #[error("the argument `{argument}` is {value}, but it must be zero or positive ({meaning})")]
+    NegativeArgument {
+        /// The argument.
+        argument: &'static str,
+        /// The value.
+        value: f64,
+        /// What it is, for example "a mass in kg".
+        meaning: &'static str,
+    },
+
+    /// The cosine and sine Fourier coefficients are not paired.
+    #[error("the Fourier coefficients do not pair up: `an` has {cosine} values and `bn` has {sine}; give one cosine and one sine coefficient per harmonic (pad the shorter one with zeros)")]
+    CoefficientLengths {
+        /// How many cosine coefficients `an`.
+        cosine: usize,
+        /// How many sine coefficients `bn`.
+        sine: usize,
+    },
+
+    /// An undamped system forced at its natural frequency has no steady-state amplitude.
+    #[error("the steady-state {quantity} at {} is unbounded: the system is undamped and this is its natural frequency, where the response grows as t sin(w t) without limit; add damping, or leave this frequency out (sinusoidal_forcing_response shows the growth)", resonance_text(.frequency, .frequency_ratio))]
+    UndampedResonance {
+        /// "amplitude", "displacement transmissibility", ...
+        quantity: &'static str,
+        /// The forcing frequency in rad/s, when known.
+        frequency: Option<f64>,
+        /// The frequency ratio w / wn, when that is what was given.
+        frequency_ratio: Option<f64>,
+    },
+
+    /// A constant force on a system without stiffness has no steady-state amplitude.
+    #[error("the steady-state {quantity} at 0 rad/s is unbounded: without stiffness a constant force keeps moving the mass; give the system a stiffness, or leave 0 rad/s out")]
+    UnboundedStatic {
+        /// "amplitude", ...
+        quantity: &'static str,
+    },
+
+    /// An unstable system never settles to a steady state.
+    #[error("the system is unstable (c = {damping}, k = {stiffness}), so its response to a sinusoid grows without bound instead of settling to a steady-state amplitude and phase; a frequency response needs non-negative damping and stiffness (the forced time responses still work)")]
+    NoSteadyState {
+        /// The damping coefficient c.
+        damping: f64,
+        /// The stiffness k.
+        stiffness: f64,
+    },
+
     /// A single-DoF system was given a second coordinate or speed.
     #[error("this single degree of freedom system already has the {what} '{existing}'; it can have only one, so remove '{existing}' before adding '{name}', or use a MultiDoFLinearSystem")]
     SecondCoordinate {
@@ -250,6 +311,14 @@ fn did_you_mean(suggestion: &Option<String>) -> String {
     match suggestion {
         Some(s) => format!(" (did you mean '{s}'?)"),
         None => String::new(),
+    }
+}
+
+fn resonance_text(frequency: &Option<f64>, ratio: &Option<f64>) -> String {
+    match (frequency, ratio) {
+        (Some(w), _) => format!("{w} rad/s"),
+        (None, Some(r)) => format!("the frequency ratio {r}"),
+        (None, None) => "the natural frequency".to_string(),
     }
 }
 

@@ -17,9 +17,11 @@ pub mod systems;
 pub mod trajectory;
 
 pub use error::{Error, Result};
+// issue 3: forced single-DoF responses and frequency response.
 pub use linear::{
     CanonicalMatrices, DampingRegime, LinearSystem, MultiDoFLinearSystem, SingleDoFLinearSystem,
 };
+pub use linear::{ForcingOptions, FrequencyResponse, Harmonic};
 // issue 5 re-exports go here.
 pub use parameters::{Group, Parameters};
 pub use sampling::Sampling;
@@ -34,6 +36,7 @@ pub mod prelude {
         Trajectory,
     };
     // issue 3 prelude names go here.
+    pub use crate::{ForcingOptions, FrequencyResponse, Harmonic};
     pub use nalgebra::{dmatrix, dvector, DMatrix, DVector};
     // issue 4 prelude names go here.
     pub use std::f64::consts::PI;

@@ -2,12 +2,20 @@
 
 pub mod exact;
 // issue 3: single-DoF forced responses, frequency response, transmissibility modules here.
+mod divided;
+pub mod forced;
+pub mod frequency;
 mod multi;
 // issue 4: forcing inputs, forced_response, receptance, modal analysis modules here.
 mod regime;
 mod single;
 
 // issue 3 re-exports here.
+pub use forced::{
+    base_forcing, fourier_harmonics, sdof_forced, ForcedMotion, ForcingOptions,
+    FourierCoefficients, Harmonic,
+};
+pub use frequency::{AmplitudePhase, FrequencyPoint, FrequencyResponse};
 pub use multi::MultiDoFLinearSystem;
 // issue 4 re-exports here.
 pub use regime::{DampingRegime, CRITICAL_TOLERANCE};

@@ -170,6 +170,13 @@ impl SingleDoFLinearSystem {
         self.result = Some(Arc::clone(&trajectory));
         Ok(trajectory)
     }
+
+    /// Keeps `trajectory` as the latest result (issue 3: the forced responses).
+    pub(super) fn store_result(&mut self, trajectory: Trajectory) -> Arc<Trajectory> {
+        let trajectory = Arc::new(trajectory);
+        self.result = Some(Arc::clone(&trajectory));
+        trajectory
+    }
 }
 
 fn no_period(regime: DampingRegime) -> Error {

@@ -5,3 +5,6 @@ mod mass_spring_damper;
 
 pub use building::four_story_building;
 pub use mass_spring_damper::mass_spring_damper;
+// issue 3: base excitation.
+mod base_excitation;
+pub use base_excitation::base_excitation;

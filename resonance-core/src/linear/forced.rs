@@ -1,0 +1,806 @@
+//! Forced responses of one degree of freedom to sums of sinusoids, exact in every regime:
+//! sinusoidal and periodic (Fourier series) forcing, base excitation, rotating unbalance.
+//!
+//! ```text
+//! m x'' + c x' + k x = F(t),    F(t) = sum_j (A_j cos(w_j t) + B_j sin(w_j t))
+//! base excitation:  m x'' + c (x' - y') + k (x - y) = 0,  i.e.  F = c y' + k y
+//! ```
+//!
+//! The forcing is evaluated at the absolute time `t`; the initial conditions hold at the
+//! first sample time. Each harmonic contributes its steady state (the particular solution
+//! `Re(X e^(i w t))`, `X = F / (k - m w^2 + i c w)`) and the free response
+//! ([`super::exact::sdof_state`]) carries the initial conditions minus those steady states.
+//! A harmonic whose frequency is within `1 / duration` of a characteristic root (an
+//! undamped or lightly damped resonance, or a constant force with little or no stiffness)
+//! has a huge or infinite particular solution; it is instead summed from rest through the
+//! divided difference `e^(z tau)[i w, r1, r2]`, which is the `t sin(w t)` growth at an
+//! exact undamped resonance, the `F t / c` creep without stiffness, and `F t^2 / 2m`
+//! for a free mass, with no cancellation nearby.
+//!
+//! Contents: [`Harmonic`] (one sinusoid), [`FourierCoefficients`] (a number or a list),
+//! [`ForcingOptions`] (sampling and column names), [`sdof_forced`] (the closed form over
+//! `(m, c, k)`), [`fourier_harmonics`] and [`base_forcing`], and the response methods of
+//! [`SingleDoFLinearSystem`].
+
+use std::sync::Arc;
+
+use nalgebra::Complex;
+use resonance_sym::names;
+
+use super::divided::exp_dd2;
+use super::exact::sdof_state;
+use super::SingleDoFLinearSystem;
+use crate::error::{finite, Error, Result};
+use crate::parameters::Group;
+use crate::response::{assemble, column_count, StateHistory};
+use crate::sampling::Sampling;
+use crate::system::System;
+use crate::trajectory::Trajectory;
+
+type C = Complex<f64>;
+
+/// The default name of the forcing column.
+pub const FORCING_COLUMN: &str = "forcing_function";
+/// The default name of the base displacement column.
+pub const DISPLACING_COLUMN: &str = "displacing_function";
+
+/// One sinusoidal term `cosine cos(frequency t) + sine sin(frequency t)`; a frequency of 0
+/// is a constant `cosine`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Harmonic {
+    /// The angular frequency in rad/s (zero or positive).
+    pub frequency: f64,
+    /// The coefficient of `cos(frequency t)`, in the forcing's unit (N, N m or m).
+    pub cosine: f64,
+    /// The coefficient of `sin(frequency t)`, in the forcing's unit.
+    pub sine: f64,
+}
+
+impl Harmonic {
+    /// `cosine cos(frequency t) + sine sin(frequency t)`.
+    pub fn new(frequency: f64, cosine: f64, sine: f64) -> Self {
+        Self {
+            frequency,
+            cosine,
+            sine,
+        }
+    }
+
+    /// The constant `value`.
+    pub fn constant(value: f64) -> Self {
+        Self::new(0.0, value, 0.0)
+    }
+
+    /// The value at time `t` (seconds).
+    ///
+    /// ```
+    /// use resonance_core::linear::Harmonic;
+    /// assert_eq!(Harmonic::new(2.0, 3.0, 0.0).value(0.0), 3.0);
+    /// assert_eq!(Harmonic::constant(1.5).value(7.0), 1.5);
+    /// ```
+    pub fn value(&self, t: f64) -> f64 {
+        if self.frequency == 0.0 {
+            return self.cosine;
+        }
+        let (s, c) = (self.frequency * t).sin_cos();
+        self.cosine * c + self.sine * s
+    }
+
+    /// The time derivative at `t`.
+    pub fn rate(&self, t: f64) -> f64 {
+        let (s, c) = (self.frequency * t).sin_cos();
+        self.frequency * (self.sine * c - self.cosine * s)
+    }
+
+    fn is_zero(&self) -> bool {
+        self.cosine == 0.0 && self.sine == 0.0
+    }
+}
+
+/// Fourier coefficients `a1..aN` or `b1..bN`: a single number (N = 1) or a list.
+///
+/// ```
+/// use resonance_core::linear::FourierCoefficients;
+/// assert_eq!(FourierCoefficients::from(2.0).as_slice(), &[2.0]);
+/// assert_eq!(FourierCoefficients::from([1.0, 0.5]).as_slice(), &[1.0, 0.5]);
+/// assert_eq!(FourierCoefficients::from(&vec![0.1][..]).len(), 1);
+/// ```
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct FourierCoefficients(pub Vec<f64>);
+
+impl FourierCoefficients {
+    /// The coefficients, first harmonic first.
+    pub fn as_slice(&self) -> &[f64] {
+        &self.0
+    }
+
+    /// How many harmonics.
+    pub fn len(&self) -> usize {
+        self.0.len()
+    }
+
+    /// Whether there are none.
+    pub fn is_empty(&self) -> bool {
+        self.0.is_empty()
+    }
+}
+
+impl From<f64> for FourierCoefficients {
+    fn from(value: f64) -> Self {
+        Self(vec![value])
+    }
+}
+
+impl From<Vec<f64>> for FourierCoefficients {
+    fn from(values: Vec<f64>) -> Self {
+        Self(values)
+    }
+}
+
+impl From<&Vec<f64>> for FourierCoefficients {
+    fn from(values: &Vec<f64>) -> Self {
+        Self(values.clone())
+    }
+}
+
+impl From<&[f64]> for FourierCoefficients {
+    fn from(values: &[f64]) -> Self {
+        Self(values.to_vec())
+    }
+}
+
+impl<const N: usize> From<[f64; N]> for FourierCoefficients {
+    fn from(values: [f64; N]) -> Self {
+        Self(values.to_vec())
+    }
+}
+
+impl<const N: usize> From<&[f64; N]> for FourierCoefficients {
+    fn from(values: &[f64; N]) -> Self {
+        Self(values.to_vec())
+    }
+}
+
+/// When to sample a forced response and what to call its extra columns.
+///
+/// A number or a [`Sampling`] converts into it, so the common call stays short:
+///
+/// ```
+/// use resonance_core::linear::ForcingOptions;
+/// use resonance_core::prelude::*;
+/// let mut sys = resonance_core::systems::mass_spring_damper();
+/// let t = sys.sinusoidal_forcing_response(1.0, 5.0, 2.0)?;
+/// assert_eq!(t.column_names(), ["position", "position_acc", "velocity", "forcing_function"]);
+/// let options = ForcingOptions::new(Sampling::until(2.0).at_rate(50.0)).forcing_column("F");
+/// let t = sys.sinusoidal_forcing_response(1.0, 5.0, options)?;
+/// assert_eq!((t.len(), t.column("F")?[0]), (101, 1.0));
+/// # Ok::<(), resonance_core::Error>(())
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub struct ForcingOptions {
+    /// The time grid; the initial conditions hold at its initial time.
+    pub sampling: Sampling,
+    /// The name of the forcing column (default `forcing_function`).
+    pub forcing_column: String,
+    /// The name of the base displacement column (default `displacing_function`).
+    pub displacing_column: String,
+}
+
+impl ForcingOptions {
+    /// The default column names on `sampling`.
+    pub fn new(sampling: impl Into<Sampling>) -> Self {
+        Self {
+            sampling: sampling.into(),
+            forcing_column: FORCING_COLUMN.to_string(),
+            displacing_column: DISPLACING_COLUMN.to_string(),
+        }
+    }
+
+    /// Names the forcing column `name` (checked when the response runs).
+    pub fn forcing_column(mut self, name: &str) -> Self {
+        self.forcing_column = name.to_string();
+        self
+    }
+
+    /// Names the base displacement column `name` (checked when the response runs).
+    pub fn displacing_column(mut self, name: &str) -> Self {
+        self.displacing_column = name.to_string();
+        self
+    }
+}
+
+impl From<f64> for ForcingOptions {
+    fn from(final_time: f64) -> Self {
+        Self::new(final_time)
+    }
+}
+
+impl From<Sampling> for ForcingOptions {
+    fn from(sampling: Sampling) -> Self {
+        Self::new(sampling)
+    }
+}
+
+/// A forced motion sampled on a time grid.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ForcedMotion {
+    /// Positions x (the coordinate's unit).
+    pub positions: Vec<f64>,
+    /// Speeds x' (per second).
+    pub speeds: Vec<f64>,
+    /// Accelerations x'' (per second squared).
+    pub accelerations: Vec<f64>,
+    /// The force F(t) (the forcing's unit).
+    pub forces: Vec<f64>,
+}
+
+/// The Fourier series `a0 / 2 + sum_n (an[n] cos(n w t) + bn[n] sin(n w t))` as harmonics,
+/// checked: `frequency` (w, rad/s) positive and finite, coefficients finite and paired.
+///
+/// ```
+/// use resonance_core::linear::{fourier_harmonics, Harmonic};
+/// let h = fourier_harmonics(2.0, &[1.0, 0.0], &[0.0, 3.0], 5.0)?;
+/// assert_eq!(h, [Harmonic::constant(1.0), Harmonic::new(5.0, 1.0, 0.0), Harmonic::new(10.0, 0.0, 3.0)]);
+/// # Ok::<(), resonance_core::Error>(())
+/// ```
+pub fn fourier_harmonics(a0: f64, an: &[f64], bn: &[f64], frequency: f64) -> Result<Vec<Harmonic>> {
+    finite(|| "the argument `a0`".to_string(), a0)?;
+    for (name, list) in [("an", an), ("bn", bn)] {
+        for (i, &v) in list.iter().enumerate() {
+            finite(|| format!("the argument `{name}` (element {i})"), v)?;
+        }
+    }
+    positive_frequency("frequency", frequency)?;
+    if an.len() != bn.len() {
+        return Err(Error::CoefficientLengths {
+            cosine: an.len(),
+            sine: bn.len(),
+        });
+    }
+    let mut out = Vec::with_capacity(an.len() + 1);
+    if a0 != 0.0 {
+        out.push(Harmonic::constant(a0 / 2.0));
+    }
+    for (n, (&a, &b)) in an.iter().zip(bn).enumerate() {
+        out.push(Harmonic::new((n + 1) as f64 * frequency, a, b));
+    }
+    Ok(out)
+}
+
+/// The force `c y' + k y` that a base motion `y = sum of harmonics` applies through a
+/// spring `k` and damper `c` in parallel: each `A cos + B sin` of the base becomes
+/// `(k A + c w B) cos + (k B - c w A) sin`.
+///
+/// ```
+/// use resonance_core::linear::{base_forcing, Harmonic};
+/// // y = 0.05 sin(3 t) through c = 10, k = 1000: F = 1.5 cos(3 t) + 50 sin(3 t).
+/// let f = base_forcing(10.0, 1000.0, &[Harmonic::new(3.0, 0.0, 0.05)]);
+/// assert!((f[0].cosine - 1.5).abs() < 1e-15 && (f[0].sine - 50.0).abs() < 1e-12);
+/// ```
+pub fn base_forcing(c: f64, k: f64, base: &[Harmonic]) -> Vec<Harmonic> {
+    base.iter()
+        .map(|h| {
+            let cw = c * h.frequency;
+            Harmonic::new(
+                h.frequency,
+                k * h.cosine + cw * h.sine,
+                k * h.sine - cw * h.cosine,
+            )
+        })
+        .collect()
+}
+
+/// The exact response of `m x'' + c x' + k x = sum of harmonics` on `times`, with
+/// x = x0 and x' = v0 at `times[0]`, in any regime (c and k of any sign).
+///
+/// ```
+/// use resonance_core::linear::{sdof_forced, Harmonic};
+/// // Undamped resonance from rest: x = F0 / (2 m w) t sin(w t).
+/// let times: Vec<f64> = (0..=1000).map(|i| i as f64 * 0.01).collect();
+/// let f = sdof_forced(1.0, 0.0, 100.0, 0.0, 0.0, &[Harmonic::new(10.0, 2.0, 0.0)], &times)?;
+/// let t = times[1000];
+/// assert!((f.positions[1000] - 0.1 * t * (10.0 * t).sin()).abs() < 1e-14);
+/// # Ok::<(), resonance_core::Error>(())
+/// ```
+pub fn sdof_forced(
+    m: f64,
+    c: f64,
+    k: f64,
+    x0: f64,
+    v0: f64,
+    harmonics: &[Harmonic],
+    times: &[f64],
+) -> Result<ForcedMotion> {
+    check_coefficients(m, c, k)?;
+    finite(|| "the initial position".to_string(), x0)?;
+    finite(|| "the initial speed".to_string(), v0)?;
+    for (i, h) in harmonics.iter().enumerate() {
+        finite(
+            || format!("the cosine coefficient of harmonic {i}"),
+            h.cosine,
+        )?;
+        finite(|| format!("the sine coefficient of harmonic {i}"), h.sine)?;
+        non_negative_frequency(&format!("harmonics[{i}].frequency"), h.frequency)?;
+    }
+    for &t in times {
+        finite(|| "a sample time".to_string(), t)?;
+    }
+    let (sigma, kappa) = (c / (2.0 * m), k / m);
+    let (r1, r2) = roots(sigma, kappa);
+    let t0 = times.first().copied().unwrap_or(0.0);
+    let span = times.iter().fold(0.0_f64, |s, &t| s.max((t - t0).abs()));
+
+    // Steady states (x amplitude X) and from-rest resonant terms (g = F e^(i w t0) / m).
+    let mut steady: Vec<(Harmonic, C)> = Vec::new();
+    let mut resonant: Vec<(Harmonic, C)> = Vec::new();
+    let (mut xh0, mut vh0) = (x0, v0);
+    for h in harmonics.iter().filter(|h| !h.is_zero()) {
+        let w = h.frequency;
+        let force = C::new(h.cosine, -h.sine); // A cos + B sin = Re(F e^(i w t))
+        let iw = C::new(0.0, w);
+        let closeness = (iw - r1).norm().min((iw - r2).norm()) * span;
+        if closeness > 1.0 {
+            let x = force / C::new(k - m * w * w, c * w);
+            let e = phasor(w, t0);
+            xh0 -= (x * e).re;
+            vh0 -= (iw * x * e).re;
+            steady.push((*h, x));
+        } else {
+            resonant.push((*h, force * phasor(w, t0) / m));
+        }
+    }
+
+    let n = times.len();
+    let mut out = ForcedMotion {
+        positions: Vec::with_capacity(n),
+        speeds: Vec::with_capacity(n),
+        accelerations: Vec::with_capacity(n),
+        forces: Vec::with_capacity(n),
+    };
+    for &t in times {
+        let tau = t - t0;
+        let (mut x, mut v) = sdof_state(sigma, kappa, xh0, vh0, tau);
+        let mut f = 0.0;
+        for (h, amplitude) in &steady {
+            let e = phasor(h.frequency, t);
+            let xe = amplitude * e;
+            x += xe.re;
+            v -= h.frequency * xe.im;
+            f += h.cosine * e.re + h.sine * e.im;
+        }
+        if !resonant.is_empty() {
+            // The impulse response e^(z tau)[r1, r2], shared by every resonant term.
+            let impulse = sdof_state(sigma, kappa, 0.0, 1.0, tau).0;
+            for (h, g) in &resonant {
+                let iw = C::new(0.0, h.frequency);
+                let e2 = exp_dd2(iw * tau, r1 * tau, r2 * tau) * (tau * tau);
+                x += (g * e2).re;
+                v += (g * (iw * e2 + impulse)).re;
+                let e = phasor(h.frequency, t);
+                f += h.cosine * e.re + h.sine * e.im;
+            }
+        }
+        out.positions.push(x);
+        out.speeds.push(v);
+        out.accelerations.push(f / m - 2.0 * sigma * v - kappa * x);
+        out.forces.push(f);
+    }
+    for (what, values) in [
+        ("position", &out.positions),
+        ("speed", &out.speeds),
+        ("acceleration", &out.accelerations),
+    ] {
+        if let Some(i) = values.iter().position(|v| !v.is_finite()) {
+            return Err(Error::Overflow {
+                what: what.to_string(),
+                value: values[i],
+                time: times[i],
+            });
+        }
+    }
+    Ok(out)
+}
+
+/// `e^(i w t)`, exactly 1 for a constant term.
+fn phasor(w: f64, t: f64) -> C {
+    if w == 0.0 {
+        return C::new(1.0, 0.0);
+    }
+    let (s, c) = (w * t).sin_cos();
+    C::new(c, s)
+}
+
+/// The roots r1, r2 of `r^2 + 2 sigma r + kappa = 0`, the one that would cancel formed
+/// from the product `kappa`.
+fn roots(sigma: f64, kappa: f64) -> (C, C) {
+    let d = kappa - sigma * sigma;
+    if d > 0.0 {
+        let w = d.sqrt();
+        return (C::new(-sigma, w), C::new(-sigma, -w));
+    }
+    let w = (-d).sqrt();
+    let big = if sigma > 0.0 { -sigma - w } else { -sigma + w };
+    let small = if big == 0.0 { 0.0 } else { kappa / big };
+    (C::new(small, 0.0), C::new(big, 0.0))
+}
+
+pub(crate) fn check_coefficients(m: f64, c: f64, k: f64) -> Result<()> {
+    finite(|| "the mass".to_string(), m)?;
+    finite(|| "the damping".to_string(), c)?;
+    finite(|| "the stiffness".to_string(), k)?;
+    if m <= 0.0 {
+        return Err(Error::NonPositiveMass {
+            value: m,
+            row: None,
+        });
+    }
+    Ok(())
+}
+
+pub(crate) fn positive_frequency(argument: &str, value: f64) -> Result<f64> {
+    finite(|| format!("the argument `{argument}`"), value)?;
+    if value <= 0.0 {
+        return Err(Error::BadFrequency {
+            argument: argument.to_string(),
+            value,
+            unit: " rad/s",
+            requirement: "positive: it is the fundamental angular frequency, whose period 2 pi / w the series repeats with",
+        });
+    }
+    Ok(value)
+}
+
+pub(crate) fn non_negative_frequency(argument: &str, value: f64) -> Result<f64> {
+    finite(|| format!("the argument `{argument}`"), value)?;
+    if value < 0.0 {
+        return Err(Error::BadFrequency {
+            argument: argument.to_string(),
+            value,
+            unit: " rad/s",
+            requirement:
+                "zero or positive (an angular frequency; cos(-w t) = cos(w t), so drop the sign)",
+        });
+    }
+    Ok(value)
+}
+
+pub(crate) fn non_negative(
+    argument: &'static str,
+    value: f64,
+    meaning: &'static str,
+) -> Result<f64> {
+    finite(|| format!("the argument `{argument}`"), value)?;
+    if value < 0.0 {
+        return Err(Error::NegativeArgument {
+            argument,
+            value,
+            meaning,
+        });
+    }
+    Ok(value)
+}
+
+/// What a forced response adds to the standard columns.
+enum Extra<'a> {
+    Force,
+    Base(&'a [Harmonic]),
+}
+
+/// # Forced responses
+///
+/// Every method returns the standard columns (`x, x_acc, v`, the measurements) and a
+/// `forcing_function` column with F(t); the base-excitation methods also add
+/// `displacing_function` with the base motion y(t). The initial coordinate and speed hold
+/// at the initial time; the forcing is a function of the absolute time. Each works in every
+/// damping regime, at an undamped resonance too.
+impl SingleDoFLinearSystem {
+    /// The response to `F(t) = amplitude cos(frequency t)` (amplitude in N or N m,
+    /// frequency in rad/s; 0 rad/s is a constant force switched on at t = 0).
+    ///
+    /// ```
+    /// use resonance_core::prelude::*;
+    /// // Inman, Example 2.1.1: m = 10 kg, k = 1000 N/m, x0 = 0, v0 = 0.2 m/s, 23 N at 20 rad/s.
+    /// let mut sys = resonance_core::systems::mass_spring_damper();
+    /// sys.set_constant("mass", 10.0)?;
+    /// sys.set_constant("stiffness", 1000.0)?;
+    /// sys.set_speed("velocity", 0.2)?;
+    /// let t = sys.sinusoidal_forcing_response(23.0, 20.0, 5.0)?;
+    /// // x = 0.02 sin 10t + (2.3/300)(cos 10t - cos 20t)
+    /// let (time, x) = (t.time()[137], t.column("position")?[137]);
+    /// let book = 0.02 * (10.0 * time).sin() + 2.3 / 300.0 * ((10.0 * time).cos() - (20.0 * time).cos());
+    /// assert!((x - book).abs() < 1e-15);
+    /// # Ok::<(), resonance_core::Error>(())
+    /// ```
+    pub fn sinusoidal_forcing_response(
+        &mut self,
+        amplitude: f64,
+        frequency: f64,
+        options: impl Into<ForcingOptions>,
+    ) -> Result<Arc<Trajectory>> {
+        finite(|| "the argument `amplitude`".to_string(), amplitude)?;
+        non_negative_frequency("frequency", frequency)?;
+        self.forced(
+            &[Harmonic::new(frequency, amplitude, 0.0)],
+            Extra::Force,
+            options.into(),
+        )
+    }
+
+    /// The response to the Fourier series
+    /// `F(t) = a0 / 2 + sum_n (an[n] cos(n w t) + bn[n] sin(n w t))`, n = 1..N, with `a0`
+    /// twice the mean force, `an` and `bn` a number or a list of N coefficients, and the
+    /// fundamental `frequency` w in rad/s.
+    ///
+    /// ```
+    /// use resonance_core::prelude::*;
+    /// let mut sys = resonance_core::systems::mass_spring_damper();
+    /// sys.set_constant("damping", 2.0)?;
+    /// let periodic = sys.periodic_forcing_response(0.0, 5.0, 0.0, 3.0, 2.0)?;
+    /// let sinusoidal = sys.sinusoidal_forcing_response(5.0, 3.0, 2.0)?;
+    /// assert_eq!(periodic, sinusoidal);
+    /// // a0 = 2: a mean force of 1 N settles at 1/k = 0.01 m.
+    /// let t = sys.periodic_forcing_response(2.0, [0.0, 0.0], [0.0, 0.0], 3.0, 20.0)?;
+    /// assert!((t.column("position")?[2000] - 0.01).abs() < 1e-9);
+    /// # Ok::<(), resonance_core::Error>(())
+    /// ```
+    pub fn periodic_forcing_response(
+        &mut self,
+        a0: f64,
+        an: impl Into<FourierCoefficients>,
+        bn: impl Into<FourierCoefficients>,
+        frequency: f64,
+        options: impl Into<ForcingOptions>,
+    ) -> Result<Arc<Trajectory>> {
+        let harmonics = fourier_harmonics(a0, &an.into().0, &bn.into().0, frequency)?;
+        self.forced(&harmonics, Extra::Force, options.into())
+    }
+
+    /// The response to any sum of sinusoids, at any frequencies (a constant is a
+    /// [`Harmonic`] at 0 rad/s).
+    ///
+    /// ```
+    /// use resonance_core::linear::Harmonic;
+    /// use resonance_core::prelude::*;
+    /// let mut sys = resonance_core::systems::mass_spring_damper();
+    /// let two_tones = [Harmonic::new(9.0, 1.0, 0.0), Harmonic::new(11.0, 1.0, 0.0)];
+    /// let t = sys.harmonic_forcing_response(&two_tones, 10.0)?;
+    /// assert_eq!(t.column("forcing_function")?[0], 2.0);
+    /// # Ok::<(), resonance_core::Error>(())
+    /// ```
+    pub fn harmonic_forcing_response(
+        &mut self,
+        harmonics: &[Harmonic],
+        options: impl Into<ForcingOptions>,
+    ) -> Result<Arc<Trajectory>> {
+        self.forced(harmonics, Extra::Force, options.into())
+    }
+
+    /// The response to a rotating unbalance: a mass `unbalance_mass` (kg) at radius
+    /// `eccentricity` (m) spinning at `frequency` (rad/s) forces the system with
+    /// `m0 e w^2 cos(w t)`. The system's mass is the total mass, the unbalance included.
+    ///
+    /// ```
+    /// use resonance_core::prelude::*;
+    /// let mut sys = resonance_core::systems::mass_spring_damper();
+    /// sys.set_constant("damping", 4.0)?;
+    /// let t = sys.rotating_unbalance_response(0.01, 0.02, 30.0, 5.0)?;
+    /// assert!((t.column("forcing_function")?[0] - 0.01 * 0.02 * 900.0).abs() < 1e-15);
+    /// # Ok::<(), resonance_core::Error>(())
+    /// ```
+    pub fn rotating_unbalance_response(
+        &mut self,
+        unbalance_mass: f64,
+        eccentricity: f64,
+        frequency: f64,
+        options: impl Into<ForcingOptions>,
+    ) -> Result<Arc<Trajectory>> {
+        non_negative("unbalance_mass", unbalance_mass, "a mass in kg")?;
+        non_negative("eccentricity", eccentricity, "a distance in m")?;
+        non_negative_frequency("frequency", frequency)?;
+        let amplitude = unbalance_mass * eccentricity * frequency * frequency;
+        self.forced(
+            &[Harmonic::new(frequency, amplitude, 0.0)],
+            Extra::Force,
+            options.into(),
+        )
+    }
+
+    /// The response to the base motion `y(t) = amplitude sin(frequency t)` (amplitude in
+    /// the coordinate's unit, frequency in rad/s) through the system's spring and damper:
+    /// `m x'' + c (x' - y') + k (x - y) = 0`, with x the absolute position of the mass.
+    ///
+    /// ```
+    /// use resonance_core::prelude::*;
+    /// let mut sys = resonance_core::systems::base_excitation();
+    /// sys.set_constant("damping", 2.0)?;
+    /// let t = sys.sinusoidal_base_displacing_response(0.01, 5.0, 3.0)?;
+    /// assert_eq!(
+    ///     t.column_names(),
+    ///     ["position", "position_acc", "velocity", "forcing_function", "displacing_function"]
+    /// );
+    /// let p = sys.periodic_base_displacing_response(0.0, 0.0, 0.01, 5.0, 3.0)?;
+    /// assert_eq!(t, p);
+    /// # Ok::<(), resonance_core::Error>(())
+    /// ```
+    pub fn sinusoidal_base_displacing_response(
+        &mut self,
+        amplitude: f64,
+        frequency: f64,
+        options: impl Into<ForcingOptions>,
+    ) -> Result<Arc<Trajectory>> {
+        finite(|| "the argument `amplitude`".to_string(), amplitude)?;
+        positive_frequency("frequency", frequency)?;
+        self.periodic_base_displacing_response(0.0, 0.0, amplitude, frequency, options)
+    }
+
+    /// The response to the base motion
+    /// `y(t) = a0 / 2 + sum_n (an[n] cos(n w t) + bn[n] sin(n w t))` (the coordinate's
+    /// unit) through the system's spring and damper; the forcing column holds the
+    /// equivalent force `c y' + k y`.
+    pub fn periodic_base_displacing_response(
+        &mut self,
+        a0: f64,
+        an: impl Into<FourierCoefficients>,
+        bn: impl Into<FourierCoefficients>,
+        frequency: f64,
+        options: impl Into<ForcingOptions>,
+    ) -> Result<Arc<Trajectory>> {
+        let base = fourier_harmonics(a0, &an.into().0, &bn.into().0, frequency)?;
+        let (_, c, k) = self.canonical_coefficients()?;
+        let force = base_forcing(c, k, &base);
+        self.forced(&force, Extra::Base(&base), options.into())
+    }
+
+    fn forced(
+        &mut self,
+        force: &[Harmonic],
+        extra: Extra<'_>,
+        options: ForcingOptions,
+    ) -> Result<Arc<Trajectory>> {
+        self.check_speeds()?;
+        let (m, c, k) = self.canonical_coefficients()?;
+        let p = self.parameters();
+        if p.count(Group::Coordinate) == 0 {
+            return Err(Error::NoCoordinates);
+        }
+        let mut taken: Vec<String> = Vec::new();
+        for name in p.names(Group::Coordinate) {
+            taken.push(name.to_string());
+            taken.push(format!("{name}_acc"));
+        }
+        taken.extend(p.names(Group::Speed).map(str::to_string));
+        taken.extend(p.names(Group::Measurement).map(str::to_string));
+        check_column(&options.forcing_column, "forcing column", &taken)?;
+        let mut extra_columns = 1;
+        if let Extra::Base(_) = extra {
+            taken.push(options.forcing_column.clone());
+            check_column(&options.displacing_column, "displacing column", &taken)?;
+            extra_columns += 1;
+        }
+        options
+            .sampling
+            .check_size(column_count(p) + extra_columns)?;
+        let times = options.sampling.times()?;
+        let (x0, v0) = p.state_values();
+        let motion = sdof_forced(m, c, k, x0[0], v0[0], force, &times)?;
+        let displacement = match extra {
+            Extra::Force => None,
+            Extra::Base(base) => Some(
+                times
+                    .iter()
+                    .map(|&t| base.iter().map(|h| h.value(t)).sum())
+                    .collect::<Vec<f64>>(),
+            ),
+        };
+        let unit = p.coordinate_unit(0);
+        let history = StateHistory {
+            times,
+            coordinates: vec![motion.positions],
+            speeds: vec![motion.speeds],
+            accelerations: vec![motion.accelerations],
+        };
+        let mut trajectory = assemble(p, history)?;
+        trajectory.push_column(&options.forcing_column, None, motion.forces)?;
+        if let Some(y) = displacement {
+            trajectory.push_column(&options.displacing_column, unit.as_deref(), y)?;
+        }
+        Ok(self.store_result(trajectory))
+    }
+}
+
+/// A forcing or displacing column name: an identifier, not `time` nor a reserved suffix,
+/// and not the name of another column.
+fn check_column(name: &str, what: &'static str, taken: &[String]) -> Result<()> {
+    if !names::RESERVED_COLUMNS.contains(&name) {
+        names::check_name(name, what)?;
+    }
+    if taken.iter().any(|t| t == name) {
+        return Err(Error::ColumnTaken {
+            name: name.to_string(),
+        });
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn roots_in_every_regime() {
+        assert_eq!(roots(0.0, 0.0), (C::new(0.0, 0.0), C::new(0.0, 0.0)));
+        assert_eq!(roots(1.0, 0.0), (C::new(0.0, 0.0), C::new(-2.0, 0.0)));
+        assert_eq!(roots(-1.0, 0.0), (C::new(0.0, 0.0), C::new(2.0, 0.0)));
+        assert_eq!(roots(1.0, 1.0), (C::new(-1.0, 0.0), C::new(-1.0, 0.0)));
+        assert_eq!(roots(0.0, 4.0), (C::new(0.0, 2.0), C::new(0.0, -2.0)));
+        let (a, b) = roots(0.0, -4.0);
+        assert_eq!((a.re * b.re, a.re + b.re), (-4.0, 0.0));
+        // Heavily overdamped: the slow root without cancellation.
+        let (slow, _) = roots(1e8, 1.0);
+        assert!((slow.re + 0.5e-8).abs() < 1e-24);
+    }
+
+    #[test]
+    fn zero_forcing_is_the_free_response() {
+        // The original returns NaN here (spec 2.7): Fo = 0, x0 = 0, damped.
+        let times: Vec<f64> = (0..100).map(|i| i as f64 * 0.01).collect();
+        let f = sdof_forced(
+            1.0,
+            1.0,
+            100.0,
+            0.0,
+            0.0,
+            &[Harmonic::new(3.0, 0.0, 0.0)],
+            &times,
+        )
+        .unwrap();
+        assert!(f.positions.iter().all(|&x| x == 0.0));
+        assert!(f.forces.iter().all(|&x| x == 0.0));
+    }
+
+    #[test]
+    fn free_mass_and_no_stiffness_closed_forms() {
+        let times: Vec<f64> = (0..=500).map(|i| i as f64 * 0.01).collect();
+        // m x'' = F0: x = F0 t^2 / 2m.
+        let f = sdof_forced(2.0, 0.0, 0.0, 0.0, 0.0, &[Harmonic::constant(3.0)], &times).unwrap();
+        for (x, t) in f.positions.iter().zip(&times) {
+            assert!((x - 0.75 * t * t).abs() < 1e-14 * (1.0 + t * t));
+        }
+        // m x'' + c x' = F0 from rest: x = (F0/c)(t - (1 - e^(-c t/m)) m/c).
+        let (m, c, f0) = (2.0, 4.0, 3.0);
+        let f = sdof_forced(m, c, 0.0, 0.0, 0.0, &[Harmonic::constant(f0)], &times).unwrap();
+        for (i, t) in times.iter().enumerate() {
+            let x = f0 / c * (t - (1.0 - (-c * t / m).exp()) * m / c);
+            assert!((f.positions[i] - x).abs() < 1e-14, "{t}");
+            assert!((f.speeds[i] - f0 / c * (1.0 - (-c * t / m).exp())).abs() < 1e-14);
+        }
+    }
+
+    #[test]
+    fn refusals() {
+        let e = |r: Result<ForcedMotion>| r.unwrap_err().to_string();
+        let t = [0.0, 1.0];
+        assert_eq!(
+            e(sdof_forced(0.0, 0.0, 1.0, 0.0, 0.0, &[], &t)),
+            "the mass is 0, but it must be positive; check the mass constant and the canonical coefficients function"
+        );
+        assert_eq!(
+            e(sdof_forced(1.0, 0.0, 1.0, 0.0, 0.0, &[Harmonic::new(-1.0, 1.0, 0.0)], &t)),
+            "the argument `harmonics[0].frequency` is -1 rad/s, but it must be zero or positive (an angular frequency; cos(-w t) = cos(w t), so drop the sign)"
+        );
+        assert_eq!(
+            fourier_harmonics(0.0, &[1.0], &[1.0, 2.0], 1.0).unwrap_err().to_string(),
+            "the Fourier coefficients do not pair up: `an` has 1 values and `bn` has 2; give one cosine and one sine coefficient per harmonic (pad the shorter one with zeros)"
+        );
+        assert_eq!(
+            fourier_harmonics(0.0, &[1.0], &[1.0], 0.0).unwrap_err().to_string(),
+            "the argument `frequency` is 0 rad/s, but it must be positive: it is the fundamental angular frequency, whose period 2 pi / w the series repeats with"
+        );
+        assert_eq!(
+            fourier_harmonics(0.0, &[1.0, f64::NAN], &[1.0, 2.0], 1.0)
+                .unwrap_err()
+                .to_string(),
+            "the argument `an` (element 1) is NaN, but it must be a finite number; check for a division by zero or an overflow"
+        );
+    }
+}

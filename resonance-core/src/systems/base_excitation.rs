@@ -1,0 +1,47 @@
+use crate::error::Result;
+use crate::linear::SingleDoFLinearSystem;
+use crate::system::System;
+
+/// A mass on a spring and a damper whose other ends ride on a moving base: `mass` 1 kg,
+/// `damping` 0 kg/s, `stiffness` 100 N/m, coordinate `position` 0 m (the absolute position
+/// of the mass) and speed `velocity` 0 m/s (the original's `BaseExcitationSystem`).
+///
+/// ```text
+///      x ^   +-----+
+///        |   |  m  |
+///            +-----+
+///            |     |
+///            k     c
+///            |     |
+///      y ^ ==========  base
+/// ```
+///
+/// The base responses (`sinusoidal_base_displacing_response`, ...) work in every damping
+/// regime, the default undamped one included:
+///
+/// ```
+/// let mut sys = resonance_core::systems::base_excitation();
+/// let t = sys.sinusoidal_base_displacing_response(0.01, 5.0, 2.0)?;
+/// assert_eq!(t.column("displacing_function")?[0], 0.0);
+/// # Ok::<(), resonance_core::Error>(())
+/// ```
+pub fn base_excitation() -> SingleDoFLinearSystem {
+    build().expect("the built-in defaults are valid")
+}
+
+fn build() -> Result<SingleDoFLinearSystem> {
+    let mut sys = SingleDoFLinearSystem::named("BaseExcitationSystem");
+    for (name, value, unit) in [
+        ("mass", 1.0, "kg"),
+        ("damping", 0.0, "kg/s"),
+        ("stiffness", 100.0, "N/m"),
+    ] {
+        sys.set_constant(name, value)?;
+        sys.set_unit(name, unit)?;
+    }
+    sys.set_coordinate("position", 0.0)?;
+    sys.set_unit("position", "m")?;
+    sys.set_speed("velocity", 0.0)?;
+    sys.set_canonical_coefficients(["mass", "damping", "stiffness"], |[m, c, k]| (m, c, k))?;
+    Ok(sys)
+}
