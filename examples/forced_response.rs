@@ -41,6 +41,7 @@ fn main() -> Result<(), resonance::Error> {
     // The frequency response from 0 to 30 rad/s and its peak.
     let w: Vec<f64> = (0..=300).map(|i| i as f64 * 0.1).collect();
     let sweep = sys.frequency_response(&w, 23.0)?;
+    sweep.write_csv(out.join("frequency_response.csv"))?;
     let peak = sweep.peak().expect("a non-empty sweep");
     println!(
         "peak: {:.6} m at {:.1} rad/s (wn sqrt(1 - 2 zeta^2) = {:.4} rad/s)",

@@ -1,5 +1,6 @@
 //! Forced responses and frequency responses beside same-run baselines: a plain
-//! fixed-step RK4 of the same forced problem on the same grid, and a naive loop of complex
+//! fixed-step RK4 of the same forced problem on the same grid (one step per sample, and
+//! enough sub-steps to match the exact response to ~1e-10), and a naive loop of complex
 //! divisions for the frequency response.
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
@@ -8,31 +9,40 @@ use resonance_core::linear::{sdof_forced, Harmonic};
 use resonance_core::prelude::*;
 use resonance_core::systems::mass_spring_damper;
 
-/// Fixed-step RK4 of `m x'' + c x' + k x = f0 cos(w t)` with one step per sample,
-/// storing x, v, x'' and F as the exact response does.
-fn rk4((m, c, k): (f64, f64, f64), (f0, w): (f64, f64), h: f64, steps: usize) -> [Vec<f64>; 4] {
+/// RK4 steps per sample that bring its error near 1e-10 of the amplitude (error ~ h^4).
+const EQUAL_ACCURACY_SUBSTEPS: usize = 24;
+
+/// Fixed-step RK4 of `m x'' + c x' + k x = f0 cos(w t)` from rest over `samples` samples
+/// `h` apart, `substeps` steps per sample, storing x, v, x'' and F as the exact response
+/// does.
+fn rk4(
+    (m, c, k): (f64, f64, f64),
+    (f0, w): (f64, f64),
+    h: f64,
+    samples: usize,
+    substeps: usize,
+) -> [Vec<f64>; 4] {
     let force = |t: f64| f0 * (w * t).cos();
     let rate = |t: f64, x: f64, v: f64| (v, (force(t) - c * v - k * x) / m);
-    let mut out = [
-        Vec::with_capacity(steps + 1),
-        Vec::with_capacity(steps + 1),
-        Vec::with_capacity(steps + 1),
-        Vec::with_capacity(steps + 1),
-    ];
+    let mut out: [Vec<f64>; 4] = std::array::from_fn(|_| Vec::with_capacity(samples + 1));
     let (mut x, mut v) = (0.0, 0.0);
-    for i in 0..=steps {
+    let dt = h / substeps as f64;
+    for i in 0..=samples {
         let t = i as f64 * h;
         let f = force(t);
         out[0].push(x);
         out[1].push(v);
         out[2].push((f - c * v - k * x) / m);
         out[3].push(f);
-        let (k1x, k1v) = rate(t, x, v);
-        let (k2x, k2v) = rate(t + h / 2.0, x + h / 2.0 * k1x, v + h / 2.0 * k1v);
-        let (k3x, k3v) = rate(t + h / 2.0, x + h / 2.0 * k2x, v + h / 2.0 * k2v);
-        let (k4x, k4v) = rate(t + h, x + h * k3x, v + h * k3v);
-        x += h / 6.0 * (k1x + 2.0 * k2x + 2.0 * k3x + k4x);
-        v += h / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
+        for s in 0..substeps {
+            let t = t + s as f64 * dt;
+            let (k1x, k1v) = rate(t, x, v);
+            let (k2x, k2v) = rate(t + dt / 2.0, x + dt / 2.0 * k1x, v + dt / 2.0 * k1v);
+            let (k3x, k3v) = rate(t + dt / 2.0, x + dt / 2.0 * k2x, v + dt / 2.0 * k2v);
+            let (k4x, k4v) = rate(t + dt, x + dt * k3x, v + dt * k3v);
+            x += dt / 6.0 * (k1x + 2.0 * k2x + 2.0 * k3x + k4x);
+            v += dt / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
+        }
     }
     out
 }
@@ -70,9 +80,26 @@ fn bench(c: &mut Criterion) {
     });
     group.finish();
 
+    // 10 N at 3 Hz for 1000 s at 100 Hz (1e5 samples), from rest.
+    let (f0, w) = (10.0, 2.0 * PI * 3.0);
+    // What the baselines buy: their error on this grid, against the exact response.
+    let exact = sys.sinusoidal_forcing_response(f0, w, 1000.0).unwrap();
+    let reference = exact.column("position").unwrap();
+    let scale = reference.iter().fold(0.0_f64, |s, v| s.max(v.abs()));
+    for substeps in [1, EQUAL_ACCURACY_SUBSTEPS] {
+        let [x, ..] = rk4(coefficients, (f0, w), 0.01, 100_000, substeps);
+        let error = x
+            .iter()
+            .zip(reference)
+            .fold(0.0_f64, |s, (a, b)| s.max((a - b).abs()));
+        eprintln!(
+            "rk4, {substeps} step(s) per 0.01 s sample over 1000 s: max error {:.1e} of max |x|",
+            error / scale
+        );
+    }
+
     let mut group = c.benchmark_group("sinusoidal_forcing_response_1000s_100Hz");
     group.sample_size(20);
-    let (f0, w) = (10.0, 2.0 * PI * 3.0);
     group.bench_function("resonance/trajectory", |b| {
         b.iter(|| {
             sys.sinusoidal_forcing_response(f0, black_box(w), 1000.0)
@@ -83,20 +110,23 @@ fn bench(c: &mut Criterion) {
     let (m, c_, k) = coefficients;
     group.bench_function("resonance/sdof_forced", |b| {
         b.iter(|| {
-            sdof_forced(
-                m,
-                c_,
-                k,
-                0.0,
-                0.0,
-                &[Harmonic::new(black_box(w), f0, 0.0)],
-                &times,
-            )
-            .unwrap()
+            let forcing = [Harmonic::new(black_box(w), f0, 0.0)];
+            sdof_forced(m, c_, k, 0.0, 0.0, &forcing, &times).unwrap()
         })
     });
     group.bench_function("rk4_baseline", |b| {
-        b.iter(|| rk4(coefficients, (f0, black_box(w)), 0.01, 100_000))
+        b.iter(|| rk4(coefficients, (f0, black_box(w)), 0.01, 100_000, 1))
+    });
+    group.bench_function("rk4_baseline/equal_accuracy", |b| {
+        b.iter(|| {
+            rk4(
+                coefficients,
+                (f0, black_box(w)),
+                0.01,
+                100_000,
+                EQUAL_ACCURACY_SUBSTEPS,
+            )
+        })
     });
     // An undamped resonance: the from-rest divided-difference path at every sample.
     let mut undamped = mass_spring_damper();
@@ -108,7 +138,7 @@ fn bench(c: &mut Criterion) {
         })
     });
     group.bench_function("rk4_baseline/undamped_resonance", |b| {
-        b.iter(|| rk4((1.0, 0.0, 100.0), (f0, black_box(wn)), 0.01, 100_000))
+        b.iter(|| rk4((1.0, 0.0, 100.0), (f0, black_box(wn)), 0.01, 100_000, 1))
     });
     group.finish();
 }

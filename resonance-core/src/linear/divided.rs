@@ -16,66 +16,81 @@ type C = Complex<f64>;
 /// Nodes closer than this (in `w = z tau` units) are summed as a series.
 const CLUSTER: f64 = 1.0;
 
-/// `phi1(z) = (e^z - 1) / z`, with `phi1(0) = 1`.
+/// `phi1(z) = (e^z - 1) / z` for `|z| < 1` (and `phi1(0) = 1`), as its series.
 fn phi1(z: C) -> C {
-    if z.norm_sqr() < CLUSTER * CLUSTER {
-        // sum z^n / (n + 1)!, |z| < 1: 20 terms reach 1/21! ~ 2e-20.
-        let mut term = C::new(1.0, 0.0);
-        let mut sum = term;
-        for n in 1..21 {
-            term *= z / (n as f64 + 1.0);
-            sum += term;
-            if term.norm_sqr() <= 1e-36 * sum.norm_sqr() {
-                break;
-            }
+    // sum z^n / (n + 1)!: 20 terms reach 1/21! ~ 2e-20.
+    let mut term = C::new(1.0, 0.0);
+    let mut sum = term;
+    for n in 1..21 {
+        term *= z / (n as f64 + 1.0);
+        sum += term;
+        if term.norm_sqr() <= 1e-36 * sum.norm_sqr() {
+            break;
         }
-        sum
-    } else {
-        (z.exp() - 1.0) / z
+    }
+    sum
+}
+
+/// `e^w[a, b] = (e^a - e^b) / (a - b)`, `e^a` when `a = b`.
+#[cfg(test)]
+fn exp_dd1(a: C, b: C) -> C {
+    dd1(&Node::new(a), &Node::new(b))
+}
+
+/// A node `w` with its exponential, so that nodes shared between several divided
+/// differences are exponentiated once.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Node {
+    /// The node.
+    pub w: C,
+    /// `e^w`.
+    pub e: C,
+}
+
+impl Node {
+    pub(crate) fn new(w: C) -> Self {
+        Self { w, e: w.exp() }
     }
 }
 
-/// `e^w[a, b] = (e^a - e^b) / (a - b)`, `e^a` when `a = b` (the first divided difference,
-/// kept for the tests of the second).
-#[cfg(test)]
-fn exp_dd1(a: C, b: C) -> C {
-    // Factor out the node with the larger real part so the series argument never grows.
-    let (a, b) = if a.re > b.re { (b, a) } else { (a, b) };
-    b.exp() * phi1(a - b)
+/// `e^w[a, b]` from nodes with their exponentials: the direct quotient when the nodes are
+/// at least [`CLUSTER`] apart, the series of `phi1` about the one with the larger real
+/// part otherwise.
+pub(crate) fn dd1(a: &Node, b: &Node) -> C {
+    let (lo, hi) = if a.w.re > b.w.re { (b, a) } else { (a, b) };
+    let z = lo.w - hi.w;
+    if z.norm_sqr() < CLUSTER * CLUSTER {
+        hi.e * phi1(z)
+    } else {
+        (a.e - b.e) / (a.w - b.w)
+    }
+}
+
+/// `e^w[w0, w1, w2]` from nodes with their exponentials, symmetric in its nodes.
+pub(crate) fn dd2(a: &Node, b: &Node, c: &Node) -> C {
+    // Squared distances: no square roots on the way.
+    let d01 = (a.w - b.w).norm_sqr();
+    let d02 = (a.w - c.w).norm_sqr();
+    let d12 = (b.w - c.w).norm_sqr();
+    let spread = d01.max(d02).max(d12);
+    if spread <= CLUSTER * CLUSTER {
+        return cluster_dd2(a.w, b.w, c.w);
+    }
+    // The farthest pair goes outside: f[p, m, q] = (f[p, m] - f[m, q]) / (p - q).
+    let (p, m, q) = if spread == d02 {
+        (a, b, c)
+    } else if spread == d01 {
+        (a, c, b)
+    } else {
+        (b, a, c)
+    };
+    (dd1(p, m) - dd1(m, q)) / (p.w - q.w)
 }
 
 /// `e^w[w0, w1, w2]`, symmetric in its nodes, `e^a / 2` when all three equal `a`.
-pub(crate) fn exp_dd2(w0: C, w1: C, w2: C) -> C {
-    let d01 = (w0 - w1).norm();
-    let d02 = (w0 - w2).norm();
-    let d12 = (w1 - w2).norm();
-    let spread = d01.max(d02).max(d12);
-    if spread <= CLUSTER {
-        return cluster_dd2(w0, w1, w2);
-    }
-    // The farthest pair goes outside: f[p, m, q] = (f[p, m] - f[m, q]) / (p - q), each
-    // node's exponential computed once.
-    let (p, m, q, dpm, dmq) = if spread == d02 {
-        (w0, w1, w2, d01, d12)
-    } else if spread == d01 {
-        (w0, w2, w1, d02, d12)
-    } else {
-        (w1, w0, w2, d01, d02)
-    };
-    let (ep, em, eq) = (p.exp(), m.exp(), q.exp());
-    let pair = |a: C, ea: C, b: C, eb: C, distance: f64| {
-        if distance < CLUSTER {
-            // Close nodes: factor out the one with the larger real part.
-            if a.re > b.re {
-                ea * phi1(b - a)
-            } else {
-                eb * phi1(a - b)
-            }
-        } else {
-            (ea - eb) / (a - b)
-        }
-    };
-    (pair(p, ep, m, em, dpm) - pair(m, em, q, eq, dmq)) / (p - q)
+#[cfg(test)]
+fn exp_dd2(w0: C, w1: C, w2: C) -> C {
+    dd2(&Node::new(w0), &Node::new(w1), &Node::new(w2))
 }
 
 /// The series `e^c sum_n h_n(d0, d1, d2) / (n + 2)!` about the centroid `c`, where `h_n` is
@@ -87,7 +102,7 @@ fn cluster_dd2(w0: C, w1: C, w2: C) -> C {
     // p_n = d0^n, q_n = h_n(d0, d1), r_n = h_n(d0, d1, d2).
     // |h_n| <= C(n + 2, 2) rho^n, so the tail is bounded by its first omitted term (terms
     // themselves can vanish by symmetry: h_1 = 0 about the centroid).
-    let rho = d0.norm().max(d1.norm()).max(d2.norm());
+    let rho = d0.norm_sqr().max(d1.norm_sqr()).max(d2.norm_sqr()).sqrt();
     let (mut p, mut q, mut r) = (C::new(1.0, 0.0), C::new(1.0, 0.0), C::new(1.0, 0.0));
     let mut factorial = 2.0;
     let mut power = 1.0;

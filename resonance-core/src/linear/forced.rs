@@ -27,7 +27,7 @@ use std::sync::Arc;
 use nalgebra::Complex;
 use resonance_sym::names;
 
-use super::divided::exp_dd2;
+use super::divided::{dd1, dd2, Node};
 use super::exact::sdof_state;
 use super::SingleDoFLinearSystem;
 use crate::error::{finite, Error, Result};
@@ -369,11 +369,26 @@ pub fn sdof_forced(
             f += h.cosine * e.re + h.sine * e.im;
         }
         if !resonant.is_empty() {
-            // The impulse response e^(z tau)[r1, r2], shared by every resonant term.
-            let impulse = sdof_state(sigma, kappa, 0.0, 1.0, tau).0;
+            // The roots' nodes, shared by every resonant term (a complex pair's second
+            // exponential is the conjugate of the first), and the impulse response
+            // e^(z tau)[r1, r2].
+            let n1 = Node::new(r1 * tau);
+            let n2 = if r1.im != 0.0 && r2 == r1.conj() {
+                Node {
+                    w: r2 * tau,
+                    e: n1.e.conj(),
+                }
+            } else {
+                Node::new(r2 * tau)
+            };
+            let impulse = (dd1(&n1, &n2) * tau).re;
             for (h, g) in &resonant {
                 let iw = C::new(0.0, h.frequency);
-                let e2 = exp_dd2(iw * tau, r1 * tau, r2 * tau) * (tau * tau);
+                let forcing_node = Node {
+                    w: iw * tau,
+                    e: phasor(h.frequency, tau),
+                };
+                let e2 = dd2(&forcing_node, &n1, &n2) * (tau * tau);
                 x += (g * e2).re;
                 v += (g * (iw * e2 + impulse)).re;
                 let e = phasor(h.frequency, t);
@@ -738,6 +753,15 @@ mod tests {
         // Heavily overdamped: the slow root without cancellation.
         let (slow, _) = roots(1e8, 1.0);
         assert!((slow.re + 0.5e-8).abs() < 1e-24);
+    }
+
+    #[test]
+    fn harmonic_value_and_rate() {
+        let h = Harmonic::new(3.0, 0.7, -0.2);
+        let (t, dt) = (1.3, 1e-6);
+        let numeric = (h.value(t + dt) - h.value(t - dt)) / (2.0 * dt);
+        assert!((h.rate(t) - numeric).abs() < 1e-8);
+        assert_eq!(Harmonic::constant(2.0).rate(5.0), 0.0);
     }
 
     #[test]

@@ -75,6 +75,48 @@ impl FrequencyResponse {
         (0..self.len()).filter_map(|i| self.get(i))
     }
 
+    /// Writes CSV with a `frequency,amplitude,phase` header (rad/s, the amplitude's unit,
+    /// rad), floats in their shortest form that reads back to the same number.
+    pub fn write_csv_to<W: std::io::Write>(&self, writer: W) -> Result<()> {
+        let mut w = csv::Writer::from_writer(writer);
+        w.write_record(["frequency", "amplitude", "phase"])?;
+        for p in self.iter() {
+            w.write_record([
+                p.frequency.to_string(),
+                p.amplitude.to_string(),
+                p.phase.to_string(),
+            ])?;
+        }
+        w.flush().map_err(|source| Error::Io {
+            path: "the CSV output".to_string(),
+            source,
+        })?;
+        Ok(())
+    }
+
+    /// The CSV text (see [`FrequencyResponse::write_csv_to`]).
+    ///
+    /// ```
+    /// let r = resonance_core::linear::frequency::sdof_frequency_response(1.0, 0.0, 4.0, &[0.0, 4.0], 2.0)?;
+    /// assert_eq!(r.to_csv_string()?, "frequency,amplitude,phase\n0,0.5,0\n4,0.16666666666666666,3.141592653589793\n");
+    /// # Ok::<(), resonance_core::Error>(())
+    /// ```
+    pub fn to_csv_string(&self) -> Result<String> {
+        let mut buffer = Vec::new();
+        self.write_csv_to(&mut buffer)?;
+        Ok(String::from_utf8(buffer).expect("CSV of numbers is UTF-8"))
+    }
+
+    /// Writes the CSV to a file.
+    pub fn write_csv(&self, path: impl AsRef<std::path::Path>) -> Result<()> {
+        let path = path.as_ref();
+        let file = std::fs::File::create(path).map_err(|source| Error::Io {
+            path: path.display().to_string(),
+            source,
+        })?;
+        self.write_csv_to(std::io::BufWriter::new(file))
+    }
+
     /// The point of largest amplitude (the first, if several tie), if any.
     ///
     /// ```
