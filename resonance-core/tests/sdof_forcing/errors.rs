@@ -168,7 +168,10 @@ fn the_originals_nan_case_is_the_free_response() {
         let (a, b) = (forced.column(name).unwrap(), free.column(name).unwrap());
         let scale = b.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
         // The free response steps blocks of closed-form transitions; rounding only.
-        assert!(a.iter().zip(b).all(|(x, y)| (x - y).abs() <= 1e-14 * scale), "{name}");
+        assert!(
+            a.iter().zip(b).all(|(x, y)| (x - y).abs() <= 1e-14 * scale),
+            "{name}"
+        );
     }
 }
 
