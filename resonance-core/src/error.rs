@@ -272,6 +272,60 @@ pub enum Error {
     },
 
     // Plots and drawings (issue 6) add variants here.
+    /// A plot was asked to draw no columns.
+    #[error("no columns were given to plot; name at least one, for example `trajectory.plot_columns(\"x.png\", &[\"x\"])`, or call `trajectory.plot(\"all.png\")` to draw every column")]
+    NoColumnsToPlot,
+
+    /// A picture file name whose extension is not a picture format we write.
+    #[error("cannot tell which picture format to write for '{path}': the file name must end in .png (a bitmap) or .svg (a vector drawing)")]
+    UnknownImageFormat {
+        /// The file name.
+        path: String,
+    },
+
+    /// A picture size that is too small to read or too large to hold.
+    #[error("the picture size {width}x{height} pixels is not allowed: each side must be from 100 to 10000 pixels (the default is 1000x700)")]
+    PictureSize {
+        /// Width in pixels.
+        width: u32,
+        /// Height in pixels.
+        height: u32,
+    },
+
+    /// Data given to a plot cannot be drawn.
+    #[error("cannot draw the {what}: {why}")]
+    PlotData {
+        /// Which plot ("frequency response plot", ...).
+        what: &'static str,
+        /// What is wrong and how to fix it.
+        why: String,
+    },
+
+    /// The drawing library failed (for example while rasterizing).
+    #[error("drawing the picture failed: {reason}")]
+    Plot {
+        /// What the drawing library reported.
+        reason: String,
+    },
+
+    /// A configuration plot was asked of a system without a drawing function.
+    #[error("no configuration drawing function is set; attach one with set_configuration_drawing (for example `sys.set_configuration_drawing([\"x\"], |[x], canvas| {{ canvas.rectangle((*x, 0.0), 1.0, 1.0, 0.0); }})`)")]
+    NoConfigurationDrawing,
+
+    /// A drawing at a time of the trajectory was asked before any response was computed.
+    #[error("no trajectory has been computed yet, so there is no state at a time to draw; run a response first (for example `sys.free_response(5.0)`), or use plot_configuration to draw the current state")]
+    NoTrajectory,
+
+    /// A drawing was asked at a time outside the computed trajectory.
+    #[error("the time {time} s is outside the trajectory, which runs from {start} s to {end} s; pick a time in that span")]
+    TimeOutsideTrajectory {
+        /// The time asked for.
+        time: f64,
+        /// The first sample time.
+        start: f64,
+        /// The last sample time.
+        end: f64,
+    },
     /// A trajectory column of that name exists already.
     #[error("the trajectory already has a column '{name}'; give the new column another name")]
     ColumnTaken {

@@ -12,6 +12,7 @@ pub mod parameters;
 mod response;
 pub mod sampling;
 // issue 6: `pub mod plot;` (and drawing modules) goes here.
+pub mod plot;
 pub mod system;
 pub mod systems;
 pub mod trajectory;
@@ -43,4 +44,5 @@ pub mod prelude {
     // issue 5 prelude names go here.
     pub use crate::Error;
     // issue 6 prelude names go here.
+    pub use crate::plot::{Canvas, Color, ConfigurationDrawing};
 }

@@ -125,6 +125,8 @@ pub struct Parameters {
     measurements: Vec<Measurement>,
     bindings: Vec<Binding>,
     max_coordinates: Option<usize>,
+    /// The configuration drawing function (issue 6), kept here so every system has one.
+    pub(crate) drawing: Option<crate::plot::Drawing>,
 }
 
 impl Parameters {

@@ -122,7 +122,10 @@ impl System for MultiDoFLinearSystem {
     fn defined_functions(&self) -> Vec<(&'static str, bool)> {
         vec![
             ("Canonical coefficients", self.matrices.is_some()),
-            ("Configuration plot", false),
+            (
+                "Configuration plot",
+                self.parameters.has_configuration_drawing(),
+            ),
             ("Configuration update", false),
         ]
     }

@@ -210,7 +210,10 @@ impl System for SingleDoFLinearSystem {
     fn defined_functions(&self) -> Vec<(&'static str, bool)> {
         vec![
             ("Canonical coefficients", self.coefficients.is_some()),
-            ("Configuration plot", false),
+            (
+                "Configuration plot",
+                self.parameters.has_configuration_drawing(),
+            ),
             ("Configuration update", false),
         ]
     }

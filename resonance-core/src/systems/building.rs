@@ -65,5 +65,6 @@ fn build() -> Result<MultiDoFLinearSystem> {
             )
         },
     )?;
+    crate::plot::builtin::draw_four_story_building(&mut sys)?;
     Ok(sys)
 }

@@ -28,5 +28,6 @@ fn build() -> Result<SingleDoFLinearSystem> {
     sys.set_unit("position", "m")?;
     sys.set_speed("velocity", 0.0)?;
     sys.set_canonical_coefficients(["mass", "damping", "stiffness"], |[m, c, k]| (m, c, k))?;
+    crate::plot::builtin::draw_mass_spring_damper(&mut sys)?;
     Ok(sys)
 }

@@ -1,0 +1,162 @@
+//! The pictures of the README: a time history, a frequency response, a Bode plot of a
+//! building receptance, mode shapes and configuration drawings.
+//!
+//! Run with `cargo run --release --example pictures` (writes into `docs/images/`), or give
+//! another folder: `cargo run --release --example pictures -- /tmp/pictures`.
+
+use std::f64::consts::PI;
+
+use nalgebra::Complex;
+use resonance::plot::{BodePlot, ModeShapePlot};
+use resonance::prelude::*;
+
+fn main() -> Result<(), resonance::Error> {
+    let out = std::path::PathBuf::from(
+        std::env::args()
+            .nth(1)
+            .unwrap_or_else(|| "docs/images".to_string()),
+    );
+    std::fs::create_dir_all(&out).map_err(|source| resonance::Error::Io {
+        path: out.display().to_string(),
+        source,
+    })?;
+
+    // 1. A time history: the mass-spring-damper released from 0.1 m, lightly damped.
+    let mut msd = resonance::systems::mass_spring_damper();
+    msd.set_constant("damping", 1.0)?;
+    msd.set_coordinate("position", 0.1)?;
+    let trajectory = msd.free_response(3.0)?;
+    trajectory
+        .time_history(&["position", "velocity"])?
+        .size(900, 480)
+        .save(out.join("time_history.png"))?;
+
+    // 2. The original's frequency-response plot, amplitude on a log scale.
+    msd.frequency_response_plot(1.0)?
+        .log(true)
+        .size(900, 560)
+        .save(out.join("frequency_response.png"))?;
+
+    // 3. A configuration drawing of the built-in mass-spring-damper at t = 0.3 s.
+    msd.configuration_drawing_at(0.3)?
+        .set_size(800, 520)
+        .save(out.join("mass_spring_damper.png"))?;
+
+    // 4. The four-story building: its drawing during a free response, ...
+    let mut building = resonance::systems::four_story_building();
+    building.free_response(10.0)?;
+    building
+        .configuration_drawing_at(4.0)?
+        .set_size(560, 700)
+        .save(out.join("building.png"))?;
+
+    // ... its floors' motions in one panel ...
+    building
+        .free_response(30.0)?
+        .time_history(&["x1", "x2", "x3", "x4"])?
+        .overlay(true)
+        .size(900, 420)
+        .save(out.join("building_floors.png"))?;
+
+    // ... its mode shapes from the undamped eigenproblem K v = w^2 M v ...
+    let m = building.canonical_matrices()?;
+    let l_inv = DMatrix::from_diagonal(&m.mass.diagonal().map(|v| 1.0 / v.sqrt()));
+    let eigen = (&l_inv * &m.stiffness * &l_inv).symmetric_eigen();
+    let mut order: Vec<usize> = (0..4).collect();
+    order.sort_by(|&a, &b| eigen.eigenvalues[a].total_cmp(&eigen.eigenvalues[b]));
+    let frequencies: Vec<f64> = order.iter().map(|&i| eigen.eigenvalues[i].sqrt()).collect();
+    let shapes: Vec<Vec<f64>> = order
+        .iter()
+        .map(|&i| {
+            (&l_inv * eigen.eigenvectors.column(i))
+                .iter()
+                .copied()
+                .collect()
+        })
+        .collect();
+    ModeShapePlot::new(shapes)?
+        .natural_frequencies(frequencies.clone())
+        .coordinate_names((1..=4).map(|i| format!("x{i}")).collect())
+        .grounded(true)
+        .size(1000, 520)
+        .save(out.join("building_modes.png"))?;
+
+    // ... and the Bode plot of its receptance from a force on floor 4 to floor 1, with 2 %
+    // stiffness-proportional damping so that the peaks are finite.
+    let w: Vec<f64> = (0..600)
+        .map(|i| 0.1 * 30f64.powf(i as f64 / 599.0))
+        .collect();
+    let damping = 0.02 / frequencies[0] * &m.stiffness;
+    let h: Vec<Complex<f64>> = w
+        .iter()
+        .map(|&w| {
+            let z = m.stiffness.map(|v| Complex::new(v, 0.0))
+                - m.mass.map(|v| Complex::new(w * w * v, 0.0))
+                + damping.map(|v| Complex::new(0.0, w * v));
+            let inv = z
+                .try_inverse()
+                .expect("the damped dynamic stiffness is invertible");
+            inv[(0, 3)]
+        })
+        .collect();
+    BodePlot::new(w, h)?
+        .natural_frequencies(frequencies)
+        .magnitude_label("|α₁₄| [dB re 1 m/N]")
+        .size(900, 600)
+        .save(out.join("building_bode.png"))?;
+
+    // 5. A drawing of your own: a pendulum with the trace of its bob, drawn from the
+    // angle, its history and the length.
+    let mut pendulum = SingleDoFLinearSystem::new();
+    pendulum.set_constant("l", 1.0)?;
+    pendulum.set_constant("g", 9.81)?;
+    pendulum.set_coordinate("theta", 0.4)?;
+    pendulum.set_unit("theta", "rad")?;
+    pendulum.set_speed("omega", 0.0)?;
+    pendulum.set_canonical_coefficients(["l", "g"], |[l, g]| (l * l, 0.1, g * l))?;
+    pendulum.set_configuration_drawing(
+        ["theta", "theta__hist", "l", "time"],
+        |[theta, history, l, t], canvas| {
+            let bob = (l * theta.sin(), -l * theta.cos());
+            canvas.ground((-0.6, 0.0), (0.6, 0.0), 0.08);
+            canvas
+                .line((0.0, 0.0), (0.0, -1.2))
+                .color(Color::GRAY)
+                .width(1.0);
+            canvas.line((0.0, 0.0), bob).width(3.0);
+            canvas
+                .wedge((0.0, 0.0), 0.3, -90.0, -90.0 + theta.to_degrees())
+                .fill(Color::LIGHT_GRAY)
+                .color(Color::GRAY);
+            canvas
+                .polyline(
+                    history
+                        .values()
+                        .iter()
+                        .map(|&a| (l * a.sin(), -l * a.cos())),
+                )
+                .color(Color::ORANGE);
+            canvas
+                .circle(bob, 0.08)
+                .fill(Color::BLUE)
+                .color(Color::BLUE);
+            canvas.text(
+                (-0.9, 0.15),
+                format!("t = {:.2} s, θ = {:.3} rad", *t, *theta),
+            );
+            canvas
+                .xlim(-1.0, 1.0)
+                .ylim(-1.3, 0.3)
+                .xlabel("x [m]")
+                .ylabel("y [m]");
+        },
+    )?;
+    pendulum.free_response(Sampling::until(2.0 * PI / 3.0).at_rate(200.0))?;
+    pendulum
+        .configuration_drawing_at(0.8)?
+        .set_size(600, 520)
+        .save(out.join("pendulum.png"))?;
+
+    println!("wrote the pictures into {}", out.display());
+    Ok(())
+}

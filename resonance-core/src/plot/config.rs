@@ -1,0 +1,376 @@
+//! Configuration drawings: one function per system draws it from named values.
+
+use std::ops::{Add, Deref, Div, Mul, Neg, Sub};
+use std::path::Path;
+use std::sync::Arc;
+
+use crate::error::{Error, Result};
+use crate::parameters::{Group, Parameters, Slot};
+use crate::plot::canvas::Canvas;
+use crate::system::System;
+use crate::trajectory::Trajectory;
+
+/// The label the drawing's arguments are registered under (shown when a name it reads is
+/// removed).
+pub(crate) const LABEL: &str = "configuration drawing function";
+
+/// One argument of a drawing function: the current value of the name, and a series.
+///
+/// A plain name (`"x"`, `"l"`, `"time"`) gives its value now, with a one-value series.
+/// `"x__hist"` gives the values of `x` from the start of the trajectory up to and including
+/// now, and `"x__futr"` those from now to the end; their value is the current one (the
+/// last of the history, the first of the future). One type for both keeps the argument
+/// list a plain array, as in every other function attached to a system, and lets the same
+/// function draw a still picture (where a history is just the current value) and every
+/// frame of an animation.
+///
+/// An `Arg` reads as a number: `*x`, `x.value()`, `x.sin()` (through `Deref`), and
+/// `x + 1.0`, `2.0 * x`, `x - l` give `f64`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Arg<'a> {
+    value: f64,
+    values: &'a [f64],
+}
+
+impl<'a> Arg<'a> {
+    /// The current value.
+    pub fn value(&self) -> f64 {
+        self.value
+    }
+
+    /// The series: the history up to now (`__hist`), the future from now (`__futr`), or
+    /// just the current value.
+    pub fn values(&self) -> &'a [f64] {
+        self.values
+    }
+}
+
+impl Deref for Arg<'_> {
+    type Target = f64;
+    fn deref(&self) -> &f64 {
+        &self.value
+    }
+}
+
+impl From<Arg<'_>> for f64 {
+    fn from(a: Arg<'_>) -> f64 {
+        a.value
+    }
+}
+
+macro_rules! arithmetic {
+    ($($trait:ident $method:ident),*) => {$(
+        impl $trait<f64> for Arg<'_> {
+            type Output = f64;
+            fn $method(self, rhs: f64) -> f64 { self.value.$method(rhs) }
+        }
+        impl $trait<Arg<'_>> for f64 {
+            type Output = f64;
+            fn $method(self, rhs: Arg<'_>) -> f64 { self.$method(rhs.value) }
+        }
+        impl $trait<Arg<'_>> for Arg<'_> {
+            type Output = f64;
+            fn $method(self, rhs: Arg<'_>) -> f64 { self.value.$method(rhs.value) }
+        }
+    )*};
+}
+arithmetic!(Add add, Sub sub, Mul mul, Div div);
+
+impl Neg for Arg<'_> {
+    type Output = f64;
+    fn neg(self) -> f64 {
+        -self.value
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Kind {
+    Now,
+    Hist,
+    Futr,
+}
+
+type DrawFn = Arc<dyn Fn(&[Arg<'_>], &mut Canvas) + Send + Sync>;
+
+/// A system's drawing function, its argument kinds (the slots live in the parameters'
+/// bindings, so they follow removals like every other function's).
+#[derive(Clone)]
+pub(crate) struct Drawing {
+    kinds: Vec<Kind>,
+    func: DrawFn,
+}
+
+impl Parameters {
+    /// Whether a configuration drawing function is attached.
+    pub fn has_configuration_drawing(&self) -> bool {
+        self.drawing.is_some()
+    }
+}
+
+fn resolve(p: &Parameters, arguments: &[&str]) -> Result<(Vec<Slot>, Vec<Kind>)> {
+    let context = format!("the {LABEL}");
+    let mut slots = Vec::with_capacity(arguments.len());
+    let mut kinds = Vec::with_capacity(arguments.len());
+    for &name in arguments {
+        let (base, kind, suffix) = if let Some(b) = name.strip_suffix("__hist") {
+            (b, Kind::Hist, "__hist")
+        } else if let Some(b) = name.strip_suffix("__futr") {
+            (b, Kind::Futr, "__futr")
+        } else {
+            (name, Kind::Now, "")
+        };
+        match p.resolve(&context, &[base]) {
+            Ok(s) => slots.push(s[0]),
+            Err(Error::UnknownName {
+                context,
+                suggestion,
+                available,
+                ..
+            }) => {
+                return Err(Error::UnknownName {
+                    name: name.to_string(),
+                    context,
+                    suggestion: suggestion.map(|s| format!("{s}{suffix}")),
+                    available,
+                })
+            }
+            Err(e) => return Err(e),
+        }
+        kinds.push(kind);
+    }
+    Ok((slots, kinds))
+}
+
+/// Where the values of a drawing come from.
+enum Source<'t> {
+    /// The system's current constants, coordinates, speeds and measurements, at time 0.
+    Now,
+    /// Sample `index` of a trajectory.
+    Sample(&'t Trajectory, usize),
+}
+
+fn name_of(p: &Parameters, group: Group, i: usize) -> String {
+    p.names(group).nth(i).unwrap_or_default().to_string()
+}
+
+fn draw(p: &Parameters, source: Source<'_>) -> Result<Canvas> {
+    let drawing = p.drawing.as_ref().ok_or(Error::NoConfigurationDrawing)?;
+    let slots = p.binding(LABEL).unwrap_or(&[]);
+    let constants = p.values(Group::Constant);
+    let mut canvas = Canvas::new();
+    match source {
+        Source::Now => {
+            let (q, u) = p.state_values();
+            let m = p.values(Group::Measurement);
+            let values: Vec<f64> = slots
+                .iter()
+                .map(|&s| match s {
+                    Slot::Constant(i) => constants[i],
+                    Slot::Coordinate(i) => q[i],
+                    Slot::Speed(i) => u[i],
+                    Slot::Measurement(i) => m[i],
+                    Slot::Time => 0.0,
+                })
+                .collect();
+            let args: Vec<Arg<'_>> = values
+                .iter()
+                .map(|v| Arg {
+                    value: *v,
+                    values: std::slice::from_ref(v),
+                })
+                .collect();
+            (drawing.func)(&args, &mut canvas);
+        }
+        Source::Sample(trajectory, k) => {
+            let series: Vec<&[f64]> = slots
+                .iter()
+                .map(|&s| {
+                    Ok(match s {
+                        Slot::Constant(i) => std::slice::from_ref(&constants[i]),
+                        Slot::Time => trajectory.time(),
+                        Slot::Coordinate(i) => {
+                            trajectory.column(&name_of(p, Group::Coordinate, i))?
+                        }
+                        Slot::Speed(i) => trajectory.column(&name_of(p, Group::Speed, i))?,
+                        Slot::Measurement(i) => {
+                            trajectory.column(&name_of(p, Group::Measurement, i))?
+                        }
+                    })
+                })
+                .collect::<Result<_>>()?;
+            let args: Vec<Arg<'_>> = series
+                .iter()
+                .zip(&drawing.kinds)
+                .map(|(column, kind)| {
+                    // A constant is a one-value series: every kind reads its value.
+                    let k = if column.len() == 1 { 0 } else { k };
+                    let values = match kind {
+                        Kind::Now => &column[k..=k],
+                        Kind::Hist => &column[..=k],
+                        Kind::Futr => &column[k..],
+                    };
+                    Arg {
+                        value: column[k],
+                        values,
+                    }
+                })
+                .collect();
+            (drawing.func)(&args, &mut canvas);
+        }
+    }
+    Ok(canvas)
+}
+
+/// The sample of `trajectory` nearest to `time`, refusing times outside it.
+fn sample_at(trajectory: &Trajectory, time: f64) -> Result<usize> {
+    let t = trajectory.time();
+    let (Some(&start), Some(&end)) = (t.first(), t.last()) else {
+        return Err(Error::NoTrajectory);
+    };
+    let slack = 1e-9 * (end - start).abs().max(1.0);
+    if !(time >= start - slack && time <= end + slack) {
+        return Err(Error::TimeOutsideTrajectory { time, start, end });
+    }
+    let after = t.partition_point(|&s| s < time).min(t.len() - 1);
+    if after > 0 && (time - t[after - 1]) <= (t[after] - time) {
+        Ok(after - 1)
+    } else {
+        Ok(after)
+    }
+}
+
+/// Configuration drawings for every system: attach one function that draws the system
+/// from named values, then render the current state or any time of the latest response.
+///
+/// The same function draws every frame of an animation, so there is no separate update
+/// function: it draws from scratch each time.
+///
+/// ```
+/// use resonance_core::prelude::*;
+/// use resonance_core::plot::{Color, ConfigurationDrawing};
+///
+/// let mut sys = resonance_core::systems::mass_spring_damper();
+/// sys.set_configuration_drawing(["position", "time"], |[x, t], canvas| {
+///     canvas.ground((-1.0, -0.5), (2.0, -0.5), 0.1);
+///     canvas.spring((-1.0, 0.0), (x - 0.5, 0.0), 0.25, 10);
+///     canvas.rectangle((*x, 0.0), 1.0, 1.0, 0.0).fill(Color::LIGHT_GRAY);
+///     canvas.text((-1.0, 0.8), format!("t = {:.2} s", *t));
+///     canvas.xlim(-1.2, 2.0).ylim(-0.7, 1.2);
+/// })?;
+/// assert!(format!("{sys}").contains("Configuration plot function defined: True"));
+/// let path = std::env::temp_dir().join("resonance-doc-configuration.png");
+/// sys.plot_configuration(&path)?;
+/// # Ok::<(), resonance_core::Error>(())
+/// ```
+pub trait ConfigurationDrawing: System {
+    /// Attaches the drawing function `f`, called with the named `arguments` (constants,
+    /// coordinates, speeds, measurements, `time`, and `X__hist` / `X__futr` series of any
+    /// of those) and a fresh [`Canvas`]. Names are resolved now, once; an unknown name is
+    /// refused with the closest one suggested. Replaces an earlier drawing.
+    fn set_configuration_drawing<const N: usize, F>(
+        &mut self,
+        arguments: [&str; N],
+        f: F,
+    ) -> Result<()>
+    where
+        Self: Sized,
+        F: for<'a> Fn([Arg<'a>; N], &mut Canvas) + Send + Sync + 'static,
+    {
+        let p = self.parameters_mut();
+        let (slots, kinds) = resolve(p, &arguments)?;
+        p.bind(LABEL, slots);
+        p.drawing = Some(Drawing {
+            kinds,
+            func: Arc::new(move |args: &[Arg<'_>], canvas: &mut Canvas| {
+                let a: [Arg<'_>; N] = std::array::from_fn(|i| args[i]);
+                f(a, canvas)
+            }),
+        });
+        Ok(())
+    }
+
+    /// The drawing of the current state: the constants, the coordinates' and speeds'
+    /// current (initial) values, the measurements computed from them, and `time = 0`; a
+    /// `__hist` or `__futr` argument is the one current value.
+    fn configuration_drawing(&self) -> Result<Canvas> {
+        draw(self.parameters(), Source::Now)
+    }
+
+    /// The drawing at `time` of the latest response (the nearest sample), with `__hist`
+    /// and `__futr` series from that trajectory. Constants are the current ones.
+    fn configuration_drawing_at(&self, time: f64) -> Result<Canvas> {
+        let trajectory = self.result().ok_or(Error::NoTrajectory)?;
+        let k = sample_at(&trajectory, time)?;
+        draw(self.parameters(), Source::Sample(&trajectory, k))
+    }
+
+    /// The drawing of sample `index` of `trajectory` (a response of this system).
+    fn configuration_drawing_of(&self, trajectory: &Trajectory, index: usize) -> Result<Canvas> {
+        if index >= trajectory.len() {
+            return Err(Error::PlotData {
+                what: "configuration drawing",
+                why: format!(
+                    "the trajectory has {} samples, numbered from 0, so there is no sample {index}",
+                    trajectory.len()
+                ),
+            });
+        }
+        draw(self.parameters(), Source::Sample(trajectory, index))
+    }
+
+    /// Renders [`configuration_drawing`](ConfigurationDrawing::configuration_drawing) to
+    /// `path` (`.png` or `.svg`).
+    fn plot_configuration(&self, path: impl AsRef<Path>) -> Result<()>
+    where
+        Self: Sized,
+    {
+        self.configuration_drawing()?.save(path)
+    }
+
+    /// Renders the drawing at `time` of the latest response to `path`.
+    fn plot_configuration_at(&self, path: impl AsRef<Path>, time: f64) -> Result<()>
+    where
+        Self: Sized,
+    {
+        self.configuration_drawing_at(time)?.save(path)
+    }
+}
+
+impl<S: System + ?Sized> ConfigurationDrawing for S {}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn nearest_sample() {
+        let t = Trajectory::new(vec![0.0, 0.1, 0.2, 0.3]);
+        assert_eq!(sample_at(&t, 0.0).unwrap(), 0);
+        assert_eq!(sample_at(&t, 0.14).unwrap(), 1);
+        assert_eq!(sample_at(&t, 0.16).unwrap(), 2);
+        assert_eq!(sample_at(&t, 0.3).unwrap(), 3);
+        assert_eq!(
+            sample_at(&t, 0.5).unwrap_err().to_string(),
+            "the time 0.5 s is outside the trajectory, which runs from 0 s to 0.3 s; pick a time in that span"
+        );
+        assert!(sample_at(&t, f64::NAN).is_err());
+    }
+
+    #[test]
+    fn arguments_read_as_numbers() {
+        let v = [1.0, 2.0, 3.0];
+        let a = Arg {
+            value: 3.0,
+            values: &v,
+        };
+        assert_eq!(
+            (a + 1.0, 2.0 * a, a - a, -a, a / 2.0),
+            (4.0, 6.0, 0.0, -3.0, 1.5)
+        );
+        assert_eq!(
+            (*a, a.value(), a.values(), f64::from(a)),
+            (3.0, 3.0, &v[..], 3.0)
+        );
+        assert!((a.sin() - 3f64.sin()).abs() == 0.0);
+    }
+}

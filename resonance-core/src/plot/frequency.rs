@@ -1,0 +1,485 @@
+//! Frequency-response and Bode plots.
+
+use nalgebra::Complex;
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+use crate::error::{Error, Result};
+use crate::linear::{FrequencyResponse, SingleDoFLinearSystem};
+use crate::plot::axes::{self, title_font, AxisSpec, Curve, VLine, CURVE, CURVE2};
+use crate::plot::output::{fail, picture_methods, Draw, DEFAULT_SIZE};
+use crate::system::System;
+
+/// The original's frequency-response plot: the steady-state amplitude (linear or log
+/// scale) above the phase lag in degrees, against the forcing frequency in rad/s, with a
+/// vertical line at each natural frequency.
+///
+/// It takes plain data, so it draws any frequency response: computed here for a single
+/// degree of freedom ([`SingleDoFLinearSystem::frequency_response_plot`]), or given.
+///
+/// ```
+/// use resonance_core::plot::FrequencyResponsePlot;
+/// let (m, c, k) = (1.0, 2.0, 100.0);
+/// let w: Vec<f64> = (0..200).map(|i| 50.0 * i as f64 / 199.0).collect();
+/// let amplitude = w.iter().map(|w| 1.0 / ((k - m * w * w).powi(2) + (c * w).powi(2)).sqrt()).collect();
+/// let phase = w.iter().map(|w| (c * w).atan2(k - m * w * w)).collect();
+/// FrequencyResponsePlot::new(w, amplitude, phase)?
+///     .natural_frequencies(vec![10.0])
+///     .log(true)
+///     .amplitude_label("Amplitude [m]")
+///     .save(std::env::temp_dir().join("resonance-doc-frf.svg"))?;
+/// # Ok::<(), resonance_core::Error>(())
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub struct FrequencyResponsePlot {
+    frequencies: Vec<f64>,
+    amplitude: Vec<f64>,
+    phase: Vec<f64>,
+    natural: Vec<f64>,
+    log: bool,
+    amplitude_label: String,
+    title: Option<String>,
+    size: (u32, u32),
+}
+
+const FRF: &str = "frequency response plot";
+
+impl FrequencyResponsePlot {
+    /// The plot of `amplitude` and `phase` (the phase lag in radians, from 0 to π for a
+    /// single degree of freedom) at the forcing `frequencies` in rad/s, which must
+    /// increase. Every value must be finite.
+    pub fn new(frequencies: Vec<f64>, amplitude: Vec<f64>, phase: Vec<f64>) -> Result<Self> {
+        axes::check_lengths(
+            FRF,
+            &[
+                ("frequencies", frequencies.len()),
+                ("amplitudes", amplitude.len()),
+                ("phases", phase.len()),
+            ],
+        )?;
+        axes::check_frequencies(FRF, &frequencies, false)?;
+        let at = |i: usize| frequencies[i];
+        axes::check_finite(&amplitude, |i| format!("the amplitude at {} rad/s", at(i)))?;
+        axes::check_finite(&phase, |i| format!("the phase at {} rad/s", at(i)))?;
+        Ok(Self {
+            frequencies,
+            amplitude,
+            phase,
+            natural: Vec::new(),
+            log: false,
+            amplitude_label: "Coordinate Amplitude".to_string(),
+            title: None,
+            size: DEFAULT_SIZE,
+        })
+    }
+
+    /// The plot of a computed frequency response (or transmissibility: then label the
+    /// amplitude axis with [`amplitude_label`](Self::amplitude_label)).
+    ///
+    /// ```
+    /// use resonance_core::plot::FrequencyResponsePlot;
+    /// use resonance_core::prelude::*;
+    /// let mut sys = resonance_core::systems::base_excitation();
+    /// sys.set_constant("damping", 4.0)?;
+    /// let w: Vec<f64> = (0..200).map(|i| 0.25 * i as f64).collect();
+    /// FrequencyResponsePlot::from_response(&sys.displacement_transmissibility(&w)?)?
+    ///     .amplitude_label("Transmissibility X/Y")
+    ///     .natural_frequencies(vec![sys.natural_frequency()?])
+    ///     .save(std::env::temp_dir().join("resonance-doc-transmissibility.png"))?;
+    /// # Ok::<(), resonance_core::Error>(())
+    /// ```
+    pub fn from_response(response: &FrequencyResponse) -> Result<Self> {
+        Self::new(
+            response.frequencies.clone(),
+            response.amplitudes.clone(),
+            response.phases.clone(),
+        )
+    }
+
+    /// Natural frequencies in rad/s, each drawn as a labelled vertical line.
+    pub fn natural_frequencies(mut self, frequencies: Vec<f64>) -> Self {
+        self.natural = frequencies;
+        self
+    }
+
+    /// Whether the amplitude axis is logarithmic (default false, as the original).
+    pub fn log(mut self, log: bool) -> Self {
+        self.log = log;
+        self
+    }
+
+    /// The amplitude axis label, with its unit (default `Coordinate Amplitude`).
+    pub fn amplitude_label(mut self, label: impl Into<String>) -> Self {
+        self.amplitude_label = label.into();
+        self
+    }
+
+    /// A title above the plot.
+    pub fn title(mut self, title: impl Into<String>) -> Self {
+        self.title = Some(title.into());
+        self
+    }
+
+    /// Sets the picture size in pixels (width, height), each from 100 to 10000.
+    pub fn size(mut self, width: u32, height: u32) -> Self {
+        self.size = (width, height);
+        self
+    }
+}
+
+picture_methods!(FrequencyResponsePlot);
+
+fn natural_lines(natural: &[f64], to_axis: impl Fn(f64) -> f64, labels: bool) -> Vec<VLine> {
+    let many = natural.len() > 1;
+    natural
+        .iter()
+        .enumerate()
+        .filter(|(_, w)| w.is_finite() && **w > 0.0)
+        .map(|(i, &w)| VLine {
+            x: to_axis(w),
+            label: labels.then(|| {
+                if many {
+                    format!("ω{} = {}", subscript(i + 1), axes::short_number(w))
+                } else {
+                    format!("ωₙ = {} rad/s", axes::short_number(w))
+                }
+            }),
+        })
+        .collect()
+}
+
+fn subscript(n: usize) -> String {
+    const DIGITS: [char; 10] = ['₀', '₁', '₂', '₃', '₄', '₅', '₆', '₇', '₈', '₉'];
+    n.to_string()
+        .chars()
+        .map(|c| DIGITS[c as usize - '0' as usize])
+        .collect()
+}
+
+fn titled<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    title: &Option<String>,
+) -> Result<DrawingArea<DB, Shift>> {
+    let area = match title {
+        Some(t) => root
+            .margin(8, 0, 0, 0)
+            .titled(t, title_font())
+            .map_err(fail)?,
+        None => root.clone(),
+    };
+    Ok(area.margin(5, 5, 10, 10))
+}
+
+impl Draw for FrequencyResponsePlot {
+    fn pixels(&self) -> (u32, u32) {
+        self.size
+    }
+
+    fn check(&self) -> Result<()> {
+        if self.log {
+            if let Some(i) = self.amplitude.iter().position(|&a| a <= 0.0) {
+                return Err(Error::PlotData {
+                    what: FRF,
+                    why: format!(
+                        "its amplitude axis is logarithmic, so every amplitude must be positive, and the one at {} rad/s is {}; use a linear axis (log(false)) or drop that frequency",
+                        self.frequencies[i], self.amplitude[i]
+                    ),
+                });
+            }
+        }
+        Ok(())
+    }
+
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>, bitmap: bool) -> Result<()> {
+        let area = titled(root, &self.title)?;
+        let (_, h) = area.dim_in_pixel();
+        let (top, bottom) = area.split_vertically((h as i32 - 60) / 2);
+        let f = &self.frequencies;
+        let x_range = axes::extent(f.iter().copied()).unwrap_or((0.0, 1.0));
+        let x = AxisSpec::linear(x_range, Some("Forcing Frequency, ω [rad/s]".to_string()));
+        let (y, amplitude): (AxisSpec, Vec<f64>) = if self.log {
+            let logs: Vec<f64> = self.amplitude.iter().map(|a| a.log10()).collect();
+            let e = axes::extent(logs.iter().copied()).unwrap_or((0.0, 1.0));
+            (AxisSpec::log10(e, Some(self.amplitude_label.clone())), logs)
+        } else {
+            let e = axes::extent(self.amplitude.iter().copied()).unwrap_or((0.0, 1.0));
+            // Amplitudes start from zero; signed ones keep their padded minimum.
+            let (lo, hi) = axes::padded((e.0.min(0.0), e.1), 0.05);
+            let lo = if e.0 >= 0.0 { 0.0 } else { lo };
+            (
+                AxisSpec::linear((lo, hi), Some(self.amplitude_label.clone())),
+                self.amplitude.clone(),
+            )
+        };
+        let curve = |ys: &[f64], color| Curve {
+            points: f.iter().copied().zip(ys.iter().copied()).collect(),
+            color,
+            markers: false,
+            label: None,
+        };
+        axes::panel(
+            &top,
+            &AxisSpec::linear(x_range, None).unlabelled(),
+            &y,
+            &[curve(&amplitude, CURVE)],
+            &natural_lines(&self.natural, |w| w, true),
+            None,
+            bitmap,
+        )?;
+        let degrees: Vec<f64> = self.phase.iter().map(|p| p.to_degrees()).collect();
+        let e = axes::extent(degrees.iter().copied()).unwrap_or((0.0, 180.0));
+        let y = AxisSpec::degrees(axes::padded(e, 0.05), Some("Phase Shift [deg]".to_string()));
+        axes::panel(
+            &bottom,
+            &x,
+            &y,
+            &[curve(&degrees, CURVE2)],
+            &natural_lines(&self.natural, |w| w, false),
+            None,
+            bitmap,
+        )
+    }
+}
+
+/// A Bode plot of one frequency response function, for example one entry of a many-DoF
+/// receptance: the magnitude in dB (`20 log10 |H|`) above the phase in degrees (unwrapped,
+/// so it runs on past ±180°), on a log frequency axis with decade grids.
+///
+/// ```
+/// use nalgebra::Complex;
+/// use resonance_core::plot::BodePlot;
+/// let w: Vec<f64> = (0..300).map(|i| 10f64.powf(-1.0 + 3.0 * i as f64 / 299.0)).collect();
+/// // The receptance of m = 1 kg, c = 2 kg/s, k = 100 N/m.
+/// let h = w.iter().map(|&w| Complex::new(100.0 - w * w, 2.0 * w).inv()).collect();
+/// BodePlot::new(w, h)?
+///     .natural_frequencies(vec![10.0])
+///     .magnitude_label("|α| [dB re 1 m/N]")
+///     .save(std::env::temp_dir().join("resonance-doc-bode.png"))?;
+/// # Ok::<(), resonance_core::Error>(())
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub struct BodePlot {
+    frequencies: Vec<f64>,
+    decibels: Vec<f64>,
+    phase_degrees: Vec<f64>,
+    natural: Vec<f64>,
+    magnitude_label: String,
+    title: Option<String>,
+    size: (u32, u32),
+}
+
+const BODE: &str = "Bode plot";
+
+/// Removes the 2π jumps of a phase in radians, so that it varies continuously.
+fn unwrap(phase: &[f64]) -> Vec<f64> {
+    use std::f64::consts::{PI, TAU};
+    let mut out = Vec::with_capacity(phase.len());
+    let mut offset = 0.0f64;
+    for (i, &p) in phase.iter().enumerate() {
+        if i > 0 {
+            let jump: f64 = p + offset - out[i - 1];
+            if jump > PI {
+                offset -= TAU * ((jump - PI) / TAU).ceil();
+            } else if jump < -PI {
+                offset += TAU * ((-jump - PI) / TAU).ceil();
+            }
+        }
+        out.push(p + offset);
+    }
+    out
+}
+
+impl BodePlot {
+    /// The Bode plot of the complex response `values` at `frequencies` in rad/s, which
+    /// must be positive and increase.
+    pub fn new(frequencies: Vec<f64>, values: Vec<Complex<f64>>) -> Result<Self> {
+        let magnitude: Vec<f64> = values.iter().map(|h| h.norm()).collect();
+        let phase: Vec<f64> = values.iter().map(|h| h.arg()).collect();
+        Self::from_magnitude_phase(frequencies, magnitude, phase)
+    }
+
+    /// The Bode plot from the magnitude `|H|` (not in dB) and the phase angle of `H` in
+    /// radians at each frequency.
+    pub fn from_magnitude_phase(
+        frequencies: Vec<f64>,
+        magnitude: Vec<f64>,
+        phase: Vec<f64>,
+    ) -> Result<Self> {
+        axes::check_lengths(
+            BODE,
+            &[
+                ("frequencies", frequencies.len()),
+                ("magnitudes", magnitude.len()),
+                ("phases", phase.len()),
+            ],
+        )?;
+        axes::check_frequencies(BODE, &frequencies, true)?;
+        let at = |i: usize| frequencies[i];
+        axes::check_finite(&magnitude, |i| format!("the magnitude at {} rad/s", at(i)))?;
+        axes::check_finite(&phase, |i| format!("the phase at {} rad/s", at(i)))?;
+        if let Some(i) = magnitude.iter().position(|&m| m <= 0.0) {
+            return Err(Error::PlotData {
+                what: BODE,
+                why: format!(
+                    "the magnitude at {} rad/s is {}, which has no value in dB; every magnitude must be positive",
+                    frequencies[i], magnitude[i]
+                ),
+            });
+        }
+        Ok(Self {
+            decibels: magnitude.iter().map(|m| 20.0 * m.log10()).collect(),
+            phase_degrees: unwrap(&phase).iter().map(|p| p.to_degrees()).collect(),
+            frequencies,
+            natural: Vec::new(),
+            magnitude_label: "Magnitude [dB]".to_string(),
+            title: None,
+            size: DEFAULT_SIZE,
+        })
+    }
+
+    /// Natural frequencies in rad/s, each drawn as a labelled vertical line.
+    pub fn natural_frequencies(mut self, frequencies: Vec<f64>) -> Self {
+        self.natural = frequencies;
+        self
+    }
+
+    /// The magnitude axis label (default `Magnitude [dB]`).
+    pub fn magnitude_label(mut self, label: impl Into<String>) -> Self {
+        self.magnitude_label = label.into();
+        self
+    }
+
+    /// A title above the plot.
+    pub fn title(mut self, title: impl Into<String>) -> Self {
+        self.title = Some(title.into());
+        self
+    }
+
+    /// Sets the picture size in pixels (width, height), each from 100 to 10000.
+    pub fn size(mut self, width: u32, height: u32) -> Self {
+        self.size = (width, height);
+        self
+    }
+}
+
+picture_methods!(BodePlot);
+
+impl Draw for BodePlot {
+    fn pixels(&self) -> (u32, u32) {
+        self.size
+    }
+
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>, bitmap: bool) -> Result<()> {
+        let area = titled(root, &self.title)?;
+        let (_, h) = area.dim_in_pixel();
+        let (top, bottom) = area.split_vertically((h as i32 - 60) / 2);
+        let logf: Vec<f64> = self.frequencies.iter().map(|f| f.log10()).collect();
+        let e = axes::extent(logf.iter().copied()).unwrap_or((0.0, 1.0));
+        let x = AxisSpec::log10(e, Some("Frequency, ω [rad/s]".to_string()));
+        let curve = |ys: &[f64], color| Curve {
+            points: logf.iter().copied().zip(ys.iter().copied()).collect(),
+            color,
+            markers: false,
+            label: None,
+        };
+        let db = axes::extent(self.decibels.iter().copied()).unwrap_or((0.0, 1.0));
+        let y = AxisSpec::linear(axes::padded(db, 0.05), Some(self.magnitude_label.clone()));
+        let x_top = AxisSpec {
+            labels: false,
+            desc: None,
+            ..AxisSpec::log10(e, None)
+        };
+        axes::panel(
+            &top,
+            &x_top,
+            &y,
+            &[curve(&self.decibels, CURVE)],
+            &natural_lines(&self.natural, f64::log10, true),
+            None,
+            bitmap,
+        )?;
+        let ph = axes::extent(self.phase_degrees.iter().copied()).unwrap_or((0.0, 1.0));
+        let y = AxisSpec::degrees(axes::padded(ph, 0.05), Some("Phase [deg]".to_string()));
+        axes::panel(
+            &bottom,
+            &x,
+            &y,
+            &[curve(&self.phase_degrees, CURVE2)],
+            &natural_lines(&self.natural, f64::log10, false),
+            None,
+            bitmap,
+        )
+    }
+}
+
+impl FrequencyResponse {
+    /// Plots the amplitudes and phase lags against frequency to `path` (`.png` or `.svg`);
+    /// use [`FrequencyResponsePlot::from_response`] to add natural frequencies or labels.
+    ///
+    /// ```
+    /// use resonance_core::prelude::*;
+    /// let mut sys = resonance_core::systems::mass_spring_damper();
+    /// sys.set_constant("damping", 2.0)?;
+    /// let w: Vec<f64> = (1..=100).map(|i| 0.3 * i as f64).collect();
+    /// sys.frequency_response(&w, 1.0)?
+    ///     .plot(std::env::temp_dir().join("resonance-doc-response.svg"))?;
+    /// # Ok::<(), resonance_core::Error>(())
+    /// ```
+    pub fn plot(&self, path: impl AsRef<std::path::Path>) -> Result<()> {
+        FrequencyResponsePlot::from_response(self)?.save(path)
+    }
+}
+
+impl SingleDoFLinearSystem {
+    /// The original's `frequency_response_plot(amplitude)`: the response to a force of
+    /// amplitude `amplitude` (N, or the coordinate's force unit) on the default grid of 200
+    /// frequencies from 0 to 5 ωn, with a line at ωn. Style it, then save it:
+    ///
+    /// ```
+    /// let sys = resonance_core::systems::mass_spring_damper();
+    /// sys.frequency_response_plot(1.0)?
+    ///     .log(true)
+    ///     .save(std::env::temp_dir().join("resonance-doc-msd-frf.png"))?;
+    /// # Ok::<(), resonance_core::Error>(())
+    /// ```
+    ///
+    /// Without damping the amplitude is infinite at ωn itself; the default grid does not
+    /// hit ωn exactly, so the peak is tall but finite.
+    pub fn frequency_response_plot(&self, amplitude: f64) -> Result<FrequencyResponsePlot> {
+        crate::error::finite(|| "the forcing amplitude".to_string(), amplitude)?;
+        let wn = self.natural_frequency()?;
+        if wn == 0.0 {
+            return Err(Error::Undefined {
+                what: "the default frequency grid (0 to 5 ωn)",
+                why: "the stiffness is 0, so ωn = 0; give your own frequencies to FrequencyResponsePlot::new".to_string(),
+            });
+        }
+        let n = 200;
+        let w: Vec<f64> = (0..n)
+            .map(|i| 5.0 * wn * i as f64 / (n - 1) as f64)
+            .collect();
+        let response = self.frequency_response(&w, amplitude)?;
+        let p = self.parameters();
+        let coordinate = p.names(crate::parameters::Group::Coordinate).next();
+        let unit = coordinate.and_then(|c| p.unit(c).ok().flatten());
+        Ok(FrequencyResponsePlot::from_response(&response)?
+            .natural_frequencies(vec![wn])
+            .amplitude_label(axes::with_unit("Coordinate Amplitude", unit.as_deref())))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn unwrapping_removes_jumps() {
+        let p = [3.0, -3.0, -2.9, 3.1];
+        let u = unwrap(&p);
+        assert!((u[1] - (-3.0 + std::f64::consts::TAU)).abs() < 1e-12);
+        assert!((u[3] - 3.1).abs() < 1e-12, "{u:?}");
+        assert!(u
+            .windows(2)
+            .all(|w| (w[1] - w[0]).abs() < std::f64::consts::PI));
+    }
+}

@@ -1,0 +1,288 @@
+//! Mode-shape plots: one panel per mode.
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+use crate::error::{Error, Result};
+use crate::plot::axes::{self, title_font, AxisSpec, Curve, CURVE};
+use crate::plot::output::{fail, picture_methods, Draw};
+
+/// Mode shapes side by side, one panel per mode: each coordinate's share of the mode
+/// (scaled so that the largest entry is +1) against the coordinate, from the first at
+/// the bottom up, as a shear building's modes are drawn.
+///
+/// ```
+/// use resonance_core::plot::ModeShapePlot;
+/// let shapes = vec![vec![0.7071, 1.0], vec![1.0, -0.7071]];
+/// ModeShapePlot::new(shapes)?
+///     .natural_frequencies(vec![0.765, 1.848])
+///     .coordinate_names(vec!["x1".into(), "x2".into()])
+///     .grounded(true)
+///     .save(std::env::temp_dir().join("resonance-doc-modes.png"))?;
+/// # Ok::<(), resonance_core::Error>(())
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub struct ModeShapePlot {
+    shapes: Vec<Vec<f64>>,
+    natural: Vec<f64>,
+    names: Vec<String>,
+    grounded: bool,
+    title: Option<String>,
+    size: (u32, u32),
+}
+
+const MODES: &str = "mode shape plot";
+
+impl ModeShapePlot {
+    /// The plot of `shapes`, one vector of coordinate values per mode, all the same length
+    /// and finite, none all zero.
+    pub fn new(shapes: Vec<Vec<f64>>) -> Result<Self> {
+        let Some(n) = shapes.first().map(Vec::len) else {
+            return Err(Error::PlotData {
+                what: MODES,
+                why: "no mode shapes were given; give one vector per mode".to_string(),
+            });
+        };
+        for (j, shape) in shapes.iter().enumerate() {
+            if shape.len() != n || n == 0 {
+                return Err(Error::PlotData {
+                    what: MODES,
+                    why: format!(
+                        "mode {} has {} entries but mode 1 has {n}; every mode needs one entry per coordinate",
+                        j + 1,
+                        shape.len()
+                    ),
+                });
+            }
+            axes::check_finite(shape, |i| format!("entry {} of mode {}", i + 1, j + 1))?;
+            if shape.iter().all(|v| *v == 0.0) {
+                return Err(Error::PlotData {
+                    what: MODES,
+                    why: format!("mode {} is all zeros, which is not a mode shape", j + 1),
+                });
+            }
+        }
+        let m = shapes.len() as u32;
+        Ok(Self {
+            names: (1..=n).map(|i| format!("coordinate {i}")).collect(),
+            shapes,
+            natural: Vec::new(),
+            grounded: false,
+            title: None,
+            size: ((260 * m + 120).clamp(600, 3000), 600),
+        })
+    }
+
+    /// The modes' natural frequencies in rad/s, shown above each panel.
+    pub fn natural_frequencies(mut self, frequencies: Vec<f64>) -> Self {
+        self.natural = frequencies;
+        self
+    }
+
+    /// The coordinate names for the vertical axis (default `coordinate 1`, ...).
+    pub fn coordinate_names(mut self, names: Vec<String>) -> Self {
+        self.names = names;
+        self
+    }
+
+    /// Whether to start each shape at a fixed ground point of zero displacement below the
+    /// first coordinate (a chain fixed at its base, like the building). Default false.
+    pub fn grounded(mut self, grounded: bool) -> Self {
+        self.grounded = grounded;
+        self
+    }
+
+    /// A title above the panels.
+    pub fn title(mut self, title: impl Into<String>) -> Self {
+        self.title = Some(title.into());
+        self
+    }
+
+    /// Sets the picture size in pixels (width, height), each from 100 to 10000.
+    pub fn size(mut self, width: u32, height: u32) -> Self {
+        self.size = (width, height);
+        self
+    }
+}
+
+picture_methods!(ModeShapePlot);
+
+/// The shape divided by its entry of largest magnitude, so that entry is +1.
+fn normalized(shape: &[f64]) -> Vec<f64> {
+    let big = shape
+        .iter()
+        .copied()
+        .fold(0.0f64, |b, v| if v.abs() > b.abs() { v } else { b });
+    shape.iter().map(|v| v / big).collect()
+}
+
+impl Draw for ModeShapePlot {
+    fn pixels(&self) -> (u32, u32) {
+        self.size
+    }
+
+    fn check(&self) -> Result<()> {
+        let n = self.shapes[0].len();
+        if self.names.len() != n {
+            return Err(Error::PlotData {
+                what: MODES,
+                why: format!(
+                    "there are {} coordinate names for {n} coordinates; give one name per coordinate",
+                    self.names.len()
+                ),
+            });
+        }
+        Ok(())
+    }
+
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>, bitmap: bool) -> Result<()> {
+        let area = match &self.title {
+            Some(t) => root
+                .margin(8, 0, 0, 0)
+                .titled(t, title_font())
+                .map_err(fail)?,
+            None => root.clone(),
+        };
+        let area = area.margin(5, 5, 10, 10);
+        let m = self.shapes.len();
+        let n = self.shapes[0].len();
+        let (w, _) = area.dim_in_pixel();
+        // The first panel carries the coordinate names: give it their width.
+        let y_area = 100;
+        let width = (w as i32 - y_area) / m as i32;
+        let base = if self.grounded { 0.0 } else { 1.0 };
+        let y_range = (base - 0.4, n as f64 + 0.4);
+        let mut rest = area;
+        let names = self.names.clone();
+        for (j, shape) in self.shapes.iter().enumerate() {
+            let (this, right) = if j + 1 == m {
+                (rest.clone(), rest.clone())
+            } else {
+                rest.split_horizontally(width + if j == 0 { y_area } else { 0 })
+            };
+            rest = right;
+            let shape = normalized(shape);
+            let mut points: Vec<(f64, f64)> = Vec::new();
+            if self.grounded {
+                points.push((0.0, 0.0));
+            }
+            points.extend(shape.iter().enumerate().map(|(i, &v)| (v, (i + 1) as f64)));
+            let x = AxisSpec {
+                bold: vec![-1.0, -0.5, 0.0, 0.5, 1.0],
+                ..AxisSpec::linear((-1.25, 1.25), Some("Relative amplitude".to_string()))
+            };
+            let mut ticks: Vec<f64> = (1..=n).map(|i| i as f64).collect();
+            if self.grounded {
+                ticks.insert(0, 0.0);
+            }
+            let y = AxisSpec {
+                bold: ticks,
+                labels: j == 0,
+                ..AxisSpec::linear(y_range, None)
+            };
+            let caption = match self.natural.get(j) {
+                Some(wn) => format!("Mode {}: {} rad/s", j + 1, axes::short_number(*wn)),
+                None => format!("Mode {}", j + 1),
+            };
+            let names = names.clone();
+            let grounded = self.grounded;
+            let labelled = LabelledAxis {
+                spec: y,
+                names: move |v: f64| {
+                    let i = v.round() as usize;
+                    if grounded && i == 0 {
+                        "ground".to_string()
+                    } else {
+                        names.get(i.wrapping_sub(1)).cloned().unwrap_or_default()
+                    }
+                },
+            };
+            labelled.panel(
+                &this,
+                &x,
+                &[Curve {
+                    points,
+                    color: CURVE,
+                    markers: true,
+                    label: None,
+                }],
+                &caption,
+                bitmap,
+            )?;
+        }
+        Ok(())
+    }
+}
+
+/// A vertical axis whose ticks are named coordinates.
+struct LabelledAxis<F: Fn(f64) -> String> {
+    spec: AxisSpec,
+    names: F,
+}
+
+impl<F: Fn(f64) -> String> LabelledAxis<F> {
+    fn panel<DB: DrawingBackend>(
+        &self,
+        area: &DrawingArea<DB, Shift>,
+        x: &AxisSpec,
+        curves: &[Curve],
+        caption: &str,
+        bitmap: bool,
+    ) -> Result<()> {
+        let y = &self.spec;
+        let mut chart = ChartBuilder::on(area)
+            .margin_top(10)
+            .margin_right(15)
+            .caption(caption, axes::desc_font())
+            .x_label_area_size(60)
+            .y_label_area_size(if y.labels { 100 } else { 0 })
+            .build_cartesian_2d(x.ranged(), y.ranged())
+            .map_err(fail)?;
+        let xf = |v: &f64| axes::short_number(*v);
+        let yf = |v: &f64| {
+            if y.labels {
+                (self.names)(*v)
+            } else {
+                String::new()
+            }
+        };
+        let mut mesh = chart.configure_mesh();
+        mesh.bold_line_style(RGBColor(215, 215, 215))
+            .label_style(axes::label_font())
+            .axis_desc_style(axes::desc_font())
+            .x_label_formatter(&xf)
+            .y_label_formatter(&yf);
+        if let Some(d) = &x.desc {
+            mesh.x_desc(d.as_str());
+        }
+        mesh.draw().map_err(fail)?;
+        chart
+            .draw_series(std::iter::once(PathElement::new(
+                vec![(0.0, y.range.0), (0.0, y.range.1)],
+                BLACK.stroke_width(1),
+            )))
+            .map_err(fail)?;
+        for curve in curves {
+            axes::draw_curve(&mut chart, &curve.points, curve.color, 2.5, bitmap)?;
+            chart
+                .draw_series(
+                    curve
+                        .points
+                        .iter()
+                        .map(|&p| Circle::new(p, 6, curve.color.filled())),
+                )
+                .map_err(fail)?;
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn normalization_makes_the_largest_entry_one() {
+        assert_eq!(normalized(&[0.5, -2.0, 1.0]), vec![-0.25, 1.0, -0.5]);
+    }
+}

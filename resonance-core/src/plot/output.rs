@@ -1,0 +1,201 @@
+//! Rendering a picture into memory and writing it as PNG or SVG.
+
+use std::fmt::Display;
+use std::path::Path;
+use std::sync::Once;
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+use crate::error::{Error, Result};
+
+/// The default picture size in pixels (width, height): readable on a laptop screen.
+pub const DEFAULT_SIZE: (u32, u32) = (1000, 700);
+
+/// Smallest and largest accepted side of a picture, in pixels.
+pub(crate) const SIDE_RANGE: (u32, u32) = (100, 10_000);
+
+/// The font family every picture uses; the embedded DejaVu Sans is registered under it.
+pub(crate) const FONT: &str = "sans-serif";
+
+static FONT_BYTES: &[u8] = include_bytes!("../../assets/fonts/DejaVuSans.ttf");
+
+/// Registers the embedded font once, so that text needs no system font library.
+pub(crate) fn ensure_font() {
+    static REGISTER: Once = Once::new();
+    REGISTER.call_once(|| {
+        // The bytes are a valid TrueType file checked in with the sources; the tests draw
+        // text, so a broken file would fail them rather than reach a user.
+        let _ = plotters::style::register_font(FONT, FontStyle::Normal, FONT_BYTES);
+    });
+}
+
+/// The picture formats, chosen by file extension.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ImageFormat {
+    /// Portable Network Graphics: a bitmap, `.png`.
+    Png,
+    /// Scalable Vector Graphics, `.svg`: sharp at any zoom, text rendered by the viewer.
+    Svg,
+}
+
+impl ImageFormat {
+    /// The format named by the extension of `path` (`.png` or `.svg`, any case).
+    ///
+    /// ```
+    /// use resonance_core::plot::ImageFormat;
+    /// assert_eq!(ImageFormat::from_path("out/fig.SVG")?, ImageFormat::Svg);
+    /// assert!(ImageFormat::from_path("fig.jpg").is_err());
+    /// # Ok::<(), resonance_core::Error>(())
+    /// ```
+    pub fn from_path(path: impl AsRef<Path>) -> Result<Self> {
+        let path = path.as_ref();
+        let ext = path
+            .extension()
+            .and_then(|e| e.to_str())
+            .map(str::to_ascii_lowercase);
+        match ext.as_deref() {
+            Some("png") => Ok(ImageFormat::Png),
+            Some("svg") => Ok(ImageFormat::Svg),
+            _ => Err(Error::UnknownImageFormat {
+                path: path.display().to_string(),
+            }),
+        }
+    }
+}
+
+/// Turns a plotters failure into our error.
+pub(crate) fn fail(e: impl Display) -> Error {
+    Error::Plot {
+        reason: e.to_string(),
+    }
+}
+
+/// Something that can draw itself on a plotters drawing area of its own size.
+pub(crate) trait Draw {
+    /// The picture size in pixels.
+    fn pixels(&self) -> (u32, u32);
+
+    /// Checks the data; called before anything is drawn or written.
+    fn check(&self) -> Result<()> {
+        Ok(())
+    }
+
+    /// Draws on `root`, which is already filled white; `bitmap` tells a pixel backend
+    /// (thick lines are then filled as polygons) from SVG.
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>, bitmap: bool) -> Result<()>;
+}
+
+pub(crate) fn check_size((width, height): (u32, u32)) -> Result<()> {
+    let (lo, hi) = SIDE_RANGE;
+    if !(lo..=hi).contains(&width) || !(lo..=hi).contains(&height) {
+        return Err(Error::PictureSize { width, height });
+    }
+    Ok(())
+}
+
+/// The RGB pixels of the picture, row by row.
+pub(crate) fn to_rgb<D: Draw>(picture: &D) -> Result<Vec<u8>> {
+    let (w, h) = picture.pixels();
+    check_size((w, h))?;
+    picture.check()?;
+    ensure_font();
+    let mut buffer = vec![255u8; w as usize * h as usize * 3];
+    {
+        let root = BitMapBackend::with_buffer(&mut buffer, (w, h)).into_drawing_area();
+        picture.draw(&root, true)?;
+        root.present().map_err(fail)?;
+    }
+    Ok(buffer)
+}
+
+/// The picture encoded as a PNG file: indexed colour when it has at most 256 colours
+/// (line drawings usually do, and are then several times smaller), RGB otherwise.
+pub(crate) fn to_png<D: Draw>(picture: &D) -> Result<Vec<u8>> {
+    let rgb = to_rgb(picture)?;
+    let (w, h) = picture.pixels();
+    let mut palette: Vec<[u8; 3]> = Vec::new();
+    let mut index = std::collections::HashMap::new();
+    let mut indices = Vec::with_capacity(rgb.len() / 3);
+    for px in rgb.chunks_exact(3) {
+        let c = [px[0], px[1], px[2]];
+        let i = *index.entry(c).or_insert_with(|| {
+            palette.push(c);
+            palette.len() - 1
+        });
+        if palette.len() > 256 {
+            break;
+        }
+        indices.push(i as u8);
+    }
+    let mut bytes = Vec::new();
+    {
+        let mut encoder = png::Encoder::new(&mut bytes, w, h);
+        encoder.set_depth(png::BitDepth::Eight);
+        encoder.set_compression(png::Compression::Default);
+        let data = if palette.len() <= 256 {
+            encoder.set_color(png::ColorType::Indexed);
+            encoder.set_palette(palette.concat());
+            &indices
+        } else {
+            encoder.set_color(png::ColorType::Rgb);
+            &rgb
+        };
+        let mut writer = encoder.write_header().map_err(fail)?;
+        writer.write_image_data(data).map_err(fail)?;
+        writer.finish().map_err(fail)?;
+    }
+    Ok(bytes)
+}
+
+/// The picture as SVG text.
+pub(crate) fn to_svg<D: Draw>(picture: &D) -> Result<String> {
+    let (w, h) = picture.pixels();
+    check_size((w, h))?;
+    picture.check()?;
+    ensure_font();
+    let mut text = String::new();
+    {
+        let root = SVGBackend::with_string(&mut text, (w, h)).into_drawing_area();
+        root.fill(&WHITE).map_err(fail)?;
+        picture.draw(&root, false)?;
+        root.present().map_err(fail)?;
+    }
+    Ok(text)
+}
+
+/// Renders the whole picture in memory, then writes it: a failure leaves no file behind.
+pub(crate) fn save<D: Draw>(picture: &D, path: &Path) -> Result<()> {
+    let bytes = match ImageFormat::from_path(path)? {
+        ImageFormat::Png => to_png(picture)?,
+        ImageFormat::Svg => to_svg(picture)?.into_bytes(),
+    };
+    std::fs::write(path, bytes).map_err(|source| Error::Io {
+        path: path.display().to_string(),
+        source,
+    })
+}
+
+/// Adds `save`, `to_png` and `to_svg` to a picture type that implements `Draw`.
+macro_rules! picture_methods {
+    ($t:ty) => {
+        impl $t {
+            /// Writes the picture to `path`, as PNG or SVG by its extension. The picture is
+            /// rendered completely before the file is created.
+            pub fn save(&self, path: impl AsRef<std::path::Path>) -> $crate::Result<()> {
+                $crate::plot::output::save(self, path.as_ref())
+            }
+
+            /// The picture as the bytes of a PNG file.
+            pub fn to_png(&self) -> $crate::Result<Vec<u8>> {
+                $crate::plot::output::to_png(self)
+            }
+
+            /// The picture as SVG text.
+            pub fn to_svg(&self) -> $crate::Result<String> {
+                $crate::plot::output::to_svg(self)
+            }
+        }
+    };
+}
+pub(crate) use picture_methods;
