@@ -137,6 +137,149 @@ pub enum Error {
     },
 
     // Nonlinear systems and ODE integration (issue 5) add variants here.
+    /// A nonlinear system was simulated before its equations were given.
+    #[error("no equations of motion are set; attach them with set_equations (for example `sys.set_equations([\"g\", \"l\", \"theta\", \"omega\"], |[g, l, theta, omega]| [omega, -g / l * theta.sin()])`) or with set_mass_matrix_equations")]
+    MissingEquations,
+
+    /// Explicit equations return the wrong number of derivatives.
+    #[error("the equations return {got} values, but the system has {expected} states ({states}); return one derivative per state, in state order: the derivatives of the coordinates first, then those of the speeds")]
+    DerivativeCount {
+        /// How many values the equations return.
+        got: usize,
+        /// How many states there are.
+        expected: usize,
+        /// The state names.
+        states: String,
+    },
+
+    /// Mass matrix equations for the wrong number of coordinates.
+    #[error("the mass matrix equations are for {got} coordinates, but the system has {expected} ({coordinates}); return a {expected}x{expected} mass matrix and {expected} forces")]
+    MassMatrixSize {
+        /// The size the equations give.
+        got: usize,
+        /// The number of coordinates.
+        expected: usize,
+        /// The coordinate names.
+        coordinates: String,
+    },
+
+    /// The equations gave NaN or infinity.
+    #[error("the equations gave {value} for the derivative of '{of}' at t = {time} s (state: {state}); check for a division by zero, a square root or logarithm of a negative number, or an overflow at that state")]
+    NonFiniteDerivative {
+        /// The state whose derivative was not finite.
+        of: String,
+        /// The value.
+        value: f64,
+        /// When.
+        time: f64,
+        /// The state, `name = value, ...`.
+        state: String,
+    },
+
+    /// The mass matrix could not be solved at some state.
+    #[error("the mass matrix is singular at t = {time} s (state: {state}; smallest to largest pivot {ratio:e}, below 1e-12): every coordinate needs inertia at every state, so check the mass matrix for a zero row or a configuration where two coordinates describe the same motion")]
+    SingularMassAt {
+        /// Smallest over largest pivot magnitude.
+        ratio: f64,
+        /// When.
+        time: f64,
+        /// The state.
+        state: String,
+    },
+
+    /// A friction level that is negative or not finite.
+    #[error("the friction level is {value} at t = {time} s (state: {state}), but it must be a finite number at or above zero; check the friction function")]
+    BadFrictionLevel {
+        /// The level.
+        value: f64,
+        /// When.
+        time: f64,
+        /// The state.
+        state: String,
+    },
+
+    /// The integrator gave up.
+    #[error("the {method} solver failed at t = {time} s (state: {state}): {reason}; {hint}")]
+    IntegrationFailed {
+        /// The method's name.
+        method: &'static str,
+        /// Where it stopped.
+        time: f64,
+        /// The state there.
+        state: String,
+        /// What happened.
+        reason: String,
+        /// What to try.
+        hint: &'static str,
+    },
+
+    /// A method name that does not exist.
+    #[error("unknown integration method '{name}'{}; the methods are: {}", did_you_mean(.suggestion), resonance_sym::names::list(.available))]
+    UnknownMethod {
+        /// The name given.
+        name: String,
+        /// The closest method name, if one is close.
+        suggestion: Option<String>,
+        /// Every method name.
+        available: Vec<String>,
+    },
+
+    /// A solver setting out of range.
+    #[error("the {what} is {value}, but it must be a positive number (the defaults: rtol 1e-10, atol 1e-12, no maximum step, 1e7 steps, 1 RK4 step per sample)")]
+    BadSolverSetting {
+        /// Which setting.
+        what: &'static str,
+        /// The value.
+        value: f64,
+    },
+
+    /// A name of the wrong kind where a particular kind is needed.
+    #[error("'{name}' is a {group}, but {context} needs a {needed}")]
+    WrongGroup {
+        /// The name.
+        name: String,
+        /// What it is.
+        group: &'static str,
+        /// Who asked ("the event 'bounce'", ...).
+        context: String,
+        /// What was needed.
+        needed: &'static str,
+    },
+
+    /// A coefficient of restitution outside [0, 1].
+    #[error("the coefficient of restitution is {value}, but it must be between 0 (a dead stop) and 1 (a perfectly elastic bounce)")]
+    BadRestitution {
+        /// The value.
+        value: f64,
+    },
+
+    /// Events came without end (impacts accumulating in finite time, say).
+    #[error("the run had {count} events by t = {time} s and was stopped: events that come ever faster (a ball bouncing with restitution below 1 makes infinitely many impacts in a finite time) never let it finish; end the run earlier, or add an event with EventAction::stop()")]
+    TooManyEvents {
+        /// The limit.
+        count: usize,
+        /// When it was reached.
+        time: f64,
+    },
+
+    /// Newton's method found no equilibrium.
+    #[error("no equilibrium was found near the current coordinates (the forces stay at {residual:e} at {state}); start from coordinates closer to one, or give the equilibrium to linearize directly")]
+    NoEquilibrium {
+        /// The largest remaining force.
+        residual: f64,
+        /// Where Newton's method ended.
+        state: String,
+    },
+
+    /// Linearization about a state that is not an equilibrium.
+    #[error("{state} is not an equilibrium (a generalized force of {residual:e} remains at rest there); linearize about an equilibrium, for example the one `equilibrium()` finds")]
+    NotAnEquilibrium {
+        /// The largest force.
+        residual: f64,
+        /// The state.
+        state: String,
+    },
+
     /// A frequency or ratio was asked of a system that does not have one.
     #[error("{what} is undefined: {why}")]
     Undefined {

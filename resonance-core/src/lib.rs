@@ -8,6 +8,7 @@
 pub mod error;
 pub mod linear;
 // issue 5: `pub mod nonlinear;` (and its submodules) goes here.
+pub mod nonlinear;
 pub mod parameters;
 mod response;
 pub mod sampling;
@@ -21,6 +22,10 @@ pub use linear::{
     CanonicalMatrices, DampingRegime, LinearSystem, MultiDoFLinearSystem, SingleDoFLinearSystem,
 };
 // issue 5 re-exports go here.
+pub use nonlinear::{
+    Crossing, EventAction, Method, MultiDoFNonLinearSystem, NonlinearSystem,
+    SingleDoFNonLinearSystem, Solver,
+};
 pub use parameters::{Group, Parameters};
 pub use sampling::Sampling;
 // issue 6 re-exports go here.
@@ -38,6 +43,10 @@ pub mod prelude {
     // issue 4 prelude names go here.
     pub use std::f64::consts::PI;
     // issue 5 prelude names go here.
+    pub use crate::nonlinear::{
+        Crossing, EventAction, Method, MultiDoFNonLinearSystem, NonlinearSystem,
+        SingleDoFNonLinearSystem, Solver,
+    };
     pub use crate::Error;
     // issue 6 prelude names go here.
 }

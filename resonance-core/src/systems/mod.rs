@@ -5,3 +5,8 @@ mod mass_spring_damper;
 
 pub use building::four_story_building;
 pub use mass_spring_damper::mass_spring_damper;
+// issue 5: nonlinear built-in systems.
+mod ball_channel;
+mod clock_pendulum;
+pub use ball_channel::nonlinear_ball_channel_pendulum;
+pub use clock_pendulum::nonlinear_clock_pendulum;

@@ -1,0 +1,478 @@
+//! Declared switching: events `g(t, state) = 0` with an action, and Coulomb friction that
+//! sticks. The integrator never sees a discontinuity: each smooth piece is integrated on
+//! its own, and the switch times are located on the dense output to machine precision.
+
+use std::sync::Arc;
+
+use super::equations::{Mode, Model};
+use super::ode::{Control, StepObserver};
+use crate::parameters::{Frame, Group, Slot};
+
+/// Which zero crossings of an event function count.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Crossing {
+    /// From negative to zero or positive.
+    Rising,
+    /// From positive to zero or negative (a height reaching the ground).
+    Falling,
+    /// Either way.
+    #[default]
+    Either,
+}
+
+impl Crossing {
+    fn crossed(self, before: f64, after: f64) -> bool {
+        let rising = before < 0.0 && after >= 0.0;
+        let falling = before > 0.0 && after <= 0.0;
+        match self {
+            Crossing::Rising => rising,
+            Crossing::Falling => falling,
+            Crossing::Either => rising || falling,
+        }
+    }
+}
+
+type JumpFn = Arc<dyn Fn(&[f64], &mut [f64]) + Send + Sync>;
+
+#[derive(Clone)]
+pub(crate) enum ActionKind {
+    Record,
+    Stop,
+    Reflect {
+        speed: String,
+        restitution: f64,
+    },
+    Switch {
+        constant: String,
+        value: f64,
+    },
+    Jump {
+        targets: Vec<String>,
+        arguments: Vec<String>,
+        f: JumpFn,
+    },
+}
+
+/// What happens when an event occurs. Every event is logged (see
+/// `NonlinearSystem::events`), whatever its action.
+#[derive(Clone)]
+pub struct EventAction(pub(crate) ActionKind);
+
+impl EventAction {
+    /// Only log the time and state (to measure a period, say).
+    pub fn record() -> Self {
+        Self(ActionKind::Record)
+    }
+
+    /// End the simulation: the trajectory ends at the last sample before the event.
+    pub fn stop() -> Self {
+        Self(ActionKind::Stop)
+    }
+
+    /// An impact: `speed` becomes `-restitution * speed` (0 <= restitution <= 1).
+    pub fn reflect(speed: &str, restitution: f64) -> Self {
+        Self(ActionKind::Reflect {
+            speed: speed.to_string(),
+            restitution,
+        })
+    }
+
+    /// Switch a mode: set `constant` to `value` for the rest of the run (the system's
+    /// own constant is left as it was).
+    pub fn switch(constant: &str, value: f64) -> Self {
+        Self(ActionKind::Switch {
+            constant: constant.to_string(),
+            value,
+        })
+    }
+
+    /// Jump the state: the coordinates or speeds `targets` get the values `f` computes
+    /// from the named `arguments` just before the event.
+    pub fn jump<const K: usize, const N: usize, F>(
+        targets: [&str; K],
+        arguments: [&str; N],
+        f: F,
+    ) -> Self
+    where
+        F: Fn([f64; N]) -> [f64; K] + Send + Sync + 'static,
+    {
+        Self(ActionKind::Jump {
+            targets: targets.iter().map(|s| s.to_string()).collect(),
+            arguments: arguments.iter().map(|s| s.to_string()).collect(),
+            f: Arc::new(move |args: &[f64], out: &mut [f64]| {
+                let mut a = [0.0; N];
+                a.copy_from_slice(args);
+                out.copy_from_slice(&f(a));
+            }),
+        })
+    }
+}
+
+/// One logged event.
+#[derive(Clone, Debug, PartialEq)]
+pub struct EventRecord {
+    /// The event's name (for friction: `"<speed> sticks"` or `"<speed> slips"`).
+    pub name: String,
+    /// When it occurred, in seconds.
+    pub time: f64,
+    /// The states (coordinates, then speeds) just before the action.
+    pub state: Vec<f64>,
+}
+
+/// A user event resolved for one run.
+#[derive(Clone)]
+pub(crate) struct EventRun {
+    pub name: String,
+    pub slots: Vec<Slot>,
+    pub g: Arc<dyn Fn(&[f64]) -> f64 + Send + Sync>,
+    pub direction: Crossing,
+    pub action: ResolvedAction,
+}
+
+#[derive(Clone)]
+pub(crate) enum ResolvedAction {
+    Record,
+    Stop,
+    Reflect {
+        state: usize,
+        restitution: f64,
+    },
+    Switch {
+        constant: usize,
+        value: f64,
+    },
+    Jump {
+        targets: Vec<usize>,
+        slots: Vec<Slot>,
+        f: JumpFn,
+    },
+}
+
+/// The most events one run may have before it is taken for an endless cascade.
+pub const MAX_EVENTS: usize = 100_000;
+
+/// Collects the samples and handles events and friction switches during one run.
+pub(crate) struct Driver<'m, 'a> {
+    pub model: &'m Model<'a>,
+    pub events: Vec<EventRun>,
+    pub times: &'m [f64],
+    pub next: usize,
+    pub states: Vec<Vec<f64>>,
+    pub rates: Vec<Vec<f64>>,
+    pub log: Vec<EventRecord>,
+    pub friction_names: Vec<String>,
+    pub too_many: Option<f64>,
+    /// Event function values at the start of the current step.
+    before: Vec<f64>,
+    dy: Vec<f64>,
+}
+
+/// Which function crossed: a user event or a friction element.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Source {
+    User(usize),
+    Friction(usize),
+}
+
+impl<'m, 'a> Driver<'m, 'a> {
+    pub(crate) fn new(
+        model: &'m Model<'a>,
+        events: Vec<EventRun>,
+        times: &'m [f64],
+        friction_names: Vec<String>,
+    ) -> Self {
+        let dim = 2 * model.n;
+        Self {
+            model,
+            events,
+            times,
+            next: 0,
+            states: vec![Vec::with_capacity(times.len()); dim],
+            rates: vec![Vec::with_capacity(times.len()); dim],
+            log: Vec::new(),
+            friction_names,
+            too_many: None,
+            before: Vec::new(),
+            dy: vec![0.0; dim],
+        }
+    }
+
+    /// Sets the friction modes for a state (at the start, or after a jump) and records
+    /// the event function values there.
+    pub(crate) fn start(&mut self, t: f64, y: &mut [f64]) {
+        for j in 0..self.model.frictions.len() {
+            let speed = self.model.n + self.model.frictions[j].speed;
+            if y[speed] != 0.0 {
+                self.model.modes.borrow_mut()[j] = Mode::Slip(y[speed].signum());
+            } else {
+                self.settle(j, t, y);
+            }
+        }
+        self.before = self.values(t, y);
+    }
+
+    /// Decides whether element `j`, at rest, sticks or slips (and which way).
+    fn settle(&mut self, j: usize, t: f64, y: &mut [f64]) {
+        let speed = self.model.n + self.model.frictions[j].speed;
+        y[speed] = 0.0;
+        self.model.modes.borrow_mut()[j] = Mode::Stick;
+        self.model.eval(t, y, &mut self.dy);
+        let hold = self.model.holding.borrow()[j];
+        let (fk, fs) = self.model.levels(j, t, y);
+        let fs = if fs.is_nan() { fk } else { fs };
+        if hold.abs() > fs {
+            self.model.modes.borrow_mut()[j] = Mode::Slip(-hold.signum());
+        }
+    }
+
+    /// The values of every switching function at a state, in the current modes: the
+    /// user events, then per friction element `sign * v` (slipping) or
+    /// `|holding force| - static level` (sticking).
+    fn values(&mut self, t: f64, y: &[f64]) -> Vec<f64> {
+        let mut out = Vec::with_capacity(self.events.len() + self.model.frictions.len());
+        if !self.events.is_empty() {
+            let params = self.model.params.borrow();
+            let n = self.model.n;
+            let (q, u) = y.split_at(n);
+            let mut m = vec![0.0; params.count(Group::Measurement)];
+            params.measure(t, q, u, &mut m, &mut Vec::new());
+            let frame = Frame {
+                time: t,
+                coordinates: q,
+                speeds: u,
+                measurements: &m,
+            };
+            let mut args = Vec::new();
+            for e in &self.events {
+                params.gather(&e.slots, &frame, &mut args);
+                out.push((e.g)(&args));
+            }
+        }
+        if !self.model.frictions.is_empty() {
+            let modes = self.model.modes.borrow().clone();
+            let need_eval = modes.contains(&Mode::Stick);
+            if need_eval {
+                self.model.eval(t, y, &mut self.dy);
+            }
+            for (j, mode) in modes.iter().enumerate() {
+                let speed = self.model.n + self.model.frictions[j].speed;
+                out.push(match *mode {
+                    Mode::Slip(sign) => sign * y[speed],
+                    Mode::Stick => {
+                        let hold = self.model.holding.borrow()[j];
+                        let (fk, fs) = self.model.levels(j, t, y);
+                        let fs = if fs.is_nan() { fk } else { fs };
+                        hold.abs() - fs
+                    }
+                });
+            }
+        }
+        out
+    }
+
+    fn direction(&self, source: Source) -> Crossing {
+        match source {
+            Source::User(i) => self.events[i].direction,
+            Source::Friction(j) => match self.model.modes.borrow()[j] {
+                Mode::Slip(_) => Crossing::Falling,
+                Mode::Stick => Crossing::Rising,
+            },
+        }
+    }
+
+    fn source(&self, k: usize) -> Source {
+        if k < self.events.len() {
+            Source::User(k)
+        } else {
+            Source::Friction(k - self.events.len())
+        }
+    }
+
+    pub(crate) fn output(&mut self, t: f64, y: &[f64]) {
+        self.model.eval(t, y, &mut self.dy);
+        for (i, &v) in y.iter().enumerate() {
+            self.states[i].push(v);
+            self.rates[i].push(self.dy[i]);
+        }
+    }
+
+    /// Locates the root of switching function `k` in `[a, b]` on the dense output.
+    fn locate(
+        &mut self,
+        k: usize,
+        (mut a, mut ga): (f64, f64),
+        (mut b, mut gb): (f64, f64),
+        dense: &mut dyn FnMut(f64) -> Vec<f64>,
+    ) -> f64 {
+        // Illinois false position: superlinear, and it keeps the bracket.
+        let mut side = 0;
+        for _ in 0..200 {
+            if (b - a).abs() <= 2.0 * f64::EPSILON * b.abs().max(1.0) {
+                break;
+            }
+            let mut c = (a * gb - b * ga) / (gb - ga);
+            if !(c > a && c < b) {
+                c = 0.5 * (a + b);
+            }
+            let gc = self.values(c, &dense(c))[k];
+            if gc == 0.0 {
+                return c;
+            }
+            if (gc > 0.0) == (gb > 0.0) {
+                b = c;
+                gb = gc;
+                if side == 1 {
+                    ga *= 0.5;
+                }
+                side = 1;
+            } else {
+                a = c;
+                ga = gc;
+                if side == -1 {
+                    gb *= 0.5;
+                }
+                side = -1;
+            }
+        }
+        b
+    }
+}
+
+impl StepObserver for Driver<'_, '_> {
+    fn step(
+        &mut self,
+        t_prev: f64,
+        t: f64,
+        y: &[f64],
+        dense: &mut dyn FnMut(f64) -> Vec<f64>,
+    ) -> Control {
+        if self.model.fatal.borrow().is_some() {
+            return Control::Stop;
+        }
+        let after = self.values(t, y);
+        // The earliest crossing in this step.
+        let mut first: Option<(f64, usize)> = None;
+        let mut records: Vec<(f64, usize)> = Vec::new();
+        for k in 0..after.len() {
+            let source = self.source(k);
+            if self.direction(source).crossed(self.before[k], after[k]) {
+                let tk = self.locate(k, (t_prev, self.before[k]), (t, after[k]), dense);
+                let passive = matches!(source, Source::User(i) if matches!(self.events[i].action, ResolvedAction::Record));
+                if passive {
+                    records.push((tk, k));
+                } else if first.is_none_or(|(tf, _)| tk < tf) {
+                    first = Some((tk, k));
+                }
+            }
+        }
+        let limit = first.map_or(t, |(te, _)| te);
+        records.sort_by(|a, b| a.0.total_cmp(&b.0));
+        for &(tr, k) in records.iter().filter(|r| r.0 <= limit) {
+            let state = dense(tr);
+            self.log.push(EventRecord {
+                name: self.events[k].name.clone(),
+                time: tr,
+                state,
+            });
+        }
+        // Samples before the event (all of this step's when there is none).
+        while self.next < self.times.len() {
+            let ts = self.times[self.next];
+            let inside = if first.is_some() { ts < limit } else { ts <= t };
+            if !inside {
+                break;
+            }
+            let ys = if ts == t { y.to_vec() } else { dense(ts) };
+            self.output(ts, &ys);
+            self.next += 1;
+        }
+        let Some((te, k)) = first else {
+            self.before = after;
+            return Control::Continue;
+        };
+        if self.log.len() >= MAX_EVENTS {
+            self.too_many = Some(te);
+            return Control::Stop;
+        }
+        let mut ye = dense(te);
+        let n = self.model.n;
+        let name = match self.source(k) {
+            Source::User(i) => self.events[i].name.clone(),
+            Source::Friction(j) => {
+                let what = match self.model.modes.borrow()[j] {
+                    Mode::Slip(_) => "sticks",
+                    Mode::Stick => "slips",
+                };
+                format!("{} {what}", self.friction_names[j])
+            }
+        };
+        self.log.push(EventRecord {
+            name,
+            time: te,
+            state: ye.clone(),
+        });
+        match self.source(k) {
+            Source::Friction(j) => {
+                let stuck = self.model.modes.borrow()[j] == Mode::Stick;
+                if stuck {
+                    // Break away in the direction the other forces push.
+                    self.model.eval(te, &ye, &mut self.dy);
+                    let hold = self.model.holding.borrow()[j];
+                    self.model.modes.borrow_mut()[j] = Mode::Slip(-hold.signum());
+                } else {
+                    self.settle(j, te, &mut ye);
+                }
+            }
+            Source::User(i) => match self.events[i].action.clone() {
+                ResolvedAction::Record => {}
+                ResolvedAction::Stop => {
+                    // Samples after the event are not reached; the trajectory ends here.
+                    return Control::Stop;
+                }
+                ResolvedAction::Reflect { state, restitution } => {
+                    ye[state] *= -restitution;
+                }
+                ResolvedAction::Switch { constant, value } => {
+                    let mut params = self.model.params.borrow_mut();
+                    let name = params
+                        .names(Group::Constant)
+                        .nth(constant)
+                        .map(str::to_string);
+                    if let Some(name) = name {
+                        // The value was checked finite when the event was added.
+                        let _ = params.set_constant(&name, value);
+                    }
+                }
+                ResolvedAction::Jump { targets, slots, f } => {
+                    let params = self.model.params.borrow();
+                    let (q, u) = ye.split_at(n);
+                    let mut m = vec![0.0; params.count(Group::Measurement)];
+                    params.measure(te, q, u, &mut m, &mut Vec::new());
+                    let frame = Frame {
+                        time: te,
+                        coordinates: q,
+                        speeds: u,
+                        measurements: &m,
+                    };
+                    let mut args = Vec::new();
+                    params.gather(&slots, &frame, &mut args);
+                    let mut out = vec![0.0; targets.len()];
+                    f(&args, &mut out);
+                    drop(params);
+                    for (&target, v) in targets.iter().zip(out) {
+                        ye[target] = v;
+                    }
+                }
+            },
+        }
+        // Friction elements whose speed an action changed take their new mode.
+        if matches!(self.source(k), Source::User(_)) {
+            let mut fresh = ye.clone();
+            self.start(te, &mut fresh);
+            ye = fresh;
+        } else {
+            self.before = self.values(te, &ye);
+        }
+        Control::Restart(te, ye)
+    }
+}

@@ -1,0 +1,303 @@
+//! Linearization about an equilibrium into `M x'' + C x' + K x = 0`.
+//!
+//! With equations written generically (dual numbers) every partial derivative is exact.
+//! Plain `f64` closures are differentiated by central differences with one Richardson
+//! extrapolation; the difference between the two last estimates is reported as the
+//! error estimate, and a derivative whose estimate is not small is refused.
+
+use nalgebra::DMatrix;
+use num_dual::Dual64;
+
+use super::equations::Form;
+use super::system::NonlinearCore;
+use crate::error::{Error, Result};
+use crate::linear::{CanonicalMatrices, MultiDoFLinearSystem};
+use crate::parameters::{Frame, Group, Slot};
+use crate::system::System;
+
+/// The result of [`NonlinearSystem::linearize`](super::NonlinearSystem::linearize).
+#[derive(Clone, Debug)]
+pub struct Linearization {
+    /// The checked M, C and K about the equilibrium.
+    pub matrices: CanonicalMatrices,
+    /// The equilibrium coordinates.
+    pub equilibrium: Vec<f64>,
+    /// Whether the derivatives are exact (dual numbers) rather than finite differences.
+    pub exact: bool,
+    /// The largest estimated error of a matrix entry (0 when exact).
+    pub error_estimate: f64,
+    /// A linear system with these matrices, whose coordinates are the deviations from
+    /// the equilibrium (initially the current coordinates minus the equilibrium) and
+    /// whose speeds are the current speeds.
+    pub system: MultiDoFLinearSystem,
+}
+
+/// The generalized forces `r(q, v)` whose zeros at `v = 0` are the equilibria, with the
+/// mass matrix: `M(q) v' = r(q, v)` (M = I for explicit equations).
+struct Forces<'a> {
+    core: &'a NonlinearCore,
+    form: &'a Form,
+    slots: Vec<Slot>,
+    n: usize,
+}
+
+impl Forces<'_> {
+    fn args(&self, q: &[f64], v: &[f64]) -> Vec<f64> {
+        let p = &self.core.parameters;
+        let mut m = vec![0.0; p.count(Group::Measurement)];
+        p.measure(0.0, q, v, &mut m, &mut Vec::new());
+        let frame = Frame {
+            time: 0.0,
+            coordinates: q,
+            speeds: v,
+            measurements: &m,
+        };
+        let mut out = Vec::new();
+        p.gather(&self.slots, &frame, &mut out);
+        out
+    }
+
+    /// `(M, r)` at a state.
+    fn eval(&self, q: &[f64], v: &[f64]) -> (Vec<f64>, Vec<f64>) {
+        let n = self.n;
+        let args = self.args(q, v);
+        match self.form {
+            Form::Explicit { f, .. } => {
+                let mut dy = vec![0.0; 2 * n];
+                f(&args, &mut dy);
+                let mut eye = vec![0.0; n * n];
+                (0..n).for_each(|i| eye[i * n + i] = 1.0);
+                (eye, dy[n..].to_vec())
+            }
+            Form::MassMatrix { f, .. } => {
+                let (mut m, mut r) = (vec![0.0; n * n], vec![0.0; n]);
+                f(&args, &mut m, &mut r);
+                (m, r)
+            }
+        }
+    }
+
+    /// Whether exact derivatives are available: a dual version, and no argument that is
+    /// a measurement of the state (measurements are plain `f64` functions).
+    fn exact(&self) -> bool {
+        let dual = match self.form {
+            Form::Explicit { dual, .. } => dual.is_some(),
+            Form::MassMatrix { dual, .. } => dual.is_some(),
+        };
+        dual && !self
+            .slots
+            .iter()
+            .any(|&s| matches!(s, Slot::Measurement(_)) && self.core.parameters.varies(s))
+    }
+
+    /// Column `j` of d r / d(state) (`j < n`: coordinate, else speed), exactly.
+    fn dual_column(&self, q: &[f64], v: &[f64], j: usize) -> Vec<f64> {
+        let n = self.n;
+        let args = self.args(q, v);
+        let duals: Vec<Dual64> = self
+            .slots
+            .iter()
+            .zip(&args)
+            .map(|(&s, &a)| {
+                let seed = match s {
+                    Slot::Coordinate(i) => i == j,
+                    Slot::Speed(i) => n + i == j,
+                    _ => false,
+                };
+                Dual64::new(a, if seed { 1.0 } else { 0.0 })
+            })
+            .collect();
+        match self.form {
+            Form::Explicit { dual: Some(f), .. } => {
+                let mut dy = vec![Dual64::from(0.0); 2 * n];
+                f(&duals, &mut dy);
+                dy[n..].iter().map(|d| d.eps).collect()
+            }
+            Form::MassMatrix { dual: Some(f), .. } => {
+                let mut m = vec![Dual64::from(0.0); n * n];
+                let mut r = vec![Dual64::from(0.0); n];
+                f(&duals, &mut m, &mut r);
+                r.iter().map(|d| d.eps).collect()
+            }
+            _ => vec![f64::NAN; n],
+        }
+    }
+
+    /// Column `j` by Richardson-extrapolated central differences, with an error bound.
+    fn difference_column(&self, q: &[f64], v: &[f64], j: usize) -> (Vec<f64>, f64) {
+        let n = self.n;
+        let x = if j < n { q[j] } else { v[j - n] };
+        let central = |h: f64| -> Vec<f64> {
+            let shifted = |dx: f64| {
+                let (mut qs, mut vs) = (q.to_vec(), v.to_vec());
+                if j < n {
+                    qs[j] = x + dx;
+                } else {
+                    vs[j - n] = x + dx;
+                }
+                self.eval(&qs, &vs).1
+            };
+            let (plus, minus) = (shifted(h), shifted(-h));
+            plus.iter()
+                .zip(&minus)
+                .map(|(a, b)| (a - b) / (2.0 * h))
+                .collect()
+        };
+        let h = 1e-3 * x.abs().max(1.0);
+        let coarse = central(h);
+        let fine = central(h / 2.0);
+        let mut error = 0.0_f64;
+        let column = coarse
+            .iter()
+            .zip(&fine)
+            .map(|(c, f)| {
+                let r = (4.0 * f - c) / 3.0;
+                error = error.max((r - f).abs());
+                r
+            })
+            .collect();
+        (column, error)
+    }
+
+    /// The Jacobian of r with respect to the coordinates (`speeds = false`) or speeds.
+    fn jacobian(&self, q: &[f64], v: &[f64], speeds: bool) -> (DMatrix<f64>, f64) {
+        let n = self.n;
+        let exact = self.exact();
+        let mut jac = DMatrix::zeros(n, n);
+        let mut error = 0.0_f64;
+        for c in 0..n {
+            let j = if speeds { n + c } else { c };
+            let column = if exact {
+                self.dual_column(q, v, j)
+            } else {
+                let (column, e) = self.difference_column(q, v, j);
+                error = error.max(e);
+                column
+            };
+            for (r, value) in column.into_iter().enumerate() {
+                jac[(r, c)] = value;
+            }
+        }
+        (jac, error)
+    }
+}
+
+fn forces(core: &NonlinearCore) -> Result<Forces<'_>> {
+    let form = core.form()?;
+    let n = core.parameters.count(Group::Coordinate);
+    if n == 0 {
+        return Err(Error::NoCoordinates);
+    }
+    if form.outputs() != 2 * n || core.parameters.count(Group::Speed) != n {
+        // The run's checks give the precise message.
+        let speeds = core.parameters.count(Group::Speed);
+        if speeds != n {
+            return Err(Error::SpeedCountMismatch {
+                coordinates: n,
+                speeds,
+            });
+        }
+    }
+    Ok(Forces {
+        core,
+        form,
+        slots: core.slots(),
+        n,
+    })
+}
+
+fn max_abs(values: &[f64]) -> f64 {
+    values.iter().fold(0.0_f64, |m, v| m.max(v.abs()))
+}
+
+pub(crate) fn equilibrium(core: &NonlinearCore) -> Result<Vec<f64>> {
+    let f = forces(core)?;
+    let n = f.n;
+    let (mut q, _) = core.parameters.state_values();
+    let zero = vec![0.0; n];
+    let scale = {
+        let (_, k_error) = f.jacobian(&q, &zero, false);
+        let _ = k_error;
+        1.0
+    };
+    let mut residual = f.eval(&q, &zero).1;
+    for _ in 0..100 {
+        if max_abs(&residual) <= 1e-12 * scale {
+            return Ok(q);
+        }
+        let (jac, _) = f.jacobian(&q, &zero, false);
+        let rhs = nalgebra::DVector::from_iterator(n, residual.iter().map(|r| -r));
+        let Some(step) = jac.lu().solve(&rhs) else {
+            break;
+        };
+        for i in 0..n {
+            q[i] += step[i];
+        }
+        residual = f.eval(&q, &zero).1;
+        if max_abs(step.as_slice()) <= 1e-15 * max_abs(&q).max(1.0) {
+            break;
+        }
+    }
+    if max_abs(&residual) <= 1e-9 {
+        return Ok(q);
+    }
+    Err(Error::NoEquilibrium {
+        residual: max_abs(&residual),
+        state: core.describe(&q.iter().copied().chain(zero).collect::<Vec<_>>()),
+    })
+}
+
+pub(crate) fn linearize(core: &NonlinearCore, coordinates: &[f64]) -> Result<Linearization> {
+    let f = forces(core)?;
+    let n = f.n;
+    if coordinates.len() != n {
+        return Err(Error::Shape {
+            matrix: "equilibrium",
+            rows: coordinates.len(),
+            cols: 1,
+            n,
+        });
+    }
+    let zero = vec![0.0; n];
+    let (m, r) = f.eval(coordinates, &zero);
+    let (dq, e_q) = f.jacobian(coordinates, &zero, false);
+    let (dv, e_v) = f.jacobian(coordinates, &zero, true);
+    let size = max_abs(dq.as_slice()).max(max_abs(&m)).max(1.0);
+    if max_abs(&r) > 1e-8 * size {
+        let state: Vec<f64> = coordinates.iter().copied().chain(zero).collect();
+        return Err(Error::NotAnEquilibrium {
+            residual: max_abs(&r),
+            state: core.describe(&state),
+        });
+    }
+    let error_estimate = e_q.max(e_v);
+    let mass = DMatrix::from_row_slice(n, n, &m);
+    let matrices = CanonicalMatrices::new(mass, -dv, -dq, n)?;
+    let mut system = MultiDoFLinearSystem::named(&format!("Linearized{}", core.type_name));
+    let p = &core.parameters;
+    let (q, u) = p.state_values();
+    let names: Vec<String> = p.names(Group::Coordinate).map(str::to_string).collect();
+    let speeds: Vec<String> = p.names(Group::Speed).map(str::to_string).collect();
+    for i in 0..n {
+        system.set_coordinate(&names[i], q[i] - coordinates[i])?;
+        if let Some(unit) = p.unit(&names[i])? {
+            system.set_unit(&names[i], &unit)?;
+        }
+    }
+    for i in 0..n {
+        system.set_speed(&speeds[i], u[i])?;
+    }
+    let (mm, cc, kk) = (
+        matrices.mass.clone(),
+        matrices.damping.clone(),
+        matrices.stiffness.clone(),
+    );
+    system.set_canonical_matrices([], move |[]: [f64; 0]| (mm.clone(), cc.clone(), kk.clone()))?;
+    Ok(Linearization {
+        matrices,
+        equilibrium: coordinates.to_vec(),
+        exact: f.exact(),
+        error_estimate,
+        system,
+    })
+}

@@ -1,0 +1,126 @@
+use num_dual::DualNum;
+
+use crate::error::Result;
+use crate::nonlinear::{MassMatrixEquations, NonlinearSystem, SingleDoFNonLinearSystem};
+use crate::system::System;
+
+/// The clock pendulum's equation `I angle'' = -g L (m_b + m_r/2) sin(angle)`, written
+/// once for any number type so that its linearization is exact.
+struct ClockEquations;
+
+impl MassMatrixEquations<6, 1> for ClockEquations {
+    fn mass_and_forces<D: DualNum<Primitive = f64> + Copy>(
+        &self,
+        [mb, rb, mr, l, g, angle]: [D; 6],
+    ) -> ([[D; 1]; 1], [D; 1]) {
+        let inertia = mr * l * l / 3.0 + mb * rb * rb / 2.0 + mb * l * l;
+        ([[inertia]], [-(g * l * (mb + mr / 2.0)) * angle.sin()])
+    }
+}
+
+/// The nonlinear clock pendulum with Coulomb friction in its joint (the original's
+/// nonlinear `ClockPendulumSystem`): a rod of `rod_mass` 0.1 kg and `rod_length`
+/// 0.2799 m carrying a disc bob of `bob_mass` 0.1 kg and `bob_radius` 0.03 m, under
+/// `acc_due_to_gravity` 9.81 m/s². The joint is clamped with `joint_clamp_force` 1 N on
+/// a `joint_friction_radius` of 0.03 m with `coeff_of_friction` 0, giving a friction
+/// torque of `2/3 R mu F_N` that sticks and slips (declared, not `sign(angle_vel)`).
+/// Coordinate `angle` 0 rad, speed `angle_vel` 0 rad/s; measurements `bob_height`,
+/// `bob_sway`, `kinetic_energy`, `potential_energy`, `total_energy`.
+///
+/// ```
+/// use resonance_core::prelude::*;
+/// let mut clock = resonance_core::systems::nonlinear_clock_pendulum();
+/// clock.set_coordinate("angle", 5.0_f64.to_radians())?;
+/// clock.set_constant("coeff_of_friction", 0.1)?;
+/// let t = clock.free_response(10.0)?;
+/// // The friction torque (2 mN m) beats gravity's pull within 0.29 degrees of vertical.
+/// assert!(t.column("angle")?[1000].abs() < 0.29_f64.to_radians());
+/// # Ok::<(), resonance_core::Error>(())
+/// ```
+pub fn nonlinear_clock_pendulum() -> SingleDoFNonLinearSystem {
+    build().expect("the built-in defaults are valid")
+}
+
+fn build() -> Result<SingleDoFNonLinearSystem> {
+    let mut sys = SingleDoFNonLinearSystem::named("ClockPendulumSystem");
+    for (name, value, unit) in [
+        ("bob_mass", 0.1, "kg"),
+        ("bob_radius", 0.03, "m"),
+        ("rod_mass", 0.1, "kg"),
+        ("rod_length", 0.2799, "m"),
+        ("coeff_of_friction", 0.0, "1"),
+        ("joint_friction_radius", 0.03, "m"),
+        ("joint_clamp_force", 1.0, "N"),
+        ("acc_due_to_gravity", 9.81, "m/s^2"),
+    ] {
+        sys.set_constant(name, value)?;
+        sys.set_unit(name, unit)?;
+    }
+    sys.set_coordinate("angle", 0.0)?;
+    sys.set_unit("angle", "rad")?;
+    sys.set_speed("angle_vel", 0.0)?;
+    sys.set_differentiable_mass_matrix_equations(
+        [
+            "bob_mass",
+            "bob_radius",
+            "rod_mass",
+            "rod_length",
+            "acc_due_to_gravity",
+            "angle",
+        ],
+        ClockEquations,
+    )?;
+    sys.add_coulomb_friction(
+        "angle_vel",
+        [
+            "joint_friction_radius",
+            "coeff_of_friction",
+            "joint_clamp_force",
+        ],
+        |[r, mu, n]| 2.0 / 3.0 * r * mu * n,
+    )?;
+    sys.add_measurement("bob_height", ["rod_length", "angle"], |[l, a]| -l * a.cos())?;
+    sys.add_measurement("bob_sway", ["rod_length", "angle"], |[l, a]| l * a.sin())?;
+    sys.add_measurement(
+        "kinetic_energy",
+        [
+            "bob_mass",
+            "bob_radius",
+            "rod_mass",
+            "rod_length",
+            "angle_vel",
+        ],
+        |[mb, r, mr, l, w]| {
+            mr * (l * w / 2.0).powi(2) / 2.0
+                + (mr * l * l / 12.0) * w * w / 2.0
+                + mb * (l * w).powi(2) / 2.0
+                + (mb * r * r / 2.0) * w * w / 2.0
+        },
+    )?;
+    sys.add_measurement(
+        "potential_energy",
+        [
+            "bob_mass",
+            "rod_mass",
+            "rod_length",
+            "acc_due_to_gravity",
+            "angle",
+        ],
+        |[mb, mr, l, g, a]| mb * g * (l - l * a.cos()) + mr * g * (l / 2.0 - l / 2.0 * a.cos()),
+    )?;
+    sys.add_measurement(
+        "total_energy",
+        ["kinetic_energy", "potential_energy"],
+        |[k, p]| k + p,
+    )?;
+    for (name, unit) in [
+        ("bob_height", "m"),
+        ("bob_sway", "m"),
+        ("kinetic_energy", "J"),
+        ("potential_energy", "J"),
+        ("total_energy", "J"),
+    ] {
+        sys.set_unit(name, unit)?;
+    }
+    Ok(sys)
+}
