@@ -256,9 +256,9 @@ pub enum Error {
     /// Events came without end (impacts accumulating in finite time, say).
     #[error("the run had {count} events by t = {time} s and was stopped: events that come ever faster (a ball bouncing with restitution below 1 makes infinitely many impacts in a finite time) never let it finish; end the run earlier, or add an event with EventAction::stop()")]
     TooManyEvents {
-        /// The limit.
+        /// How many events there were.
         count: usize,
-        /// When it was reached.
+        /// When the run was stopped.
         time: f64,
     },
 

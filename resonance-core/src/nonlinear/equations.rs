@@ -27,7 +27,7 @@ pub(crate) type MassFn<T> = Arc<dyn Fn(&[T], &mut [T], &mut [T]) + Send + Sync>;
 ///
 /// ```
 /// use resonance_core::nonlinear::Equations;
-/// use num_dual::DualNum;
+/// use resonance_core::nonlinear::DualNum;
 ///
 /// struct Pendulum;
 /// impl Equations<4, 2> for Pendulum {

@@ -148,6 +148,9 @@ pub(crate) enum ResolvedAction {
     },
 }
 
+/// Interior points per step at which the switching functions are checked.
+const SUBDIVISIONS: usize = 8;
+
 /// The most events one run may have before it is taken for an endless cascade.
 pub const MAX_EVENTS: usize = 100_000;
 
@@ -161,10 +164,12 @@ pub(crate) struct Driver<'m, 'a> {
     pub rates: Vec<Vec<f64>>,
     pub log: Vec<EventRecord>,
     pub friction_names: Vec<String>,
-    pub too_many: Option<f64>,
+    pub too_many: Option<(f64, usize)>,
     /// Event function values at the start of the current step.
     before: Vec<f64>,
     dy: Vec<f64>,
+    /// When each switching function last triggered.
+    last: std::collections::HashMap<usize, f64>,
 }
 
 /// Which function crossed: a user event or a friction element.
@@ -194,6 +199,7 @@ impl<'m, 'a> Driver<'m, 'a> {
             too_many: None,
             before: Vec::new(),
             dy: vec![0.0; dim],
+            last: std::collections::HashMap::new(),
         }
     }
 
@@ -350,18 +356,39 @@ impl StepObserver for Driver<'_, '_> {
             return Control::Stop;
         }
         let after = self.values(t, y);
+        // The switching functions are checked at interior points too, so that a function
+        // that crosses zero and back within one long step (a ball's whole flight, when
+        // the motion is a polynomial the method integrates exactly) is not missed.
+        let mut nodes = vec![(t_prev, self.before.clone())];
+        if !after.is_empty() {
+            for i in 1..SUBDIVISIONS {
+                let ti = t_prev + (t - t_prev) * i as f64 / SUBDIVISIONS as f64;
+                let yi = dense(ti);
+                nodes.push((ti, self.values(ti, &yi)));
+            }
+        }
+        nodes.push((t, after.clone()));
         // The earliest crossing in this step.
         let mut first: Option<(f64, usize)> = None;
         let mut records: Vec<(f64, usize)> = Vec::new();
         for k in 0..after.len() {
             let source = self.source(k);
-            if self.direction(source).crossed(self.before[k], after[k]) {
-                let tk = self.locate(k, (t_prev, self.before[k]), (t, after[k]), dense);
-                let passive = matches!(source, Source::User(i) if matches!(self.events[i].action, ResolvedAction::Record));
+            let direction = self.direction(source);
+            let passive = matches!(source, Source::User(i) if matches!(self.events[i].action, ResolvedAction::Record));
+            for w in 0..nodes.len() - 1 {
+                let (a, ga) = (nodes[w].0, nodes[w].1[k]);
+                let (b, gb) = (nodes[w + 1].0, nodes[w + 1].1[k]);
+                if !direction.crossed(ga, gb) {
+                    continue;
+                }
+                let tk = self.locate(k, (a, ga), (b, gb), dense);
                 if passive {
                     records.push((tk, k));
-                } else if first.is_none_or(|(tf, _)| tk < tf) {
-                    first = Some((tk, k));
+                } else {
+                    if first.is_none_or(|(tf, _)| tk < tf) {
+                        first = Some((tk, k));
+                    }
+                    break;
                 }
             }
         }
@@ -390,8 +417,13 @@ impl StepObserver for Driver<'_, '_> {
             self.before = after;
             return Control::Continue;
         };
-        if self.log.len() >= MAX_EVENTS {
-            self.too_many = Some(te);
+        // An endless cascade: too many events, or the same one again after a vanishing
+        // interval (impacts accumulating in finite time).
+        let previous = self.last.insert(k, te);
+        let vanishing =
+            previous.is_some_and(|tp| te - tp < 1e-9 * te.abs().max(1.0)) && k < self.events.len();
+        if self.log.len() >= MAX_EVENTS || vanishing {
+            self.too_many = Some((te, self.log.len()));
             return Control::Stop;
         }
         let mut ye = dense(te);
@@ -473,6 +505,18 @@ impl StepObserver for Driver<'_, '_> {
         } else {
             self.before = self.values(te, &ye);
         }
+        // The function that fired is zero here; its sign is the one it takes just after
+        // (a bounced ball is above the floor), so that a crossing early in the next
+        // step, even within its first subinterval, is seen.
+        let delta = 1e-9 * te.abs().max(1.0);
+        self.model.eval(te, &ye, &mut self.dy);
+        let ahead: Vec<f64> = ye
+            .iter()
+            .zip(&self.dy)
+            .map(|(y, d)| y + delta * d)
+            .collect();
+        let nudged = self.values(te + delta, &ahead);
+        self.before[k] = nudged[k];
         Control::Restart(te, ye)
     }
 }

@@ -143,17 +143,18 @@ impl Forces<'_> {
                 .map(|(a, b)| (a - b) / (2.0 * h))
                 .collect()
         };
-        let h = 1e-3 * x.abs().max(1.0);
-        let coarse = central(h);
-        let fine = central(h / 2.0);
+        // Three central differences, extrapolated twice (errors h^2, then h^4, then
+        // h^6); the last correction is the error estimate.
+        let h = 1e-2 * x.abs().max(1.0);
+        let d = [central(h), central(h / 2.0), central(h / 4.0)];
         let mut error = 0.0_f64;
-        let column = coarse
-            .iter()
-            .zip(&fine)
-            .map(|(c, f)| {
-                let r = (4.0 * f - c) / 3.0;
-                error = error.max((r - f).abs());
-                r
+        let column = (0..n)
+            .map(|r| {
+                let r1 = (4.0 * d[1][r] - d[0][r]) / 3.0;
+                let r2 = (4.0 * d[2][r] - d[1][r]) / 3.0;
+                let best = (16.0 * r2 - r1) / 15.0;
+                error = error.max((best - r2).abs());
+                best
             })
             .collect();
         (column, error)

@@ -27,6 +27,8 @@ pub use equations::{Equations, MassMatrixEquations};
 pub use events::{Crossing, EventAction, EventRecord, MAX_EVENTS};
 pub use linearize::Linearization;
 pub use multi::MultiDoFNonLinearSystem;
+/// The number trait generic equations are written over (from `num-dual`).
+pub use num_dual::DualNum;
 pub use ode::{integrate, Control, IntegrationStats, Method, OdeProblem, Solver, StepObserver};
 pub use single::SingleDoFNonLinearSystem;
 pub use system::{NonlinearCore, NonlinearSystem, RunStats};

@@ -276,9 +276,17 @@ pub fn integrate(
                 .atol(solver.atol)
                 .h_max(solver.max_step)
                 .max_steps(solver.max_steps);
-            segments(&mut m, solver, problem, t0, tf, y0, observer, |m, h| {
-                m.h0 = h
-            })
+            segments::<_, Vec<f64>>(
+                &mut m,
+                solver,
+                problem,
+                t0,
+                tf,
+                y0,
+                observer,
+                true,
+                |m, h| m.h0 = h,
+            )
         }
         Method::Dopri5 => {
             let mut m = ExplicitRungeKutta::dopri5()
@@ -286,28 +294,87 @@ pub fn integrate(
                 .atol(solver.atol)
                 .h_max(solver.max_step)
                 .max_steps(solver.max_steps);
-            segments(&mut m, solver, problem, t0, tf, y0, observer, |m, h| {
-                m.h0 = h
-            })
+            segments::<_, Vec<f64>>(
+                &mut m,
+                solver,
+                problem,
+                t0,
+                tf,
+                y0,
+                observer,
+                false,
+                |m, h| m.h0 = h,
+            )
         }
         Method::Radau5 => {
-            let mut m = ImplicitRungeKutta::radau5()
-                .rtol(solver.rtol)
-                .atol(solver.atol)
-                .h_max(solver.max_step)
-                .max_steps(solver.max_steps);
-            segments(&mut m, solver, problem, t0, tf, y0, observer, |m, h| {
-                m.h0 = h
-            })
+            // The crate's Radau5 sizes its work vectors from `Y::zeros()`, which is empty
+            // for `Vec`, so it runs on fixed-size arrays. Its error estimate is
+            // optimistic at tight tolerances (3e-6 instead of 1e-10 on a pendulum over
+            // 2 s), and its dense output is the order-3 collocation polynomial, so its
+            // step is capped at the sample interval, which restores the accuracy.
+            let h_max = solver.max_step.min(sample_interval);
+            macro_rules! radau {
+                ($($n:literal)*) => {
+                    match problem.dim() {
+                        $($n => {
+                            let mut m = ImplicitRungeKutta::radau5()
+                                .rtol(solver.rtol)
+                                .atol(solver.atol)
+                                .h_max(h_max)
+                                .max_steps(solver.max_steps);
+                            segments::<_, [f64; $n]>(
+                                &mut m, solver, problem, t0, tf, y0, observer, false,
+                                |m, h| m.h0 = h,
+                            )
+                        })*
+                        states => Err(Error::BadSolverSetting {
+                            what: "number of states for Radau5 (at most 12 here; use Method::Dop853)",
+                            value: states as f64,
+                        }),
+                    }
+                };
+            }
+            radau!(2 4 6 8 10 12)
         }
+    }
+}
+
+/// A state type the crate's methods can run on, seen as a slice.
+trait Buffer: differential_equations::traits::State<f64> {
+    fn from_slice(values: &[f64]) -> Self;
+    fn slice(&self) -> &[f64];
+    fn slice_mut(&mut self) -> &mut [f64];
+}
+
+impl Buffer for Vec<f64> {
+    fn from_slice(values: &[f64]) -> Self {
+        values.to_vec()
+    }
+    fn slice(&self) -> &[f64] {
+        self
+    }
+    fn slice_mut(&mut self) -> &mut [f64] {
+        self
+    }
+}
+
+impl<const N: usize> Buffer for [f64; N] {
+    fn from_slice(values: &[f64]) -> Self {
+        std::array::from_fn(|i| values[i])
+    }
+    fn slice(&self) -> &[f64] {
+        self
+    }
+    fn slice_mut(&mut self) -> &mut [f64] {
+        self
     }
 }
 
 struct Adapter<'a>(&'a dyn OdeProblem);
 
-impl ODE<f64, Vec<f64>> for Adapter<'_> {
-    fn diff(&self, t: f64, y: &Vec<f64>, dydt: &mut Vec<f64>) {
-        self.0.rhs(t, y, dydt);
+impl<Y: Buffer> ODE<f64, Y> for Adapter<'_> {
+    fn diff(&self, t: f64, y: &Y, dydt: &mut Y) {
+        self.0.rhs(t, y.slice(), dydt.slice_mut());
     }
 }
 
@@ -316,39 +383,98 @@ impl ODE<f64, Vec<f64>> for Adapter<'_> {
 /// modification keeps a stale initial step).
 struct Forward<'a> {
     observer: &'a mut dyn StepObserver,
+    problem: &'a dyn OdeProblem,
     control: Control,
-    interpolation_failed: bool,
+    /// Correct the crate's DOP853 interpolant (see [`Forward::dop853`]).
+    fix_dop853: bool,
+    /// The derivative at the start of the current step (DOP853 correction).
+    slope: Vec<f64>,
+    evaluations: usize,
 }
 
-impl Solout<f64, Vec<f64>> for Forward<'_> {
+/// `differential-equations` 0.7 evaluates the inner factor of DOP853's 7th-order
+/// interpolant with `s` and `1 - s` swapped (its dense output is then only about
+/// 4th-order accurate: 5e-7 at rtol 1e-10). With Hairer's form
+/// `P(s) = A(s) + s²(1-s)² Q(s)`, the crate gives `A(s) + s²(1-s)² Q(1-s)`, so
+/// `P(s) = crate(1-s) + A(s) - A(1-s)`, and
+/// `A(s) - A(1-s) = (2s-1) (Δy + s(1-s)(2Δy - h(f0 + f1)))`.
+fn dop853(
+    s: f64,
+    h: f64,
+    y0: &[f64],
+    y1: &[f64],
+    f0: &[f64],
+    f1: &[f64],
+    mirrored: &[f64],
+) -> Vec<f64> {
+    let s1 = 1.0 - s;
+    (0..y0.len())
+        .map(|i| {
+            let dy = y1[i] - y0[i];
+            let c3 = 2.0 * dy - h * (f0[i] + f1[i]);
+            mirrored[i] + (2.0 * s - 1.0) * (dy + s * s1 * c3)
+        })
+        .collect()
+}
+
+impl<Y: Buffer> Solout<f64, Y> for Forward<'_> {
     fn solout<I>(
         &mut self,
         t_curr: f64,
         t_prev: f64,
-        y_curr: &Vec<f64>,
-        _y_prev: &Vec<f64>,
+        y_curr: &Y,
+        y_prev: &Y,
         interpolator: &mut I,
-        _solution: &mut Solution<f64, Vec<f64>>,
-    ) -> ControlFlag<f64, Vec<f64>>
+        _solution: &mut Solution<f64, Y>,
+    ) -> ControlFlag<f64, Y>
     where
-        I: Interpolation<f64, Vec<f64>> + ?Sized,
+        I: Interpolation<f64, Y> + ?Sized,
     {
+        let n = y_curr.slice().len();
         if t_curr == t_prev {
+            if self.fix_dop853 {
+                self.slope = vec![0.0; n];
+                self.problem.rhs(t_curr, y_curr.slice(), &mut self.slope);
+                self.evaluations += 1;
+            }
             return ControlFlag::Continue; // the call at the initial point
         }
-        let mut failed = false;
+        let mut end_slope = Vec::new();
+        if self.fix_dop853 {
+            end_slope = vec![0.0; n];
+            self.problem.rhs(t_curr, y_curr.slice(), &mut end_slope);
+            self.evaluations += 1;
+        }
+        let h = t_curr - t_prev;
+        let (yc, yp) = (y_curr.slice().to_vec(), y_prev.slice().to_vec());
+        let slope = std::mem::take(&mut self.slope);
+        let fix = self.fix_dop853;
         let mut dense = |s: f64| {
             let s = s.clamp(t_prev, t_curr);
             if s == t_curr {
-                return y_curr.clone();
+                return yc.clone();
             }
-            interpolator.interpolate(s).unwrap_or_else(|_| {
-                failed = true;
-                y_curr.clone()
-            })
+            if s == t_prev {
+                return yp.clone();
+            }
+            if fix {
+                let theta = (s - t_prev) / h;
+                let mirror = t_prev + (1.0 - theta) * h;
+                let mirrored = interpolator
+                    .interpolate(mirror.clamp(t_prev, t_curr))
+                    .map(|y| y.slice().to_vec())
+                    .unwrap_or_else(|_| yc.clone());
+                return dop853(theta, h, &yp, &yc, &slope, &end_slope, &mirrored);
+            }
+            interpolator
+                .interpolate(s)
+                .map(|y| y.slice().to_vec())
+                .unwrap_or_else(|_| yc.clone())
         };
-        let control = self.observer.step(t_prev, t_curr, y_curr, &mut dense);
-        self.interpolation_failed |= failed;
+        let control = self
+            .observer
+            .step(t_prev, t_curr, y_curr.slice(), &mut dense);
+        self.slope = end_slope;
         match control {
             Control::Continue => ControlFlag::Continue,
             other => {
@@ -360,7 +486,7 @@ impl Solout<f64, Vec<f64>> for Forward<'_> {
 }
 
 #[allow(clippy::too_many_arguments)]
-fn segments<M>(
+fn segments<M, Y>(
     method: &mut M,
     solver: &Solver,
     problem: &dyn OdeProblem,
@@ -368,22 +494,28 @@ fn segments<M>(
     tf: f64,
     y0: &[f64],
     observer: &mut dyn StepObserver,
+    fix_dop853: bool,
     set_h0: impl Fn(&mut M, f64),
 ) -> Result<IntegrationStats>
 where
-    M: OrdinaryNumericalMethod<f64, Vec<f64>> + Interpolation<f64, Vec<f64>>,
+    Y: Buffer,
+    M: OrdinaryNumericalMethod<f64, Y> + Interpolation<f64, Y>,
 {
     let ode = Adapter(problem);
-    let mut y = y0.to_vec();
+    let mut y = Y::from_slice(y0);
     let mut stats = IntegrationStats::default();
     while tf - t0 > 4.0 * f64::EPSILON * tf.abs().max(1.0) {
         let mut forward = Forward {
             observer: &mut *observer,
+            problem,
             control: Control::Continue,
-            interpolation_failed: false,
+            fix_dop853,
+            slope: Vec::new(),
+            evaluations: 0,
         };
         let solution = solve_ode(method, &ode, t0, tf, &y, &mut forward);
         let control = std::mem::replace(&mut forward.control, Control::Continue);
+        stats.evaluations += forward.evaluations;
         match solution {
             Ok(s) => {
                 stats.evaluations += s.evals.function;
@@ -400,7 +532,7 @@ where
                     set_h0(method, h);
                 }
                 t0 = t;
-                y = state;
+                y = Y::from_slice(&state);
             }
             Control::Stop | Control::Continue => break,
         }
@@ -408,30 +540,30 @@ where
     Ok(stats)
 }
 
-fn crate_error(solver: &Solver, e: DeError<f64, Vec<f64>>) -> Error {
+fn crate_error<Y: Buffer>(solver: &Solver, e: DeError<f64, Y>) -> Error {
     let method = solver.method.name();
     let (time, state, reason, hint) = match e {
         DeError::MaxSteps { t, y } => (
             t,
-            y,
+            y.slice().to_vec(),
             format!("it took more than {} steps", solver.max_steps),
             "the equations may be stiff (try Method::Radau5) or the time span very long; raise Solver::max_steps if the steps are needed",
         ),
         DeError::StepSize { t, y } => (
             t,
-            y,
+            y.slice().to_vec(),
             "its step size fell below what it can resolve, so it cannot meet the tolerance".to_string(),
             "the equations may jump there (declare friction with add_coulomb_friction and impacts with add_event instead of sign() or if/else), be stiff (try Method::Radau5), or the tolerance may be too tight (keep rtol above about 1e-14)",
         ),
         DeError::Stiffness { t, y } => (
             t,
-            y,
+            y.slice().to_vec(),
             "the problem is stiff there".to_string(),
             "use Method::Radau5",
         ),
         DeError::LinearAlgebra { t, y, msg } => (
             t,
-            y,
+            y.slice().to_vec(),
             format!("a linear solve failed ({msg})"),
             "the equations may be singular there; check them, or try Method::Dop853",
         ),

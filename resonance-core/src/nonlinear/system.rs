@@ -336,11 +336,8 @@ impl NonlinearCore {
         if let Some(fatal) = model.fatal.borrow().clone() {
             return Err(self.fatal_error(fatal));
         }
-        if let Some(time) = driver.too_many {
-            return Err(Error::TooManyEvents {
-                count: MAX_EVENTS,
-                time,
-            });
+        if let Some((time, count)) = driver.too_many {
+            return Err(Error::TooManyEvents { count, time });
         }
         let kept = driver.next;
         let mut states = std::mem::take(&mut driver.states);
