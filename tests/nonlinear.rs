@@ -125,14 +125,17 @@ fn coulomb_oscillator_matches_its_piecewise_solution() -> R {
     // Ten half cycles: 0.5 -> -0.449 -> ... -> -0.0066, within F/k = 0.0253.
     let (rest, stop) = coulomb_exact(100.0, 0.5, k, 1.0);
     assert!((stop - 5.0).abs() < 1e-12 && (rest + 0.006_605_8).abs() < 1e-6);
-    let sticks = sys
-        .events()
-        .iter()
-        .filter(|e| e.name == "v sticks")
-        .collect::<Vec<_>>();
-    let last = sticks.last().expect("it comes to rest");
+    let names: Vec<&str> = sys.events().iter().map(|e| e.name.as_str()).collect();
+    assert_eq!(names[..9], ["v reverses"; 9]);
+    assert_eq!(names[9..], ["v sticks"]);
+    for (n, event) in sys.events().iter().enumerate() {
+        assert!(
+            (event.time - 0.5 * (n + 1) as f64).abs() < 1e-6,
+            "{event:?}"
+        );
+    }
+    let last = &sys.events()[9];
     assert!((last.time - stop).abs() < 1e-6, "stop at {}", last.time);
-    assert_eq!(sticks.len(), 10);
     assert!((x[1000] - rest).abs() < 1e-6);
     assert_eq!(t.column("v")?[900], 0.0); // exactly at rest, no chatter
     assert_eq!(t.column("x_acc")?[900], 0.0);

@@ -154,6 +154,9 @@ impl Form {
     }
 }
 
+/// Friction levels `(kinetic, static)` from resolved arguments.
+pub(crate) type LevelsFn = Arc<dyn Fn(&[f64]) -> (f64, f64) + Send + Sync>;
+
 /// Whether a Coulomb friction element slips (with the sign of its speed) or sticks.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) enum Mode {
@@ -166,7 +169,7 @@ pub(crate) enum Mode {
 pub(crate) struct FrictionRun {
     pub speed: usize,
     pub slots: Vec<Slot>,
-    pub levels: Arc<dyn Fn(&[f64]) -> (f64, f64) + Send + Sync>,
+    pub levels: LevelsFn,
 }
 
 /// Why an evaluation could not give finite derivatives.
@@ -271,7 +274,7 @@ impl<'a> Model<'a> {
         let modes = self.modes.borrow();
         let mut holding = self.holding.borrow_mut();
         // Friction levels (kinetic) of the slipping elements.
-        let mut kinetic = [0.0; 0].to_vec();
+        let mut kinetic = Vec::with_capacity(self.frictions.len());
         for (j, fr) in self.frictions.iter().enumerate() {
             let level = match modes[j] {
                 Mode::Slip(sign) => {
@@ -323,7 +326,7 @@ impl<'a> Model<'a> {
                 dy[..n].copy_from_slice(u);
                 s.lu.clone_from(&s.mass);
                 let ratio = lu_factor(&mut s.lu, &mut s.piv, n);
-                if !(ratio >= 1e-12) {
+                if ratio.is_nan() || ratio < 1e-12 {
                     self.record(Fatal::Singular {
                         time: t,
                         state: y.to_vec(),
@@ -363,8 +366,8 @@ impl<'a> Model<'a> {
                         lu_solve(&w, &piv, k, &mut rhs);
                         for (c, &j) in stuck.iter().enumerate() {
                             holding[j] = rhs[c];
-                            for i in 0..n {
-                                acc[i] += rhs[c] * s.columns[c * n + i];
+                            for (a, m) in acc.iter_mut().zip(&s.columns[c * n..(c + 1) * n]) {
+                                *a += rhs[c] * m;
                             }
                         }
                     }

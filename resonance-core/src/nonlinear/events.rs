@@ -32,6 +32,9 @@ impl Crossing {
     }
 }
 
+/// An event function of resolved arguments.
+pub(crate) type EventFn = Arc<dyn Fn(&[f64]) -> f64 + Send + Sync>;
+
 type JumpFn = Arc<dyn Fn(&[f64], &mut [f64]) + Send + Sync>;
 
 #[derive(Clone)]
@@ -111,7 +114,8 @@ impl EventAction {
 /// One logged event.
 #[derive(Clone, Debug, PartialEq)]
 pub struct EventRecord {
-    /// The event's name (for friction: `"<speed> sticks"` or `"<speed> slips"`).
+    /// The event's name; for friction `"<speed> sticks"` (comes to rest and holds),
+    /// `"<speed> reverses"` (comes to rest and slips back) or `"<speed> slips"` (breaks away).
     pub name: String,
     /// When it occurred, in seconds.
     pub time: f64,
@@ -124,7 +128,7 @@ pub struct EventRecord {
 pub(crate) struct EventRun {
     pub name: String,
     pub slots: Vec<Slot>,
-    pub g: Arc<dyn Fn(&[f64]) -> f64 + Send + Sync>,
+    pub g: EventFn,
     pub direction: Crossing,
     pub action: ResolvedAction,
 }
@@ -421,39 +425,40 @@ impl StepObserver for Driver<'_, '_> {
         // interval (impacts accumulating in finite time).
         let previous = self.last.insert(k, te);
         let vanishing =
-            previous.is_some_and(|tp| te - tp < 1e-9 * te.abs().max(1.0)) && k < self.events.len();
+            previous.is_some_and(|tp| te - tp < 1e-8 * te.abs().max(1.0)) && k < self.events.len();
         if self.log.len() >= MAX_EVENTS || vanishing {
             self.too_many = Some((te, self.log.len()));
             return Control::Stop;
         }
         let mut ye = dense(te);
         let n = self.model.n;
-        let name = match self.source(k) {
-            Source::User(i) => self.events[i].name.clone(),
-            Source::Friction(j) => {
-                let what = match self.model.modes.borrow()[j] {
-                    Mode::Slip(_) => "sticks",
-                    Mode::Stick => "slips",
-                };
-                format!("{} {what}", self.friction_names[j])
-            }
-        };
+        let index = self.log.len();
         self.log.push(EventRecord {
-            name,
+            name: match self.source(k) {
+                Source::User(i) => self.events[i].name.clone(),
+                Source::Friction(j) => self.friction_names[j].clone(),
+            },
             time: te,
             state: ye.clone(),
         });
         match self.source(k) {
             Source::Friction(j) => {
                 let stuck = self.model.modes.borrow()[j] == Mode::Stick;
-                if stuck {
+                let what = if stuck {
                     // Break away in the direction the other forces push.
                     self.model.eval(te, &ye, &mut self.dy);
                     let hold = self.model.holding.borrow()[j];
                     self.model.modes.borrow_mut()[j] = Mode::Slip(-hold.signum());
+                    "slips"
                 } else {
                     self.settle(j, te, &mut ye);
-                }
+                    if self.model.modes.borrow()[j] == Mode::Stick {
+                        "sticks"
+                    } else {
+                        "reverses"
+                    }
+                };
+                self.log[index].name = format!("{} {what}", self.friction_names[j]);
             }
             Source::User(i) => match self.events[i].action.clone() {
                 ResolvedAction::Record => {}

@@ -181,7 +181,7 @@ impl Solver {
                 value: self.atol,
             });
         }
-        if !(self.max_step > 0.0) {
+        if self.max_step.is_nan() || self.max_step <= 0.0 {
             return Err(Error::BadSolverSetting {
                 what: "maximum step",
                 value: self.max_step,

@@ -63,7 +63,7 @@ pub(crate) fn integrate(
     let mut y_new = vec![0.0; n];
     let mut f_new = vec![0.0; n];
     let span = tf - t0;
-    if !(h > 0.0) || span <= 0.0 {
+    if h.is_nan() || h <= 0.0 || span <= 0.0 {
         return Ok(stats);
     }
     // Index of the grid point the current step ends on.

@@ -5,10 +5,10 @@ use std::sync::Arc;
 
 use super::equations::{
     explicit_from_fn, explicit_generic, mass_from_fn, mass_generic, Equations, Fatal, Form,
-    FrictionRun, MassMatrixEquations, Model, EQUATIONS,
+    FrictionRun, LevelsFn, MassMatrixEquations, Model, EQUATIONS,
 };
 use super::events::{
-    ActionKind, Crossing, Driver, EventAction, EventRecord, EventRun, ResolvedAction, MAX_EVENTS,
+    ActionKind, Crossing, Driver, EventAction, EventFn, EventRecord, EventRun, ResolvedAction,
 };
 use super::linearize::{self, Linearization};
 use super::ode::{integrate, OdeProblem, Solver};
@@ -18,8 +18,6 @@ use crate::response::{assemble, column_count, StateHistory};
 use crate::sampling::Sampling;
 use crate::system::System;
 use crate::trajectory::Trajectory;
-
-type LevelsFn = Arc<dyn Fn(&[f64]) -> (f64, f64) + Send + Sync>;
 
 #[derive(Clone)]
 struct FrictionDef {
@@ -32,7 +30,7 @@ struct FrictionDef {
 struct EventDef {
     name: String,
     label: String,
-    g: Arc<dyn Fn(&[f64]) -> f64 + Send + Sync>,
+    g: EventFn,
     direction: Crossing,
     action: ActionKind,
 }
@@ -129,8 +127,7 @@ impl NonlinearCore {
                     got: *dof,
                     expected: expected / 2,
                     coordinates: resonance_sym::names::list(
-                        &self
-                            .parameters
+                        self.parameters
                             .names(Group::Coordinate)
                             .map(str::to_string)
                             .collect::<Vec<_>>(),
@@ -666,12 +663,10 @@ pub trait NonlinearSystem: System {
             .parameters
             .resolve(&format!("the {label}"), &arguments)?;
         match &action.0 {
-            ActionKind::Reflect { restitution, .. } => {
-                if !(0.0..=1.0).contains(restitution) {
-                    return Err(Error::BadRestitution {
-                        value: *restitution,
-                    });
-                }
+            ActionKind::Reflect { restitution, .. } if !(0.0..=1.0).contains(restitution) => {
+                return Err(Error::BadRestitution {
+                    value: *restitution,
+                });
             }
             ActionKind::Switch { constant, value } => {
                 finite(
