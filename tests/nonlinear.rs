@@ -564,3 +564,124 @@ fn zeno_bouncing_is_refused_rather_than_looping() -> R {
     assert!(e.ends_with(" s and was stopped: events that come ever faster (a ball bouncing with restitution below 1 makes infinitely many impacts in a finite time) never let it finish; end the run earlier, or add an event with EventAction::stop()"), "{e}");
     Ok(())
 }
+
+#[test]
+fn samples_between_steps_are_as_accurate_as_the_steps() -> R {
+    // x'' = -x: DOP853 steps of about 0.3 s at rtol 1e-10, so nearly every 100 Hz sample
+    // comes from the dense output (the crate's own DOP853 interpolant is off by 5e-7).
+    for (method, tolerance) in [(Method::Dop853, 2e-10), (Method::Dopri5, 1e-8)] {
+        let mut sys = SingleDoFNonLinearSystem::new();
+        sys.set_coordinate("x", 1.0)?;
+        sys.set_speed("v", 0.0)?;
+        sys.set_equations(["x", "v"], |[x, v]| [v, -x])?;
+        sys.set_solver(Solver::new(method))?;
+        let t = sys.free_response(10.0)?;
+        let stats = sys.run_stats().expect("it ran");
+        let worst = t
+            .time()
+            .iter()
+            .zip(t.column("x")?)
+            .map(|(t, x)| (x - t.cos()).abs())
+            .fold(0.0, f64::max);
+        assert!(worst < tolerance, "{method}: {worst:e} with {stats:?}");
+        if method == Method::Dop853 {
+            assert!(stats.accepted_steps < 100, "{stats:?}");
+        }
+    }
+    Ok(())
+}
+
+#[test]
+fn friction_with_a_coupled_mass_matrix_equals_the_diagonal_form() -> R {
+    // Two masses on springs, the first rubbing on the ground (Coulomb level F): once in
+    // absolute coordinates (diagonal M), once in (x1, r = x2 - x1), where M is full and
+    // the stuck phase needs the constraint force through the coupling.
+    let constants = [
+        ("m1", 1.0),
+        ("m2", 0.5),
+        ("k1", 40.0),
+        ("k2", 15.0),
+        ("F", 2.0),
+    ];
+    let mut absolute = MultiDoFNonLinearSystem::new();
+    let mut relative = MultiDoFNonLinearSystem::new();
+    for sys in [&mut absolute, &mut relative] {
+        for (name, value) in constants {
+            sys.set_constant(name, value)?;
+        }
+    }
+    absolute.set_coordinate("x1", 0.2)?;
+    absolute.set_coordinate("x2", -0.1)?;
+    absolute.set_speed("v1", 0.0)?;
+    absolute.set_speed("v2", 0.0)?;
+    absolute.set_mass_matrix_equations(
+        ["m1", "m2", "k1", "k2", "x1", "x2"],
+        |[m1, m2, k1, k2, x1, x2]| {
+            (
+                [[m1, 0.0], [0.0, m2]],
+                [-k1 * x1 + k2 * (x2 - x1), -k2 * (x2 - x1)],
+            )
+        },
+    )?;
+    absolute.add_coulomb_friction("v1", ["F"], |[f]| f)?;
+    relative.set_coordinate("x1", 0.2)?;
+    relative.set_coordinate("r", -0.3)?;
+    relative.set_speed("v1", 0.0)?;
+    relative.set_speed("vr", 0.0)?;
+    relative.set_mass_matrix_equations(
+        ["m1", "m2", "k1", "k2", "x1", "r"],
+        |[m1, m2, k1, k2, x1, r]| ([[m1 + m2, m2], [m2, m2]], [-k1 * x1, -k2 * r]),
+    )?;
+    relative.add_coulomb_friction("v1", ["F"], |[f]| f)?;
+    let a = absolute.free_response(5.0)?;
+    let b = relative.free_response(5.0)?;
+    let (x1a, x2a) = (a.column("x1")?, a.column("x2")?);
+    let (x1b, rb) = (b.column("x1")?, b.column("r")?);
+    let mut worst = 0.0_f64;
+    for i in 0..a.len() {
+        worst = worst
+            .max((x1a[i] - x1b[i]).abs())
+            .max((x2a[i] - (x1b[i] + rb[i])).abs());
+    }
+    assert!(worst < 1e-8, "{worst:e}");
+    let sticks = absolute
+        .events()
+        .iter()
+        .filter(|e| e.name == "v1 sticks")
+        .count();
+    assert!(sticks >= 1, "{:?}", absolute.events());
+    assert_eq!(
+        sticks,
+        relative
+            .events()
+            .iter()
+            .filter(|e| e.name == "v1 sticks")
+            .count()
+    );
+    Ok(())
+}
+
+#[test]
+fn equations_may_read_measurements() -> R {
+    // The original's test_measurements_in_diff_eq_func: the same motion either way.
+    let direct = pendulum(0.5)?.free_response(3.0)?;
+    let mut via = pendulum(0.5)?;
+    via.add_measurement("pull", ["g", "l", "theta"], |[g, l, theta]| {
+        -g / l * theta.sin()
+    })?;
+    via.set_equations(["omega", "pull"], |[omega, pull]| [omega, pull])?;
+    let through = via.free_response(3.0)?;
+    assert_eq!(
+        through.column_names(),
+        ["theta", "theta_acc", "omega", "pull"]
+    );
+    let gap = direct
+        .column("theta")?
+        .iter()
+        .zip(through.column("theta")?)
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
+    assert!(gap < 1e-14, "{gap:e}");
+    assert_eq!(through.column("pull")?, through.column("theta_acc")?);
+    Ok(())
+}

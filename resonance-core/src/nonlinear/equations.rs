@@ -205,6 +205,8 @@ struct Scratch {
     piv: Vec<usize>,
     unit: Vec<f64>,
     columns: Vec<f64>,
+    kinetic: Vec<f64>,
+    stuck: Vec<usize>,
 }
 
 /// The equations bound to one run's parameters, evaluated in the current friction modes.
@@ -274,7 +276,8 @@ impl<'a> Model<'a> {
         let modes = self.modes.borrow();
         let mut holding = self.holding.borrow_mut();
         // Friction levels (kinetic) of the slipping elements.
-        let mut kinetic = Vec::with_capacity(self.frictions.len());
+        let mut kinetic = std::mem::take(&mut s.kinetic);
+        kinetic.clear();
         for (j, fr) in self.frictions.iter().enumerate() {
             let level = match modes[j] {
                 Mode::Slip(sign) => {
@@ -296,9 +299,9 @@ impl<'a> Model<'a> {
             };
             kinetic.push(level);
         }
-        let stuck: Vec<usize> = (0..modes.len())
-            .filter(|&j| modes[j] == Mode::Stick)
-            .collect();
+        let mut stuck = std::mem::take(&mut s.stuck);
+        stuck.clear();
+        stuck.extend((0..modes.len()).filter(|&j| modes[j] == Mode::Stick));
         match self.form {
             Form::Explicit { f, .. } => {
                 f(&s.args, dy);
@@ -324,6 +327,38 @@ impl<'a> Model<'a> {
                     s.forces[fr.speed] -= kinetic[j];
                 }
                 dy[..n].copy_from_slice(u);
+                if n == 1 && stuck.is_empty() {
+                    // One coordinate: a division, no factorization.
+                    let m = s.mass[0];
+                    if m == 0.0 || !m.is_finite() {
+                        self.record(Fatal::Singular {
+                            time: t,
+                            state: y.to_vec(),
+                            ratio: 0.0,
+                        });
+                        dy.fill(0.0);
+                        s.kinetic = kinetic;
+                        s.stuck = stuck;
+                        return false;
+                    }
+                    dy[1] = s.forces[0] / m;
+                    holding.iter_mut().for_each(|h| *h = 0.0);
+                    if !dy[1].is_finite() {
+                        self.record(Fatal::NonFinite {
+                            time: t,
+                            state: y.to_vec(),
+                            index: 1,
+                            value: dy[1],
+                        });
+                        dy.fill(0.0);
+                        s.kinetic = kinetic;
+                        s.stuck = stuck;
+                        return false;
+                    }
+                    s.kinetic = kinetic;
+                    s.stuck = stuck;
+                    return true;
+                }
                 s.lu.clone_from(&s.mass);
                 let ratio = lu_factor(&mut s.lu, &mut s.piv, n);
                 if ratio.is_nan() || ratio < 1e-12 {
@@ -380,6 +415,8 @@ impl<'a> Model<'a> {
         for &j in &stuck {
             dy[self.frictions[j].speed] = 0.0;
         }
+        s.kinetic = kinetic;
+        s.stuck = stuck;
         if let Some(i) = dy.iter().position(|v| !v.is_finite()) {
             self.record(Fatal::NonFinite {
                 time: t,

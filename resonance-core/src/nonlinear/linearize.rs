@@ -216,14 +216,9 @@ pub(crate) fn equilibrium(core: &NonlinearCore) -> Result<Vec<f64>> {
     let n = f.n;
     let (mut q, _) = core.parameters.state_values();
     let zero = vec![0.0; n];
-    let scale = {
-        let (_, k_error) = f.jacobian(&q, &zero, false);
-        let _ = k_error;
-        1.0
-    };
     let mut residual = f.eval(&q, &zero).1;
     for _ in 0..100 {
-        if max_abs(&residual) <= 1e-12 * scale {
+        if max_abs(&residual) <= 1e-12 {
             return Ok(q);
         }
         let (jac, _) = f.jacobian(&q, &zero, false);

@@ -271,22 +271,36 @@ pub fn integrate(
             observer,
         ),
         Method::Dop853 => {
-            let mut m = ExplicitRungeKutta::dop853()
-                .rtol(solver.rtol)
-                .atol(solver.atol)
-                .h_max(solver.max_step)
-                .max_steps(solver.max_steps);
-            segments::<_, Vec<f64>>(
-                &mut m,
-                solver,
-                problem,
-                t0,
-                tf,
-                y0,
-                observer,
-                true,
-                |m, h| m.h0 = h,
-            )
+            // Small systems run on arrays: no allocation inside the crate's steps.
+            macro_rules! dop853 {
+                ($($n:literal)*) => {
+                    match problem.dim() {
+                        $($n => {
+                            let mut m = ExplicitRungeKutta::dop853()
+                                .rtol(solver.rtol)
+                                .atol(solver.atol)
+                                .h_max(solver.max_step)
+                                .max_steps(solver.max_steps);
+                            segments::<_, [f64; $n]>(
+                                &mut m, solver, problem, t0, tf, y0, observer, true,
+                                |m, h| m.h0 = h,
+                            )
+                        })*
+                        _ => {
+                            let mut m = ExplicitRungeKutta::dop853()
+                                .rtol(solver.rtol)
+                                .atol(solver.atol)
+                                .h_max(solver.max_step)
+                                .max_steps(solver.max_steps);
+                            segments::<_, Vec<f64>>(
+                                &mut m, solver, problem, t0, tf, y0, observer, true,
+                                |m, h| m.h0 = h,
+                            )
+                        }
+                    }
+                };
+            }
+            dop853!(2 4 6 8)
         }
         Method::Dopri5 => {
             let mut m = ExplicitRungeKutta::dopri5()

@@ -275,8 +275,28 @@ impl NonlinearCore {
         self.solver.check()?;
         sampling.check_size(column_count(p))?;
         let times = sampling.times()?;
-        let frictions = self
-            .frictions
+        // An element whose levels are constant zeros (a frictionless clock) is left out,
+        // so that its speed's zero crossings do not restart the integration.
+        let zero_levels = |f: &FrictionDef| {
+            let slots = p.binding(&f.label).unwrap_or_default();
+            if slots.iter().any(|&s| p.varies(s)) {
+                return false;
+            }
+            let (q, u) = p.state_values();
+            let m = p.values(Group::Measurement);
+            let frame = crate::parameters::Frame {
+                time: 0.0,
+                coordinates: &q,
+                speeds: &u,
+                measurements: &m,
+            };
+            let mut args = Vec::new();
+            p.gather(slots, &frame, &mut args);
+            let (fk, fs) = (f.levels)(&args);
+            fk == 0.0 && (fs == 0.0 || fs.is_nan())
+        };
+        let kept: Vec<&FrictionDef> = self.frictions.iter().filter(|f| !zero_levels(f)).collect();
+        let frictions = kept
             .iter()
             .map(|f| {
                 Ok(FrictionRun {
@@ -305,7 +325,7 @@ impl NonlinearCore {
                 })
             })
             .collect::<Result<Vec<_>>>()?;
-        let friction_names = self.frictions.iter().map(|f| f.speed.clone()).collect();
+        let friction_names = kept.iter().map(|f| f.speed.clone()).collect();
         let model = Model::new(p.clone(), &form, self.slots(), frictions);
         let mut driver = Driver::new(&model, events, &times, friction_names);
         let (q0, u0) = p.state_values();
