@@ -327,7 +327,7 @@ impl<'a> Model<'a> {
                     s.forces[fr.speed] -= kinetic[j];
                 }
                 dy[..n].copy_from_slice(u);
-                if n == 1 && stuck.is_empty() {
+                if n == 1 {
                     // One coordinate: a division, no factorization.
                     let m = s.mass[0];
                     if m == 0.0 || !m.is_finite() {
@@ -343,6 +343,12 @@ impl<'a> Model<'a> {
                     }
                     dy[1] = s.forces[0] / m;
                     holding.iter_mut().for_each(|h| *h = 0.0);
+                    if let Some(&j) = stuck.first() {
+                        // Held at rest: the joint carries the whole force.
+                        holding[j] = -s.forces[0];
+                        dy[0] = 0.0;
+                        dy[1] = 0.0;
+                    }
                     if !dy[1].is_finite() {
                         self.record(Fatal::NonFinite {
                             time: t,
@@ -440,20 +446,21 @@ impl<'a> Model<'a> {
     /// The (kinetic, static) levels of friction element `j` at a state.
     pub(crate) fn levels(&self, j: usize, t: f64, y: &[f64]) -> (f64, f64) {
         let params = self.params.borrow();
+        let mut s = self.scratch.borrow_mut();
+        let s = &mut *s;
         let (q, u) = y.split_at(self.n);
-        let mut measurements = vec![0.0; params.count(Group::Measurement)];
+        s.measurements.resize(params.count(Group::Measurement), 0.0);
         if self.reads_measurements {
-            params.measure(t, q, u, &mut measurements, &mut Vec::new());
+            params.measure(t, q, u, &mut s.measurements, &mut s.tmp);
         }
         let frame = Frame {
             time: t,
             coordinates: q,
             speeds: u,
-            measurements: &measurements,
+            measurements: &s.measurements,
         };
-        let mut args = Vec::new();
-        params.gather(&self.frictions[j].slots, &frame, &mut args);
-        (self.frictions[j].levels)(&args)
+        params.gather(&self.frictions[j].slots, &frame, &mut s.args);
+        (self.frictions[j].levels)(&s.args)
     }
 }
 

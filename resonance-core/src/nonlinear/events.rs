@@ -172,8 +172,17 @@ pub(crate) struct Driver<'m, 'a> {
     /// Event function values at the start of the current step.
     before: Vec<f64>,
     dy: Vec<f64>,
+    /// A buffer for one sample.
+    sample: Vec<f64>,
     /// When each switching function last triggered.
     last: std::collections::HashMap<usize, f64>,
+}
+
+/// The dense output at `t` as a new vector.
+fn at(dense: &mut dyn FnMut(f64, &mut [f64]), t: f64, dim: usize) -> Vec<f64> {
+    let mut out = vec![0.0; dim];
+    dense(t, &mut out);
+    out
 }
 
 /// Which function crossed: a user event or a friction element.
@@ -204,6 +213,7 @@ impl<'m, 'a> Driver<'m, 'a> {
             before: Vec::new(),
             dy: vec![0.0; dim],
             last: std::collections::HashMap::new(),
+            sample: Vec::new(),
         }
     }
 
@@ -312,7 +322,7 @@ impl<'m, 'a> Driver<'m, 'a> {
         k: usize,
         (mut a, mut ga): (f64, f64),
         (mut b, mut gb): (f64, f64),
-        dense: &mut dyn FnMut(f64) -> Vec<f64>,
+        dense: &mut dyn FnMut(f64, &mut [f64]),
     ) -> f64 {
         // Illinois false position: superlinear, and it keeps the bracket.
         let mut side = 0;
@@ -324,7 +334,8 @@ impl<'m, 'a> Driver<'m, 'a> {
             if !(c > a && c < b) {
                 c = 0.5 * (a + b);
             }
-            let gc = self.values(c, &dense(c))[k];
+            let yc = at(dense, c, 2 * self.model.n);
+            let gc = self.values(c, &yc)[k];
             if gc == 0.0 {
                 return c;
             }
@@ -354,8 +365,9 @@ impl StepObserver for Driver<'_, '_> {
         t_prev: f64,
         t: f64,
         y: &[f64],
-        dense: &mut dyn FnMut(f64) -> Vec<f64>,
+        dense: &mut dyn FnMut(f64, &mut [f64]),
     ) -> Control {
+        let dim = y.len();
         if self.model.fatal.borrow().is_some() {
             return Control::Stop;
         }
@@ -367,7 +379,7 @@ impl StepObserver for Driver<'_, '_> {
         if !after.is_empty() {
             for i in 1..SUBDIVISIONS {
                 let ti = t_prev + (t - t_prev) * i as f64 / SUBDIVISIONS as f64;
-                let yi = dense(ti);
+                let yi = at(dense, ti, dim);
                 nodes.push((ti, self.values(ti, &yi)));
             }
         }
@@ -399,7 +411,7 @@ impl StepObserver for Driver<'_, '_> {
         let limit = first.map_or(t, |(te, _)| te);
         records.sort_by(|a, b| a.0.total_cmp(&b.0));
         for &(tr, k) in records.iter().filter(|r| r.0 <= limit) {
-            let state = dense(tr);
+            let state = at(dense, tr, dim);
             self.log.push(EventRecord {
                 name: self.events[k].name.clone(),
                 time: tr,
@@ -413,8 +425,15 @@ impl StepObserver for Driver<'_, '_> {
             if !inside {
                 break;
             }
-            let ys = if ts == t { y.to_vec() } else { dense(ts) };
+            let mut ys = std::mem::take(&mut self.sample);
+            ys.resize(dim, 0.0);
+            if ts == t {
+                ys.copy_from_slice(y);
+            } else {
+                dense(ts, &mut ys);
+            }
             self.output(ts, &ys);
+            self.sample = ys;
             self.next += 1;
         }
         let Some((te, k)) = first else {
@@ -430,7 +449,7 @@ impl StepObserver for Driver<'_, '_> {
             self.too_many = Some((te, self.log.len()));
             return Control::Stop;
         }
-        let mut ye = dense(te);
+        let mut ye = at(dense, te, dim);
         let n = self.model.n;
         let index = self.log.len();
         self.log.push(EventRecord {

@@ -224,14 +224,14 @@ pub enum Control {
 
 /// Receives every accepted step with a dense interpolant over it.
 pub trait StepObserver {
-    /// Called after the step from `t_prev` to `t` ended in state `y`; `dense(s)` gives the
-    /// state at any `s` in `[t_prev, t]`.
+    /// Called after the step from `t_prev` to `t` ended in state `y`; `dense(s, out)`
+    /// writes the state at any `s` in `[t_prev, t]` into `out`.
     fn step(
         &mut self,
         t_prev: f64,
         t: f64,
         y: &[f64],
-        dense: &mut dyn FnMut(f64) -> Vec<f64>,
+        dense: &mut dyn FnMut(f64, &mut [f64]),
     ) -> Control;
 }
 
@@ -403,6 +403,8 @@ struct Forward<'a> {
     fix_dop853: bool,
     /// The derivative at the start of the current step (DOP853 correction).
     slope: Vec<f64>,
+    /// A buffer for the next step's end derivative.
+    spare: Vec<f64>,
     evaluations: usize,
 }
 
@@ -412,6 +414,7 @@ struct Forward<'a> {
 /// `P(s) = A(s) + s²(1-s)² Q(s)`, the crate gives `A(s) + s²(1-s)² Q(1-s)`, so
 /// `P(s) = crate(1-s) + A(s) - A(1-s)`, and
 /// `A(s) - A(1-s) = (2s-1) (Δy + s(1-s)(2Δy - h(f0 + f1)))`.
+#[allow(clippy::too_many_arguments)]
 fn dop853(
     s: f64,
     h: f64,
@@ -420,15 +423,14 @@ fn dop853(
     f0: &[f64],
     f1: &[f64],
     mirrored: &[f64],
-) -> Vec<f64> {
+    out: &mut [f64],
+) {
     let s1 = 1.0 - s;
-    (0..y0.len())
-        .map(|i| {
-            let dy = y1[i] - y0[i];
-            let c3 = 2.0 * dy - h * (f0[i] + f1[i]);
-            mirrored[i] + (2.0 * s - 1.0) * (dy + s * s1 * c3)
-        })
-        .collect()
+    for i in 0..y0.len() {
+        let dy = y1[i] - y0[i];
+        let c3 = 2.0 * dy - h * (f0[i] + f1[i]);
+        out[i] = mirrored[i] + (2.0 * s - 1.0) * (dy + s * s1 * c3);
+    }
 }
 
 impl<Y: Buffer> Solout<f64, Y> for Forward<'_> {
@@ -453,41 +455,42 @@ impl<Y: Buffer> Solout<f64, Y> for Forward<'_> {
             }
             return ControlFlag::Continue; // the call at the initial point
         }
-        let mut end_slope = Vec::new();
+        let mut end_slope = std::mem::take(&mut self.spare);
         if self.fix_dop853 {
-            end_slope = vec![0.0; n];
+            end_slope.resize(n, 0.0);
             self.problem.rhs(t_curr, y_curr.slice(), &mut end_slope);
             self.evaluations += 1;
         }
         let h = t_curr - t_prev;
-        let (yc, yp) = (y_curr.slice().to_vec(), y_prev.slice().to_vec());
+        let (yc, yp) = (y_curr.slice(), y_prev.slice());
         let slope = std::mem::take(&mut self.slope);
         let fix = self.fix_dop853;
-        let mut dense = |s: f64| {
+        let mut dense = |s: f64, out: &mut [f64]| {
             let s = s.clamp(t_prev, t_curr);
             if s == t_curr {
-                return yc.clone();
+                out.copy_from_slice(yc);
+                return;
             }
             if s == t_prev {
-                return yp.clone();
+                out.copy_from_slice(yp);
+                return;
             }
             if fix {
                 let theta = (s - t_prev) / h;
-                let mirror = t_prev + (1.0 - theta) * h;
-                let mirrored = interpolator
-                    .interpolate(mirror.clamp(t_prev, t_curr))
-                    .map(|y| y.slice().to_vec())
-                    .unwrap_or_else(|_| yc.clone());
-                return dop853(theta, h, &yp, &yc, &slope, &end_slope, &mirrored);
+                let mirror = (t_prev + (1.0 - theta) * h).clamp(t_prev, t_curr);
+                match interpolator.interpolate(mirror) {
+                    Ok(m) => dop853(theta, h, yp, yc, &slope, &end_slope, m.slice(), out),
+                    Err(_) => out.copy_from_slice(yc),
+                }
+                return;
             }
-            interpolator
-                .interpolate(s)
-                .map(|y| y.slice().to_vec())
-                .unwrap_or_else(|_| yc.clone())
+            match interpolator.interpolate(s) {
+                Ok(y) => out.copy_from_slice(y.slice()),
+                Err(_) => out.copy_from_slice(yc),
+            }
         };
-        let control = self
-            .observer
-            .step(t_prev, t_curr, y_curr.slice(), &mut dense);
+        let control = self.observer.step(t_prev, t_curr, yc, &mut dense);
+        self.spare = slope;
         self.slope = end_slope;
         match control {
             Control::Continue => ControlFlag::Continue,
@@ -525,6 +528,7 @@ where
             control: Control::Continue,
             fix_dop853,
             slope: Vec::new(),
+            spare: Vec::new(),
             evaluations: 0,
         };
         let solution = solve_ode(method, &ode, t0, tf, &y, &mut forward);

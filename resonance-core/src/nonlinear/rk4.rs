@@ -31,7 +31,17 @@ fn step(problem: &dyn OdeProblem, t: f64, y: &[f64], k1: &[f64], h: f64, out: &m
     }
 }
 
-fn hermite(t0: f64, t1: f64, y0: &[f64], y1: &[f64], f0: &[f64], f1: &[f64], t: f64) -> Vec<f64> {
+#[allow(clippy::too_many_arguments)]
+fn hermite(
+    t0: f64,
+    t1: f64,
+    y0: &[f64],
+    y1: &[f64],
+    f0: &[f64],
+    f1: &[f64],
+    t: f64,
+    out: &mut [f64],
+) {
     let h = t1 - t0;
     let s = (t - t0) / h;
     let (s2, s3) = (s * s, s * s * s);
@@ -39,9 +49,9 @@ fn hermite(t0: f64, t1: f64, y0: &[f64], y1: &[f64], f0: &[f64], f1: &[f64], t: 
     let h10 = s3 - 2.0 * s2 + s;
     let h01 = -2.0 * s3 + 3.0 * s2;
     let h11 = s3 - s2;
-    (0..y0.len())
-        .map(|i| h00 * y0[i] + h10 * h * f0[i] + h01 * y1[i] + h11 * h * f1[i])
-        .collect()
+    for (i, o) in out.iter_mut().enumerate() {
+        *o = h00 * y0[i] + h10 * h * f0[i] + h01 * y1[i] + h11 * h * f1[i];
+    }
 }
 
 /// Integrates with steps of `h` on the grid from `t0` (the last one shortened to `tf`).
@@ -95,16 +105,16 @@ pub(crate) fn integrate(
         problem.rhs(end, &y_new, &mut f_new);
         stats.evaluations += 4;
         stats.accepted += 1;
-        let (tp, yp, fp) = (t, y.clone(), f.clone());
-        let (yn, fnew) = (y_new.clone(), f_new.clone());
-        let mut dense = |s: f64| {
+        let (tp, yp, fp, yn, fnew) = (t, &y, &f, &y_new, &f_new);
+        let mut dense = |s: f64, out: &mut [f64]| {
             if s >= end {
-                yn.clone()
+                out.copy_from_slice(yn);
             } else {
-                hermite(tp, end, &yp, &yn, &fp, &fnew, s)
+                hermite(tp, end, yp, yn, fp, fnew, s, out);
             }
         };
-        match observer.step(t, end, &y_new, &mut dense) {
+        let control = observer.step(t, end, &y_new, &mut dense);
+        match control {
             Control::Continue => {
                 t = end;
                 y.copy_from_slice(&y_new);
