@@ -685,3 +685,23 @@ fn equations_may_read_measurements() -> R {
     assert_eq!(through.column("pull")?, through.column("theta_acc")?);
     Ok(())
 }
+
+#[test]
+fn period_of_nonlinear_motion() -> R {
+    let wn = 9.81_f64.sqrt();
+    let theta0 = 170.0_f64.to_radians();
+    let exact = 4.0 * elliptic_k((theta0 / 2.0).sin()) / wn;
+    let sys = pendulum(theta0)?;
+    assert!((sys.period(20.0)? / exact - 1.0).abs() < 1e-8);
+    assert!(sys.result().is_none() && sys.events().is_empty());
+    // Coulomb friction shifts each half cycle's center but keeps its length: T = 1 s.
+    let coulomb = coulomb_oscillator()?;
+    assert!((coulomb.period(10.0)? - 1.0).abs() < 1e-9);
+    // At rest at the bottom there is nothing to time.
+    let still = pendulum(0.0)?;
+    assert_eq!(
+        still.period(5.0).unwrap_err().to_string(),
+        "the period is undefined: the speed 'omega' did not pass through zero three times within 5 s, so the motion does not oscillate there (friction may have stopped it); search longer, or check the initial state"
+    );
+    Ok(())
+}

@@ -233,6 +233,17 @@ pub enum Error {
         value: f64,
     },
 
+    /// A method that cannot handle a system this large.
+    #[error("the {method} method handles at most {limit} states here, but the system has {states}; use Method::Dop853, Method::Dopri5 or Method::Rk4, which handle any number")]
+    MethodTooSmall {
+        /// The method's name.
+        method: &'static str,
+        /// The largest number of states it handles.
+        limit: usize,
+        /// The system's number of states.
+        states: usize,
+    },
+
     /// A name of the wrong kind where a particular kind is needed.
     #[error("'{name}' is a {group}, but {context} needs a {needed}")]
     WrongGroup {

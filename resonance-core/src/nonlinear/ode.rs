@@ -341,9 +341,10 @@ pub fn integrate(
                                 |m, h| m.h0 = h,
                             )
                         })*
-                        states => Err(Error::BadSolverSetting {
-                            what: "number of states for Radau5 (at most 12 here; use Method::Dop853)",
-                            value: states as f64,
+                        states => Err(Error::MethodTooSmall {
+                            method: "radau5",
+                            limit: 12,
+                            states,
                         }),
                     }
                 };

@@ -736,6 +736,59 @@ pub trait NonlinearSystem: System {
         self.core_mut().run(sampling.into())
     }
 
+    /// The period of the free motion from the current state: the time between the first
+    /// and third zero crossings of the first speed (turning points come twice a period),
+    /// located to machine precision on the dense output. `longest` bounds the search in
+    /// seconds. The latest trajectory and events are left as they were.
+    ///
+    /// ```
+    /// use resonance_core::prelude::*;
+    /// let mut sys = SingleDoFNonLinearSystem::new();
+    /// sys.set_constant("g", 9.81)?;
+    /// sys.set_coordinate("theta", 0.01)?;
+    /// sys.set_speed("omega", 0.0)?;
+    /// sys.set_equations(["g", "theta", "omega"], |[g, theta, omega]| [omega, -g * theta.sin()])?;
+    /// // Small swings: nearly 2 pi / sqrt(g), longer by theta0^2 / 16.
+    /// let small = 2.0 * PI / 9.81_f64.sqrt() * (1.0 + 0.01_f64.powi(2) / 16.0);
+    /// assert!((sys.period(10.0)? - small).abs() < 1e-8);
+    /// # Ok::<(), resonance_core::Error>(())
+    /// ```
+    fn period(&self, longest: f64) -> Result<f64> {
+        let mut core = self.core().clone();
+        let speed = core
+            .parameters
+            .names(Group::Speed)
+            .next()
+            .map(str::to_string)
+            .ok_or(Error::NoCoordinates)?;
+        let label = "the period's speed crossing".to_string();
+        let slots = core.parameters.resolve(&label, &[speed.as_str()])?;
+        core.parameters.bind(&label, slots);
+        core.events.push(EventDef {
+            name: "turning point".to_string(),
+            label,
+            g: Arc::new(|args: &[f64]| args[0]),
+            direction: Crossing::Either,
+            action: ActionKind::Record,
+        });
+        core.run(Sampling::until(longest).at_rate(1.0 / longest.abs().max(1e-300)))?;
+        let turns: Vec<f64> = core
+            .log
+            .iter()
+            .filter(|e| e.name == "turning point")
+            .map(|e| e.time)
+            .collect();
+        match turns.as_slice() {
+            [first, _, third, ..] => Ok(third - first),
+            _ => Err(Error::Undefined {
+                what: "the period",
+                why: format!(
+                    "the speed '{speed}' did not pass through zero three times within {longest} s, so the motion does not oscillate there (friction may have stopped it); search longer, or check the initial state"
+                ),
+            }),
+        }
+    }
+
     /// The events and friction switches of the latest run, in time order.
     fn events(&self) -> &[EventRecord] {
         &self.core().log
