@@ -130,7 +130,7 @@ fn coulomb_oscillator_matches_its_piecewise_solution() -> R {
     assert_eq!(names[9..], ["v sticks"]);
     for (n, event) in sys.events().iter().enumerate() {
         assert!(
-            (event.time - 0.5 * (n + 1) as f64).abs() < 1e-6,
+            (event.time - 0.5 * (n + 1) as f64).abs() < 1e-9,
             "{event:?}"
         );
     }
