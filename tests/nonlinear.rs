@@ -705,3 +705,46 @@ fn period_of_nonlinear_motion() -> R {
     );
     Ok(())
 }
+
+#[test]
+fn stiff_problems_need_radau5() -> R {
+    // A heavily overdamped oscillator (rates 1e-4 and 1e4 per second): Radau5 against
+    // the exact linear free response, and against DOP853's step count.
+    let (m, c, k) = (1.0, 1e4, 1.0);
+    let mut exact = SingleDoFLinearSystem::new();
+    let mut stiff = SingleDoFNonLinearSystem::new();
+    exact.set_constant("m", m)?;
+    exact.set_constant("c", c)?;
+    exact.set_constant("k", k)?;
+    exact.set_coordinate("x", 1.0)?;
+    exact.set_speed("v", 0.0)?;
+    exact.set_canonical_coefficients(["m", "c", "k"], |[m, c, k]| (m, c, k))?;
+    let reference = exact.free_response(Sampling::until(10.0).at_rate(10.0))?;
+    for (name, value) in [("m", m), ("c", c), ("k", k)] {
+        stiff.set_constant(name, value)?;
+    }
+    stiff.set_coordinate("x", 1.0)?;
+    stiff.set_speed("v", 0.0)?;
+    stiff.set_mass_matrix_equations(["m", "c", "k", "x", "v"], |[m, c, k, x, v]| {
+        ([[m]], [-c * v - k * x])
+    })?;
+    stiff.set_solver(Solver::new(Method::Radau5))?;
+    let t = stiff.free_response(Sampling::until(10.0).at_rate(10.0))?;
+    let worst = t
+        .column("x")?
+        .iter()
+        .zip(reference.column("x")?)
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
+    assert!(worst < 1e-8, "{worst:e}");
+    let implicit = stiff.run_stats().expect("it ran").accepted_steps;
+    // An explicit method is held to steps of about 3.3 / 1e4 s by stability alone.
+    stiff.set_solver(Solver::default().tolerances(1e-6, 1e-8))?;
+    stiff.free_response(Sampling::until(10.0).at_rate(10.0))?;
+    let explicit = stiff.run_stats().expect("it ran").accepted_steps;
+    assert!(
+        explicit > 10_000 && implicit < 1_000,
+        "{explicit} vs {implicit}"
+    );
+    Ok(())
+}

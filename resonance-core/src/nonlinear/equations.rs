@@ -517,3 +517,24 @@ pub(crate) fn lu_solve(lu: &[f64], piv: &[usize], n: usize, b: &mut [f64]) {
         b[i] /= lu[i * n + i];
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn lu_solves_with_pivoting_and_flags_singular_matrices() {
+        // A zero leading entry needs a row swap; the solution is (1, 2, 3).
+        let a = [0.0, 2.0, 1.0, 1.0, 1.0, 1.0, 2.0, 0.0, 5.0];
+        let mut lu = a.to_vec();
+        let mut piv = Vec::new();
+        assert!(lu_factor(&mut lu, &mut piv, 3) > 0.1);
+        let mut b = [2.0 * 2.0 + 3.0, 1.0 + 2.0 + 3.0, 2.0 + 15.0];
+        lu_solve(&lu, &piv, 3, &mut b);
+        for (x, expected) in b.iter().zip([1.0, 2.0, 3.0]) {
+            assert!((x - expected).abs() < 1e-14, "{b:?}");
+        }
+        let mut singular = vec![1.0, 2.0, 2.0, 4.0];
+        assert!(lu_factor(&mut singular, &mut piv, 2) < 1e-12);
+    }
+}
