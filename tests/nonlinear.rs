@@ -536,6 +536,21 @@ fn bad_input_gives_typed_errors_with_the_full_story() -> R {
         ),
         "the coefficient of restitution is 1.5, but it must be between 0 (a dead stop) and 1 (a perfectly elastic bounce)"
     );
+    // A coordinate added after the equations: refused, not a panic.
+    assert_eq!(
+        message(pendulum(1.0)?.set_coordinate("extra", 0.0).unwrap_err()),
+        "this single degree of freedom system already has the coordinate 'theta'; it can have only one, so remove 'theta' before adding 'extra', or use a MultiDoFLinearSystem"
+    );
+    let mut multi = MultiDoFNonLinearSystem::new();
+    multi.set_coordinate("x", 1.0)?;
+    multi.set_speed("v", 0.0)?;
+    multi.set_equations(["x", "v"], |[x, v]| [v, -x])?;
+    multi.set_coordinate("y", 0.0)?;
+    multi.set_speed("w", 0.0)?;
+    let expected = "the equations return 2 values, but the system has 4 states (x, y, v, w); return one derivative per state, in state order: the derivatives of the coordinates first, then those of the speeds";
+    assert_eq!(message(multi.linearize(&[0.0, 0.0]).unwrap_err()), expected);
+    assert_eq!(message(multi.free_response(1.0).unwrap_err()), expected);
+    assert_eq!(message(multi.derivatives(0.0).unwrap_err()), expected);
     assert_eq!(
         message(pendulum(1.0)?.linearize(&[0.5]).unwrap_err()),
         format!("theta = 0.5, omega = 0 is not an equilibrium (a generalized force of {:e} remains at rest there); linearize about an equilibrium, for example the one `equilibrium()` finds", 9.81 * 0.5_f64.sin())

@@ -189,16 +189,14 @@ fn forces(core: &NonlinearCore) -> Result<Forces<'_>> {
     if n == 0 {
         return Err(Error::NoCoordinates);
     }
-    if form.outputs() != 2 * n || core.parameters.count(Group::Speed) != n {
-        // The run's checks give the precise message.
-        let speeds = core.parameters.count(Group::Speed);
-        if speeds != n {
-            return Err(Error::SpeedCountMismatch {
-                coordinates: n,
-                speeds,
-            });
-        }
+    let speeds = core.parameters.count(Group::Speed);
+    if speeds != n {
+        return Err(Error::SpeedCountMismatch {
+            coordinates: n,
+            speeds,
+        });
     }
+    core.check_count(form)?;
     Ok(Forces {
         core,
         form,

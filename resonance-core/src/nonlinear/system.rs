@@ -113,7 +113,7 @@ impl NonlinearCore {
             .join(", ")
     }
 
-    fn check_count(&self, form: &Form) -> Result<()> {
+    pub(crate) fn check_count(&self, form: &Form) -> Result<()> {
         let expected = self.states();
         if form.outputs() != expected {
             let names = self.state_names();
