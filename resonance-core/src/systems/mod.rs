@@ -8,3 +8,8 @@ pub use mass_spring_damper::mass_spring_damper;
 // issue 3: base excitation.
 mod base_excitation;
 pub use base_excitation::base_excitation;
+// issue 5: nonlinear built-in systems.
+mod ball_channel;
+mod clock_pendulum;
+pub use ball_channel::nonlinear_ball_channel_pendulum;
+pub use clock_pendulum::nonlinear_clock_pendulum;
