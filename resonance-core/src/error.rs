@@ -89,6 +89,91 @@ pub enum Error {
     MissingCoefficients,
 
     // Multi-DoF forcing, receptance and modal analysis (issue 4) add variants here.
+    /// A forced response was asked of a system with no forcing attached.
+    #[error("forced_response needs a forcing, and none is attached; attach one with add_forcing (for example `sys.add_forcing(\"x1\", Forcing::sine(1.0, 2.0))`), or call free_response for the unforced motion")]
+    NoForcing,
+
+    /// A forcing closure reads a coordinate, a speed or a measurement of them.
+    #[error("the forcing on '{coordinate}' reads the {group} '{name}', but a forcing may depend only on time, constants and measurements of time and constants; a force that depends on the motion belongs in the damping matrix C or the stiffness matrix K, or, if it is nonlinear, in a nonlinear system")]
+    ForcingReadsState {
+        /// The coordinate the forcing pushes.
+        coordinate: String,
+        /// The argument that was refused.
+        name: String,
+        /// "coordinate", "speed" or "measurement of the state".
+        group: &'static str,
+    },
+
+    /// A Fourier series forcing with cosine and sine lists of different lengths.
+    #[error("the Fourier series forcing on '{coordinate}' has {cos} cosine coefficients and {sin} sine coefficients; give the same number of each (pad the shorter list with zeros)")]
+    FourierLengths {
+        /// The coordinate the forcing pushes.
+        coordinate: String,
+        /// Number of cosine coefficients.
+        cos: usize,
+        /// Number of sine coefficients.
+        sin: usize,
+    },
+
+    /// Sampled forcing data that cannot be interpolated.
+    #[error("the sampled forcing on '{coordinate}' {why}; give at least one (time, value) pair, the same number of times and values, strictly increasing times and finite numbers")]
+    BadForcingData {
+        /// The coordinate the forcing pushes.
+        coordinate: String,
+        /// What is wrong.
+        why: String,
+    },
+
+    /// An impulse was given as a ground displacement.
+    #[error("an impulse cannot be a ground displacement (the ground would have to jump and come back in no time); give the ground motion as a step, ramp, sinusoid, Fourier series, polynomial, samples or closure, or apply an impulse force to a coordinate with add_forcing")]
+    GroundImpulse,
+
+    /// The ground influence vector has the wrong length.
+    #[error("the ground influence vector has {got} entries, but the system has {n} coordinates; give one entry per coordinate (1 for a coordinate that moves with the ground, 0 for one that does not)")]
+    InfluenceLength {
+        /// Its length.
+        got: usize,
+        /// The number of coordinates.
+        n: usize,
+    },
+
+    /// The undamped modes need symmetric M and K.
+    #[error("the {matrix} matrix is not symmetric (entry ({row}, {col}) is {value} but entry ({col}, {row}) is {mirror}), so the undamped modes of the symmetric eigenproblem K u = w^2 M u do not exist; use damped_modes(), which handles any M, C and K")]
+    NonSymmetric {
+        /// "mass" or "stiffness".
+        matrix: &'static str,
+        /// Row of the entry.
+        row: usize,
+        /// Column of the entry.
+        col: usize,
+        /// Entry (row, col).
+        value: f64,
+        /// Entry (col, row).
+        mirror: f64,
+    },
+
+    /// The mass matrix is symmetric but not positive definite.
+    #[error("the mass matrix is not positive definite (its Cholesky factorization fails), so it does not describe a kinetic energy; check its entries, or use damped_modes(), which needs only an invertible M")]
+    MassNotPositiveDefinite,
+
+    /// The dynamic stiffness matrix is singular at a frequency.
+    #[error("at w = {frequency} rad/s the dynamic stiffness K - w^2 M + i w C is singular, so the receptance is infinite there (w is an undamped natural frequency, or 0 for a system that can drift away); add damping or leave that frequency out")]
+    SingularDynamicStiffness {
+        /// The frequency in rad/s.
+        frequency: f64,
+    },
+
+    /// An eigenvalue computation did not converge.
+    #[error("the eigenvalues of the {what} did not converge; check the matrices for huge or tiny entries (rescale the units) and try again")]
+    NoConvergence {
+        /// Which matrix.
+        what: &'static str,
+    },
+
+    /// Modal superposition needs a full set of independent modes.
+    #[error("the modes do not form a basis (a repeated eigenvalue without enough independent eigenvectors, e.g. critical damping), so modal superposition cannot represent every motion; use free_response, which handles every case exactly")]
+    DefectiveModes,
+
     /// The coordinates and speeds are not paired one to one.
     #[error("there are {coordinates} coordinates and {speeds} speeds; there must be one speed for each coordinate (speed i is the time derivative of coordinate i), so add the missing ones")]
     SpeedCountMismatch {

@@ -36,6 +36,7 @@ pub mod prelude {
     // issue 3 prelude names go here.
     pub use nalgebra::{dmatrix, dvector, DMatrix, DVector};
     // issue 4 prelude names go here.
+    pub use crate::linear::{Forcing, GroundMotion, Receptance, Stability};
     pub use std::f64::consts::PI;
     // issue 5 prelude names go here.
     pub use crate::Error;

@@ -389,6 +389,20 @@ impl Parameters {
         }
     }
 
+    /// Whether a slot depends, directly or through measurements, on a coordinate or a
+    /// speed (time and constants alone do not count), as forcing functions must not.
+    pub fn reads_state(&self, slot: Slot) -> bool {
+        match slot {
+            Slot::Coordinate(_) | Slot::Speed(_) => true,
+            // Measurements read only earlier measurements, so this recursion ends.
+            Slot::Measurement(i) => self.measurements[i]
+                .slots
+                .iter()
+                .any(|&s| self.reads_state(s)),
+            Slot::Constant(_) | Slot::Time => false,
+        }
+    }
+
     /// Resolves the arguments of a function of constants only (canonical coefficients),
     /// registers them under `label` and returns the slots.
     pub fn bind_constants(&mut self, label: &str, arguments: &[&str]) -> Result<Vec<Slot>> {

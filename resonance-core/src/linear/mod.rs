@@ -4,12 +4,22 @@ pub mod exact;
 // issue 3: single-DoF forced responses, frequency response, transmissibility modules here.
 mod multi;
 // issue 4: forcing inputs, forced_response, receptance, modal analysis modules here.
+mod forced;
+mod forcing;
+mod modal;
+mod receptance;
 mod regime;
 mod single;
 
 // issue 3 re-exports here.
 pub use multi::MultiDoFLinearSystem;
 // issue 4 re-exports here.
+pub use forced::{
+    forced_response, ground_excitation_response, GroundMotion, HOLD_POINTS_PER_PERIOD,
+};
+pub use forcing::Forcing;
+pub use modal::{DampedMode, DampedModes, Stability, UndampedModes};
+pub use receptance::Receptance;
 pub use regime::{DampingRegime, CRITICAL_TOLERANCE};
 pub use single::SingleDoFLinearSystem;
 

@@ -43,7 +43,9 @@ pub struct MultiDoFLinearSystem {
     type_name: String,
     parameters: Parameters,
     matrices: Option<MatricesFn>,
-    result: Option<Arc<Trajectory>>,
+    pub(crate) result: Option<Arc<Trajectory>>,
+    /// The attached forcing (issue 4), as (coordinate, input) pairs.
+    pub(crate) forcing: Vec<(String, super::forcing::Forcing)>,
 }
 
 impl Default for MultiDoFLinearSystem {
@@ -65,6 +67,7 @@ impl MultiDoFLinearSystem {
             parameters: Parameters::new(),
             matrices: None,
             result: None,
+            forcing: Vec::new(),
         }
     }
 

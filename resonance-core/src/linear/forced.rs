@@ -1,0 +1,822 @@
+//! Forced responses of linear systems: forces on coordinates and ground motion.
+//!
+//! Each input is a small generator `z' = S z` (see [`Forcing`]); the system and all the
+//! generators form one linear autonomous system `w' = A_aug w` with
+//! `w = (x, v, z)`, so the response over a step h is exactly `e^(A_aug h) w`. Steps start
+//! at every sample time, at every step, ramp and impulse time and, for sampled data, at
+//! every data time, so the only approximation is the first-order hold of closures. One
+//! matrix exponential is computed per distinct step length, so a uniform grid costs one.
+
+use std::collections::HashMap;
+use std::sync::Arc;
+
+use nalgebra::{DMatrix, DVector};
+
+use super::forcing::{interpolate, Forcing, Kind};
+use super::{CanonicalMatrices, LinearSystem, MultiDoFLinearSystem};
+use crate::error::{Error, Result};
+use crate::parameters::{Frame, Group, Parameters, ScalarFn, Slot};
+use crate::response::{assemble, column_count, StateHistory};
+use crate::sampling::{Sampling, MAX_CELLS};
+use crate::system::System;
+use crate::trajectory::Trajectory;
+
+/// Points per shortest period on the hold grid of closure forcings.
+pub const HOLD_POINTS_PER_PERIOD: f64 = 20.0;
+
+/// Motion `y(t)` of the ground under a structure whose coordinates are absolute
+/// displacements (the building's floors, a chain of masses).
+///
+/// With influence vector r (coordinate i moves by `r_i y` when the whole structure rides
+/// rigidly on the ground; all ones by default), the springs and dampers to the ground
+/// push with `F = K r y + C r y'`, which is how the equations `M x'' + C x' + K x = F`
+/// see the ground. A step in y with dampers to the ground gives the Dirac `C r Δy δ(t)`,
+/// applied as a jump of the speeds.
+///
+/// ```
+/// use resonance_core::prelude::*;
+/// use resonance_core::linear::{Forcing, GroundMotion};
+/// let mut building = resonance_core::systems::four_story_building();
+/// for i in 1..=4 {
+///     building.set_coordinate(&format!("x{i}"), 0.0)?;
+/// }
+/// // The ground shakes 1 cm at 1.1 rad/s, the building's second natural frequency.
+/// let quake = GroundMotion::new(Forcing::sine(0.01, 1.118));
+/// let t = building.ground_excitation_response(quake, 60.0)?;
+/// assert_eq!(t.column_names()[12..], ["forcing_function_x1", "displacing_function"]);
+/// # Ok::<(), resonance_core::Error>(())
+/// ```
+#[derive(Clone, Debug)]
+pub struct GroundMotion {
+    displacement: Forcing,
+    influence: Option<Vec<f64>>,
+}
+
+impl GroundMotion {
+    /// The ground moves with `displacement` (any [`Forcing`] but an impulse), every
+    /// coordinate riding with it.
+    pub fn new(displacement: Forcing) -> Self {
+        Self {
+            displacement,
+            influence: None,
+        }
+    }
+
+    /// Sets the influence vector r: `r_i` is how far coordinate i moves per unit of
+    /// ground motion when the structure moves rigidly (0 for a rotation, say).
+    pub fn with_influence(self, influence: impl Into<Vec<f64>>) -> Self {
+        Self {
+            influence: Some(influence.into()),
+            ..self
+        }
+    }
+}
+
+/// The exact response of any linear system to forces on its coordinates, from the
+/// current coordinates and speeds at the initial time. Usable for one degree of freedom
+/// too; adds a column `forcing_function_<coordinate>` per forced coordinate.
+///
+/// ```
+/// use resonance_core::prelude::*;
+/// use resonance_core::linear::{forced_response, Forcing};
+/// let sys = resonance_core::systems::mass_spring_damper(); // m = 1, k = 100
+/// let t = forced_response(&sys, &[("position", Forcing::step(100.0, 0.0))], 0.5.into())?;
+/// // Undamped step response: x = F/k (1 - cos(wn t)), so x(pi/10) = 2 F/k.
+/// let x = t.column("position")?;
+/// assert!((x[31] - (1.0 - (10.0f64 * 0.31).cos())).abs() < 1e-12);
+/// # Ok::<(), resonance_core::Error>(())
+/// ```
+pub fn forced_response<S: LinearSystem + ?Sized>(
+    sys: &S,
+    forcing: &[(&str, Forcing)],
+    sampling: Sampling,
+) -> Result<Trajectory> {
+    if forcing.is_empty() {
+        return Err(Error::NoForcing);
+    }
+    let list: Vec<(&str, &Forcing)> = forcing.iter().map(|(c, f)| (*c, f)).collect();
+    respond(sys, &list, None, sampling)
+}
+
+/// The exact response of a linear system to ground motion (and to any `forcing` on its
+/// coordinates besides), with columns `forcing_function_<coordinate>` for the
+/// coordinates the ground pushes and `displacing_function` for y(t).
+pub fn ground_excitation_response<S: LinearSystem + ?Sized>(
+    sys: &S,
+    ground: &GroundMotion,
+    forcing: &[(&str, Forcing)],
+    sampling: Sampling,
+) -> Result<Trajectory> {
+    let list: Vec<(&str, &Forcing)> = forcing.iter().map(|(c, f)| (*c, f)).collect();
+    respond(sys, &list, Some(ground), sampling)
+}
+
+impl MultiDoFLinearSystem {
+    /// Attaches `forcing` to `coordinate` (adding to any forcing already there). The
+    /// numbers are checked and a closure's names resolved now; a closure may not read a
+    /// coordinate or a speed.
+    ///
+    /// ```
+    /// use resonance_core::prelude::*;
+    /// use resonance_core::linear::Forcing;
+    /// let mut building = resonance_core::systems::four_story_building();
+    /// building.set_constant("amplitude", 100.0)?;
+    /// building.add_forcing("x4", Forcing::function(["amplitude", "time"], |[a, t]| a * t.sin()))?;
+    /// let err = building.add_forcing("x3", Forcing::function(["x1"], |[x1]| -x1)).unwrap_err();
+    /// assert!(err.to_string().starts_with("the forcing on 'x3' reads the coordinate 'x1'"));
+    /// # Ok::<(), resonance_core::Error>(())
+    /// ```
+    pub fn add_forcing(&mut self, coordinate: &str, forcing: Forcing) -> Result<()> {
+        let p = self.parameters();
+        coordinate_index(p, coordinate, "add_forcing")?;
+        forcing.check(coordinate)?;
+        if let Kind::Function { arguments, .. } = &forcing.kind {
+            let slots = closure_slots(p, coordinate, arguments)?;
+            let label = format!(
+                "forcing function {} on '{coordinate}'",
+                self.forcing.len() + 1
+            );
+            self.parameters_mut().bind(&label, slots);
+        }
+        self.forcing.push((coordinate.to_string(), forcing));
+        Ok(())
+    }
+
+    /// The attached forcing, as (coordinate, input) pairs in the order added.
+    pub fn forcing(&self) -> &[(String, Forcing)] {
+        &self.forcing
+    }
+
+    /// Removes every attached forcing.
+    pub fn clear_forcing(&mut self) {
+        let forcing = std::mem::take(&mut self.forcing);
+        for (k, (coordinate, f)) in forcing.iter().enumerate() {
+            if matches!(f.kind, Kind::Function { .. }) {
+                let label = format!("forcing function {} on '{coordinate}'", k + 1);
+                self.parameters_mut().bind(&label, Vec::new());
+            }
+        }
+    }
+
+    /// The exact forced response to the attached forcing, from the current coordinates
+    /// and speeds at the initial time; columns as [`free_response`](Self::free_response)
+    /// plus `forcing_function_<coordinate>` per forced coordinate. Without forcing it is
+    /// an error (not a silent free response).
+    ///
+    /// ```
+    /// use resonance_core::prelude::*;
+    /// use resonance_core::linear::Forcing;
+    /// let mut building = resonance_core::systems::four_story_building();
+    /// building.add_forcing("x4", Forcing::sine(100.0, 2.0))?;
+    /// let t = building.forced_response(100.0)?;
+    /// assert_eq!(t.column("forcing_function_x4")?.len(), 10001);
+    /// # Ok::<(), resonance_core::Error>(())
+    /// ```
+    pub fn forced_response(&mut self, sampling: impl Into<Sampling>) -> Result<Arc<Trajectory>> {
+        if self.forcing.is_empty() {
+            return Err(Error::NoForcing);
+        }
+        let list: Vec<(&str, &Forcing)> =
+            self.forcing.iter().map(|(c, f)| (c.as_str(), f)).collect();
+        let trajectory = Arc::new(respond(self, &list, None, sampling.into())?);
+        self.result = Some(Arc::clone(&trajectory));
+        Ok(trajectory)
+    }
+
+    /// The exact response to ground motion plus the attached forcing (see
+    /// [`GroundMotion`]); adds `forcing_function_<coordinate>` for every coordinate the
+    /// ground or a forcing pushes, then `displacing_function` = y(t).
+    pub fn ground_excitation_response(
+        &mut self,
+        ground: GroundMotion,
+        sampling: impl Into<Sampling>,
+    ) -> Result<Arc<Trajectory>> {
+        let list: Vec<(&str, &Forcing)> =
+            self.forcing.iter().map(|(c, f)| (c.as_str(), f)).collect();
+        let trajectory = Arc::new(respond(self, &list, Some(&ground), sampling.into())?);
+        self.result = Some(Arc::clone(&trajectory));
+        Ok(trajectory)
+    }
+}
+
+fn coordinate_index(p: &Parameters, coordinate: &str, context: &str) -> Result<usize> {
+    match p.find(coordinate) {
+        Some((Group::Coordinate, i)) => Ok(i),
+        _ => {
+            let available: Vec<String> = p.names(Group::Coordinate).map(str::to_string).collect();
+            let suggestion =
+                resonance_sym::names::closest(coordinate, available.iter().map(String::as_str))
+                    .map(str::to_string);
+            Err(Error::UnknownName {
+                name: coordinate.to_string(),
+                context: format!("{context} (forcing acts on a coordinate)"),
+                suggestion,
+                available,
+            })
+        }
+    }
+}
+
+/// Resolves a closure's arguments, refusing the state.
+fn closure_slots(p: &Parameters, coordinate: &str, arguments: &[String]) -> Result<Vec<Slot>> {
+    let names: Vec<&str> = arguments.iter().map(String::as_str).collect();
+    let slots = p.resolve(&format!("the forcing on '{coordinate}'"), &names)?;
+    for (name, &slot) in names.iter().zip(&slots) {
+        let group = match slot {
+            Slot::Coordinate(_) => Some("coordinate"),
+            Slot::Speed(_) => Some("speed"),
+            s if p.reads_state(s) => Some("measurement of the state"),
+            _ => None,
+        };
+        if let Some(group) = group {
+            return Err(Error::ForcingReadsState {
+                coordinate: coordinate.to_string(),
+                name: name.to_string(),
+                group,
+            });
+        }
+    }
+    Ok(slots)
+}
+
+/// Where a generator's output pushes.
+enum Target {
+    Coordinate(usize),
+    /// Force per unit of ground displacement (K r) and of ground speed (C r).
+    Ground {
+        stiffness: DVector<f64>,
+        damping: DVector<f64>,
+    },
+}
+
+/// A closure or samples followed by a first-order hold.
+enum Hold<'a> {
+    Samples(&'a [f64], &'a [f64]),
+    Closure {
+        func: &'a ScalarFn,
+        slots: Vec<Slot>,
+        coordinate: &'a str,
+    },
+}
+
+/// The generator of one input: `z' = s z`, output `c . z`, state `z0` at the initial time
+/// (steps and ramps begun before it already on), plus its discontinuities.
+struct Generator<'a> {
+    s: DMatrix<f64>,
+    c: Vec<f64>,
+    z0: Vec<f64>,
+    /// (time, new generator state) at step and ramp starts.
+    sets: Vec<(f64, Vec<f64>)>,
+    /// (time, jump of the output) at steps.
+    jumps: Vec<(f64, f64)>,
+    /// (time, Dirac magnitude) of impulses.
+    impulses: Vec<(f64, f64)>,
+    hold: Option<Hold<'a>>,
+}
+
+fn realize<'a>(
+    forcing: &'a Forcing,
+    coordinate: &'a str,
+    p: &Parameters,
+    t0: f64,
+    tol: f64,
+) -> Result<Generator<'a>> {
+    let mut g = Generator {
+        s: DMatrix::zeros(0, 0),
+        c: Vec::new(),
+        z0: Vec::new(),
+        sets: Vec::new(),
+        jumps: Vec::new(),
+        impulses: Vec::new(),
+        hold: None,
+    };
+    let before = |time: f64| time < t0 - tol;
+    match &forcing.kind {
+        Kind::Polynomial(coefficients) => {
+            let mut c: Vec<f64> = coefficients.clone();
+            while c.len() > 1 && c[c.len() - 1] == 0.0 {
+                c.pop();
+            }
+            if c.is_empty() {
+                c.push(0.0);
+            }
+            let d = c.len();
+            g.s = DMatrix::zeros(d, d);
+            for j in 0..d - 1 {
+                g.s[(j, j + 1)] = 1.0;
+            }
+            // z_j = p^(j)(t0) by repeated differentiation of the coefficients.
+            let mut poly = c;
+            for _ in 0..d {
+                g.z0.push(poly.iter().rev().fold(0.0, |acc, &cj| acc * t0 + cj));
+                poly = poly
+                    .iter()
+                    .enumerate()
+                    .skip(1)
+                    .map(|(k, &ck)| k as f64 * ck)
+                    .collect();
+            }
+            g.c = unit(d, 0);
+        }
+        Kind::Step { magnitude, time } => {
+            g.s = DMatrix::zeros(1, 1);
+            g.c = vec![1.0];
+            if before(*time) {
+                g.z0 = vec![*magnitude];
+            } else {
+                g.z0 = vec![0.0];
+                g.sets.push((*time, vec![*magnitude]));
+                g.jumps.push((*time, *magnitude));
+            }
+        }
+        Kind::Ramp { slope, time } => {
+            g.s = DMatrix::from_row_slice(2, 2, &[0.0, 1.0, 0.0, 0.0]);
+            g.c = vec![1.0, 0.0];
+            if before(*time) {
+                g.z0 = vec![slope * (t0 - time), *slope];
+            } else {
+                g.z0 = vec![0.0, 0.0];
+                g.sets.push((*time, vec![0.0, *slope]));
+            }
+        }
+        Kind::Impulse { magnitude, time } => {
+            g.s = DMatrix::zeros(0, 0);
+            if !before(*time) {
+                g.impulses.push((*time, *magnitude));
+            }
+        }
+        Kind::Fourier {
+            twice_avg,
+            cos,
+            sin,
+            frequency,
+        } => {
+            let harmonics: Vec<(f64, f64, f64)> = cos
+                .iter()
+                .zip(sin)
+                .enumerate()
+                .filter(|(_, (a, b))| **a != 0.0 || **b != 0.0)
+                .map(|(j, (&a, &b))| ((j + 1) as f64 * frequency, a, b))
+                .collect();
+            let d = usize::from(*twice_avg != 0.0) + 2 * harmonics.len();
+            g.s = DMatrix::zeros(d, d);
+            let mut o = 0;
+            if *twice_avg != 0.0 {
+                g.c.push(1.0);
+                g.z0.push(twice_avg / 2.0);
+                o = 1;
+            }
+            for (w, a, b) in harmonics {
+                // z = (a cos wt + b sin wt, a sin wt - b cos wt): a rotation at w.
+                let (s, c) = (w * t0).sin_cos();
+                g.z0.push(a * c + b * s);
+                g.z0.push(a * s - b * c);
+                g.c.extend([1.0, 0.0]);
+                g.s[(o, o + 1)] = -w;
+                g.s[(o + 1, o)] = w;
+                o += 2;
+            }
+        }
+        Kind::Sampled { times, values } => {
+            g.s = DMatrix::from_row_slice(2, 2, &[0.0, 1.0, 0.0, 0.0]);
+            g.c = vec![1.0, 0.0];
+            g.z0 = vec![0.0, 0.0];
+            g.hold = Some(Hold::Samples(times, values));
+        }
+        Kind::Function {
+            arguments, func, ..
+        } => {
+            g.s = DMatrix::from_row_slice(2, 2, &[0.0, 1.0, 0.0, 0.0]);
+            g.c = vec![1.0, 0.0];
+            g.z0 = vec![0.0, 0.0];
+            g.hold = Some(Hold::Closure {
+                func,
+                slots: closure_slots(p, coordinate, arguments)?,
+                coordinate,
+            });
+        }
+    }
+    Ok(g)
+}
+
+fn unit(d: usize, i: usize) -> Vec<f64> {
+    let mut v = vec![0.0; d];
+    v[i] = 1.0;
+    v
+}
+
+/// What happens at an event time.
+enum Action {
+    /// Overwrite the generator state at `offset`.
+    Set(usize, Vec<f64>),
+    /// Add `amount` times speed-jump vector `gain` to the speeds.
+    Kick(usize, f64),
+}
+
+/// Evaluates the closures and samples of the holds at one time.
+struct Evaluator<'p> {
+    p: &'p Parameters,
+    q0: Vec<f64>,
+    u0: Vec<f64>,
+    measurements: Vec<f64>,
+    scratch: Vec<f64>,
+    args: Vec<f64>,
+}
+
+impl Evaluator<'_> {
+    fn value(&mut self, hold: &Hold<'_>, t: f64) -> Result<f64> {
+        match hold {
+            Hold::Samples(times, values) => Ok(interpolate(times, values, t)),
+            Hold::Closure {
+                func,
+                slots,
+                coordinate,
+            } => {
+                if slots.iter().any(|s| matches!(s, Slot::Measurement(_))) {
+                    self.p.measure(
+                        t,
+                        &self.q0,
+                        &self.u0,
+                        &mut self.measurements,
+                        &mut self.scratch,
+                    );
+                }
+                let frame = Frame {
+                    time: t,
+                    coordinates: &self.q0,
+                    speeds: &self.u0,
+                    measurements: &self.measurements,
+                };
+                self.p.gather(slots, &frame, &mut self.args);
+                let v = func(&self.args);
+                if v.is_finite() {
+                    Ok(v)
+                } else {
+                    Err(Error::NonFinite {
+                        what: format!("the forcing on '{coordinate}' at t = {t} s"),
+                        value: v,
+                    })
+                }
+            }
+        }
+    }
+}
+
+/// Matrix exponentials e^(A h), one per distinct step length.
+struct Transitions<'a> {
+    a: &'a DMatrix<f64>,
+    resolution: f64,
+    index: HashMap<i64, usize>,
+    cache: Vec<DMatrix<f64>>,
+    last: Option<(i64, usize)>,
+}
+
+impl<'a> Transitions<'a> {
+    fn new(a: &'a DMatrix<f64>, resolution: f64) -> Self {
+        Self {
+            a,
+            resolution,
+            index: HashMap::new(),
+            cache: Vec::new(),
+            last: None,
+        }
+    }
+
+    fn get(&mut self, h: f64) -> &DMatrix<f64> {
+        let key = (h / self.resolution).round() as i64;
+        let i = match self.last {
+            Some((k, i)) if k == key => i,
+            _ => {
+                let i = match self.index.get(&key) {
+                    Some(&i) => i,
+                    None => {
+                        self.cache.push((self.a * h).exp());
+                        self.index.insert(key, self.cache.len() - 1);
+                        self.cache.len() - 1
+                    }
+                };
+                self.last = Some((key, i));
+                i
+            }
+        };
+        &self.cache[i]
+    }
+}
+
+fn respond<S: LinearSystem + ?Sized>(
+    sys: &S,
+    forcing: &[(&str, &Forcing)],
+    ground: Option<&GroundMotion>,
+    sampling: Sampling,
+) -> Result<Trajectory> {
+    sys.check_speeds()?;
+    let p = sys.parameters();
+    let n = p.count(Group::Coordinate);
+    if n == 0 {
+        return Err(Error::NoCoordinates);
+    }
+    let matrices = sys.canonical_matrices()?;
+    let times = sampling.times()?;
+    let (t0, tf) = (sampling.initial_time, sampling.final_time);
+    let samples = times.len();
+    let h_out = if samples > 1 {
+        (tf - t0) / (samples - 1) as f64
+    } else {
+        0.0
+    };
+    let tol = 1e-9 * h_out;
+
+    let mut targets: Vec<(Target, &str, &Forcing)> = Vec::new();
+    for &(coordinate, f) in forcing {
+        let i = coordinate_index(p, coordinate, "the forcing")?;
+        f.check(coordinate)?;
+        targets.push((Target::Coordinate(i), coordinate, f));
+    }
+    if let Some(g) = ground {
+        if matches!(g.displacement.kind, Kind::Impulse { .. }) {
+            return Err(Error::GroundImpulse);
+        }
+        g.displacement.check("the ground")?;
+        let r = match &g.influence {
+            Some(r) if r.len() != n => return Err(Error::InfluenceLength { got: r.len(), n }),
+            Some(r) => {
+                for (i, &v) in r.iter().enumerate() {
+                    crate::error::finite(|| format!("entry {i} of the influence vector"), v)?;
+                }
+                DVector::from_column_slice(r)
+            }
+            None => DVector::from_element(n, 1.0),
+        };
+        targets.push((
+            Target::Ground {
+                stiffness: &matrices.stiffness * &r,
+                damping: &matrices.damping * &r,
+            },
+            "the ground",
+            &g.displacement,
+        ));
+    }
+    let forced: Vec<bool> = (0..n)
+        .map(|i| {
+            targets.iter().any(|(t, _, _)| match t {
+                Target::Coordinate(j) => *j == i,
+                Target::Ground { stiffness, damping } => stiffness[i] != 0.0 || damping[i] != 0.0,
+            })
+        })
+        .collect();
+    let extra_columns = forced.iter().filter(|&&f| f).count() + usize::from(ground.is_some());
+    sampling.check_size(column_count(p) + extra_columns)?;
+
+    let generators: Vec<Generator<'_>> = targets
+        .iter()
+        .map(|(_, coordinate, f)| realize(f, coordinate, p, t0, tol))
+        .collect::<Result<_>>()?;
+    let size = 2 * n + generators.iter().map(|g| g.c.len()).sum::<usize>();
+
+    // The augmented matrix, the force readout and the speed jumps.
+    let a = matrices.state_matrix();
+    let minv = minv(&matrices);
+    let mut a_aug = DMatrix::zeros(size, size);
+    a_aug.view_mut((0, 0), (2 * n, 2 * n)).copy_from(&a);
+    let mut force_rows = DMatrix::zeros(n, size);
+    let mut displacing = vec![0.0; size];
+    let mut kicks: Vec<DVector<f64>> = Vec::new();
+    let mut events: Vec<(f64, Action)> = Vec::new();
+    let mut holds: Vec<(usize, &Hold<'_>)> = Vec::new();
+    let mut w = DVector::zeros(size);
+    let (x0, v0) = p.state_values();
+    for i in 0..n {
+        w[i] = x0[i];
+        w[n + i] = v0[i];
+    }
+    let mut offset = 2 * n;
+    for ((target, _, _), g) in targets.iter().zip(&generators) {
+        let d = g.c.len();
+        a_aug.view_mut((offset, offset), (d, d)).copy_from(&g.s);
+        for (j, &z) in g.z0.iter().enumerate() {
+            w[offset + j] = z;
+        }
+        // c S: the output's derivative (the ground speed).
+        let cs: Vec<f64> = (0..d)
+            .map(|j| (0..d).map(|l| g.c[l] * g.s[(l, j)]).sum())
+            .collect();
+        let (force_y, force_dy) = match target {
+            Target::Coordinate(i) => {
+                let mut e = DVector::zeros(n);
+                e[*i] = 1.0;
+                (e, DVector::zeros(n))
+            }
+            Target::Ground { stiffness, damping } => (stiffness.clone(), damping.clone()),
+        };
+        let (acc_y, acc_dy) = (&minv * &force_y, &minv * &force_dy);
+        for j in 0..d {
+            for r in 0..n {
+                a_aug[(n + r, offset + j)] += acc_y[r] * g.c[j] + acc_dy[r] * cs[j];
+                force_rows[(r, offset + j)] += force_y[r] * g.c[j] + force_dy[r] * cs[j];
+            }
+            if matches!(target, Target::Ground { .. }) {
+                displacing[offset + j] += g.c[j];
+            }
+        }
+        for (time, z) in &g.sets {
+            events.push((*time, Action::Set(offset, z.clone())));
+        }
+        // A force impulse kicks through M^-1 e_i; a ground step through M^-1 C r.
+        if !g.impulses.is_empty() {
+            kicks.push(acc_y.clone());
+            for &(time, j) in &g.impulses {
+                events.push((time, Action::Kick(kicks.len() - 1, j)));
+            }
+        }
+        if matches!(target, Target::Ground { .. }) && !g.jumps.is_empty() {
+            kicks.push(acc_dy.clone());
+            for &(time, jump) in &g.jumps {
+                events.push((time, Action::Kick(kicks.len() - 1, jump)));
+            }
+        }
+        if let Some(hold) = &g.hold {
+            holds.push((offset, hold));
+        }
+        offset += d;
+    }
+    events.retain(|(t, _)| *t <= tf + tol);
+    events.sort_by(|x, y| x.0.total_cmp(&y.0));
+
+    // The step boundaries: samples, events, data times and the hold grid of closures.
+    let closure_period = targets
+        .iter()
+        .filter_map(|(_, _, f)| match &f.kind {
+            Kind::Function {
+                shortest_period, ..
+            } => Some(shortest_period.unwrap_or(f64::INFINITY)),
+            _ => None,
+        })
+        .reduce(f64::min);
+    let subdivisions = match closure_period {
+        Some(period) if samples > 1 => {
+            let fastest = a
+                .complex_eigenvalues()
+                .iter()
+                .map(|l| l.norm())
+                .fold(0.0, f64::max);
+            let period = if fastest > 0.0 {
+                period.min(2.0 * std::f64::consts::PI / fastest)
+            } else {
+                period
+            };
+            let m = (h_out * HOLD_POINTS_PER_PERIOD / period).ceil().max(1.0);
+            if !(m * samples as f64 <= MAX_CELLS) {
+                return Err(Error::TooLarge {
+                    samples: m * samples as f64,
+                    columns: 1,
+                    cells: m * samples as f64,
+                });
+            }
+            m as usize
+        }
+        _ => 1,
+    };
+    let mut grid: Vec<(f64, Option<usize>)> = Vec::with_capacity(samples * subdivisions);
+    for (k, &t) in times.iter().enumerate() {
+        grid.push((t, Some(k)));
+        if k + 1 < samples {
+            let step = (times[k + 1] - t) / subdivisions as f64;
+            for j in 1..subdivisions {
+                grid.push((t + step * j as f64, None));
+            }
+        }
+    }
+    let mut extra: Vec<f64> = events
+        .iter()
+        .map(|(t, _)| *t)
+        .filter(|&t| t > t0 + tol)
+        .collect();
+    for (_, hold) in &holds {
+        if let Hold::Samples(data_times, _) = hold {
+            extra.extend(data_times.iter().filter(|&&t| t > t0 + tol && t < tf - tol));
+        }
+    }
+    if !extra.is_empty() {
+        grid.extend(extra.into_iter().map(|t| (t, None)));
+        grid.sort_by(|x, y| x.0.total_cmp(&y.0).then(y.1.is_some().cmp(&x.1.is_some())));
+        let mut merged: Vec<(f64, Option<usize>)> = Vec::with_capacity(grid.len());
+        for (t, k) in grid {
+            match merged.last_mut() {
+                Some(last) if t - last.0 <= tol => {
+                    if last.1.is_none() && k.is_some() {
+                        *last = (t, k);
+                    }
+                }
+                _ => merged.push((t, k)),
+            }
+        }
+        grid = merged;
+    }
+
+    // Step through the grid.
+    let acc_rows = a_aug.rows(n, n).into_owned();
+    let mut evaluator = Evaluator {
+        p,
+        q0: x0.clone(),
+        u0: v0.clone(),
+        measurements: vec![0.0; p.count(Group::Measurement)],
+        scratch: Vec::new(),
+        args: Vec::new(),
+    };
+    let mut hold_values: Vec<f64> = holds
+        .iter()
+        .map(|(_, h)| evaluator.value(h, grid[0].0))
+        .collect::<Result<_>>()?;
+    let mut coordinates = vec![Vec::with_capacity(samples); n];
+    let mut speeds = vec![Vec::with_capacity(samples); n];
+    let mut accelerations = vec![Vec::with_capacity(samples); n];
+    let forced_index: Vec<usize> = (0..n).filter(|&i| forced[i]).collect();
+    let mut forces = vec![Vec::with_capacity(samples); forced_index.len()];
+    let mut ground_values = Vec::with_capacity(if ground.is_some() { samples } else { 0 });
+    let resolution = (h_out / subdivisions as f64).max(f64::MIN_POSITIVE) * 1e-10;
+    let mut transitions = Transitions::new(&a_aug, resolution);
+    let mut next = DVector::zeros(size);
+    let mut acc = DVector::zeros(n);
+    let mut force = DVector::zeros(n);
+    let mut pending = 0;
+    for j in 0..grid.len() {
+        let (t, output) = grid[j];
+        if j > 0 {
+            let phi = transitions.get(t - grid[j - 1].0);
+            next.gemv(1.0, phi, &w, 0.0);
+            std::mem::swap(&mut w, &mut next);
+        }
+        while pending < events.len() && events[pending].0 <= t + tol {
+            match &events[pending].1 {
+                Action::Set(o, z) => {
+                    for (l, &v) in z.iter().enumerate() {
+                        w[o + l] = v;
+                    }
+                }
+                Action::Kick(g, amount) => {
+                    for r in 0..n {
+                        w[n + r] += kicks[*g][r] * amount;
+                    }
+                }
+            }
+            pending += 1;
+        }
+        if let Some(&(t_next, _)) = grid.get(j + 1) {
+            for (h, (o, hold)) in holds.iter().enumerate() {
+                let now = hold_values[h];
+                let then = evaluator.value(hold, t_next)?;
+                w[*o] = now;
+                w[o + 1] = (then - now) / (t_next - t);
+                hold_values[h] = then;
+            }
+        } else {
+            for (h, (o, _)) in holds.iter().enumerate() {
+                w[*o] = hold_values[h];
+            }
+        }
+        if output.is_some() {
+            acc.gemv(1.0, &acc_rows, &w, 0.0);
+            force.gemv(1.0, &force_rows, &w, 0.0);
+            for i in 0..n {
+                coordinates[i].push(w[i]);
+                speeds[i].push(w[n + i]);
+                accelerations[i].push(acc[i]);
+            }
+            for (column, &i) in forces.iter_mut().zip(&forced_index) {
+                column.push(force[i]);
+            }
+            if ground.is_some() {
+                ground_values.push(displacing.iter().zip(w.iter()).map(|(d, x)| d * x).sum());
+            }
+        }
+    }
+
+    let names: Vec<String> = p.names(Group::Coordinate).map(str::to_string).collect();
+    let mut table = assemble(
+        p,
+        StateHistory {
+            times,
+            coordinates,
+            speeds,
+            accelerations,
+        },
+    )?;
+    for (column, &i) in forces.into_iter().zip(&forced_index) {
+        table.push_column(&format!("forcing_function_{}", names[i]), None, column)?;
+    }
+    if ground.is_some() {
+        let unit = p.coordinate_unit(0);
+        table.push_column("displacing_function", unit.as_deref(), ground_values)?;
+    }
+    Ok(table)
+}
+
+/// M⁻¹ of checked (well-conditioned) canonical matrices.
+pub(crate) fn minv(m: &CanonicalMatrices) -> DMatrix<f64> {
+    let n = m.dof();
+    m.mass
+        .clone()
+        .lu()
+        .try_inverse()
+        .unwrap_or_else(|| DMatrix::zeros(n, n))
+}

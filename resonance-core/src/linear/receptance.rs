@@ -1,0 +1,199 @@
+//! Receptance: the steady-state displacement per unit harmonic force,
+//! `H(w) = (K - w² M + i w C)⁻¹`, for every input/output pair of coordinates.
+
+use nalgebra::{Complex, DMatrix};
+
+use super::{LinearSystem, MultiDoFLinearSystem};
+use crate::error::{finite, Error, Result};
+use crate::parameters::Group;
+
+/// The receptance matrices `H(w) = (K - w² M + i w C)⁻¹` on a list of angular
+/// frequencies w (rad/s): a force `F cos(w t)` on coordinate j moves coordinate i in
+/// steady state as `|H_ij| F cos(w t - lag_ij)`.
+///
+/// All matrices live in one buffer; the sweep factors `K - w² M + i w C` in place
+/// (Gauss-Jordan with partial pivoting) and allocates nothing per frequency.
+///
+/// ```
+/// use resonance_core::prelude::*;
+/// use resonance_core::linear::Receptance;
+/// let building = resonance_core::systems::four_story_building();
+/// let w: Vec<f64> = (0..200).map(|i| 0.01 + 0.0125 * i as f64).collect();
+/// let h = Receptance::of(&building, &w)?;
+/// let top = h.amplitude("x4", "x1")?; // top floor per unit force on the first floor
+/// let peak = (0..w.len()).max_by(|&a, &b| top[a].total_cmp(&top[b])).unwrap();
+/// assert!((w[peak] - 0.388).abs() < 0.01); // the first natural frequency
+/// # Ok::<(), resonance_core::Error>(())
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub struct Receptance {
+    coordinates: Vec<String>,
+    frequencies: Vec<f64>,
+    n: usize,
+    /// Frequency-major; each matrix column-major: H_ij(w_k) at `k n² + j n + i`.
+    values: Vec<Complex<f64>>,
+}
+
+impl Receptance {
+    /// The receptance of a linear system on `frequencies` (rad/s). A frequency where
+    /// `K - w² M + i w C` is singular (an undamped resonance) is an error.
+    pub fn of<S: LinearSystem + ?Sized>(sys: &S, frequencies: &[f64]) -> Result<Self> {
+        let m = sys.canonical_matrices()?;
+        let n = m.dof();
+        for (i, &w) in frequencies.iter().enumerate() {
+            finite(|| format!("the frequency at position {i}"), w)?;
+        }
+        let mut values = vec![Complex::new(0.0, 0.0); frequencies.len() * n * n];
+        let mut a = vec![Complex::new(0.0, 0.0); n * n];
+        for (k, &w) in frequencies.iter().enumerate() {
+            for j in 0..n {
+                for i in 0..n {
+                    a[i * n + j] = Complex::new(
+                        m.stiffness[(i, j)] - w * w * m.mass[(i, j)],
+                        w * m.damping[(i, j)],
+                    );
+                }
+            }
+            let out = &mut values[k * n * n..(k + 1) * n * n];
+            if !invert(&mut a, out, n) {
+                return Err(Error::SingularDynamicStiffness { frequency: w });
+            }
+        }
+        Ok(Self {
+            coordinates: sys
+                .parameters()
+                .names(Group::Coordinate)
+                .map(str::to_string)
+                .collect(),
+            frequencies: frequencies.to_vec(),
+            n,
+            values,
+        })
+    }
+
+    /// The frequencies in rad/s.
+    pub fn frequencies(&self) -> &[f64] {
+        &self.frequencies
+    }
+
+    /// The coordinate names, which index the rows (outputs) and columns (inputs).
+    pub fn coordinates(&self) -> &[String] {
+        &self.coordinates
+    }
+
+    /// `H_ij` at frequency number `k`: output coordinate i per unit force on j.
+    pub fn get(&self, k: usize, output: usize, input: usize) -> Complex<f64> {
+        self.values[k * self.n * self.n + input * self.n + output]
+    }
+
+    /// The full matrix H at frequency number `k`.
+    pub fn matrix(&self, k: usize) -> DMatrix<Complex<f64>> {
+        let n = self.n;
+        DMatrix::from_column_slice(n, n, &self.values[k * n * n..(k + 1) * n * n])
+    }
+
+    fn index(&self, name: &str, role: &str) -> Result<usize> {
+        self.coordinates
+            .iter()
+            .position(|c| c == name)
+            .ok_or_else(|| Error::UnknownName {
+                name: name.to_string(),
+                context: format!("the receptance ({role} coordinate)"),
+                suggestion: resonance_sym::names::closest(
+                    name,
+                    self.coordinates.iter().map(String::as_str),
+                )
+                .map(str::to_string),
+                available: self.coordinates.clone(),
+            })
+    }
+
+    /// `H_output,input(w)` at every frequency.
+    pub fn entry(&self, output: &str, input: &str) -> Result<Vec<Complex<f64>>> {
+        let (i, j) = (self.index(output, "output")?, self.index(input, "input")?);
+        Ok((0..self.frequencies.len())
+            .map(|k| self.get(k, i, j))
+            .collect())
+    }
+
+    /// `|H_output,input(w)|`: amplitude of `output` per unit force amplitude on `input`.
+    pub fn amplitude(&self, output: &str, input: &str) -> Result<Vec<f64>> {
+        Ok(self
+            .entry(output, input)?
+            .iter()
+            .map(|h| h.norm())
+            .collect())
+    }
+
+    /// The phase lag `-arg H` in radians, in (-pi, pi], by which `output` trails a
+    /// cosine force on `input` (the single-DoF convention: 0 below resonance, pi/2 at
+    /// it, towards pi above).
+    pub fn phase(&self, output: &str, input: &str) -> Result<Vec<f64>> {
+        // Adding 0.0 turns -0.0 into +0.0, so a real negative H lags by +pi, not -pi.
+        Ok(self
+            .entry(output, input)?
+            .iter()
+            .map(|h| (-h.im + 0.0).atan2(h.re))
+            .collect())
+    }
+}
+
+impl MultiDoFLinearSystem {
+    /// The receptance matrices on `frequencies` (rad/s); see [`Receptance`].
+    pub fn receptance(&self, frequencies: &[f64]) -> Result<Receptance> {
+        Receptance::of(self, frequencies)
+    }
+}
+
+/// Inverts the row-major `a` (destroyed) into the column-major `out` by Gauss-Jordan
+/// elimination with partial pivoting; false if a pivot vanishes.
+fn invert(a: &mut [Complex<f64>], out: &mut [Complex<f64>], n: usize) -> bool {
+    let scale = a.iter().map(|z| z.norm()).fold(0.0, f64::max);
+    let tiny = scale * f64::EPSILON * n as f64;
+    // out starts as the identity, row-major during the elimination.
+    for (idx, z) in out.iter_mut().enumerate() {
+        *z = Complex::new(if idx / n == idx % n { 1.0 } else { 0.0 }, 0.0);
+    }
+    for col in 0..n {
+        let (mut best, mut size) = (col, a[col * n + col].norm());
+        for r in col + 1..n {
+            let s = a[r * n + col].norm();
+            if s > size {
+                (best, size) = (r, s);
+            }
+        }
+        if !(size > tiny) {
+            return false;
+        }
+        if best != col {
+            for j in 0..n {
+                a.swap(col * n + j, best * n + j);
+                out.swap(col * n + j, best * n + j);
+            }
+        }
+        let inv = a[col * n + col].inv();
+        for j in 0..n {
+            a[col * n + j] *= inv;
+            out[col * n + j] *= inv;
+        }
+        for r in 0..n {
+            if r != col {
+                let f = a[r * n + col];
+                if f != Complex::new(0.0, 0.0) {
+                    for j in 0..n {
+                        let (ac, oc) = (a[col * n + j], out[col * n + j]);
+                        a[r * n + j] -= f * ac;
+                        out[r * n + j] -= f * oc;
+                    }
+                }
+            }
+        }
+    }
+    // Row-major to column-major.
+    for i in 0..n {
+        for j in i + 1..n {
+            out.swap(i * n + j, j * n + i);
+        }
+    }
+    true
+}

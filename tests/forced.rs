@@ -1,0 +1,525 @@
+//! Forced responses (issue 4): closed forms for one DoF, a fine-step RK4 for many,
+//! superposition, exactness of sampled data, the hold error bound, ground motion, errors.
+
+use resonance::linear::{forced_response, ground_excitation_response, Forcing, GroundMotion};
+use resonance::prelude::*;
+use resonance::systems::{four_story_building, mass_spring_damper};
+
+/// Fixed-step classical RK4 of y' = f(t, y), returning y at every multiple of `every`
+/// steps.
+fn rk4(
+    f: impl Fn(f64, &[f64]) -> Vec<f64>,
+    y0: &[f64],
+    t0: f64,
+    h: f64,
+    steps: usize,
+    every: usize,
+) -> Vec<Vec<f64>> {
+    let mut y = y0.to_vec();
+    let mut out = vec![y.clone()];
+    let add = |y: &[f64], k: &[f64], s: f64| -> Vec<f64> {
+        y.iter().zip(k).map(|(a, b)| a + s * b).collect()
+    };
+    for i in 0..steps {
+        let t = t0 + i as f64 * h;
+        let k1 = f(t, &y);
+        let k2 = f(t + h / 2.0, &add(&y, &k1, h / 2.0));
+        let k3 = f(t + h / 2.0, &add(&y, &k2, h / 2.0));
+        let k4 = f(t + h, &add(&y, &k3, h));
+        for j in 0..y.len() {
+            y[j] += h / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]);
+        }
+        if (i + 1) % every == 0 {
+            out.push(y.clone());
+        }
+    }
+    out
+}
+
+/// m = 2, c = 1.2, k = 50 (wn = 5, zeta = 0.06), at rest.
+fn damped_sdof() -> SingleDoFLinearSystem {
+    let mut sys = mass_spring_damper();
+    sys.set_constant("mass", 2.0).unwrap();
+    sys.set_constant("damping", 1.2).unwrap();
+    sys.set_constant("stiffness", 50.0).unwrap();
+    sys
+}
+
+#[test]
+fn sdof_step_and_impulse_match_closed_forms() {
+    let sys = damped_sdof();
+    let (m, k, wn, zeta) = (2.0, 50.0, 5.0f64, 0.06f64);
+    let wd = wn * (1.0 - zeta * zeta).sqrt();
+    // A step of 10 N at t = 0.123 s, between samples: the step is a step boundary.
+    let t = forced_response(
+        &sys,
+        &[("position", Forcing::step(10.0, 0.123))],
+        Sampling::until(6.0),
+    )
+    .unwrap();
+    let x = t.column("position").unwrap();
+    for (i, &ti) in t.time().iter().enumerate() {
+        let tau = ti - 0.123;
+        let exact = if tau < 0.0 {
+            0.0
+        } else {
+            10.0 / k
+                * (1.0
+                    - (-zeta * wn * tau).exp()
+                        * ((wd * tau).cos() + zeta / (1.0 - zeta * zeta).sqrt() * (wd * tau).sin()))
+        };
+        assert!(
+            (x[i] - exact).abs() < 1e-13,
+            "step at t = {ti}: {} vs {exact}",
+            x[i]
+        );
+    }
+    let f = t.column("forcing_function_position").unwrap();
+    assert_eq!((f[12], f[13]), (0.0, 10.0));
+
+    // An impulse of 0.5 N s at t = 1 s: x = J/(m wd) e^(-zeta wn tau) sin(wd tau).
+    let t = forced_response(
+        &sys,
+        &[("position", Forcing::impulse(0.5, 1.0))],
+        Sampling::until(5.0),
+    )
+    .unwrap();
+    let (x, v) = (t.column("position").unwrap(), t.column("velocity").unwrap());
+    assert_eq!((x[99], v[99]), (0.0, 0.0));
+    assert!(
+        (v[100] - 0.5 / m).abs() < 1e-15,
+        "the sample at the impulse shows the jump"
+    );
+    for (i, &ti) in t.time().iter().enumerate().skip(100) {
+        let tau = ti - 1.0;
+        let exact = 0.5 / (m * wd) * (-zeta * wn * tau).exp() * (wd * tau).sin();
+        assert!((x[i] - exact).abs() < 1e-14, "impulse at t = {ti}");
+    }
+}
+
+#[test]
+fn sdof_ramp_polynomial_and_constant_match_closed_forms() {
+    // Undamped m = 1, k = 100: a ramp s t gives x = s/k (t - sin(wn t)/wn).
+    let sys = mass_spring_damper();
+    let t = forced_response(
+        &sys,
+        &[("position", Forcing::ramp(3.0, 0.0))],
+        Sampling::until(4.0),
+    )
+    .unwrap();
+    let x = t.column("position").unwrap();
+    for (i, &ti) in t.time().iter().enumerate() {
+        let exact = 3.0 / 100.0 * (ti - (10.0 * ti).sin() / 10.0);
+        assert!((x[i] - exact).abs() < 1e-13);
+    }
+    // Gravity preload on a hanging mass from rest: x = -m g / k (1 - cos wn t); and the
+    // same as a degree-0 polynomial plus a zero quadratic term.
+    for f in [
+        Forcing::constant(-9.81),
+        Forcing::polynomial(vec![-9.81, 0.0, 0.0]),
+    ] {
+        let t = forced_response(&sys, &[("position", f)], Sampling::until(2.0)).unwrap();
+        let x = t.column("position").unwrap();
+        for (i, &ti) in t.time().iter().enumerate() {
+            let exact = -9.81 / 100.0 * (1.0 - (10.0 * ti).cos());
+            assert!((x[i] - exact).abs() < 1e-14);
+        }
+    }
+}
+
+/// A 3-DoF chain with non-proportional damping, some initial motion.
+fn chain3() -> MultiDoFLinearSystem {
+    let mut sys = MultiDoFLinearSystem::new();
+    sys.set_constant("m", 1.5).unwrap();
+    sys.set_constant("k", 40.0).unwrap();
+    sys.set_constant("c", 0.3).unwrap();
+    for (x, v, x0) in [("x1", "v1", 0.01), ("x2", "v2", 0.0), ("x3", "v3", -0.02)] {
+        sys.set_coordinate(x, x0).unwrap();
+        sys.set_speed(v, 0.05).unwrap();
+    }
+    sys.set_canonical_matrices(["m", "k", "c"], |[m, k, c]| {
+        (
+            dmatrix![m, 0.0, 0.0; 0.0, 2.0 * m, 0.0; 0.0, 0.0, m],
+            dmatrix![3.0 * c, -c, 0.0; -c, c, 0.0; 0.0, 0.0, 0.0],
+            dmatrix![2.0 * k, -k, 0.0; -k, 2.0 * k, -k; 0.0, -k, k],
+        )
+    })
+    .unwrap();
+    sys
+}
+
+#[test]
+fn forced_building_matches_fine_rk4() {
+    let mut building = four_story_building();
+    building
+        .add_forcing("x4", Forcing::sine(100.0, 2.0))
+        .unwrap();
+    building
+        .add_forcing("x2", Forcing::step(-50.0, 3.3))
+        .unwrap();
+    let t = building.forced_response(20.0).unwrap();
+    let a = building.state_matrix().unwrap();
+    let f = |stepped: bool| {
+        let a = &a;
+        move |time: f64, y: &[f64]| -> Vec<f64> {
+            let mut d: Vec<f64> = (0..8)
+                .map(|i| (0..8).map(|j| a[(i, j)] * y[j]).sum())
+                .collect();
+            d[7] += 100.0 * (2.0 * time).sin() / 4000.0;
+            if stepped {
+                d[5] += -50.0 / 4000.0;
+            }
+            d
+        }
+    };
+    let y0 = [0.001, 0.010, 0.020, 0.025, 0.0, 0.0, 0.0, 0.0];
+    // Integrate in two legs so the step time is a step boundary for RK4 too.
+    let leg1 = rk4(f(false), &y0, 0.0, 1e-4, 33_000, 100);
+    let leg2 = rk4(f(true), leg1.last().unwrap(), 3.3, 1e-4, 167_000, 100);
+    let reference: Vec<&Vec<f64>> = leg1.iter().chain(&leg2[1..]).collect();
+    assert_eq!(reference.len(), 2001);
+    let mut worst: f64 = 0.0;
+    for (i, name) in ["x1", "x2", "x3", "x4", "v1", "v2", "v3", "v4"]
+        .iter()
+        .enumerate()
+    {
+        let column = t.column(name).unwrap();
+        for (k, y) in reference.iter().enumerate() {
+            worst = worst.max((column[k] - y[i]).abs());
+        }
+    }
+    assert!(worst < 1e-10, "worst difference {worst}");
+    let x4_acc = t.column("x4_acc").unwrap();
+    let f4 = t.column("forcing_function_x4").unwrap();
+    assert!((f4[25] - 100.0 * 0.5f64.sin()).abs() < 1e-12);
+    // The acceleration column includes the force: x4'' = (k4 (x3 - x4) + F4) / m4.
+    let (x3, x4) = (t.column("x3").unwrap(), t.column("x4").unwrap());
+    assert!((x4_acc[25] - (5000.0 * (x3[25] - x4[25]) + f4[25]) / 4000.0).abs() < 1e-14);
+}
+
+#[test]
+fn responses_superpose() {
+    let forcing_a = ("x1", Forcing::cosine(3.0, 4.1));
+    let forcing_b = (
+        "x3",
+        Forcing::fourier(1.0, vec![0.5, 0.0, -0.2], vec![0.0, 1.0, 0.3], 2.3),
+    );
+    let forcing_c = (
+        "x2",
+        Forcing::sampled(vec![0.0, 0.7, 1.9, 5.0], vec![0.0, 2.0, -1.0, 0.5]),
+    );
+    let sys = chain3();
+    let mut rest = chain3();
+    for name in ["x1", "x2", "x3"] {
+        rest.set_coordinate(name, 0.0).unwrap();
+    }
+    for name in ["v1", "v2", "v3"] {
+        rest.set_speed(name, 0.0).unwrap();
+    }
+    let s = Sampling::until(8.0).starting_at(0.5).at_rate(50.0);
+    let all = forced_response(
+        &sys,
+        &[forcing_a.clone(), forcing_b.clone(), forcing_c.clone()],
+        s,
+    )
+    .unwrap();
+    let free = resonance::linear::free_response(&sys, s).unwrap();
+    let parts: Vec<Trajectory> = [forcing_a, forcing_b, forcing_c]
+        .into_iter()
+        .map(|f| forced_response(&rest, &[f], s).unwrap())
+        .collect();
+    for name in ["x1", "x2", "x3", "v1", "v2", "v3", "x2_acc"] {
+        let total = all.column(name).unwrap();
+        for k in 0..total.len() {
+            let sum = free.column(name).unwrap()[k]
+                + parts
+                    .iter()
+                    .map(|p| p.column(name).unwrap()[k])
+                    .sum::<f64>();
+            assert!((total[k] - sum).abs() < 1e-12, "{name}[{k}]");
+        }
+    }
+    assert_eq!(
+        all.column_names()[9..],
+        [
+            "forcing_function_x1",
+            "forcing_function_x2",
+            "forcing_function_x3"
+        ]
+    );
+}
+
+#[test]
+fn sampled_data_is_exact_and_closures_meet_the_hold_bound() {
+    let sys = chain3();
+    let s = Sampling::until(10.0);
+    // A sampled ramp, with data times off the output grid, equals the exact ramp.
+    let exact = forced_response(&sys, &[("x2", Forcing::ramp(0.4, 0.0))], s).unwrap();
+    let times: Vec<f64> = (0..=37).map(|i| i as f64 * 0.2777).collect();
+    let values: Vec<f64> = times.iter().map(|t| 0.4 * t).collect();
+    let data = forced_response(&sys, &[("x2", Forcing::sampled(times, values))], s).unwrap();
+    for name in ["x1", "x2", "x3", "v2"] {
+        let (a, b) = (exact.column(name).unwrap(), data.column(name).unwrap());
+        assert!(
+            a.iter().zip(b).all(|(p, q)| (p - q).abs() < 1e-12),
+            "{name}"
+        );
+    }
+    // A closure sin(w t) against the exact sine: output at 2 Hz, so the hold grid is set
+    // by 20 points per the shortest natural period. Its error must be within the
+    // documented amplitude bound (w h)^2/12 of the response.
+    let w = 7.0;
+    let exact = forced_response(&sys, &[("x1", Forcing::sine(1.0, w))], s.at_rate(2.0)).unwrap();
+    let closure = Forcing::function(["time"], move |[t]| (w * t).sin()).with_shortest_period(0.9);
+    let held = forced_response(&sys, &[("x1", closure)], s.at_rate(2.0)).unwrap();
+    let peak = exact
+        .column("x1")
+        .unwrap()
+        .iter()
+        .fold(0.0f64, |a, x| a.max(x.abs()));
+    let error = exact
+        .column("x1")
+        .unwrap()
+        .iter()
+        .zip(held.column("x1").unwrap())
+        .fold(0.0f64, |a, (p, q)| a.max((p - q).abs()));
+    let h = 0.9 / 20.0;
+    assert!(
+        error > 0.0 && error < (w * h).powi(2) / 12.0 * peak,
+        "{error} vs {peak}"
+    );
+    // Forcing column of the closure is its exact value at the samples.
+    let f = held.column("forcing_function_x1").unwrap();
+    assert!((f[3] - (w * 1.5).sin()).abs() < 1e-15);
+}
+
+#[test]
+fn closures_read_constants_and_time_only_measurements() {
+    let mut building = four_story_building();
+    building.set_constant("amplitude", 100.0).unwrap();
+    building.set_constant("frequency", 2.0).unwrap();
+    building
+        .add_measurement("phase", ["frequency", "time"], |[w, t]| w * t)
+        .unwrap();
+    building
+        .add_forcing(
+            "x4",
+            Forcing::function(["amplitude", "phase"], |[a, p]| a * p.sin()),
+        )
+        .unwrap();
+    let held = building.forced_response(30.0).unwrap();
+    building.clear_forcing();
+    building
+        .add_forcing("x4", Forcing::sine(100.0, 2.0))
+        .unwrap();
+    let exact = building.forced_response(30.0).unwrap();
+    let (a, b) = (exact.column("x4").unwrap(), held.column("x4").unwrap());
+    let error = a
+        .iter()
+        .zip(b)
+        .fold(0.0f64, |m, (p, q)| m.max((p - q).abs()));
+    // 100 Hz output: h = 0.01 s, (2 h)^2/12 = 3.3e-5 relative.
+    let peak = a.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    assert!(error < 3.4e-5 * peak, "{error}");
+    // Once the closure is cleared, the measurement it read can be removed.
+    building.remove("phase").unwrap();
+}
+
+#[test]
+fn ground_motion_of_a_damped_chain_matches_rk4_and_closed_forms() {
+    // Two masses; the first tied to the ground by k1, c1 (absolute coordinates).
+    let mut sys = MultiDoFLinearSystem::new();
+    for (name, value) in [
+        ("m1", 2.0),
+        ("m2", 1.0),
+        ("k1", 80.0),
+        ("k2", 30.0),
+        ("c1", 0.8),
+        ("c2", 0.2),
+    ] {
+        sys.set_constant(name, value).unwrap();
+    }
+    for (x, v) in [("x1", "v1"), ("x2", "v2")] {
+        sys.set_coordinate(x, 0.0).unwrap();
+        sys.set_speed(v, 0.0).unwrap();
+    }
+    sys.set_canonical_matrices(
+        ["m1", "m2", "k1", "k2", "c1", "c2"],
+        |[m1, m2, k1, k2, c1, c2]| {
+            (
+                dmatrix![m1, 0.0; 0.0, m2],
+                dmatrix![c1 + c2, -c2; -c2, c2],
+                dmatrix![k1 + k2, -k2; -k2, k2],
+            )
+        },
+    )
+    .unwrap();
+    let (y0, w) = (0.02, 3.0);
+    let t = sys
+        .ground_excitation_response(GroundMotion::new(Forcing::sine(y0, w)), 10.0)
+        .unwrap();
+    assert_eq!(
+        t.column_names(),
+        [
+            "x1",
+            "x1_acc",
+            "x2",
+            "x2_acc",
+            "v1",
+            "v2",
+            "forcing_function_x1",
+            "displacing_function"
+        ]
+    );
+    // The physical equations: m1 x1'' = -k1 (x1 - y) - c1 (v1 - y') - k2 (x1 - x2) - c2 (v1 - v2).
+    let f = |time: f64, s: &[f64]| -> Vec<f64> {
+        let (y, dy) = (y0 * (w * time).sin(), y0 * w * (w * time).cos());
+        let (x1, x2, v1, v2) = (s[0], s[1], s[2], s[3]);
+        vec![
+            v1,
+            v2,
+            (-80.0 * (x1 - y) - 0.8 * (v1 - dy) - 30.0 * (x1 - x2) - 0.2 * (v1 - v2)) / 2.0,
+            (-30.0 * (x2 - x1) - 0.2 * (v2 - v1)) / 1.0,
+        ]
+    };
+    let reference = rk4(f, &[0.0; 4], 0.0, 1e-4, 100_000, 100);
+    for (i, name) in ["x1", "x2", "v1", "v2"].iter().enumerate() {
+        let column = t.column(name).unwrap();
+        for (k, y) in reference.iter().enumerate() {
+            assert!((column[k] - y[i]).abs() < 1e-11, "{name}[{k}]");
+        }
+    }
+    let y = t.column("displacing_function").unwrap();
+    assert!((y[50] - y0 * 1.5f64.sin()).abs() < 1e-15);
+    let force = t.column("forcing_function_x1").unwrap();
+    let expected = 80.0 * y0 * 1.5f64.sin() + 0.8 * y0 * w * 1.5f64.cos();
+    assert!((force[50] - expected).abs() < 1e-12);
+
+    // A ground step Y of a single DoF with a damper: the Dirac c Y delta kicks the speed,
+    // x = step response to k Y plus impulse response to c Y.
+    let sdof = damped_sdof();
+    let (m, c, k, wn, zeta) = (2.0, 1.2, 50.0, 5.0f64, 0.06f64);
+    let wd = wn * (1.0 - zeta * zeta).sqrt();
+    let t = ground_excitation_response(
+        &sdof,
+        &GroundMotion::new(Forcing::step(0.1, 0.0)),
+        &[],
+        Sampling::until(3.0),
+    )
+    .unwrap();
+    let x = t.column("position").unwrap();
+    for (i, &tau) in t.time().iter().enumerate() {
+        let decay = (-zeta * wn * tau).exp();
+        let step = 0.1
+            * (1.0
+                - decay
+                    * ((wd * tau).cos() + zeta / (1.0 - zeta * zeta).sqrt() * (wd * tau).sin()));
+        let kick = c * 0.1 / (m * wd) * decay * (wd * tau).sin();
+        assert!((x[i] - (step + kick)).abs() < 1e-14, "t = {tau}");
+    }
+    let _ = k;
+}
+
+#[test]
+fn steady_state_matches_the_receptance() {
+    // Started on the steady state the receptance predicts, the forced response stays on it.
+    let mut sys = chain3();
+    let w = 3.7;
+    let h = sys.receptance(&[w]).unwrap();
+    let names = ["x1", "x2", "x3"];
+    let (mut amplitude, mut lag) = (vec![], vec![]);
+    for (i, name) in names.iter().enumerate() {
+        amplitude.push(2.0 * h.amplitude(name, "x2").unwrap()[0]);
+        lag.push(h.phase(name, "x2").unwrap()[0]);
+        sys.set_coordinate(name, amplitude[i] * (-lag[i]).cos())
+            .unwrap();
+        sys.set_speed(&format!("v{}", i + 1), -w * amplitude[i] * (-lag[i]).sin())
+            .unwrap();
+    }
+    sys.add_forcing("x2", Forcing::cosine(2.0, w)).unwrap();
+    let t = sys.forced_response(40.0).unwrap();
+    for (i, name) in names.iter().enumerate() {
+        let x = t.column(name).unwrap();
+        for (k, &ti) in t.time().iter().enumerate() {
+            let expected = amplitude[i] * (w * ti - lag[i]).cos();
+            assert!((x[k] - expected).abs() < 1e-12, "{name} at t = {ti}");
+        }
+    }
+}
+
+#[test]
+fn forcing_refusals_have_helpful_messages() {
+    let mut building = four_story_building();
+    assert_eq!(
+        building.forced_response(10.0).unwrap_err().to_string(),
+        "forced_response needs a forcing, and none is attached; attach one with add_forcing (for example `sys.add_forcing(\"x1\", Forcing::sine(1.0, 2.0))`), or call free_response for the unforced motion"
+    );
+    assert_eq!(
+        building
+            .add_forcing("x3", Forcing::function(["v1", "time"], |[v, _]| -v))
+            .unwrap_err()
+            .to_string(),
+        "the forcing on 'x3' reads the speed 'v1', but a forcing may depend only on time, constants and measurements of time and constants; a force that depends on the motion belongs in the damping matrix C or the stiffness matrix K, or, if it is nonlinear, in a nonlinear system"
+    );
+    building
+        .add_measurement("drift", ["x4", "x3"], |[a, b]| a - b)
+        .unwrap();
+    building
+        .add_measurement("double_drift", ["drift", "time"], |[d, t]| 2.0 * d * t)
+        .unwrap();
+    assert_eq!(
+        building
+            .add_forcing("x1", Forcing::function(["double_drift"], |[d]| d))
+            .unwrap_err()
+            .to_string(),
+        "the forcing on 'x1' reads the measurement of the state 'double_drift', but a forcing may depend only on time, constants and measurements of time and constants; a force that depends on the motion belongs in the damping matrix C or the stiffness matrix K, or, if it is nonlinear, in a nonlinear system"
+    );
+    assert_eq!(
+        building.add_forcing("x5", Forcing::constant(1.0)).unwrap_err().to_string(),
+        "unknown name 'x5' in add_forcing (forcing acts on a coordinate) (did you mean 'x1'?); the system has: x1, x2, x3, x4"
+    );
+    assert_eq!(
+        building
+            .add_forcing("x1", Forcing::function(["amplitud"], |[a]| a))
+            .unwrap_err()
+            .to_string(),
+        "unknown name 'amplitud' in the forcing on 'x1'; the system has: m1, m2, m3, m4, k1, k2, k3, k4, x1, x2, x3, x4, v1, v2, v3, v4, drift, double_drift, time"
+    );
+    assert_eq!(
+        building
+            .ground_excitation_response(GroundMotion::new(Forcing::impulse(1.0, 0.0)), 1.0)
+            .unwrap_err()
+            .to_string(),
+        "an impulse cannot be a ground displacement (the ground would have to jump and come back in no time); give the ground motion as a step, ramp, sinusoid, Fourier series, polynomial, samples or closure, or apply an impulse force to a coordinate with add_forcing"
+    );
+    assert_eq!(
+        building
+            .ground_excitation_response(
+                GroundMotion::new(Forcing::sine(1.0, 1.0)).with_influence(vec![1.0, 1.0]),
+                1.0
+            )
+            .unwrap_err()
+            .to_string(),
+        "the ground influence vector has 2 entries, but the system has 4 coordinates; give one entry per coordinate (1 for a coordinate that moves with the ground, 0 for one that does not)"
+    );
+    // A constant read by an attached closure cannot be removed.
+    building.set_constant("amplitude", 1.0).unwrap();
+    building
+        .add_forcing(
+            "x4",
+            Forcing::function(["amplitude", "time"], |[a, t]| a * t),
+        )
+        .unwrap();
+    assert_eq!(
+        building.remove("amplitude").unwrap_err().to_string(),
+        "'amplitude' cannot be removed: the forcing function 1 on 'x4' reads it; remove or replace that first"
+    );
+    // A closure that blows up names the time.
+    let mut sys = four_story_building();
+    sys.add_forcing("x1", Forcing::function(["time"], |[t]| 1.0 / (t - 0.5)))
+        .unwrap();
+    assert_eq!(
+        sys.forced_response(1.0).unwrap_err().to_string(),
+        "the forcing on 'x1' at t = 0.5 s is inf, but it must be a finite number; check for a division by zero or an overflow"
+    );
+}
