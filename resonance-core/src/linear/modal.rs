@@ -95,11 +95,10 @@ impl UndampedModes {
             .solve_upper_triangular(&v)
             .ok_or(Error::MassNotPositiveDefinite)?;
         for mut column in shapes.column_iter_mut() {
-            let big =
-                column
-                    .iter()
-                    .copied()
-                    .fold(0.0, |a: f64, x| if x.abs() > a.abs() { x } else { a });
+            let big = column
+                .iter()
+                .copied()
+                .fold(0.0, |a: f64, x| if x.abs() > a.abs() { x } else { a });
             if big < 0.0 {
                 column.neg_mut();
             }

@@ -1,0 +1,386 @@
+//! Modal analysis and receptance (issue 4): closed forms, the spec's numbers, the
+//! published bicycle benchmark, independent solves, and modal superposition against the
+//! matrix-exponential free response.
+
+use nalgebra::Complex;
+use resonance::linear::{DampedModes, Receptance, Stability};
+use resonance::prelude::*;
+use resonance::systems::{
+    benchmark_par_to_canonical, bicycle, four_story_building, mass_spring_damper,
+    BenchmarkParameters,
+};
+
+/// A fixed-free chain of `n` equal masses and springs, optionally with dampers.
+fn chain(n: usize, m: f64, k: f64, c: f64) -> MultiDoFLinearSystem {
+    let mut sys = MultiDoFLinearSystem::new();
+    sys.set_constant("m", m).unwrap();
+    sys.set_constant("k", k).unwrap();
+    sys.set_constant("c", c).unwrap();
+    for i in 1..=n {
+        sys.set_coordinate(&format!("x{i}"), 0.01 * i as f64)
+            .unwrap();
+        sys.set_speed(&format!("v{i}"), if i == 1 { 0.1 } else { 0.0 })
+            .unwrap();
+    }
+    sys.set_canonical_matrices(["m", "k", "c"], move |[m, k, c]| {
+        let tri = |a: f64| {
+            DMatrix::from_fn(n, n, |i, j| {
+                if i == j {
+                    if i == n - 1 {
+                        a
+                    } else {
+                        2.0 * a
+                    }
+                } else if i.abs_diff(j) == 1 {
+                    -a
+                } else {
+                    0.0
+                }
+            })
+        };
+        // Damping only in the first story: not proportional to M or K.
+        let mut damping = DMatrix::zeros(n, n);
+        damping[(0, 0)] = c;
+        (DMatrix::from_diagonal_element(n, n, m), damping, tri(k))
+    })
+    .unwrap();
+    sys
+}
+
+#[test]
+fn chain_frequencies_match_the_closed_form() {
+    let (m, k) = (2.0, 50.0);
+    for n in [1, 2, 5, 12] {
+        let modes = chain(n, m, k, 0.0).undamped_modes().unwrap();
+        for j in 1..=n {
+            let exact =
+                2.0 * (k / m).sqrt() * ((2 * j - 1) as f64 * PI / (2.0 * (2 * n + 1) as f64)).sin();
+            let w = modes.frequencies()[j - 1];
+            assert!(
+                (w - exact).abs() < 1e-12 * exact,
+                "n = {n}, mode {j}: {w} vs {exact}"
+            );
+        }
+    }
+}
+
+#[test]
+fn building_modes_match_the_spec_and_are_orthogonal() {
+    let building = four_story_building();
+    let modes = building.undamped_modes().unwrap();
+    let spec = [
+        0.38828912943221683,
+        1.1180339887498947,
+        1.7129274486000057,
+        2.101216578032223,
+    ];
+    for (w, s) in modes.frequencies().iter().zip(spec) {
+        assert!((w - s).abs() < 1e-13, "{w} vs {s}");
+    }
+    let mk = building.canonical_matrices().unwrap();
+    let u = modes.shapes();
+    let modal_mass = u.transpose() * &mk.mass * u;
+    let modal_stiffness = u.transpose() * &mk.stiffness * u;
+    for i in 0..4 {
+        for j in 0..4 {
+            let identity = if i == j { 1.0 } else { 0.0 };
+            assert!((modal_mass[(i, j)] - identity).abs() < 1e-12);
+            let diag = if i == j { spec[i] * spec[i] } else { 0.0 };
+            assert!((modal_stiffness[(i, j)] - diag).abs() < 1e-10);
+        }
+    }
+    // Largest entry positive; the first mode moves every floor the same way.
+    assert!(modes.shape(0).iter().all(|&x| x > 0.0));
+    assert!((modes.frequencies_hz()[0] - spec[0] / (2.0 * PI)).abs() < 1e-15);
+    assert!((modes.periods()[0] - 2.0 * PI / spec[0]).abs() < 1e-12);
+}
+
+#[test]
+fn modal_superposition_reproduces_the_direct_response() {
+    // Undamped building: the undamped superposition equals the matrix exponential.
+    let mut building = four_story_building();
+    let direct = building.free_response(30.0).unwrap();
+    let modes = building.undamped_modes().unwrap();
+    let (x0, v0) = (vec![0.001, 0.010, 0.020, 0.025], vec![0.0; 4]);
+    for k in (0..direct.len()).step_by(97) {
+        let (q, u) = modes.superpose(&x0, &v0, direct.time()[k]);
+        for i in 0..4 {
+            let x = direct.column(&format!("x{}", i + 1)).unwrap()[k];
+            let v = direct.column(&format!("v{}", i + 1)).unwrap()[k];
+            assert!((q[i] - x).abs() < 1e-13 && (u[i] - v).abs() < 1e-13);
+        }
+    }
+    // Damped modes, non-proportional damping, the bicycle: the whole trajectory.
+    let mut bike = bicycle();
+    bike.set_constant("v", 5.0).unwrap();
+    for mut sys in [chain(5, 2.0, 50.0, 3.0), bike, four_story_building()] {
+        let s = Sampling::until(8.0).starting_at(1.0).at_rate(50.0);
+        let direct = sys.free_response(s).unwrap();
+        let modal = sys.modal_free_response(s).unwrap();
+        assert_eq!(direct.column_names(), modal.column_names());
+        for (a, b) in direct.columns().iter().zip(modal.columns()) {
+            let scale = a.values.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+            for (x, y) in a.values.iter().zip(&b.values) {
+                assert!((x - y).abs() <= 1e-10 * scale, "{}: {x} vs {y}", a.name);
+            }
+        }
+    }
+}
+
+/// Every eigenpair satisfies (lambda² M + lambda C + K) q = 0 and v = lambda q.
+fn assert_eigenpairs(sys: &MultiDoFLinearSystem, modes: &DampedModes) {
+    let m = sys.canonical_matrices().unwrap();
+    let c = |a: &DMatrix<f64>| a.map(|x| Complex::new(x, 0.0));
+    let (mass, damping, stiffness) = (c(&m.mass), c(&m.damping), c(&m.stiffness));
+    let n = m.dof();
+    for mode in modes.modes() {
+        let l = mode.eigenvalue;
+        let q = mode.shape();
+        let residual = (&mass * (l * l) + &damping * l + &stiffness) * &q;
+        let scale =
+            (mass.norm() * l.norm_sqr() + damping.norm() * l.norm() + stiffness.norm()) * q.norm();
+        assert!(residual.norm() < 1e-12 * scale, "residual for {l}");
+        for i in 0..n {
+            assert!((mode.eigenvector[n + i] - l * q[i]).norm() < 1e-12 * (1.0 + l.norm()));
+        }
+        let big = q.iter().map(|z| z.norm()).fold(0.0, f64::max);
+        assert!((big - 1.0).abs() < 1e-14);
+    }
+}
+
+#[test]
+fn a_non_symmetric_system_matches_the_hand_computation() {
+    // M = I, C and K upper triangular, so det(lambda² I + lambda C + K) =
+    // (lambda² + lambda + 2)(lambda² + 2 lambda + 3): lambda = (-1 ± i sqrt 7)/2, -1 ± i sqrt 2.
+    let mut sys = MultiDoFLinearSystem::new();
+    for (x, v) in [("q1", "u1"), ("q2", "u2")] {
+        sys.set_coordinate(x, 0.0).unwrap();
+        sys.set_speed(v, 0.0).unwrap();
+    }
+    sys.set_canonical_matrices([], |[]| {
+        (
+            DMatrix::identity(2, 2),
+            dmatrix![1.0, 0.5; 0.0, 2.0],
+            dmatrix![2.0, 1.0; 0.0, 3.0],
+        )
+    })
+    .unwrap();
+    let modes = sys.damped_modes().unwrap();
+    let expected = [
+        Complex::new(-0.5, 7f64.sqrt() / 2.0),
+        Complex::new(-0.5, -(7f64.sqrt()) / 2.0),
+        Complex::new(-1.0, 2f64.sqrt()),
+        Complex::new(-1.0, -(2f64.sqrt())),
+    ];
+    for (l, e) in modes.eigenvalues().iter().zip(expected) {
+        assert!((l - e).norm() < 1e-13, "{l} vs {e}");
+    }
+    assert_eigenpairs(&sys, &modes);
+    let first = &modes.modes()[0];
+    assert!((first.natural_frequency() - 2f64.sqrt()).abs() < 1e-13);
+    assert!((first.damping_ratio().unwrap() - 0.5 / 2f64.sqrt()).abs() < 1e-13);
+    assert!((first.damped_frequency() - 7f64.sqrt() / 2.0).abs() < 1e-13);
+    assert!(first.is_oscillatory());
+    assert_eq!(modes.stability(), Stability::Stable);
+    // The undamped route refuses a non-symmetric K and says where to go.
+    assert_eq!(
+        sys.undamped_modes().unwrap_err().to_string(),
+        "the stiffness matrix is not symmetric (entry (0, 1) is 1 but entry (1, 0) is 0), so the undamped modes of the symmetric eigenproblem K u = w^2 M u do not exist; use damped_modes(), which handles any M, C and K"
+    );
+}
+
+#[test]
+fn bicycle_benchmark_matrices_and_eigenvalues() {
+    let close = |a: &DMatrix<f64>, b: &[f64], tol: f64| {
+        for (x, y) in a.transpose().iter().zip(b) {
+            assert!((x - y).abs() < tol, "{a} vs {b:?}");
+        }
+    };
+    // Spec 3.4, row by row.
+    let b = benchmark_par_to_canonical(&BenchmarkParameters::default());
+    close(
+        &b.m,
+        &[
+            80.81722,
+            2.31941332208709,
+            2.31941332208709,
+            0.29784188199686,
+        ],
+        1e-13,
+    );
+    close(
+        &b.c1,
+        &[0.0, 33.86641391492494, -0.85035641456978, 1.68540397397560],
+        1e-13,
+    );
+    close(
+        &b.k0,
+        &[
+            -80.95,
+            -2.59951685249872,
+            -2.59951685249872,
+            -0.80329488458618,
+        ],
+        1e-13,
+    );
+    close(
+        &b.k2,
+        &[0.0, 76.59734589573222, 0.0, 2.65431523794604],
+        1e-13,
+    );
+
+    // Spec 1.12: the canonical matrices at the default v = 4.6 m/s.
+    let mut bike = bicycle();
+    assert_eq!(bike.parameters().count(resonance::Group::Constant), 27);
+    let m = bike.canonical_matrices().unwrap();
+    close(
+        &m.damping,
+        &[
+            0.0,
+            155.78550400865473,
+            -3.9116395070210084,
+            7.7528582802877395,
+        ],
+        1e-11,
+    );
+    close(
+        &m.stiffness,
+        &[
+            -794.1195,
+            1595.298578830681,
+            -25.501260323012406,
+            48.2849876171478,
+        ],
+        1e-10,
+    );
+    assert_eq!(
+        bike.parameters().count(resonance::Group::Constant),
+        27,
+        "no IRzz, IFzz"
+    );
+    let stable = bike.damped_modes().unwrap();
+    assert_eq!(stable.stability(), Stability::Stable);
+    let weave = &stable.modes()[1];
+    assert!((weave.eigenvalue - Complex::new(-0.3780, 3.8728)).norm() < 1e-4);
+
+    // Spec 1.12 and Meijaard et al. (2007), table 2: v = 5 m/s.
+    bike.set_constant("v", 5.0).unwrap();
+    let modes = bike.damped_modes().unwrap();
+    let l = modes.eigenvalues();
+    let published = [
+        Complex::new(-0.322866429004087, 0.0),
+        Complex::new(-0.775341882195845, 4.464867713788553),
+        Complex::new(-0.775341882195845, -4.464867713788553),
+        Complex::new(-14.078389692798248, 0.0),
+    ];
+    for (x, y) in l.iter().zip(published) {
+        assert!((x - y).norm() < 1e-9, "{x} vs {y}");
+    }
+    let capsize = &modes.modes()[0];
+    assert!(!capsize.is_oscillatory());
+    assert_eq!(capsize.damping_ratio(), Some(1.0));
+    assert_eigenpairs(&bike, &modes);
+    // Too slow: the weave grows.
+    bike.set_constant("v", 2.0).unwrap();
+    assert_eq!(
+        bike.damped_modes().unwrap().stability(),
+        Stability::Unstable
+    );
+    assert_eq!(
+        bike.undamped_modes().unwrap_err().to_string(),
+        "the stiffness matrix is not symmetric (entry (0, 1) is 280.8881232599165 but entry (1, 0) is -25.501260323012406), so the undamped modes of the symmetric eigenproblem K u = w^2 M u do not exist; use damped_modes(), which handles any M, C and K"
+    );
+}
+
+#[test]
+fn undamped_and_rigid_modes_are_marginal() {
+    let building = four_story_building();
+    let modes = building.damped_modes().unwrap();
+    assert_eq!(modes.stability(), Stability::MarginallyStable);
+    let undamped = building.undamped_modes().unwrap();
+    for (j, pair) in modes.modes().chunks(2).enumerate() {
+        assert!((pair[0].natural_frequency() - undamped.frequencies()[j]).abs() < 1e-12);
+        assert!(pair[0].eigenvalue.im > 0.0 && pair[1].eigenvalue.im < 0.0);
+        assert!(pair[0].damping_ratio().unwrap().abs() < 1e-9);
+    }
+    assert_eigenpairs(&building, &modes);
+    // A free-free pair of masses: a rigid-body mode with lambda = 0 has no damping ratio.
+    let mut sys = MultiDoFLinearSystem::new();
+    for (x, v) in [("a", "va"), ("b", "vb")] {
+        sys.set_coordinate(x, 0.0).unwrap();
+        sys.set_speed(v, 0.0).unwrap();
+    }
+    sys.set_canonical_matrices([], |[]| {
+        (
+            DMatrix::identity(2, 2),
+            DMatrix::zeros(2, 2),
+            dmatrix![1.0, -1.0; -1.0, 1.0],
+        )
+    })
+    .unwrap();
+    let undamped = sys.undamped_modes().unwrap();
+    assert!(undamped.frequencies()[0].abs() < 1e-7);
+    assert!((undamped.frequencies()[1] - 2f64.sqrt()).abs() < 1e-13);
+    let modes = sys.damped_modes().unwrap();
+    assert!(modes.modes()[0].eigenvalue.norm() < 1e-7);
+    assert_eq!(modes.stability(), Stability::MarginallyStable);
+    // An inverted-pendulum-like negative stiffness is refused by the undamped route.
+    sys.set_canonical_matrices([], |[]| {
+        (
+            DMatrix::identity(2, 2),
+            DMatrix::zeros(2, 2),
+            dmatrix![-1.0, 0.0; 0.0, 4.0],
+        )
+    })
+    .unwrap();
+    assert_eq!(
+        sys.undamped_modes().unwrap_err().to_string(),
+        "the undamped natural frequencies is undefined: mode 1 has w^2 = -1 (rad/s)^2, which is negative, so the system diverges from this configuration instead of oscillating (an unstable equilibrium); damped_modes() gives its eigenvalues"
+    );
+    assert_eq!(sys.damped_modes().unwrap().stability(), Stability::Unstable);
+}
+
+#[test]
+fn receptance_matches_a_direct_complex_solve_and_the_closed_form() {
+    let sys = chain(5, 2.0, 50.0, 3.0);
+    let w: Vec<f64> = (0..400).map(|i| 0.05 * i as f64).collect();
+    let h = sys.receptance(&w).unwrap();
+    let m = sys.canonical_matrices().unwrap();
+    for (k, &wk) in w.iter().enumerate() {
+        let z = DMatrix::from_fn(5, 5, |i, j| {
+            Complex::new(
+                m.stiffness[(i, j)] - wk * wk * m.mass[(i, j)],
+                wk * m.damping[(i, j)],
+            )
+        });
+        let direct = z.lu().try_inverse().unwrap();
+        let scale = direct.norm();
+        assert!((h.matrix(k) - &direct).norm() < 1e-12 * scale, "w = {wk}");
+    }
+    let top = h.entry("x5", "x1").unwrap();
+    assert_eq!(top[17], h.get(17, 4, 0));
+    // One DoF: H = 1/(k - m w² + i c w); lag = atan2(c w, k - m w²) in [0, pi].
+    let mut msd = mass_spring_damper();
+    msd.set_constant("damping", 4.0).unwrap();
+    let h = Receptance::of(&msd, &w).unwrap();
+    let (amp, lag) = (
+        h.amplitude("position", "position").unwrap(),
+        h.phase("position", "position").unwrap(),
+    );
+    for (k, &wk) in w.iter().enumerate() {
+        let (re, im) = (100.0 - wk * wk, 4.0 * wk);
+        assert!((amp[k] - 1.0 / re.hypot(im)).abs() < 1e-15);
+        assert!((lag[k] - im.atan2(re)).abs() < 1e-14);
+    }
+    // Undamped, above resonance: H is real and negative, a lag of +pi (not -pi).
+    let undamped = Receptance::of(&mass_spring_damper(), &[20.0]).unwrap();
+    assert_eq!(undamped.phase("position", "position").unwrap()[0], PI);
+    assert_eq!(
+        Receptance::of(&mass_spring_damper(), &[1.0, 10.0]).unwrap_err().to_string(),
+        "at w = 10 rad/s the dynamic stiffness K - w^2 M + i w C is singular, so the receptance is infinite there (w is an undamped natural frequency, or 0 for a system that can drift away); add damping or leave that frequency out"
+    );
+    assert_eq!(
+        sys.receptance(&[1.0]).unwrap().amplitude("x6", "x1").unwrap_err().to_string(),
+        "unknown name 'x6' in the receptance (output coordinate) (did you mean 'x1'?); the system has: x1, x2, x3, x4, x5"
+    );
+}
