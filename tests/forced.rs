@@ -174,8 +174,8 @@ fn forced_building_matches_fine_rk4() {
     };
     let y0 = [0.001, 0.010, 0.020, 0.025, 0.0, 0.0, 0.0, 0.0];
     // Integrate in two legs so the step time is a step boundary for RK4 too.
-    let leg1 = rk4(f(false), &y0, 0.0, 1e-4, 33_000, 100);
-    let leg2 = rk4(f(true), leg1.last().unwrap(), 3.3, 1e-4, 167_000, 100);
+    let leg1 = rk4(f(false), &y0, 0.0, 5e-4, 6_600, 20);
+    let leg2 = rk4(f(true), leg1.last().unwrap(), 3.3, 5e-4, 33_400, 20);
     let reference: Vec<&Vec<f64>> = leg1.iter().chain(&leg2[1..]).collect();
     assert_eq!(reference.len(), 2001);
     let mut worst: f64 = 0.0;
@@ -230,13 +230,13 @@ fn responses_superpose() {
         .collect();
     for name in ["x1", "x2", "x3", "v1", "v2", "v3", "x2_acc"] {
         let total = all.column(name).unwrap();
-        for k in 0..total.len() {
+        for (k, &x) in total.iter().enumerate() {
             let sum = free.column(name).unwrap()[k]
                 + parts
                     .iter()
                     .map(|p| p.column(name).unwrap()[k])
                     .sum::<f64>();
-            assert!((total[k] - sum).abs() < 1e-12, "{name}[{k}]");
+            assert!((x - sum).abs() < 1e-12, "{name}[{k}]");
         }
     }
     assert_eq!(

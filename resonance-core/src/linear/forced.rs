@@ -665,7 +665,7 @@ fn respond<S: LinearSystem + ?Sized>(
                 period
             };
             let m = (h_out * HOLD_POINTS_PER_PERIOD / period).ceil().max(1.0);
-            if !(m * samples as f64 <= MAX_CELLS) {
+            if m * samples as f64 > MAX_CELLS {
                 return Err(Error::TooLarge {
                     samples: m * samples as f64,
                     columns: 1,

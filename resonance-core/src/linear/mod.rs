@@ -86,7 +86,7 @@ impl CanonicalMatrices {
         if n > 1 {
             let sv = mass.singular_values();
             let rcond = sv.min() / sv.max();
-            if !(rcond >= MIN_MASS_RCOND) {
+            if rcond.is_nan() || rcond < MIN_MASS_RCOND {
                 return Err(Error::SingularMass { rcond });
             }
         }

@@ -162,7 +162,7 @@ fn invert(a: &mut [Complex<f64>], out: &mut [Complex<f64>], n: usize) -> bool {
                 (best, size) = (r, s);
             }
         }
-        if !(size > tiny) {
+        if size.is_nan() || size <= tiny {
             return false;
         }
         if best != col {
