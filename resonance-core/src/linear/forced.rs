@@ -462,13 +462,14 @@ impl Evaluator<'_> {
     }
 }
 
-/// Matrix exponentials e^(A h), one per distinct step length.
+/// Matrix exponentials e^(A h), one per distinct step length, stored row-major for the
+/// hot loop.
 struct Transitions<'a> {
     a: &'a DMatrix<f64>,
     resolution: f64,
     index: HashMap<i64, usize>,
-    cache: Vec<DMatrix<f64>>,
-    last: Option<(i64, usize)>,
+    cache: Vec<Vec<f64>>,
+    last: Option<(f64, usize)>,
 }
 
 impl<'a> Transitions<'a> {
@@ -482,24 +483,32 @@ impl<'a> Transitions<'a> {
         }
     }
 
-    fn get(&mut self, h: f64) -> &DMatrix<f64> {
-        let key = (h / self.resolution).round() as i64;
+    fn get(&mut self, h: f64) -> &[f64] {
         let i = match self.last {
-            Some((k, i)) if k == key => i,
+            Some((last, i)) if last == h => i,
             _ => {
+                let key = (h / self.resolution).round() as i64;
                 let i = match self.index.get(&key) {
                     Some(&i) => i,
                     None => {
-                        self.cache.push((self.a * h).exp());
+                        let phi = (self.a * h).exp();
+                        self.cache.push(phi.transpose().as_slice().to_vec());
                         self.index.insert(key, self.cache.len() - 1);
                         self.cache.len() - 1
                     }
                 };
-                self.last = Some((key, i));
+                self.last = Some((h, i));
                 i
             }
         };
         &self.cache[i]
+    }
+}
+
+/// `out = m x` for the row-major `m`.
+fn matvec(m: &[f64], x: &[f64], out: &mut [f64]) {
+    for (row, o) in m.chunks_exact(x.len()).zip(out.iter_mut()) {
+        *o = row.iter().zip(x).map(|(a, b)| a * b).sum();
     }
 }
 
@@ -583,7 +592,7 @@ fn respond<S: LinearSystem + ?Sized>(
     let mut kicks: Vec<DVector<f64>> = Vec::new();
     let mut events: Vec<(f64, Action)> = Vec::new();
     let mut holds: Vec<(usize, &Hold<'_>)> = Vec::new();
-    let mut w = DVector::zeros(size);
+    let mut w = vec![0.0; size];
     let (x0, v0) = p.state_values();
     for i in 0..n {
         w[i] = x0[i];
@@ -714,7 +723,8 @@ fn respond<S: LinearSystem + ?Sized>(
     }
 
     // Step through the grid.
-    let acc_rows = a_aug.rows(n, n).into_owned();
+    let row_major = |m: DMatrix<f64>| m.transpose().as_slice().to_vec();
+    let acc_rows = row_major(a_aug.rows(n, n).into_owned());
     let mut evaluator = Evaluator {
         p,
         q0: x0.clone(),
@@ -732,18 +742,20 @@ fn respond<S: LinearSystem + ?Sized>(
     let mut accelerations = vec![Vec::with_capacity(samples); n];
     let forced_index: Vec<usize> = (0..n).filter(|&i| forced[i]).collect();
     let mut forces = vec![Vec::with_capacity(samples); forced_index.len()];
+    let force_rows = row_major(DMatrix::from_fn(forced_index.len(), size, |r, c| {
+        force_rows[(forced_index[r], c)]
+    }));
     let mut ground_values = Vec::with_capacity(if ground.is_some() { samples } else { 0 });
     let resolution = (h_out / subdivisions as f64).max(f64::MIN_POSITIVE) * 1e-10;
     let mut transitions = Transitions::new(&a_aug, resolution);
-    let mut next = DVector::zeros(size);
-    let mut acc = DVector::zeros(n);
-    let mut force = DVector::zeros(n);
+    let mut next = vec![0.0; size];
+    let mut acc = vec![0.0; n];
+    let mut force = vec![0.0; forced_index.len()];
     let mut pending = 0;
     for j in 0..grid.len() {
         let (t, output) = grid[j];
         if j > 0 {
-            let phi = transitions.get(t - grid[j - 1].0);
-            next.gemv(1.0, phi, &w, 0.0);
+            matvec(transitions.get(t - grid[j - 1].0), &w, &mut next);
             std::mem::swap(&mut w, &mut next);
         }
         while pending < events.len() && events[pending].0 <= t + tol {
@@ -775,15 +787,15 @@ fn respond<S: LinearSystem + ?Sized>(
             }
         }
         if output.is_some() {
-            acc.gemv(1.0, &acc_rows, &w, 0.0);
-            force.gemv(1.0, &force_rows, &w, 0.0);
+            matvec(&acc_rows, &w, &mut acc);
+            matvec(&force_rows, &w, &mut force);
             for i in 0..n {
                 coordinates[i].push(w[i]);
                 speeds[i].push(w[n + i]);
                 accelerations[i].push(acc[i]);
             }
-            for (column, &i) in forces.iter_mut().zip(&forced_index) {
-                column.push(force[i]);
+            for (column, &f) in forces.iter_mut().zip(&force) {
+                column.push(f);
             }
             if ground.is_some() {
                 ground_values.push(displacing.iter().zip(w.iter()).map(|(d, x)| d * x).sum());

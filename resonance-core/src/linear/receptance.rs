@@ -45,14 +45,18 @@ impl Receptance {
         }
         let mut values = vec![Complex::new(0.0, 0.0); frequencies.len() * n * n];
         let mut a = vec![Complex::new(0.0, 0.0); n * n];
+        let row_major = |x: &DMatrix<f64>| x.transpose().as_slice().to_vec();
+        let (mass, damping, stiffness) = (
+            row_major(&m.mass),
+            row_major(&m.damping),
+            row_major(&m.stiffness),
+        );
         for (k, &w) in frequencies.iter().enumerate() {
-            for j in 0..n {
-                for i in 0..n {
-                    a[i * n + j] = Complex::new(
-                        m.stiffness[(i, j)] - w * w * m.mass[(i, j)],
-                        w * m.damping[(i, j)],
-                    );
-                }
+            for (z, ((&kij, &mij), &cij)) in a
+                .iter_mut()
+                .zip(stiffness.iter().zip(&mass).zip(&damping))
+            {
+                *z = Complex::new(kij - w * w * mij, w * cij);
             }
             let out = &mut values[k * n * n..(k + 1) * n * n];
             if !invert(&mut a, out, n) {
@@ -148,21 +152,23 @@ impl MultiDoFLinearSystem {
 /// Inverts the row-major `a` (destroyed) into the column-major `out` by Gauss-Jordan
 /// elimination with partial pivoting; false if a pivot vanishes.
 fn invert(a: &mut [Complex<f64>], out: &mut [Complex<f64>], n: usize) -> bool {
-    let scale = a.iter().map(|z| z.norm()).fold(0.0, f64::max);
+    // Pivoting by |re| + |im| (within a factor sqrt 2 of the modulus, without hypot).
+    let size = |z: Complex<f64>| z.re.abs() + z.im.abs();
+    let scale = a.iter().map(|&z| size(z)).fold(0.0, f64::max);
     let tiny = scale * f64::EPSILON * n as f64;
     // out starts as the identity, row-major during the elimination.
     for (idx, z) in out.iter_mut().enumerate() {
         *z = Complex::new(if idx / n == idx % n { 1.0 } else { 0.0 }, 0.0);
     }
     for col in 0..n {
-        let (mut best, mut size) = (col, a[col * n + col].norm());
+        let (mut best, mut largest) = (col, size(a[col * n + col]));
         for r in col + 1..n {
-            let s = a[r * n + col].norm();
-            if s > size {
-                (best, size) = (r, s);
+            let s = size(a[r * n + col]);
+            if s > largest {
+                (best, largest) = (r, s);
             }
         }
-        if size.is_nan() || size <= tiny {
+        if largest.is_nan() || largest <= tiny {
             return false;
         }
         if best != col {
@@ -172,17 +178,23 @@ fn invert(a: &mut [Complex<f64>], out: &mut [Complex<f64>], n: usize) -> bool {
             }
         }
         let inv = a[col * n + col].inv();
-        for j in 0..n {
+        // Columns left of `col` are already eliminated in `a`.
+        for j in col..n {
             a[col * n + j] *= inv;
+        }
+        for j in 0..n {
             out[col * n + j] *= inv;
         }
         for r in 0..n {
             if r != col {
                 let f = a[r * n + col];
                 if f != Complex::new(0.0, 0.0) {
-                    for j in 0..n {
-                        let (ac, oc) = (a[col * n + j], out[col * n + j]);
+                    for j in col..n {
+                        let ac = a[col * n + j];
                         a[r * n + j] -= f * ac;
+                    }
+                    for j in 0..n {
+                        let oc = out[col * n + j];
                         out[r * n + j] -= f * oc;
                     }
                 }
