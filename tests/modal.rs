@@ -384,3 +384,17 @@ fn receptance_matches_a_direct_complex_solve_and_the_closed_form() {
         "unknown name 'x6' in the receptance (output coordinate) (did you mean 'x1'?); the system has: x1, x2, x3, x4, x5"
     );
 }
+
+#[test]
+fn superposition_refuses_defective_modes() {
+    // Critically damped: lambda = -1 twice with a single eigenvector.
+    let mut sys = MultiDoFLinearSystem::new();
+    sys.set_coordinate("x", 1.0).unwrap();
+    sys.set_speed("v", 0.0).unwrap();
+    sys.set_canonical_matrices([], |[]| (dmatrix![1.0], dmatrix![2.0], dmatrix![1.0]))
+        .unwrap();
+    assert_eq!(
+        sys.modal_free_response(1.0).unwrap_err().to_string(),
+        "the modes do not form a basis (a repeated eigenvalue without enough independent eigenvectors, e.g. critical damping), so modal superposition cannot represent every motion; use free_response, which handles every case exactly"
+    );
+}

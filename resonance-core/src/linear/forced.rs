@@ -114,7 +114,8 @@ pub fn ground_excitation_response<S: LinearSystem + ?Sized>(
 impl MultiDoFLinearSystem {
     /// Attaches `forcing` to `coordinate` (adding to any forcing already there). The
     /// numbers are checked and a closure's names resolved now; a closure may not read a
-    /// coordinate or a speed.
+    /// coordinate or a speed. Only `forced_response` and `ground_excitation_response`
+    /// apply it; `free_response` stays the unforced motion.
     ///
     /// ```
     /// use resonance_core::prelude::*;
@@ -462,14 +463,14 @@ impl Evaluator<'_> {
     }
 }
 
-/// Matrix exponentials e^(A h), one per distinct step length, stored row-major for the
-/// hot loop.
+/// Matrix exponentials e^(A h), one per distinct step length, as column-major slices for
+/// the hot loop.
 struct Transitions<'a> {
     a: &'a DMatrix<f64>,
     resolution: f64,
     index: HashMap<i64, usize>,
     cache: Vec<Vec<f64>>,
-    last: Option<(f64, usize)>,
+    last: Option<(i64, usize)>,
 }
 
 impl<'a> Transitions<'a> {
@@ -484,20 +485,20 @@ impl<'a> Transitions<'a> {
     }
 
     fn get(&mut self, h: f64) -> &[f64] {
+        let key = (h / self.resolution).round() as i64;
         let i = match self.last {
-            Some((last, i)) if last == h => i,
+            Some((last, i)) if last == key => i,
             _ => {
-                let key = (h / self.resolution).round() as i64;
                 let i = match self.index.get(&key) {
                     Some(&i) => i,
                     None => {
                         let phi = (self.a * h).exp();
-                        self.cache.push(phi.transpose().as_slice().to_vec());
+                        self.cache.push(phi.as_slice().to_vec());
                         self.index.insert(key, self.cache.len() - 1);
                         self.cache.len() - 1
                     }
                 };
-                self.last = Some((h, i));
+                self.last = Some((key, i));
                 i
             }
         };
@@ -505,10 +506,17 @@ impl<'a> Transitions<'a> {
     }
 }
 
-/// `out = m x` for the row-major `m`.
+/// `out = m x` for the column-major `m`, as a sum of columns: the inner loop has no
+/// dependency chain, so it vectorizes.
 fn matvec(m: &[f64], x: &[f64], out: &mut [f64]) {
-    for (row, o) in m.chunks_exact(x.len()).zip(out.iter_mut()) {
-        *o = row.iter().zip(x).map(|(a, b)| a * b).sum();
+    out.fill(0.0);
+    if out.is_empty() {
+        return;
+    }
+    for (column, &xj) in m.chunks_exact(out.len()).zip(x) {
+        for (o, &c) in out.iter_mut().zip(column) {
+            *o += c * xj;
+        }
     }
 }
 
@@ -723,8 +731,7 @@ fn respond<S: LinearSystem + ?Sized>(
     }
 
     // Step through the grid.
-    let row_major = |m: DMatrix<f64>| m.transpose().as_slice().to_vec();
-    let acc_rows = row_major(a_aug.rows(n, n).into_owned());
+    let acc_rows = a_aug.rows(n, n).into_owned().as_slice().to_vec();
     let mut evaluator = Evaluator {
         p,
         q0: x0.clone(),
@@ -742,9 +749,11 @@ fn respond<S: LinearSystem + ?Sized>(
     let mut accelerations = vec![Vec::with_capacity(samples); n];
     let forced_index: Vec<usize> = (0..n).filter(|&i| forced[i]).collect();
     let mut forces = vec![Vec::with_capacity(samples); forced_index.len()];
-    let force_rows = row_major(DMatrix::from_fn(forced_index.len(), size, |r, c| {
+    let force_rows = DMatrix::from_fn(forced_index.len(), size, |r, c| {
         force_rows[(forced_index[r], c)]
-    }));
+    })
+    .as_slice()
+    .to_vec();
     let mut ground_values = Vec::with_capacity(if ground.is_some() { samples } else { 0 });
     let resolution = (h_out / subdivisions as f64).max(f64::MIN_POSITIVE) * 1e-10;
     let mut transitions = Transitions::new(&a_aug, resolution);

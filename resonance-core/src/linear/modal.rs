@@ -370,8 +370,12 @@ impl DampedModes {
         let w0 = DVector::from_iterator(s, x0.iter().chain(v0).map(|&x| C64::new(x, 0.0)));
         let c = v.clone().lu().solve(&w0).ok_or(Error::DefectiveModes)?;
         let residual = (&v * &c - &w0).norm();
+        // Nearly parallel eigenvectors (a defective eigenvalue split by rounding) show as
+        // huge, cancelling modal coordinates.
+        let size = w0.norm().max(f64::MIN_POSITIVE);
         if residual.is_nan()
-            || residual > 1e-8 * w0.norm().max(f64::MIN_POSITIVE)
+            || residual > 1e-8 * size
+            || c.norm() > 1e6 * size
             || c.iter().any(|z| !z.re.is_finite() || !z.im.is_finite())
         {
             return Err(Error::DefectiveModes);

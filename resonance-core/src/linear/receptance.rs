@@ -52,9 +52,8 @@ impl Receptance {
             row_major(&m.stiffness),
         );
         for (k, &w) in frequencies.iter().enumerate() {
-            for (z, ((&kij, &mij), &cij)) in a
-                .iter_mut()
-                .zip(stiffness.iter().zip(&mass).zip(&damping))
+            for (z, ((&kij, &mij), &cij)) in
+                a.iter_mut().zip(stiffness.iter().zip(&mass).zip(&damping))
             {
                 *z = Complex::new(kij - w * w * mij, w * cij);
             }
