@@ -602,10 +602,8 @@ fn respond<S: LinearSystem + ?Sized>(
     let mut holds: Vec<(usize, &Hold<'_>)> = Vec::new();
     let mut w = vec![0.0; size];
     let (x0, v0) = p.state_values();
-    for i in 0..n {
-        w[i] = x0[i];
-        w[n + i] = v0[i];
-    }
+    w[..n].copy_from_slice(&x0);
+    w[n..2 * n].copy_from_slice(&v0);
     let mut offset = 2 * n;
     for ((target, _, _), g) in targets.iter().zip(&generators) {
         let d = g.c.len();
