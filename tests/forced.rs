@@ -523,3 +523,67 @@ fn forcing_refusals_have_helpful_messages() {
         "the forcing on 'x1' at t = 0.5 s is inf, but it must be a finite number; check for a division by zero or an overflow"
     );
 }
+
+#[test]
+fn absolute_time_initial_time_and_edge_events() {
+    let sys = damped_sdof();
+    let (m, k, wn, zeta) = (2.0, 50.0, 5.0f64, 0.06f64);
+    let wd = wn * (1.0 - zeta * zeta).sqrt();
+    // A step before the initial time is already on; an impulse at the initial time acts
+    // at once; an impulse at the final time shows in the last sample.
+    let s = Sampling::until(3.0).starting_at(1.0);
+    let t = forced_response(
+        &sys,
+        &[
+            ("position", Forcing::step(10.0, 0.2)),
+            ("position", Forcing::impulse(0.5, 1.0)),
+            ("position", Forcing::impulse(0.25, 3.0)),
+        ],
+        s,
+    )
+    .unwrap();
+    let (x, v) = (t.column("position").unwrap(), t.column("velocity").unwrap());
+    assert_eq!((x[0], v[0]), (0.0, 0.5 / m));
+    for (i, &ti) in t.time().iter().enumerate().take(200) {
+        let tau = ti - 1.0;
+        let decay = (-zeta * wn * tau).exp();
+        let step = 10.0 / k
+            * (1.0
+                - decay
+                    * ((wd * tau).cos() + zeta / (1.0 - zeta * zeta).sqrt() * (wd * tau).sin()));
+        let kick = 0.5 / (m * wd) * decay * (wd * tau).sin();
+        assert!((x[i] - (step + kick)).abs() < 1e-14, "t = {ti}");
+    }
+    let before = forced_response(
+        &sys,
+        &[
+            ("position", Forcing::step(10.0, 0.2)),
+            ("position", Forcing::impulse(0.5, 1.0)),
+        ],
+        s,
+    )
+    .unwrap();
+    let last = v.len() - 1;
+    assert!((v[last] - before.column("velocity").unwrap()[last] - 0.25 / m).abs() < 1e-15);
+    // A single-sample grid gives the initial state (after an impulse there).
+    let one = forced_response(
+        &sys,
+        &[("position", Forcing::impulse(1.0, 0.0))],
+        0.0.into(),
+    )
+    .unwrap();
+    assert_eq!(one.column("velocity").unwrap(), &[0.5]);
+    // Forcing time is absolute: from t0 = 2 s at rest, cos(w t) starts at cos(2 w).
+    let t = forced_response(
+        &sys,
+        &[("position", Forcing::cosine(1.0, 3.0))],
+        Sampling::until(2.5).starting_at(2.0),
+    )
+    .unwrap();
+    assert_eq!(
+        t.column("forcing_function_position").unwrap()[0],
+        (6.0f64).cos()
+    );
+    let acc = t.column("position_acc").unwrap();
+    assert!((acc[0] - (6.0f64).cos() / m).abs() < 1e-15);
+}

@@ -89,8 +89,20 @@ fn building_modes_match_the_spec_and_are_orthogonal() {
             assert!((modal_stiffness[(i, j)] - diag).abs() < 1e-10);
         }
     }
-    // Largest entry positive; the first mode moves every floor the same way.
-    assert!(modes.shape(0).iter().all(|&x| x > 0.0));
+    // Chain closed form: mode j is sin(i (2j - 1) pi / 9) on floor i, mass-normalized
+    // (the sum of the squared sines is 9/4), largest entry positive.
+    for j in 0..4 {
+        let theta = (2 * j + 1) as f64 * PI / 9.0;
+        let exact: Vec<f64> = (1..=4)
+            .map(|i| (i as f64 * theta).sin() / (4000.0f64 * 2.25).sqrt())
+            .collect();
+        let big = exact
+            .iter()
+            .fold(0.0f64, |a, &x| if x.abs() > a.abs() { x } else { a });
+        for (u, e) in modes.shape(j).iter().zip(&exact) {
+            assert!((u - e * big.signum()).abs() < 1e-14, "mode {j}");
+        }
+    }
     assert!((modes.frequencies_hz()[0] - spec[0] / (2.0 * PI)).abs() < 1e-15);
     assert!((modes.periods()[0] - 2.0 * PI / spec[0]).abs() < 1e-12);
 }
@@ -396,5 +408,30 @@ fn superposition_refuses_defective_modes() {
     assert_eq!(
         sys.modal_free_response(1.0).unwrap_err().to_string(),
         "the modes do not form a basis (a repeated eigenvalue without enough independent eigenvectors, e.g. critical damping), so modal superposition cannot represent every motion; use free_response, which handles every case exactly"
+    );
+}
+
+#[test]
+fn modes_print_as_tables() {
+    let mut bike = bicycle();
+    bike.set_constant("v", 5.0).unwrap();
+    let text = bike.damped_modes().unwrap().to_string();
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(
+        lines[0],
+        "mode  eigenvalue [1/s]            |lambda| [rad/s]  zeta       stability"
+    );
+    assert_eq!(
+        lines[1],
+        "1     -0.322866 + 0.000000i       0.322866          1.000000   stable"
+    );
+    assert_eq!(
+        lines[3],
+        "3     -0.775342 - 4.464868i       4.531688          0.171093   stable"
+    );
+    let text = four_story_building().undamped_modes().unwrap().to_string();
+    assert_eq!(
+        text.lines().nth(1).unwrap(),
+        "1     0.388289      0.061798      +3.605209e-3 +6.775576e-3 +9.128709e-3 +1.038079e-2"
     );
 }

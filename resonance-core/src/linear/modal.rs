@@ -538,3 +538,57 @@ fn eigenpairs(a: &DMatrix<f64>) -> Result<(Vec<C64>, Vec<DVector<C64>>)> {
     }
     Ok((values, vectors))
 }
+
+/// A table: one line per mode with w (rad/s), f (Hz) and the shape.
+impl std::fmt::Display for UndampedModes {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        writeln!(
+            f,
+            "mode  w [rad/s]     f [Hz]        shape ({})",
+            self.coordinates.join(", ")
+        )?;
+        for (j, w) in self.frequencies.iter().enumerate() {
+            write!(
+                f,
+                "{:<5} {w:<13.6} {:<13.6}",
+                j + 1,
+                w / (2.0 * std::f64::consts::PI)
+            )?;
+            for x in self.shapes.column(j).iter() {
+                write!(f, " {x:+.6e}")?;
+            }
+            writeln!(f)?;
+        }
+        Ok(())
+    }
+}
+
+/// A table: one line per mode with lambda, |lambda|, zeta and the stability.
+impl std::fmt::Display for DampedModes {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        writeln!(
+            f,
+            "mode  eigenvalue [1/s]            |lambda| [rad/s]  zeta       stability"
+        )?;
+        for (j, m) in self.modes.iter().enumerate() {
+            let l = m.eigenvalue;
+            let zeta = m
+                .damping_ratio()
+                .map_or_else(|| "-".to_string(), |z| format!("{z:.6}"));
+            let eigenvalue = format!(
+                "{:.6} {} {:.6}i",
+                l.re,
+                if l.im < 0.0 { '-' } else { '+' },
+                l.im.abs()
+            );
+            writeln!(
+                f,
+                "{:<5} {eigenvalue:<27} {:<17.6} {zeta:<10} {}",
+                j + 1,
+                m.natural_frequency(),
+                m.stability()
+            )?;
+        }
+        Ok(())
+    }
+}
