@@ -435,3 +435,34 @@ fn modes_print_as_tables() {
         "1     0.388289      0.061798      +3.605209e-3 +6.775576e-3 +9.128709e-3 +1.038079e-2"
     );
 }
+
+#[test]
+fn proportional_damping_ratios_agree_between_the_two_routes() {
+    // Rayleigh damping C = a M + b K: zeta_j = a/(2 w_j) + b w_j/2, and the damped modes
+    // of the state matrix must give the same ratios and |lambda| = w_j.
+    let mut building = MultiDoFLinearSystem::new();
+    let base = four_story_building();
+    let m = base.canonical_matrices().unwrap();
+    for i in 1..=4 {
+        building.set_coordinate(&format!("x{i}"), 0.0).unwrap();
+        building.set_speed(&format!("v{i}"), 0.0).unwrap();
+    }
+    let (mass, stiffness) = (m.mass.clone(), m.stiffness.clone());
+    building
+        .set_canonical_matrices([], move |[]| {
+            let damping = &mass * 0.03 + &stiffness * 0.05;
+            (mass.clone(), damping, stiffness.clone())
+        })
+        .unwrap();
+    let undamped = building.undamped_modes().unwrap();
+    let c = building.canonical_matrices().unwrap().damping;
+    let zeta = undamped.modal_damping_ratios(&c);
+    let damped = building.damped_modes().unwrap();
+    for (j, &w) in undamped.frequencies().iter().enumerate() {
+        let exact = 0.03 / (2.0 * w) + 0.05 * w / 2.0;
+        assert!((zeta[j].unwrap() - exact).abs() < 1e-13);
+        let mode = &damped.modes()[2 * j];
+        assert!((mode.natural_frequency() - w).abs() < 1e-12);
+        assert!((mode.damping_ratio().unwrap() - exact).abs() < 1e-12);
+    }
+}

@@ -124,6 +124,15 @@ pub enum Error {
         why: String,
     },
 
+    /// A closure forcing declared a shortest period that is not a positive number.
+    #[error("the shortest period declared for the forcing on '{coordinate}' is {value} s, but it must be a positive number of seconds")]
+    BadPeriod {
+        /// The coordinate the forcing pushes.
+        coordinate: String,
+        /// The value.
+        value: f64,
+    },
+
     /// An impulse was given as a ground displacement.
     #[error("an impulse cannot be a ground displacement (the ground would have to jump and come back in no time); give the ground motion as a step, ramp, sinusoid, Fourier series, polynomial, samples or closure, or apply an impulse force to a coordinate with add_forcing")]
     GroundImpulse,

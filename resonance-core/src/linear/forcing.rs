@@ -352,10 +352,8 @@ impl Forcing {
             Kind::Function {
                 shortest_period, ..
             } => match shortest_period {
-                Some(p) if !(p.is_finite() && *p > 0.0) => Err(Error::NonFinite {
-                    what: format!(
-                        "the shortest period of the forcing on '{on}' (it must be positive)"
-                    ),
+                Some(p) if !(p.is_finite() && *p > 0.0) => Err(Error::BadPeriod {
+                    coordinate: on.to_string(),
                     value: *p,
                 }),
                 _ => Ok(()),
@@ -449,6 +447,10 @@ mod tests {
         assert_eq!(
             e(Forcing::sampled(vec![0.0, 1.0], vec![0.0, f64::NAN])),
             "the sampled forcing on 'x1' has the value NaN at position 1; give at least one (time, value) pair, the same number of times and values, strictly increasing times and finite numbers"
+        );
+        assert_eq!(
+            e(Forcing::function(["time"], |[t]| t).with_shortest_period(-1.0)),
+            "the shortest period declared for the forcing on 'x1' is -1 s, but it must be a positive number of seconds"
         );
         assert_eq!(
             e(Forcing::step(f64::INFINITY, 0.0)),

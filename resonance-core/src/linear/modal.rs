@@ -139,6 +139,34 @@ impl UndampedModes {
         self.shapes.column(j).into_owned()
     }
 
+    /// The modal damping ratios `zeta_j = u_jᵀ C u_j / (2 w_j)` for the damping matrix
+    /// `damping`: exact when C is proportional (`Uᵀ C U` diagonal, e.g. Rayleigh damping
+    /// `C = a M + b K`), otherwise the usual light-damping approximation that drops the
+    /// off-diagonal coupling (`damped_modes()` is exact for any C). `None` for a
+    /// rigid-body mode (w = 0).
+    ///
+    /// ```
+    /// use resonance_core::prelude::*;
+    /// let building = resonance_core::systems::four_story_building();
+    /// let modes = building.undamped_modes()?;
+    /// let m = building.canonical_matrices()?;
+    /// let rayleigh = &m.mass * 0.01 + &m.stiffness * 0.02; // C = 0.01 M + 0.02 K
+    /// let zeta = modes.modal_damping_ratios(&rayleigh);
+    /// let w = modes.frequencies()[0];
+    /// assert!((zeta[0].unwrap() - (0.01 / (2.0 * w) + 0.02 * w / 2.0)).abs() < 1e-12);
+    /// # Ok::<(), resonance_core::Error>(())
+    /// ```
+    pub fn modal_damping_ratios(&self, damping: &DMatrix<f64>) -> Vec<Option<f64>> {
+        self.frequencies
+            .iter()
+            .enumerate()
+            .map(|(j, &w)| {
+                let u = self.shapes.column(j);
+                (w > 0.0).then(|| u.dot(&(damping * u)) / (2.0 * w))
+            })
+            .collect()
+    }
+
     /// The coordinate names that index the shapes' rows.
     pub fn coordinates(&self) -> &[String] {
         &self.coordinates
