@@ -490,7 +490,7 @@ fn forcing_refusals_have_helpful_messages() {
             .ground_excitation_response(GroundMotion::new(Forcing::impulse(1.0, 0.0)), 1.0)
             .unwrap_err()
             .to_string(),
-        "an impulse cannot be a ground displacement (the ground would have to jump and come back in no time); give the ground motion as a step, ramp, sinusoid, Fourier series, polynomial, samples or closure, or apply an impulse force to a coordinate with add_forcing"
+        "an impulse cannot describe the ground motion (the ground would have to move infinitely fast); give the ground displacement or acceleration as a step, ramp, sinusoid, Fourier series, polynomial, samples or closure, or apply an impulse force to a coordinate with add_forcing"
     );
     assert_eq!(
         building
@@ -586,4 +586,78 @@ fn absolute_time_initial_time_and_edge_events() {
     );
     let acc = t.column("position_acc").unwrap();
     assert!((acc[0] - (6.0f64).cos() / m).abs() < 1e-15);
+}
+
+#[test]
+fn ground_acceleration_is_integrated_exactly() {
+    let mut sys = chain3();
+    for name in ["x1", "x2", "x3"] {
+        sys.set_coordinate(name, 0.0).unwrap();
+    }
+    for name in ["v1", "v2", "v3"] {
+        sys.set_speed(name, 0.0).unwrap();
+    }
+    let s = Sampling::until(6.0);
+    // a = -Y w² sin(w t) from rest: y = Y sin(w t) - Y w t, a sine plus a ramp.
+    let (y0, w) = (0.03, 2.5);
+    let from_acc = ground_excitation_response(
+        &sys,
+        &GroundMotion::from_acceleration(Forcing::sine(-y0 * w * w, w)),
+        &[],
+        s,
+    )
+    .unwrap();
+    let sine =
+        ground_excitation_response(&sys, &GroundMotion::new(Forcing::sine(y0, w)), &[], s).unwrap();
+    let ramp = ground_excitation_response(
+        &sys,
+        &GroundMotion::new(Forcing::ramp(-y0 * w, 0.0)),
+        &[],
+        s,
+    )
+    .unwrap();
+    for name in [
+        "x1",
+        "x3",
+        "v2",
+        "x1_acc",
+        "displacing_function",
+        "forcing_function_x1",
+    ] {
+        let (a, b, c) = (
+            from_acc.column(name).unwrap(),
+            sine.column(name).unwrap(),
+            ramp.column(name).unwrap(),
+        );
+        for k in 0..a.len() {
+            assert!((a[k] - (b[k] + c[k])).abs() < 1e-12, "{name}[{k}]");
+        }
+    }
+    // A sampled accelerogram a = 0.6 t (data off the grid) against y = 0.1 t³, exactly.
+    let times: Vec<f64> = (0..=13).map(|i| 0.4567 * i as f64).collect();
+    let values: Vec<f64> = times.iter().map(|t| 0.6 * t).collect();
+    let record = ground_excitation_response(
+        &sys,
+        &GroundMotion::from_acceleration(Forcing::sampled(times, values)),
+        &[],
+        s,
+    )
+    .unwrap();
+    let cubic = ground_excitation_response(
+        &sys,
+        &GroundMotion::new(Forcing::polynomial(vec![0.0, 0.0, 0.0, 0.1])),
+        &[],
+        s,
+    )
+    .unwrap();
+    // Compared up to the last data time, 5.9371 s (the last value is held after it).
+    for name in ["x1", "x2", "v3", "displacing_function"] {
+        let (a, b) = (record.column(name).unwrap(), cubic.column(name).unwrap());
+        for k in 0..=593 {
+            assert!(
+                (a[k] - b[k]).abs() < 1e-11 * (1.0 + b[k].abs()),
+                "{name}[{k}]"
+            );
+        }
+    }
 }

@@ -133,8 +133,8 @@ pub enum Error {
         value: f64,
     },
 
-    /// An impulse was given as a ground displacement.
-    #[error("an impulse cannot be a ground displacement (the ground would have to jump and come back in no time); give the ground motion as a step, ramp, sinusoid, Fourier series, polynomial, samples or closure, or apply an impulse force to a coordinate with add_forcing")]
+    /// An impulse was given as the ground motion.
+    #[error("an impulse cannot describe the ground motion (the ground would have to move infinitely fast); give the ground displacement or acceleration as a step, ramp, sinusoid, Fourier series, polynomial, samples or closure, or apply an impulse force to a coordinate with add_forcing")]
     GroundImpulse,
 
     /// The ground influence vector has the wrong length.

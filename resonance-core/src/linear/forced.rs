@@ -50,6 +50,8 @@ pub const HOLD_POINTS_PER_PERIOD: f64 = 20.0;
 pub struct GroundMotion {
     displacement: Forcing,
     influence: Option<Vec<f64>>,
+    /// Whether `displacement` is the ground acceleration, to be integrated twice.
+    acceleration: bool,
 }
 
 impl GroundMotion {
@@ -59,6 +61,30 @@ impl GroundMotion {
         Self {
             displacement,
             influence: None,
+            acceleration: false,
+        }
+    }
+
+    /// The ground moves with acceleration `acceleration` (m/s², e.g. a sampled
+    /// accelerogram) from rest at the initial time: y and y' are its exact double
+    /// integral (of the linear interpolant, for samples), so a record with a nonzero mean
+    /// drifts, as integrated records do; `displacing_function` shows y.
+    ///
+    /// ```
+    /// use resonance_core::prelude::*;
+    /// use resonance_core::linear::{Forcing, GroundMotion};
+    /// let mut building = resonance_core::systems::four_story_building();
+    /// let record = Forcing::sampled(vec![0.0, 0.5, 1.0, 1.5], vec![0.0, 2.0, -2.0, 0.0]);
+    /// let t = building.ground_excitation_response(GroundMotion::from_acceleration(record), 5.0)?;
+    /// let y = t.column("displacing_function")?;
+    /// assert!((y[50] - 4.0 * 0.5f64.powi(3) / 6.0).abs() < 1e-15); // a = 4 t, y = 4 t³/6
+    /// # Ok::<(), resonance_core::Error>(())
+    /// ```
+    pub fn from_acceleration(acceleration: Forcing) -> Self {
+        Self {
+            displacement: acceleration,
+            influence: None,
+            acceleration: true,
         }
     }
 
@@ -273,6 +299,40 @@ struct Generator<'a> {
     /// (time, Dirac magnitude) of impulses.
     impulses: Vec<(f64, f64)>,
     hold: Option<Hold<'a>>,
+    /// Offset of the hold's (value, slope) pair inside the generator state.
+    hold_offset: usize,
+}
+
+/// The generator of the double integral y of the generator `g` (y'' = output of g), from
+/// y = y' = 0: states (y, y', z). Jumps of g are no Dirac in y'.
+fn integrate_twice(g: Generator<'_>) -> Generator<'_> {
+    let d = g.c.len();
+    let mut s = DMatrix::zeros(d + 2, d + 2);
+    s[(0, 1)] = 1.0;
+    for (j, &cj) in g.c.iter().enumerate() {
+        s[(1, 2 + j)] = cj;
+    }
+    s.view_mut((2, 2), (d, d)).copy_from(&g.s);
+    let mut z0 = vec![0.0, 0.0];
+    z0.extend(&g.z0);
+    Generator {
+        s,
+        c: unit(d + 2, 0),
+        z0,
+        sets: g
+            .sets
+            .into_iter()
+            .map(|(t, z)| {
+                let mut full = vec![f64::NAN, f64::NAN];
+                full.extend(z);
+                (t, full)
+            })
+            .collect(),
+        jumps: Vec::new(),
+        impulses: g.impulses,
+        hold: g.hold,
+        hold_offset: g.hold_offset + 2,
+    }
 }
 
 fn realize<'a>(
@@ -290,6 +350,7 @@ fn realize<'a>(
         jumps: Vec::new(),
         impulses: Vec::new(),
         hold: None,
+        hold_offset: 0,
     };
     let before = |time: f64| time < t0 - tol;
     match &forcing.kind {
@@ -584,9 +645,16 @@ fn respond<S: LinearSystem + ?Sized>(
     let extra_columns = forced.iter().filter(|&&f| f).count() + usize::from(ground.is_some());
     sampling.check_size(column_count(p) + extra_columns)?;
 
+    let twice = ground.is_some_and(|g| g.acceleration);
     let generators: Vec<Generator<'_>> = targets
         .iter()
-        .map(|(_, coordinate, f)| realize(f, coordinate, p, t0, tol))
+        .map(|(target, coordinate, f)| {
+            let g = realize(f, coordinate, p, t0, tol)?;
+            Ok(match target {
+                Target::Ground { .. } if twice => integrate_twice(g),
+                _ => g,
+            })
+        })
         .collect::<Result<_>>()?;
     let size = 2 * n + generators.iter().map(|g| g.c.len()).sum::<usize>();
 
@@ -650,7 +718,7 @@ fn respond<S: LinearSystem + ?Sized>(
             }
         }
         if let Some(hold) = &g.hold {
-            holds.push((offset, hold));
+            holds.push((offset + g.hold_offset, hold));
         }
         offset += d;
     }
@@ -768,7 +836,8 @@ fn respond<S: LinearSystem + ?Sized>(
         while pending < events.len() && events[pending].0 <= t + tol {
             match &events[pending].1 {
                 Action::Set(o, z) => {
-                    for (l, &v) in z.iter().enumerate() {
+                    // NaN marks a state the event leaves alone (the double integrals).
+                    for (l, &v) in z.iter().enumerate().filter(|(_, v)| !v.is_nan()) {
                         w[o + l] = v;
                     }
                 }
