@@ -115,7 +115,7 @@ fn modal_superposition_reproduces_the_direct_response() {
     let modes = building.undamped_modes().unwrap();
     let (x0, v0) = (vec![0.001, 0.010, 0.020, 0.025], vec![0.0; 4]);
     for k in (0..direct.len()).step_by(97) {
-        let (q, u) = modes.superpose(&x0, &v0, direct.time()[k]);
+        let (q, u) = modes.superpose(&x0, &v0, direct.time()[k]).unwrap();
         for i in 0..4 {
             let x = direct.column(&format!("x{}", i + 1)).unwrap()[k];
             let v = direct.column(&format!("v{}", i + 1)).unwrap()[k];
@@ -465,4 +465,33 @@ fn proportional_damping_ratios_agree_between_the_two_routes() {
         assert!((mode.natural_frequency() - w).abs() < 1e-12);
         assert!((mode.damping_ratio().unwrap() - exact).abs() < 1e-12);
     }
+}
+
+#[test]
+fn superposition_checks_the_state_length() {
+    let building = four_story_building();
+    let message = "the initial state has 3 coordinates and 4 speeds, but the modes belong to a system of 4 coordinates; give 4 of each, in the system's order";
+    let undamped = building.undamped_modes().unwrap();
+    assert_eq!(
+        undamped
+            .superpose(&[0.0; 3], &[0.0; 4], 1.0)
+            .unwrap_err()
+            .to_string(),
+        message
+    );
+    let damped = building.damped_modes().unwrap();
+    assert_eq!(
+        damped
+            .modal_coordinates(&[0.0; 3], &[0.0; 4])
+            .unwrap_err()
+            .to_string(),
+        message
+    );
+    assert_eq!(
+        MultiDoFLinearSystem::new()
+            .damped_modes()
+            .unwrap_err()
+            .to_string(),
+        "the system has no coordinates; add one with set_coordinate and its speed with set_speed"
+    );
 }

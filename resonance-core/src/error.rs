@@ -179,6 +179,17 @@ pub enum Error {
         what: &'static str,
     },
 
+    /// An initial state handed to modal superposition has the wrong length.
+    #[error("the initial state has {coordinates} coordinates and {speeds} speeds, but the modes belong to a system of {n} coordinates; give {n} of each, in the system's order")]
+    StateLength {
+        /// Coordinates given.
+        coordinates: usize,
+        /// Speeds given.
+        speeds: usize,
+        /// Coordinates of the system.
+        n: usize,
+    },
+
     /// Modal superposition needs a full set of independent modes.
     #[error("the modes do not form a basis (a repeated eigenvalue without enough independent eigenvectors, e.g. critical damping), so modal superposition cannot represent every motion; use free_response, which handles every case exactly")]
     DefectiveModes,

@@ -134,7 +134,7 @@ impl UndampedModes {
         &self.shapes
     }
 
-    /// Mode shape j (0-based) with one entry per coordinate.
+    /// Mode shape j (0-based) with one entry per coordinate; panics if there is no mode j.
     pub fn shape(&self, j: usize) -> DVector<f64> {
         self.shapes.column(j).into_owned()
     }
@@ -175,8 +175,9 @@ impl UndampedModes {
     /// The undamped free motion by modal superposition: coordinates and speeds `tau`
     /// seconds after `(x0, v0)`, `x = sum u_j (u_jᵀ M x0 cos w_j tau + u_jᵀ M v0 sin w_j
     /// tau / w_j)`. Equals the free response when C = 0.
-    pub fn superpose(&self, x0: &[f64], v0: &[f64], tau: f64) -> (Vec<f64>, Vec<f64>) {
+    pub fn superpose(&self, x0: &[f64], v0: &[f64], tau: f64) -> Result<(Vec<f64>, Vec<f64>)> {
         let n = self.frequencies.len();
+        check_state(x0, v0, n)?;
         let (x0, v0) = (
             DVector::from_column_slice(x0),
             DVector::from_column_slice(v0),
@@ -197,8 +198,19 @@ impl UndampedModes {
                 u[i] += shape[i] * deta;
             }
         }
-        (q, u)
+        Ok((q, u))
     }
+}
+
+fn check_state(x0: &[f64], v0: &[f64], n: usize) -> Result<()> {
+    if x0.len() != n || v0.len() != n {
+        return Err(Error::StateLength {
+            coordinates: x0.len(),
+            speeds: v0.len(),
+            n,
+        });
+    }
+    Ok(())
 }
 
 fn check_symmetric(matrix: &'static str, a: &DMatrix<f64>) -> Result<()> {
@@ -394,6 +406,7 @@ impl DampedModes {
     /// (x0, v0)`, or an error if the eigenvectors are not a basis.
     pub fn modal_coordinates(&self, x0: &[f64], v0: &[f64]) -> Result<DVector<C64>> {
         let s = self.modes.len();
+        check_state(x0, v0, s / 2)?;
         let v = DMatrix::from_fn(s, s, |r, c| self.modes[c].eigenvector[r]);
         let w0 = DVector::from_iterator(s, x0.iter().chain(v0).map(|&x| C64::new(x, 0.0)));
         let c = v.clone().lu().solve(&w0).ok_or(Error::DefectiveModes)?;
@@ -433,6 +446,9 @@ impl MultiDoFLinearSystem {
     /// The undamped natural frequencies and mass-normalized mode shapes (C is ignored);
     /// M and K must be symmetric, M positive definite.
     pub fn undamped_modes(&self) -> Result<UndampedModes> {
+        if self.parameters().count(Group::Coordinate) == 0 {
+            return Err(Error::NoCoordinates);
+        }
         let names = self
             .parameters()
             .names(Group::Coordinate)
@@ -442,6 +458,9 @@ impl MultiDoFLinearSystem {
 
     /// All eigenvalues and eigenvectors of the state matrix, for any M, C and K.
     pub fn damped_modes(&self) -> Result<DampedModes> {
+        if self.parameters().count(Group::Coordinate) == 0 {
+            return Err(Error::NoCoordinates);
+        }
         let names = self
             .parameters()
             .names(Group::Coordinate)

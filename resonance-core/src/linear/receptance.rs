@@ -84,12 +84,13 @@ impl Receptance {
         &self.coordinates
     }
 
-    /// `H_ij` at frequency number `k`: output coordinate i per unit force on j.
+    /// `H_ij` at frequency number `k`: output coordinate i per unit force on j (panics
+    /// if an index is out of range, like slice indexing).
     pub fn get(&self, k: usize, output: usize, input: usize) -> Complex<f64> {
         self.values[k * self.n * self.n + input * self.n + output]
     }
 
-    /// The full matrix H at frequency number `k`.
+    /// The full matrix H at frequency number `k` (panics if there is no frequency `k`).
     pub fn matrix(&self, k: usize) -> DMatrix<Complex<f64>> {
         let n = self.n;
         DMatrix::from_column_slice(n, n, &self.values[k * n * n..(k + 1) * n * n])
