@@ -356,19 +356,23 @@ fn undamped_and_rigid_modes_are_marginal() {
 fn receptance_matches_a_direct_complex_solve_and_the_closed_form() {
     let sys = chain(5, 2.0, 50.0, 3.0);
     let w: Vec<f64> = (0..400).map(|i| 0.05 * i as f64).collect();
-    let h = sys.receptance(&w).unwrap();
-    let m = sys.canonical_matrices().unwrap();
-    for (k, &wk) in w.iter().enumerate() {
-        let z = DMatrix::from_fn(5, 5, |i, j| {
-            Complex::new(
-                m.stiffness[(i, j)] - wk * wk * m.mass[(i, j)],
-                wk * m.damping[(i, j)],
-            )
-        });
-        let direct = z.lu().try_inverse().unwrap();
-        let scale = direct.norm();
-        assert!((h.matrix(k) - &direct).norm() < 1e-12 * scale, "w = {wk}");
+    // Damped (complex route) and undamped (real route) systems.
+    for sys in [chain(5, 2.0, 50.0, 3.0), chain(5, 2.0, 50.0, 0.0)] {
+        let h = sys.receptance(&w).unwrap();
+        let m = sys.canonical_matrices().unwrap();
+        for (k, &wk) in w.iter().enumerate() {
+            let z = DMatrix::from_fn(5, 5, |i, j| {
+                Complex::new(
+                    m.stiffness[(i, j)] - wk * wk * m.mass[(i, j)],
+                    wk * m.damping[(i, j)],
+                )
+            });
+            let direct = z.lu().try_inverse().unwrap();
+            let scale = direct.norm();
+            assert!((h.matrix(k) - &direct).norm() < 1e-12 * scale, "w = {wk}");
+        }
     }
+    let h = sys.receptance(&w).unwrap();
     let top = h.entry("x5", "x1").unwrap();
     assert_eq!(top[17], h.get(17, 4, 0));
     // One DoF: H = 1/(k - m w² + i c w); lag = atan2(c w, k - m w²) in [0, pi].

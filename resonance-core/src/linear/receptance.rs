@@ -51,14 +51,29 @@ impl Receptance {
             row_major(&m.damping),
             row_major(&m.stiffness),
         );
+        // Without damping K - w² M is real: invert in real arithmetic, 4x fewer flops.
+        let undamped = damping.iter().all(|&c| c == 0.0);
+        let (mut real, mut real_out) = (vec![0.0; n * n], vec![0.0; n * n]);
         for (k, &w) in frequencies.iter().enumerate() {
-            for (z, ((&kij, &mij), &cij)) in
-                a.iter_mut().zip(stiffness.iter().zip(&mass).zip(&damping))
-            {
-                *z = Complex::new(kij - w * w * mij, w * cij);
-            }
             let out = &mut values[k * n * n..(k + 1) * n * n];
-            if !invert(&mut a, out, n) {
+            let ok = if undamped {
+                for (z, (&kij, &mij)) in real.iter_mut().zip(stiffness.iter().zip(&mass)) {
+                    *z = kij - w * w * mij;
+                }
+                let ok = invert(&mut real, &mut real_out, n);
+                for (o, &r) in out.iter_mut().zip(&real_out) {
+                    *o = Complex::new(r, 0.0);
+                }
+                ok
+            } else {
+                for (z, ((&kij, &mij), &cij)) in
+                    a.iter_mut().zip(stiffness.iter().zip(&mass).zip(&damping))
+                {
+                    *z = Complex::new(kij - w * w * mij, w * cij);
+                }
+                invert(&mut a, out, n)
+            };
+            if !ok {
                 return Err(Error::SingularDynamicStiffness { frequency: w });
             }
         }
@@ -149,16 +164,48 @@ impl MultiDoFLinearSystem {
     }
 }
 
+/// The scalars `invert` works with: real (undamped) or complex.
+trait Scalar:
+    Copy + PartialEq + std::ops::Mul<Output = Self> + std::ops::MulAssign + std::ops::SubAssign
+{
+    const ZERO: Self;
+    const ONE: Self;
+    /// A cheap magnitude for pivoting: |re| + |im| is within sqrt 2 of the modulus.
+    fn size(self) -> f64;
+    fn recip(self) -> Self;
+}
+
+impl Scalar for f64 {
+    const ZERO: Self = 0.0;
+    const ONE: Self = 1.0;
+    fn size(self) -> f64 {
+        self.abs()
+    }
+    fn recip(self) -> Self {
+        1.0 / self
+    }
+}
+
+impl Scalar for Complex<f64> {
+    const ZERO: Self = Complex::new(0.0, 0.0);
+    const ONE: Self = Complex::new(1.0, 0.0);
+    fn size(self) -> f64 {
+        self.re.abs() + self.im.abs()
+    }
+    fn recip(self) -> Self {
+        self.inv()
+    }
+}
+
 /// Inverts the row-major `a` (destroyed) into the column-major `out` by Gauss-Jordan
 /// elimination with partial pivoting; false if a pivot vanishes.
-fn invert(a: &mut [Complex<f64>], out: &mut [Complex<f64>], n: usize) -> bool {
-    // Pivoting by |re| + |im| (within a factor sqrt 2 of the modulus, without hypot).
-    let size = |z: Complex<f64>| z.re.abs() + z.im.abs();
+fn invert<T: Scalar>(a: &mut [T], out: &mut [T], n: usize) -> bool {
+    let size = |z: T| z.size();
     let scale = a.iter().map(|&z| size(z)).fold(0.0, f64::max);
     let tiny = scale * f64::EPSILON * n as f64;
     // out starts as the identity, row-major during the elimination.
     for (idx, z) in out.iter_mut().enumerate() {
-        *z = Complex::new(if idx / n == idx % n { 1.0 } else { 0.0 }, 0.0);
+        *z = if idx / n == idx % n { T::ONE } else { T::ZERO };
     }
     for col in 0..n {
         let (mut best, mut largest) = (col, size(a[col * n + col]));
@@ -177,7 +224,7 @@ fn invert(a: &mut [Complex<f64>], out: &mut [Complex<f64>], n: usize) -> bool {
                 out.swap(col * n + j, best * n + j);
             }
         }
-        let inv = a[col * n + col].inv();
+        let inv = a[col * n + col].recip();
         // Columns left of `col` are already eliminated in `a`.
         for j in col..n {
             a[col * n + j] *= inv;
@@ -188,7 +235,7 @@ fn invert(a: &mut [Complex<f64>], out: &mut [Complex<f64>], n: usize) -> bool {
         for r in 0..n {
             if r != col {
                 let f = a[r * n + col];
-                if f != Complex::new(0.0, 0.0) {
+                if f != T::ZERO {
                     for j in col..n {
                         let ac = a[col * n + j];
                         a[r * n + j] -= f * ac;
