@@ -524,7 +524,7 @@ impl Evaluator<'_> {
     }
 }
 
-/// Matrix exponentials e^(A h), one per distinct step length, as column-major slices for
+/// Matrix exponentials e^(A h), one per distinct step length, as row-major slices for
 /// the hot loop.
 struct Transitions<'a> {
     a: &'a DMatrix<f64>,
@@ -546,7 +546,8 @@ impl<'a> Transitions<'a> {
     }
 
     fn get(&mut self, h: f64) -> &[f64] {
-        let key = (h / self.resolution).round() as i64;
+        // Steps are positive; `as` truncates, so + 0.5 rounds without a libm call.
+        let key = (h / self.resolution + 0.5) as i64;
         let i = match self.last {
             Some((last, i)) if last == key => i,
             _ => {
@@ -554,7 +555,7 @@ impl<'a> Transitions<'a> {
                     Some(&i) => i,
                     None => {
                         let phi = (self.a * h).exp();
-                        self.cache.push(phi.as_slice().to_vec());
+                        self.cache.push(phi.transpose().as_slice().to_vec());
                         self.index.insert(key, self.cache.len() - 1);
                         self.cache.len() - 1
                     }
@@ -567,17 +568,11 @@ impl<'a> Transitions<'a> {
     }
 }
 
-/// `out = m x` for the column-major `m`, as a sum of columns: the inner loop has no
-/// dependency chain, so it vectorizes.
+/// `out = m x` for the row-major `m` (measured faster than column sweeps at these sizes:
+/// the rows' dot products are independent chains the CPU overlaps).
 fn matvec(m: &[f64], x: &[f64], out: &mut [f64]) {
-    out.fill(0.0);
-    if out.is_empty() {
-        return;
-    }
-    for (column, &xj) in m.chunks_exact(out.len()).zip(x) {
-        for (o, &c) in out.iter_mut().zip(column) {
-            *o += c * xj;
-        }
+    for (row, o) in m.chunks_exact(x.len()).zip(out.iter_mut()) {
+        *o = row.iter().zip(x).map(|(a, b)| a * b).sum();
     }
 }
 
@@ -797,7 +792,8 @@ fn respond<S: LinearSystem + ?Sized>(
     }
 
     // Step through the grid.
-    let acc_rows = a_aug.rows(n, n).into_owned().as_slice().to_vec();
+    let row_major = |m: DMatrix<f64>| m.transpose().as_slice().to_vec();
+    let acc_rows = row_major(a_aug.rows(n, n).into_owned());
     let mut evaluator = Evaluator {
         p,
         q0: x0.clone(),
@@ -815,11 +811,9 @@ fn respond<S: LinearSystem + ?Sized>(
     let mut accelerations = vec![Vec::with_capacity(samples); n];
     let forced_index: Vec<usize> = (0..n).filter(|&i| forced[i]).collect();
     let mut forces = vec![Vec::with_capacity(samples); forced_index.len()];
-    let force_rows = DMatrix::from_fn(forced_index.len(), size, |r, c| {
+    let force_rows = row_major(DMatrix::from_fn(forced_index.len(), size, |r, c| {
         force_rows[(forced_index[r], c)]
-    })
-    .as_slice()
-    .to_vec();
+    }));
     let mut ground_values = Vec::with_capacity(if ground.is_some() { samples } else { 0 });
     let resolution = (h_out / subdivisions as f64).max(f64::MIN_POSITIVE) * 1e-10;
     let mut transitions = Transitions::new(&a_aug, resolution);
