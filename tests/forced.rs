@@ -661,3 +661,38 @@ fn ground_acceleration_is_integrated_exactly() {
         }
     }
 }
+
+#[test]
+fn steer_torque_on_the_bicycle_matches_rk4() {
+    // Non-diagonal, non-symmetric M, C, K: a ramp-then-held steer torque at v = 5 m/s.
+    let mut bike = resonance::systems::bicycle();
+    bike.set_constant("v", 5.0).unwrap();
+    bike.add_forcing("delta", Forcing::sampled(vec![0.0, 0.5], vec![0.0, 2.0]))
+        .unwrap();
+    let t = bike.forced_response(4.0).unwrap();
+    let m = bike.canonical_matrices().unwrap();
+    let a = bike.state_matrix().unwrap();
+    let b = m.mass.clone().try_inverse().unwrap().column(1).into_owned();
+    let f = |time: f64, y: &[f64]| -> Vec<f64> {
+        let torque = if time < 0.5 { 4.0 * time } else { 2.0 };
+        (0..4)
+            .map(|i| {
+                let free: f64 = (0..4).map(|j| a[(i, j)] * y[j]).sum();
+                free + if i >= 2 { b[i - 2] * torque } else { 0.0 }
+            })
+            .collect()
+    };
+    // 0.5 s is a multiple of the step, so the kink of the torque is a step boundary.
+    let reference = rk4(f, &[0.0, 0.0, 0.5, 0.0], 0.0, 1e-4, 40_000, 100);
+    for (i, name) in ["phi", "delta", "phidot", "deltadot"].iter().enumerate() {
+        let column = t.column(name).unwrap();
+        for (k, y) in reference.iter().enumerate() {
+            assert!(
+                (column[k] - y[i]).abs() < 1e-9,
+                "{name}[{k}]: {} vs {}",
+                column[k],
+                y[i]
+            );
+        }
+    }
+}
