@@ -4,7 +4,7 @@ pub mod exact;
 // issue 3: single-DoF forced responses, frequency response, transmissibility modules here.
 mod multi;
 // issue 4: forcing inputs, forced_response, receptance, modal analysis modules here.
-mod forced;
+mod forced_response;
 mod forcing;
 mod modal;
 mod receptance;
@@ -14,7 +14,7 @@ mod single;
 // issue 3 re-exports here.
 pub use multi::MultiDoFLinearSystem;
 // issue 4 re-exports here.
-pub use forced::{
+pub use forced_response::{
     forced_response, ground_excitation_response, GroundMotion, HOLD_POINTS_PER_PERIOD,
 };
 pub use forcing::Forcing;
