@@ -7,6 +7,10 @@ pub mod forced;
 pub mod frequency;
 mod multi;
 // issue 4: forcing inputs, forced_response, receptance, modal analysis modules here.
+mod forced_response;
+mod forcing;
+mod modal;
+mod receptance;
 mod regime;
 mod single;
 
@@ -18,6 +22,12 @@ pub use forced::{
 pub use frequency::{AmplitudePhase, FrequencyPoint, FrequencyResponse};
 pub use multi::MultiDoFLinearSystem;
 // issue 4 re-exports here.
+pub use forced_response::{
+    forced_response, ground_excitation_response, GroundMotion, HOLD_POINTS_PER_PERIOD,
+};
+pub use forcing::Forcing;
+pub use modal::{DampedMode, DampedModes, Stability, UndampedModes};
+pub use receptance::Receptance;
 pub use regime::{DampingRegime, CRITICAL_TOLERANCE};
 pub use single::SingleDoFLinearSystem;
 

@@ -74,7 +74,10 @@ impl System for SingleDoFNonLinearSystem {
     fn defined_functions(&self) -> Vec<(&'static str, bool)> {
         vec![
             ("Differential equations", self.core.has_equations()),
-            ("Configuration plot", self.core.parameters.has_configuration_drawing()),
+            (
+                "Configuration plot",
+                self.core.parameters.has_configuration_drawing(),
+            ),
             ("Configuration update", false),
         ]
     }

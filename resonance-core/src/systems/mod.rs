@@ -13,3 +13,6 @@ mod ball_channel;
 mod clock_pendulum;
 pub use ball_channel::nonlinear_ball_channel_pendulum;
 pub use clock_pendulum::nonlinear_clock_pendulum;
+// issue 4: the Meijaard 2007 benchmark bicycle.
+mod bicycle;
+pub use bicycle::{benchmark_par_to_canonical, bicycle, BenchmarkMatrices, BenchmarkParameters};
