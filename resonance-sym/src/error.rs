@@ -40,6 +40,128 @@ pub enum Error {
         /// What it was to name.
         what: &'static str,
     },
+    /// `pi` names the built-in constant π.
+    #[error("'{name}' cannot be a {what} name: it is the built-in constant π; choose another name")]
+    BuiltinName {
+        /// The refused name.
+        name: String,
+        /// What it was to name.
+        what: &'static str,
+    },
+    /// A name declared twice (or a coordinate and its speed sharing one name).
+    #[error("'{name}' is declared twice; each name may name one quantity only")]
+    Redeclared {
+        /// The repeated name.
+        name: String,
+    },
+    /// A rational with a zero denominator.
+    #[error("the rational {num}/0 has a zero denominator")]
+    ZeroDenominator {
+        /// The numerator given.
+        num: i64,
+    },
+    /// NaN or an infinity where a finite number is needed.
+    #[error("{value} is not a finite number; expressions hold finite numbers only")]
+    NotFinite {
+        /// The refused value, as text (`NaN`, `inf`).
+        value: String,
+    },
+    /// Differentiation with respect to something that is not a variable.
+    #[error("cannot differentiate with respect to '{what}': it is not a variable (a constant, time, a coordinate or one of its time derivatives)")]
+    NotAVariable {
+        /// The expression given as the variable.
+        what: String,
+    },
+    /// A time derivative of order above 255.
+    #[error("the time derivative of '{name}' of order above 255 is not supported")]
+    DerivativeOrder {
+        /// The coordinate.
+        name: String,
+    },
+    /// Text that does not follow the grammar.
+    #[error("column {column}: expected {expected}, found {found}")]
+    Syntax {
+        /// 1-based column (in characters) of the offending spot.
+        column: usize,
+        /// What would have been accepted there.
+        expected: String,
+        /// What was there, quoted, or "the end of the text".
+        found: String,
+    },
+    /// A name that is not declared.
+    #[error("column {column}: unknown name '{name}'{}; declared names: {declared}", did_you_mean(.suggestion))]
+    UnknownName {
+        /// 1-based column of the name.
+        column: usize,
+        /// The unknown name.
+        name: String,
+        /// The closest declared name, if one is close.
+        suggestion: Option<String>,
+        /// The declared names, in declaration order.
+        declared: String,
+    },
+    /// A function that does not exist.
+    #[error("column {column}: unknown function '{name}'{}; functions: sin, cos, tan, exp, ln, log, sqrt, abs, sign", did_you_mean(.suggestion))]
+    UnknownFunction {
+        /// 1-based column of the name.
+        column: usize,
+        /// The unknown function name.
+        name: String,
+        /// The closest function name, if one is close.
+        suggestion: Option<String>,
+    },
+    /// A `'` (time derivative) after something that is not a coordinate or a speed.
+    #[error("column {column}: ' (time derivative) follows '{name}', which is {kind}; only a coordinate or one of its derivatives takes '")]
+    NotDifferentiable {
+        /// 1-based column of the `'`.
+        column: usize,
+        /// The name before it.
+        name: String,
+        /// What that name is ("a constant", "time").
+        kind: &'static str,
+    },
+    /// A division by an exact zero (or zero to a negative power).
+    #[error("column {column}: division by zero")]
+    DivisionByZero {
+        /// 1-based column of the operator.
+        column: usize,
+    },
+    /// Text nested too deeply to parse safely.
+    #[error("column {column}: the expression nests deeper than {limit} levels")]
+    TooDeep {
+        /// 1-based column where the limit was passed.
+        column: usize,
+        /// The nesting limit.
+        limit: usize,
+    },
+    /// An input of a compiled program that is not a variable, or given twice.
+    #[error("input '{what}' of the program is {problem}; inputs are distinct variables (constants, time, coordinates and their derivatives)")]
+    BadInput {
+        /// The input.
+        what: String,
+        /// "not a variable" or "given twice".
+        problem: &'static str,
+    },
+    /// A variable of a compiled expression that is not among the inputs.
+    #[error("the expressions use '{name}', which is not among the inputs{}; inputs: {inputs}", did_you_mean(.suggestion))]
+    Unbound {
+        /// The variable.
+        name: String,
+        /// The closest input, if one is close.
+        suggestion: Option<String>,
+        /// The inputs, in order.
+        inputs: String,
+    },
+    /// A slice of the wrong length.
+    #[error("{what} has length {found}, expected {expected}")]
+    Length {
+        /// Which argument.
+        what: &'static str,
+        /// The length needed.
+        expected: usize,
+        /// The length given.
+        found: usize,
+    },
 }
 
 /// A valid identifier close to `name`, for the example in the message.
@@ -52,4 +174,12 @@ fn suggest_identifier(name: &str) -> String {
         out.insert(0, '_');
     }
     out
+}
+
+/// `; did you mean 'x'?` or nothing.
+fn did_you_mean(suggestion: &Option<String>) -> String {
+    match suggestion {
+        Some(s) => format!("; did you mean '{s}'?"),
+        None => String::new(),
+    }
 }

@@ -1,10 +1,46 @@
-//! `resonance-sym`: the symbolic side of resonance.
+//! `resonance-sym`: the symbolic engine of resonance, written for mechanics.
 //!
-//! For now it holds the naming rules shared by the whole project ([`names`]); the
-//! symbolic engine and Lagrange's method grow here in their own modules. The crate is pure
-//! Rust and light, because the `#[system]` macro depends on it and every user compiles it.
+//! * [`Expr`]: hash-consed canonical expressions over constants, `time`, generalized
+//!   coordinates and their time derivatives, exact rationals and floats, `+ - * / ^`, and
+//!   sin cos tan exp ln sqrt abs sign.
+//! * Canonical form on construction, with the textbook trigonometric contractions
+//!   ([`simplify`]); [`Expr::expand`], [`Expr::factor_terms`], [`Expr::collect`] on demand.
+//! * Calculus: [`Expr::diff`], the total time derivative [`Expr::dt`], [`Expr::subs`],
+//!   [`Expr::linearize`], [`jacobian`], [`Expr::hessian`].
+//! * [`Scope`] parses text such as `m*l^2*omega^2/2 - m*g*l*(1 - cos(theta))`.
+//! * [`Program`] compiles an expression vector to a flat, allocation-free evaluator.
+//! * Printing: `Display` (parseable text), [`Expr::to_unicode`], [`Expr::to_latex`].
+//!
+//! The crate is pure Rust and light, because the `#[system]` macro depends on it and every
+//! user compiles it. Everything is deterministic: equal expressions are one node, and the
+//! canonical order is structural, so output does not depend on construction order.
+//!
+//! ```
+//! use resonance_sym::Scope;
+//! let mut s = Scope::new();
+//! s.constants(["m", "g", "l"])?;
+//! let theta = s.coordinate_with_speed("theta", "omega")?;
+//! let lagrangian = s.parse("m*l^2*omega^2/2 - m*g*l*(1 - cos(theta))")?;
+//! let p = lagrangian.diff(&theta.dt()?)?;              // ∂L/∂θ̇
+//! let eom = p.dt()? - lagrangian.diff(&theta)?;        // d/dt ∂L/∂θ̇ − ∂L/∂θ
+//! assert_eq!(eom.to_string(), "l^2*m*omega' + g*l*m*sin(theta)");
+//! assert_eq!(eom.to_latex(), r"l^{2} m \dot{\omega} + g l m \sin\left(\theta\right)");
+//! # Ok::<(), resonance_sym::Error>(())
+//! ```
 
+pub mod calculus;
 pub mod error;
+pub mod eval;
+pub mod expr;
 pub mod names;
+pub mod number;
+pub mod parse;
+pub mod print;
+pub mod simplify;
 
+pub use calculus::jacobian;
 pub use error::Error;
+pub use eval::Program;
+pub use expr::{Expr, Func, Node};
+pub use number::Number;
+pub use parse::Scope;

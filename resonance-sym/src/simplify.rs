@@ -1,0 +1,923 @@
+//! The canonical form, applied by every constructor, and the opt-in rewrites.
+//!
+//! Automatic (cheap, always safe for real arguments): flattening, exact arithmetic,
+//! like-term and like-power collection, a numeric coefficient distributed over a single sum
+//! (`2*(x + y)` is `2*x + 2*y`, as in SymPy), `(a*b)^n = a^n b^n` and `(x^a)^n = x^(a n)`
+//! for integer `n`, odd/even symmetry of the functions, exact values at multiples of π/2,
+//! and the textbook trigonometric contractions inside sums:
+//!
+//! * `c M sin²x + c M cos²x = c M` (and `a sin²x + b cos²x = a + (b − a) cos²x`),
+//! * `c M (cos a cos b + sin a sin b) = c M cos(a − b)`, `... − ... = c M cos(a + b)`,
+//! * `c M (sin a cos b + cos a sin b) = c M sin(a + b)`, `... − ... = c M sin(a − b)`,
+//!
+//! where `M` is any common product. Expressions are real: `ln(exp x) = x`, `|x|² = x²`.
+//!
+//! Opt-in: [`Expr::expand`], [`Expr::factor_terms`], [`Expr::collect`].
+
+use std::collections::HashMap;
+use std::ops;
+
+use crate::expr::{base_exp, split_coeff, Expr, Func, Node};
+use crate::number::Number;
+
+/// A sum in canonical form.
+pub(crate) fn add(terms: Vec<Expr>) -> Expr {
+    let mut flat = Vec::with_capacity(terms.len());
+    for t in terms {
+        match t.node() {
+            Node::Add(v) => flat.extend(v.iter().cloned()),
+            _ => flat.push(t),
+        }
+    }
+    let mut constant = Number::ZERO;
+    let mut index: HashMap<Expr, usize> = HashMap::new();
+    let mut collected: Vec<(Expr, Number)> = Vec::new();
+    for t in &flat {
+        if let Some(n) = t.as_number() {
+            constant = constant.add(n);
+            continue;
+        }
+        let (c, rest) = split_coeff(t);
+        let rest = if rest.len() == 1 {
+            rest[0].clone()
+        } else {
+            Expr::intern(Node::Mul(rest.to_vec()))
+        };
+        match index.get(&rest) {
+            Some(&i) => collected[i].1 = collected[i].1.add(c),
+            None => {
+                index.insert(rest.clone(), collected.len());
+                collected.push((rest, c));
+            }
+        }
+    }
+    let mut out: Vec<Expr> = collected
+        .into_iter()
+        .filter(|(_, c)| !c.is_zero())
+        .map(|(rest, c)| with_coeff(c, &rest))
+        .collect();
+    if !constant.is_zero() {
+        out.push(Expr::number(constant));
+    }
+    out.sort();
+    if out.len() >= 2 {
+        if let Some(rewritten) = contract_trig(&out) {
+            return add(rewritten);
+        }
+    }
+    match out.len() {
+        0 => Expr::number(Number::ZERO),
+        1 => out.pop().unwrap_or_else(|| Expr::int(0)),
+        _ => Expr::intern(Node::Add(out)),
+    }
+}
+
+/// `c * rest` for a product `rest` without coefficient.
+fn with_coeff(c: Number, rest: &Expr) -> Expr {
+    if c.is_one() {
+        return rest.clone();
+    }
+    let mut v = vec![Expr::number(c)];
+    match rest.node() {
+        Node::Mul(f) => v.extend(f.iter().cloned()),
+        _ => v.push(rest.clone()),
+    }
+    Expr::intern(Node::Mul(v))
+}
+
+/// A product in canonical form.
+pub(crate) fn mul(factors: Vec<Expr>) -> Expr {
+    let mut coeff = Number::ONE;
+    let mut index: HashMap<Expr, usize> = HashMap::new();
+    let mut powers: Vec<(Expr, Vec<Expr>)> = Vec::new();
+    let mut stack: Vec<Expr> = factors;
+    stack.reverse();
+    while let Some(f) = stack.pop() {
+        match f.node() {
+            Node::Number(n) => coeff = coeff.mul(*n),
+            Node::Mul(v) => stack.extend(v.iter().rev().cloned()),
+            _ => {
+                let (b, e) = base_exp(&f);
+                match index.get(b) {
+                    Some(&i) => powers[i].1.push(e.clone()),
+                    None => {
+                        index.insert(b.clone(), powers.len());
+                        powers.push((b.clone(), vec![e.clone()]));
+                    }
+                }
+            }
+        }
+    }
+    if coeff.is_zero() {
+        return Expr::number(Number::ZERO);
+    }
+    let mut out = Vec::with_capacity(powers.len() + 1);
+    let mut again = false;
+    for (b, exps) in powers {
+        let p = if exps.len() == 1 {
+            if exps[0].is_one() {
+                b
+            } else {
+                Expr::intern(Node::Pow(b, exps[0].clone()))
+            }
+        } else {
+            pow(&b, &add(exps))
+        };
+        match p.node() {
+            Node::Number(n) => coeff = coeff.mul(*n),
+            Node::Mul(_) => {
+                again = true;
+                out.push(p);
+            }
+            _ => out.push(p),
+        }
+    }
+    if again {
+        out.push(Expr::number(coeff));
+        return mul(out);
+    }
+    if coeff.is_zero() {
+        return Expr::number(Number::ZERO);
+    }
+    out.sort();
+    if out.is_empty() {
+        return Expr::number(coeff);
+    }
+    if coeff.is_one() && out.len() == 1 {
+        return out.pop().unwrap_or_else(|| Expr::int(1));
+    }
+    if out.len() == 1 {
+        if let Node::Add(terms) = out[0].node() {
+            let c = Expr::number(coeff);
+            return add(terms.iter().map(|t| mul(vec![c.clone(), t.clone()])).collect());
+        }
+    }
+    if !coeff.is_one() {
+        out.insert(0, Expr::number(coeff));
+    }
+    Expr::intern(Node::Mul(out))
+}
+
+/// `base ^ exp` in canonical form.
+pub(crate) fn pow(base: &Expr, exp: &Expr) -> Expr {
+    if let Some(e) = exp.as_number() {
+        if e.is_zero() {
+            return Expr::int(1);
+        }
+        if e.is_one() {
+            return base.clone();
+        }
+        if let Some(b) = base.as_number() {
+            if let Some(v) = pow_numbers(b, e) {
+                return v;
+            }
+        }
+        if let Some(k) = e.as_integer() {
+            match base.node() {
+                Node::Pow(b, x) => return pow(b, &mul(vec![x.clone(), exp.clone()])),
+                Node::Mul(v) => return mul(v.iter().map(|f| pow(f, exp)).collect()),
+                Node::Function(Func::Abs, x) if k % 2 == 0 => return pow(x, exp),
+                Node::Function(Func::Exp, x) => {
+                    return Expr::function(Func::Exp, &mul(vec![x.clone(), exp.clone()]))
+                }
+                _ => {}
+            }
+        }
+    }
+    if base.is_one() {
+        return Expr::int(1);
+    }
+    Expr::intern(Node::Pow(base.clone(), exp.clone()))
+}
+
+/// Numeric powers that have a numeric value; `None` keeps the power symbolic (`sqrt(2)`).
+fn pow_numbers(b: Number, e: Number) -> Option<Expr> {
+    if b.is_zero() {
+        return Some(if e.is_negative() {
+            Expr::undefined()
+        } else {
+            Expr::int(0)
+        });
+    }
+    if b.is_one() {
+        return Some(Expr::int(1));
+    }
+    if let Some(k) = e.as_integer() {
+        return Some(b.powi(k).map_or_else(Expr::undefined, Expr::number));
+    }
+    match (b, e) {
+        (Number::Rational(..), Number::Rational(p, q)) => {
+            let root = b.exact_root(q)?;
+            Some(root.powi(p).map_or_else(Expr::undefined, Expr::number))
+        }
+        _ if !b.is_negative() => Some(Expr::number(Number::float(b.to_f64().powf(e.to_f64())))),
+        _ => None,
+    }
+}
+
+/// Whether `e` reads as negative: a negative number, a product with a negative coefficient,
+/// or a sum whose first non-numeric term reads as negative. Negating flips the answer
+/// (except for zero), which makes `sin(-x) = -sin(x)` canonical.
+pub(crate) fn reads_negative(e: &Expr) -> bool {
+    match e.node() {
+        Node::Number(n) => n.is_negative(),
+        Node::Mul(_) => split_coeff(e).0.is_negative(),
+        Node::Add(v) => v
+            .iter()
+            .find(|t| t.as_number().is_none())
+            .is_some_and(reads_negative),
+        _ => false,
+    }
+}
+
+fn neg(e: &Expr) -> Expr {
+    mul(vec![Expr::int(-1), e.clone()])
+}
+
+/// Exact values of sin and cos at rational multiples of π that are multiples of π/2.
+fn trig_at_pi(f: Func, x: &Expr) -> Option<Expr> {
+    let (c, rest) = split_coeff(x);
+    let c = match (c, rest) {
+        (c, [p]) if matches!(p.node(), Node::Pi) => c,
+        _ => return None,
+    };
+    let twice = c.mul(Number::int(2)).as_integer()?;
+    let quarter = twice.rem_euclid(4); // angle = quarter * π/2 (mod 2π)
+    let value = match (f, quarter) {
+        (Func::Sin, 0 | 2) | (Func::Cos, 1 | 3) | (Func::Tan, 0 | 2) => 0,
+        (Func::Sin, 1) | (Func::Cos, 0) => 1,
+        (Func::Sin, 3) | (Func::Cos, 2) => -1,
+        _ => return None,
+    };
+    Some(Expr::int(value))
+}
+
+/// `f(x)` in canonical form.
+pub(crate) fn function(f: Func, x: &Expr) -> Expr {
+    if let Some(n) = x.as_number() {
+        if let Some(v) = function_of_number(f, n) {
+            return v;
+        }
+    }
+    if matches!(f, Func::Sin | Func::Cos | Func::Tan) {
+        if let Some(v) = trig_at_pi(f, x) {
+            return v;
+        }
+    }
+    let negative = reads_negative(x);
+    match (f, x.node()) {
+        (Func::Sin | Func::Tan | Func::Sign, _) if negative => return neg(&function(f, &neg(x))),
+        (Func::Cos | Func::Abs, _) if negative => return function(f, &neg(x)),
+        (Func::Exp, Node::Function(Func::Ln, y)) => return y.clone(),
+        (Func::Ln, Node::Function(Func::Exp, y)) => return y.clone(),
+        (Func::Abs, Node::Function(Func::Abs | Func::Exp, _)) => return x.clone(),
+        (Func::Abs, Node::Pow(_, e)) if e.as_number().and_then(Number::as_integer).is_some_and(|k| k % 2 == 0) => {
+            return x.clone()
+        }
+        (Func::Sign, Node::Function(Func::Sign, _)) => return x.clone(),
+        (Func::Sign, Node::Function(Func::Exp, _)) => return Expr::int(1),
+        (Func::Abs | Func::Sign, Node::Mul(_)) => {
+            // The coefficient is positive here (a negative one was handled above).
+            let (c, rest) = split_coeff(x);
+            if !c.is_one() {
+                let inner = function(f, &mul(rest.to_vec()));
+                let outer = if f == Func::Abs { c } else { Number::ONE };
+                return mul(vec![Expr::number(outer), inner]);
+            }
+        }
+        _ => {}
+    }
+    Expr::intern(Node::Function(f, x.clone()))
+}
+
+fn function_of_number(f: Func, n: Number) -> Option<Expr> {
+    let exact = |v: i64| Some(Expr::int(v));
+    match (f, n) {
+        (Func::Sin | Func::Tan, _) if n.is_zero() => exact(0),
+        (Func::Cos | Func::Exp, _) if n.is_zero() => exact(1),
+        (Func::Ln, _) if n.is_one() => exact(0),
+        (Func::Abs, Number::Rational(..)) => Some(Expr::number(if n.is_negative() { n.neg() } else { n })),
+        (Func::Sign, Number::Rational(..)) => exact(if n.is_zero() { 0 } else if n.is_negative() { -1 } else { 1 }),
+        (Func::Ln, Number::Float(x)) if x <= 0.0 => None,
+        (_, Number::Float(x)) => Some(Expr::number(Number::float(f.apply(x)))),
+        _ => None,
+    }
+}
+
+// --- trigonometric contraction -------------------------------------------------------
+
+#[derive(Clone, Copy, PartialEq, Eq, Hash)]
+enum Pattern {
+    /// sin(x)^2 (a = x); partner cos(x)^2.
+    SinSq,
+    /// cos(x)^2.
+    CosSq,
+    /// cos a cos b (a, b in id order).
+    CosCos,
+    /// sin a sin b.
+    SinSin,
+    /// sin a cos b (a = sine's argument).
+    SinCos,
+}
+
+/// One way to read a term: coefficient × rest × the trig part described by the pattern.
+struct Reading {
+    pattern: Pattern,
+    a: Expr,
+    b: Expr,
+    rest: Vec<usize>,
+    rest_exprs: Vec<Expr>,
+    coeff: Number,
+}
+
+fn trig_factor(e: &Expr) -> Option<(Func, &Expr, i64)> {
+    let (b, x) = base_exp(e);
+    let k = x.as_number()?.as_integer()?;
+    match b.node() {
+        Node::Function(f @ (Func::Sin | Func::Cos), a) => Some((*f, a, k)),
+        _ => None,
+    }
+}
+
+fn readings(term: &Expr) -> Vec<Reading> {
+    let (coeff, factors) = split_coeff(term);
+    let mut out = Vec::new();
+    let rest_without = |skip: &[usize]| -> (Vec<usize>, Vec<Expr>) {
+        let exprs: Vec<Expr> = factors
+            .iter()
+            .enumerate()
+            .filter(|(i, _)| !skip.contains(i))
+            .map(|(_, f)| f.clone())
+            .collect();
+        (exprs.iter().map(Expr::id).collect(), exprs)
+    };
+    let trig: Vec<(usize, Func, &Expr, i64)> = factors
+        .iter()
+        .enumerate()
+        .filter_map(|(i, f)| trig_factor(f).map(|(g, a, k)| (i, g, a, k)))
+        .collect();
+    for &(i, f, a, k) in &trig {
+        if k == 2 {
+            let (rest, rest_exprs) = rest_without(&[i]);
+            let pattern = if f == Func::Sin {
+                Pattern::SinSq
+            } else {
+                Pattern::CosSq
+            };
+            out.push(Reading {
+                pattern,
+                a: a.clone(),
+                b: a.clone(),
+                rest,
+                rest_exprs,
+                coeff,
+            });
+        }
+    }
+    for (n, &(i, f, a, k)) in trig.iter().enumerate() {
+        for &(j, g, b, l) in &trig[n + 1..] {
+            if k != 1 || l != 1 {
+                continue;
+            }
+            let (rest, rest_exprs) = rest_without(&[i, j]);
+            let (pattern, a, b) = match (f, g) {
+                (Func::Cos, Func::Cos) | (Func::Sin, Func::Sin) => {
+                    let p = if f == Func::Cos {
+                        Pattern::CosCos
+                    } else {
+                        Pattern::SinSin
+                    };
+                    if a.id() <= b.id() {
+                        (p, a, b)
+                    } else {
+                        (p, b, a)
+                    }
+                }
+                (Func::Sin, _) => (Pattern::SinCos, a, b),
+                _ => (Pattern::SinCos, b, a),
+            };
+            out.push(Reading {
+                pattern,
+                a: a.clone(),
+                b: b.clone(),
+                rest,
+                rest_exprs,
+                coeff,
+            });
+        }
+    }
+    out
+}
+
+/// One pass of the contractions over a sorted list of terms; `None` when nothing applies.
+fn contract_trig(terms: &[Expr]) -> Option<Vec<Expr>> {
+    let all: Vec<Vec<Reading>> = terms.iter().map(readings).collect();
+    if all.iter().filter(|r| !r.is_empty()).count() < 2 {
+        return None;
+    }
+    type Key = (Pattern, usize, usize, Vec<usize>);
+    let mut index: HashMap<Key, Vec<(usize, usize)>> = HashMap::new();
+    for (t, rs) in all.iter().enumerate() {
+        for (r, reading) in rs.iter().enumerate() {
+            let key = (reading.pattern, reading.a.id(), reading.b.id(), reading.rest.clone());
+            index.entry(key).or_default().push((t, r));
+        }
+    }
+    let mut used = vec![false; terms.len()];
+    let mut out = Vec::new();
+    for t in 0..terms.len() {
+        if used[t] {
+            continue;
+        }
+        'readings: for r in &all[t] {
+            let partner_key = match r.pattern {
+                Pattern::SinSq => (Pattern::CosSq, r.a.id(), r.b.id()),
+                Pattern::CosCos => (Pattern::SinSin, r.a.id(), r.b.id()),
+                Pattern::SinCos => (Pattern::SinCos, r.b.id(), r.a.id()),
+                Pattern::CosSq | Pattern::SinSin => continue,
+            };
+            let key = (partner_key.0, partner_key.1, partner_key.2, r.rest.clone());
+            let Some(candidates) = index.get(&key) else {
+                continue;
+            };
+            for &(u, v) in candidates {
+                if u == t || used[u] {
+                    continue;
+                }
+                let p = &all[u][v];
+                let rest = mul(r.rest_exprs.clone());
+                let scaled = |c: Number, e: Expr| mul(vec![Expr::number(c), rest.clone(), e]);
+                let replacement = match r.pattern {
+                    Pattern::SinSq => {
+                        // a sin² + b cos² = a + (b - a) cos²
+                        let cos2 = pow(&function(Func::Cos, &r.a), &Expr::int(2));
+                        add(vec![
+                            scaled(r.coeff, Expr::int(1)),
+                            scaled(p.coeff.add(r.coeff.neg()), cos2),
+                        ])
+                    }
+                    Pattern::CosCos | Pattern::SinCos => {
+                        let same = p.coeff == r.coeff;
+                        let opposite = p.coeff == r.coeff.neg();
+                        if !same && !opposite {
+                            continue;
+                        }
+                        let (f, sign) = match (r.pattern, same) {
+                            (Pattern::CosCos, true) => (Func::Cos, -1),
+                            (Pattern::CosCos, false) => (Func::Cos, 1),
+                            (_, true) => (Func::Sin, 1),
+                            (_, false) => (Func::Sin, -1),
+                        };
+                        let arg = add(vec![r.a.clone(), mul(vec![Expr::int(sign), r.b.clone()])]);
+                        scaled(r.coeff, function(f, &arg))
+                    }
+                    Pattern::CosSq | Pattern::SinSin => continue,
+                };
+                used[t] = true;
+                used[u] = true;
+                out.push(replacement);
+                break 'readings;
+            }
+        }
+    }
+    if !used.iter().any(|&u| u) {
+        return None;
+    }
+    out.extend(
+        terms
+            .iter()
+            .zip(&used)
+            .filter(|(_, &u)| !u)
+            .map(|(t, _)| t.clone()),
+    );
+    Some(out)
+}
+
+// --- public building API --------------------------------------------------------------
+
+impl Expr {
+    /// The sum of the terms (0 for none).
+    ///
+    /// ```
+    /// use resonance_sym::Expr;
+    /// let x = Expr::constant("x")?;
+    /// assert_eq!(Expr::sum([x.clone(), Expr::int(1), x.clone()]).to_string(), "1 + 2*x");
+    /// # Ok::<(), resonance_sym::Error>(())
+    /// ```
+    pub fn sum<I: IntoIterator<Item = Expr>>(terms: I) -> Expr {
+        add(terms.into_iter().collect())
+    }
+
+    /// The product of the factors (1 for none).
+    pub fn product<I: IntoIterator<Item = Expr>>(factors: I) -> Expr {
+        mul(factors.into_iter().collect())
+    }
+
+    /// `self ^ exp`; `exp` may be any expression or an `i64`.
+    ///
+    /// ```
+    /// use resonance_sym::Expr;
+    /// let x = Expr::constant("x")?;
+    /// assert_eq!(x.pow(2).pow(3).to_string(), "x^6");
+    /// assert_eq!(Expr::int(8).pow(Expr::rational(2, 3)?).to_string(), "4");
+    /// # Ok::<(), resonance_sym::Error>(())
+    /// ```
+    pub fn pow<E: Into<Expr>>(&self, exp: E) -> Expr {
+        pow(self, &exp.into())
+    }
+
+    /// The square root, `self ^ (1/2)`.
+    pub fn sqrt(&self) -> Expr {
+        pow(self, &Expr::number(Number::Rational(1, 2)))
+    }
+
+    /// `f(self)`.
+    pub fn function(f: Func, x: &Expr) -> Expr {
+        function(f, x)
+    }
+
+    /// Sine.
+    ///
+    /// ```
+    /// use resonance_sym::Expr;
+    /// let x = Expr::constant("x")?;
+    /// assert_eq!((-&x).sin().to_string(), "-sin(x)");
+    /// assert_eq!((x.sin().pow(2) + x.cos().pow(2)).to_string(), "1");
+    /// # Ok::<(), resonance_sym::Error>(())
+    /// ```
+    pub fn sin(&self) -> Expr {
+        function(Func::Sin, self)
+    }
+
+    /// Cosine.
+    pub fn cos(&self) -> Expr {
+        function(Func::Cos, self)
+    }
+
+    /// Tangent.
+    pub fn tan(&self) -> Expr {
+        function(Func::Tan, self)
+    }
+
+    /// Exponential.
+    pub fn exp(&self) -> Expr {
+        function(Func::Exp, self)
+    }
+
+    /// Natural logarithm.
+    pub fn ln(&self) -> Expr {
+        function(Func::Ln, self)
+    }
+
+    /// Absolute value.
+    pub fn abs(&self) -> Expr {
+        function(Func::Abs, self)
+    }
+
+    /// Sign (-1, 0 or 1).
+    pub fn sign(&self) -> Expr {
+        function(Func::Sign, self)
+    }
+
+    /// Multiplies out products and integer powers of sums (the trigonometric contractions
+    /// then apply to the expanded sum). Opt-in because it can grow an expression a lot.
+    ///
+    /// ```
+    /// use resonance_sym::Scope;
+    /// let mut s = Scope::new();
+    /// s.constants(["l1", "l2"])?;
+    /// s.coordinates(["q1", "q2"])?;
+    /// let e = s.parse("(l1*cos(q1) + l2*cos(q2))^2 + (l1*sin(q1) + l2*sin(q2))^2")?;
+    /// assert_eq!(e.expand().to_string(), "l1^2 + l2^2 + 2*l1*l2*cos(q1 - q2)");
+    /// # Ok::<(), resonance_sym::Error>(())
+    /// ```
+    pub fn expand(&self) -> Expr {
+        let mut memo = HashMap::new();
+        expand(self, &mut memo)
+    }
+
+    /// Pulls the common numeric content and common factors out of every sum, as SymPy's
+    /// `factor_terms` does: `m*g*l - m*g*l*cos(theta)` becomes `g*l*m*(1 - cos(theta))`.
+    ///
+    /// ```
+    /// use resonance_sym::Scope;
+    /// let mut s = Scope::new();
+    /// s.constants(["m", "g", "l"])?;
+    /// s.coordinate("theta")?;
+    /// let e = s.parse("m*g*l - m*g*l*cos(theta)")?;
+    /// assert_eq!(e.factor_terms().to_string(), "g*l*m*(1 - cos(theta))");
+    /// # Ok::<(), resonance_sym::Error>(())
+    /// ```
+    pub fn factor_terms(&self) -> Expr {
+        let mut memo = HashMap::new();
+        factor_terms(self, &mut memo)
+    }
+
+    /// Groups the terms of a sum by the powers of `var`: `a*x + b*x + c` becomes
+    /// `c + (a + b)*x`. Useful to read the coefficients of the accelerations.
+    ///
+    /// ```
+    /// use resonance_sym::Scope;
+    /// let mut s = Scope::new();
+    /// s.constants(["a", "b", "c"])?;
+    /// let x = s.coordinate("x")?;
+    /// let e = s.parse("a*x'' + b*x'' + c*x''^2 + c")?;
+    /// assert_eq!(e.collect(&x.dt()?.dt()?).to_string(), "c + c*x''^2 + x''*(a + b)");
+    /// # Ok::<(), resonance_sym::Error>(())
+    /// ```
+    pub fn collect(&self, var: &Expr) -> Expr {
+        let Node::Add(terms) = self.node() else {
+            return self.clone();
+        };
+        let mut groups: Vec<(Expr, Vec<Expr>)> = Vec::new();
+        let mut other = Vec::new();
+        for t in terms {
+            let (c, factors) = split_coeff(t);
+            let found = factors.iter().position(|f| base_exp(f).0 == var);
+            match found {
+                Some(i) => {
+                    let exp = base_exp(&factors[i]).1.clone();
+                    let mut rest: Vec<Expr> = vec![Expr::number(c)];
+                    rest.extend(
+                        factors
+                            .iter()
+                            .enumerate()
+                            .filter(|(j, _)| *j != i)
+                            .map(|(_, f)| f.clone()),
+                    );
+                    let coeff = mul(rest);
+                    match groups.iter_mut().find(|(e, _)| *e == exp) {
+                        Some(g) => g.1.push(coeff),
+                        None => groups.push((exp, vec![coeff])),
+                    }
+                }
+                None => other.push(t.clone()),
+            }
+        }
+        for (exp, coeffs) in groups {
+            let c = add(coeffs);
+            // Keep the sum as a factor: a Mul holding a sum and a non-number is canonical.
+            other.push(mul(vec![c, pow(var, &exp)]));
+        }
+        add(other)
+    }
+}
+
+fn expand(e: &Expr, memo: &mut HashMap<usize, Expr>) -> Expr {
+    if let Some(v) = memo.get(&e.id()) {
+        return v.clone();
+    }
+    let out = match e.node() {
+        Node::Add(v) => add(v.iter().map(|t| expand(t, memo)).collect()),
+        Node::Mul(v) => {
+            let factors: Vec<Expr> = v.iter().map(|f| expand(f, memo)).collect();
+            distribute(&factors)
+        }
+        Node::Pow(b, x) => {
+            let b = expand(b, memo);
+            let x = expand(x, memo);
+            match (b.node(), x.as_number().and_then(Number::as_integer)) {
+                (Node::Add(_), Some(k)) if k >= 2 && k <= 64 => {
+                    let mut acc = b.clone();
+                    for _ in 1..k {
+                        acc = distribute(&[acc, b.clone()]);
+                    }
+                    acc
+                }
+                (Node::Add(_), Some(k)) if (-64..=-2).contains(&k) => {
+                    let mut acc = b.clone();
+                    for _ in 1..-k {
+                        acc = distribute(&[acc, b.clone()]);
+                    }
+                    pow(&acc, &Expr::int(-1))
+                }
+                _ => pow(&b, &x),
+            }
+        }
+        Node::Function(f, x) => function(*f, &expand(x, memo)),
+        _ => e.clone(),
+    };
+    memo.insert(e.id(), out.clone());
+    out
+}
+
+/// The product of expanded factors, multiplied out over the sums among them.
+fn distribute(factors: &[Expr]) -> Expr {
+    let mut terms: Vec<Expr> = vec![Expr::int(1)];
+    for f in factors {
+        match f.node() {
+            Node::Add(v) => {
+                terms = terms
+                    .iter()
+                    .flat_map(|t| v.iter().map(move |u| mul(vec![t.clone(), u.clone()])))
+                    .collect();
+            }
+            _ => {
+                for t in &mut terms {
+                    *t = mul(vec![t.clone(), f.clone()]);
+                }
+            }
+        }
+    }
+    add(terms)
+}
+
+fn factor_terms(e: &Expr, memo: &mut HashMap<usize, Expr>) -> Expr {
+    if let Some(v) = memo.get(&e.id()) {
+        return v.clone();
+    }
+    let out = match e.node() {
+        Node::Add(v) => {
+            let terms: Vec<Expr> = v.iter().map(|t| factor_terms(t, memo)).collect();
+            pull_common(&terms)
+        }
+        Node::Mul(v) => mul(v.iter().map(|f| factor_terms(f, memo)).collect()),
+        Node::Pow(b, x) => pow(&factor_terms(b, memo), &factor_terms(x, memo)),
+        Node::Function(f, x) => function(*f, &factor_terms(x, memo)),
+        _ => e.clone(),
+    };
+    memo.insert(e.id(), out.clone());
+    out
+}
+
+fn gcd_i64(a: i64, b: i64) -> i64 {
+    let (mut a, mut b) = (a.unsigned_abs(), b.unsigned_abs());
+    while b != 0 {
+        (a, b) = (b, a % b);
+    }
+    i64::try_from(a).unwrap_or(1)
+}
+
+fn pull_common(terms: &[Expr]) -> Expr {
+    // Numeric content: gcd of numerators over lcm of denominators, all rational.
+    let mut content: Option<(i64, i64)> = Some((0, 1));
+    for t in terms {
+        content = match (content, split_coeff(t).0) {
+            (Some((g, l)), Number::Rational(n, d)) => {
+                let lcm = (l / gcd_i64(l, d)).checked_mul(d);
+                lcm.map(|lcm| (gcd_i64(g, n), lcm))
+            }
+            _ => None,
+        };
+    }
+    let content = match content {
+        Some((g, l)) if g != 0 => Number::rational(g, l).unwrap_or(Number::ONE),
+        _ => Number::ONE,
+    };
+    // Common bases with rational exponents: the smallest exponent of each.
+    let (_, first) = split_coeff(&terms[0]);
+    let mut common: Vec<(Expr, Number)> = Vec::new();
+    for f in first {
+        let (b, x) = base_exp(f);
+        let Some(mut lowest) = x.as_number().filter(|n| !n.is_float()) else {
+            continue;
+        };
+        let mut everywhere = true;
+        for t in &terms[1..] {
+            let found = split_coeff(t).1.iter().find_map(|g| {
+                let (c, y) = base_exp(g);
+                (c == b).then(|| y.as_number()).flatten()
+            });
+            match found {
+                Some(y) if !y.is_float() => {
+                    if y.total_cmp(lowest).is_lt() {
+                        lowest = y;
+                    }
+                }
+                _ => {
+                    everywhere = false;
+                    break;
+                }
+            }
+        }
+        if everywhere {
+            common.push((b.clone(), lowest));
+        }
+    }
+    if content.is_one() && common.is_empty() {
+        return add(terms.to_vec());
+    }
+    let mut divisor = vec![Expr::number(content)];
+    divisor.extend(common.iter().map(|(b, x)| pow(b, &Expr::number(*x))));
+    let divisor = mul(divisor);
+    let inv = pow(&divisor, &Expr::int(-1));
+    let inner = add(terms.iter().map(|t| mul(vec![t.clone(), inv.clone()])).collect());
+    let mut out = vec![inner];
+    out.extend(common.iter().map(|(b, x)| pow(b, &Expr::number(*x))));
+    // The numeric content stays outside the sum only beside other factors (canonical form
+    // distributes a lone number over a sum).
+    out.push(Expr::number(content));
+    mul(out)
+}
+
+// --- operators ------------------------------------------------------------------------
+
+impl From<i64> for Expr {
+    fn from(n: i64) -> Expr {
+        Expr::int(n)
+    }
+}
+
+impl From<i32> for Expr {
+    fn from(n: i32) -> Expr {
+        Expr::int(n.into())
+    }
+}
+
+impl From<Number> for Expr {
+    fn from(n: Number) -> Expr {
+        Expr::number(n)
+    }
+}
+
+impl From<&Expr> for Expr {
+    fn from(e: &Expr) -> Expr {
+        e.clone()
+    }
+}
+
+macro_rules! binary {
+    ($trait:ident, $method:ident, $f:expr) => {
+        impl ops::$trait<Expr> for Expr {
+            type Output = Expr;
+            fn $method(self, rhs: Expr) -> Expr {
+                $f(&self, &rhs)
+            }
+        }
+        impl ops::$trait<&Expr> for Expr {
+            type Output = Expr;
+            fn $method(self, rhs: &Expr) -> Expr {
+                $f(&self, rhs)
+            }
+        }
+        impl ops::$trait<Expr> for &Expr {
+            type Output = Expr;
+            fn $method(self, rhs: Expr) -> Expr {
+                $f(self, &rhs)
+            }
+        }
+        impl ops::$trait<&Expr> for &Expr {
+            type Output = Expr;
+            fn $method(self, rhs: &Expr) -> Expr {
+                $f(self, rhs)
+            }
+        }
+        impl ops::$trait<i64> for Expr {
+            type Output = Expr;
+            fn $method(self, rhs: i64) -> Expr {
+                $f(&self, &Expr::int(rhs))
+            }
+        }
+        impl ops::$trait<i64> for &Expr {
+            type Output = Expr;
+            fn $method(self, rhs: i64) -> Expr {
+                $f(self, &Expr::int(rhs))
+            }
+        }
+        impl ops::$trait<Expr> for i64 {
+            type Output = Expr;
+            fn $method(self, rhs: Expr) -> Expr {
+                $f(&Expr::int(self), &rhs)
+            }
+        }
+        impl ops::$trait<&Expr> for i64 {
+            type Output = Expr;
+            fn $method(self, rhs: &Expr) -> Expr {
+                $f(&Expr::int(self), rhs)
+            }
+        }
+    };
+}
+
+fn add2(a: &Expr, b: &Expr) -> Expr {
+    add(vec![a.clone(), b.clone()])
+}
+fn sub2(a: &Expr, b: &Expr) -> Expr {
+    add(vec![a.clone(), neg(b)])
+}
+fn mul2(a: &Expr, b: &Expr) -> Expr {
+    mul(vec![a.clone(), b.clone()])
+}
+/// Division; dividing by an exact zero gives the undefined value (a NaN float).
+fn div2(a: &Expr, b: &Expr) -> Expr {
+    mul(vec![a.clone(), pow(b, &Expr::int(-1))])
+}
+
+binary!(Add, add, add2);
+binary!(Sub, sub, sub2);
+binary!(Mul, mul, mul2);
+binary!(Div, div, div2);
+
+impl ops::Neg for Expr {
+    type Output = Expr;
+    fn neg(self) -> Expr {
+        neg(&self)
+    }
+}
+
+impl ops::Neg for &Expr {
+    type Output = Expr;
+    fn neg(self) -> Expr {
+        neg(self)
+    }
+}
