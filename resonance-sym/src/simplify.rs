@@ -51,6 +51,10 @@ pub(crate) fn add(terms: Vec<Expr>) -> Expr {
             }
         }
     }
+    // Undefined (NaN) absorbs everything: x + 0/0 is undefined, not a sum.
+    if constant.to_f64().is_nan() || collected.iter().any(|(_, c)| c.to_f64().is_nan()) {
+        return Expr::undefined();
+    }
     let mut out: Vec<Expr> = collected
         .into_iter()
         .filter(|(_, c)| !c.is_zero())
@@ -97,6 +101,32 @@ pub(crate) fn mul(factors: Vec<Expr>) -> Expr {
             Node::Number(n) => coeff = coeff.mul(*n),
             Node::Mul(v) => stack.extend(v.iter().rev().cloned()),
             _ => {
+                // A sum factor is primitive: its numeric content goes to the coefficient
+                // and it never reads negative (-g*(m1 + m2), not g*(-m1 - m2)). This keeps
+                // products associative: (2*(x + y))*z and 2*((x + y)*z) are one node.
+                let f = match f.node() {
+                    Node::Add(_) => {
+                        let (content, primitive) = primitive_part(&f);
+                        coeff = coeff.mul(content);
+                        primitive
+                    }
+                    Node::Pow(b, x) if matches!(b.node(), Node::Add(_)) => {
+                        match x.as_number().and_then(Number::as_integer) {
+                            Some(k) => {
+                                let (content, primitive) = primitive_part(b);
+                                match content.powi(k) {
+                                    Some(c) if !content.is_one() => {
+                                        coeff = coeff.mul(c);
+                                        pow(&primitive, x)
+                                    }
+                                    _ => f,
+                                }
+                            }
+                            None => f,
+                        }
+                    }
+                    _ => f,
+                };
                 let (b, e) = base_exp(&f);
                 match index.get(b) {
                     Some(&i) => powers[i].1.push(e.clone()),
@@ -107,6 +137,9 @@ pub(crate) fn mul(factors: Vec<Expr>) -> Expr {
                 }
             }
         }
+    }
+    if coeff.to_f64().is_nan() {
+        return Expr::undefined();
     }
     if coeff.is_zero() {
         return Expr::number(Number::ZERO);
@@ -158,6 +191,53 @@ pub(crate) fn mul(factors: Vec<Expr>) -> Expr {
     Expr::intern(Node::Mul(out))
 }
 
+/// The numeric content of a sum (gcd of the numerators over the lcm of the denominators,
+/// signed so that the rest does not read negative) and the primitive sum left. Sums with a
+/// float coefficient only have their sign taken out.
+fn primitive_part(sum: &Expr) -> (Number, Expr) {
+    let Node::Add(terms) = sum.node() else {
+        return (Number::ONE, sum.clone());
+    };
+    let mut content = rational_content(terms).unwrap_or(Number::ONE);
+    if reads_negative(sum) {
+        content = content.neg();
+    }
+    if content.is_one() {
+        return (content, sum.clone());
+    }
+    let inv = content.recip().unwrap_or(Number::ONE);
+    let scaled = terms
+        .iter()
+        .map(|t| {
+            let (c, rest) = split_coeff(t);
+            let c = c.mul(inv);
+            match rest.len() {
+                0 => Expr::number(c),
+                1 => with_coeff(c, &rest[0]),
+                _ => with_coeff(c, &Expr::intern(Node::Mul(rest.to_vec()))),
+            }
+        })
+        .collect();
+    // Dividing every term by the same number keeps them distinct, sorted and canonical,
+    // except that the contractions may now apply: build through `add`.
+    (content, add(scaled))
+}
+
+/// gcd(numerators) / lcm(denominators) of the coefficients, when all are rational.
+fn rational_content(terms: &[Expr]) -> Option<Number> {
+    let (mut g, mut l) = (0i64, 1i64);
+    for t in terms {
+        match split_coeff(t).0 {
+            Number::Rational(n, d) => {
+                g = gcd_i64(g, n);
+                l = (l / gcd_i64(l, d)).checked_mul(d)?;
+            }
+            Number::Float(_) => return None,
+        }
+    }
+    Number::rational(g.max(1), l)
+}
+
 /// `base ^ exp` in canonical form.
 pub(crate) fn pow(base: &Expr, exp: &Expr) -> Expr {
     if let Some(e) = exp.as_number() {
@@ -174,6 +254,13 @@ pub(crate) fn pow(base: &Expr, exp: &Expr) -> Expr {
         }
         if let Some(k) = e.as_integer() {
             match base.node() {
+                Node::Add(_) => {
+                    let (content, primitive) = primitive_part(base);
+                    if !content.is_one() {
+                        let c = content.powi(k).map_or_else(Expr::undefined, Expr::number);
+                        return mul(vec![c, pow(&primitive, exp)]);
+                    }
+                }
                 Node::Pow(b, x) => return pow(b, &mul(vec![x.clone(), exp.clone()])),
                 Node::Mul(v) => return mul(v.iter().map(|f| pow(f, exp)).collect()),
                 Node::Function(Func::Abs, x) if k % 2 == 0 => return pow(x, exp),
@@ -231,7 +318,16 @@ pub(crate) fn reads_negative(e: &Expr) -> bool {
 }
 
 fn neg(e: &Expr) -> Expr {
-    mul(vec![Expr::int(-1), e.clone()])
+    match e.node() {
+        // Term by term, so that `mul` may call this on a sum factor without recursing.
+        Node::Add(terms) => add(
+            terms
+                .iter()
+                .map(|t| mul(vec![Expr::int(-1), t.clone()]))
+                .collect(),
+        ),
+        _ => mul(vec![Expr::int(-1), e.clone()]),
+    }
 }
 
 /// Exact values of sin and cos at rational multiples of π that are multiples of π/2.
@@ -749,21 +845,7 @@ fn gcd_i64(a: i64, b: i64) -> i64 {
 }
 
 fn pull_common(terms: &[Expr]) -> Expr {
-    // Numeric content: gcd of numerators over lcm of denominators, all rational.
-    let mut content: Option<(i64, i64)> = Some((0, 1));
-    for t in terms {
-        content = match (content, split_coeff(t).0) {
-            (Some((g, l)), Number::Rational(n, d)) => {
-                let lcm = (l / gcd_i64(l, d)).checked_mul(d);
-                lcm.map(|lcm| (gcd_i64(g, n), lcm))
-            }
-            _ => None,
-        };
-    }
-    let content = match content {
-        Some((g, l)) if g != 0 => Number::rational(g, l).unwrap_or(Number::ONE),
-        _ => Number::ONE,
-    };
+    let content = rational_content(terms).unwrap_or(Number::ONE);
     // Common bases with rational exponents: the smallest exponent of each.
     let (_, first) = split_coeff(&terms[0]);
     let mut common: Vec<(Expr, Number)> = Vec::new();

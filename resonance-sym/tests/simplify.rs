@@ -1,0 +1,174 @@
+//! The automatic canonical form: identities, exact arithmetic, order independence.
+
+mod common;
+
+use common::{random_expr_with, scope, Rng};
+use resonance_sym::{Expr, Scope};
+
+fn s() -> Scope {
+    let mut s = Scope::new();
+    s.constants(["a", "b", "c", "m", "l1", "l2", "k"]).unwrap();
+    s.coordinates(["x", "y", "q1", "q2", "q3"]).unwrap();
+    s
+}
+
+fn p(text: &str) -> String {
+    s().parse(text).unwrap().to_string()
+}
+
+#[test]
+fn identities_applied_automatically() {
+    let cases = [
+        // flattening, like terms, exact arithmetic
+        ("x + (y + x) + 2*(x - y)", "4*x - y"),
+        ("a*x*a/x", "a^2"),
+        ("1/3 + 1/6", "1/2"),
+        ("2^10 - 1000", "24"),
+        ("(2/3)^-2", "9/4"),
+        ("8^(1/3) + 4^(3/2) + (4/9)^(1/2)", "32/3"),
+        ("sqrt(2)*sqrt(2)", "2"),
+        ("sqrt(8)", "sqrt(8)"),
+        ("x^2*x^3/x^5", "1"),
+        ("(x^2)^3", "x^6"),
+        ("(a*x)^2", "a^2*x^2"),
+        ("0.5*x + x/2", "1.0*x"),
+        ("x - x + 0.0", "0"),
+        ("2.5*4", "10.0"),
+        // symmetry and special values
+        ("sin(-x) + cos(-x)", "-sin(x) + cos(x)"),
+        ("sin(pi) + cos(pi) + sin(pi/2) + cos(3*pi/2)", "0"),
+        ("tan(-x)", "-tan(x)"),
+        ("exp(ln(x)) + ln(exp(y))", "x + y"),
+        ("abs(-2*x) + abs(abs(y))", "2*abs(x) + abs(y)"),
+        ("abs(x)^2 + sign(-3)", "-1 + x^2"),
+        ("exp(x)^2", "exp(2*x)"),
+        // sin² + cos² = 1, in any context, with any common factor
+        ("sin(x)^2 + cos(x)^2", "1"),
+        ("m*l1^2*x'^2*sin(q1)^2 + m*l1^2*x'^2*cos(q1)^2", "l1^2*m*x'^2"),
+        ("3*sin(x)^2 + 5*cos(x)^2", "3 + 2*cos(x)^2"),
+        ("a*sin(x + y)^2 + a*cos(x + y)^2 + b", "a + b"),
+        // angle sums and differences
+        ("sin(q1)*sin(q2) + cos(q1)*cos(q2)", "cos(q1 - q2)"),
+        ("cos(q1)*cos(q2) - sin(q1)*sin(q2)", "cos(q1 + q2)"),
+        ("sin(q1)*cos(q2) + cos(q1)*sin(q2)", "sin(q1 + q2)"),
+        ("sin(q1)*cos(q2) - cos(q1)*sin(q2)", "sin(q1 - q2)"),
+        ("cos(q2)*sin(q1) - sin(q2)*cos(q1)", "sin(q1 - q2)"),
+        ("sin(q2)*cos(q1) - cos(q2)*sin(q1)", "-sin(q1 - q2)"),
+        ("2*l1*l2*m*(cos(q1)*cos(q2) + sin(q1)*sin(q2))", "2*l1*l2*m*cos(q1 - q2)"),
+        ("k*x'*y'*sin(q1)*sin(q2) + k*x'*y'*cos(q1)*cos(q2) + a", "a + k*x'*y'*cos(q1 - q2)"),
+        ("cos(q2 - q1)", "cos(q1 - q2)"),
+        ("sin(q2 - q1)", "-sin(q1 - q2)"),
+        // mismatched coefficients are left alone
+        ("2*sin(q1)*sin(q2) + cos(q1)*cos(q2)", "2*sin(q1)*sin(q2) + cos(q1)*cos(q2)"),
+        // a sum factor never reads negative
+        ("-(m + k)*x", "-x*(k + m)"),
+        ("(-m - k)^2", "(k + m)^2"),
+    ];
+    for (input, expected) in cases {
+        assert_eq!(p(input), expected, "{input}");
+    }
+}
+
+#[test]
+fn three_link_angles_contract_pairwise() {
+    let e = s()
+        .parse(
+            "(cos(q1) + cos(q2) + cos(q3))^2 + (sin(q1) + sin(q2) + sin(q3))^2",
+        )
+        .unwrap()
+        .expand();
+    assert_eq!(
+        e.to_string(),
+        "3 + 2*cos(q1 - q2) + 2*cos(q1 - q3) + 2*cos(q2 - q3)"
+    );
+}
+
+#[test]
+fn opt_in_rewrites() {
+    let scope = s();
+    let e = scope.parse("(x + 1)^3").unwrap();
+    assert_eq!(e.to_string(), "(1 + x)^3");
+    assert_eq!(e.expand().to_string(), "1 + 3*x + 3*x^2 + x^3");
+    assert_eq!(
+        scope.parse("1/(x + y)^2").unwrap().expand().to_string(),
+        "1/(x^2 + 2*x*y + y^2)"
+    );
+    assert_eq!(
+        scope.parse("a*x^2*y + 2*a*x*y^3").unwrap().factor_terms().to_string(),
+        "a*x*y*(x + 2*y^2)"
+    );
+    assert_eq!(
+        scope.parse("6*x + 9*y").unwrap().factor_terms().to_string(),
+        "6*x + 9*y",
+        "a lone number is distributed over a sum in canonical form"
+    );
+    assert_eq!(
+        scope.parse("6*a*x + 9*a*y").unwrap().factor_terms().to_string(),
+        "3*a*(2*x + 3*y)"
+    );
+    let x = scope.get("x").unwrap();
+    assert_eq!(
+        scope.parse("a*x^2 + b*x^2 + c*x + k").unwrap().collect(x).to_string(),
+        "k + c*x + x^2*(a + b)"
+    );
+}
+
+/// Equal expressions built in different orders are the same node and print the same.
+/// Exact numbers only: float addition is not associative, so float coefficients can differ
+/// in the last bit with the order of construction (as they would in any CAS).
+#[test]
+fn order_independent_printing() {
+    let (_, vars) = scope();
+    let mut rng = Rng::new(99);
+    for _ in 0..200 {
+        let terms: Vec<Expr> = (0..5).map(|_| random_expr_with(&mut rng, &vars, 3, false, false)).collect();
+        let forward = Expr::sum(terms.iter().cloned());
+        let backward = Expr::sum(terms.iter().rev().cloned());
+        let nested = terms[4].clone()
+            + (terms[2].clone() + terms[0].clone())
+            + (terms[3].clone() + terms[1].clone());
+        assert_eq!(forward, backward);
+        assert_eq!(forward, nested);
+        assert_eq!(forward.to_string(), nested.to_string());
+        assert_eq!(forward.to_latex(), backward.to_latex());
+        let prod_a = Expr::product(terms.iter().cloned());
+        let prod_b = terms[3].clone() * terms[1].clone() * (terms[4].clone() * terms[0].clone()) * terms[2].clone();
+        assert_eq!(prod_a, prod_b);
+        assert_eq!(prod_a.to_unicode(), prod_b.to_unicode());
+    }
+    // The double pendulum's kinetic energy, written two ways.
+    let sc = s();
+    let t1 = sc
+        .parse("m*((l1*cos(q1)*q1' + l2*cos(q2)*q2')^2 + (l1*sin(q1)*q1' + l2*sin(q2)*q2')^2)/2")
+        .unwrap()
+        .expand();
+    let t2 = sc
+        .parse("(q2'*sin(q2)*l2 + q1'*l1*sin(q1))^2*m/2 + m*(l2*q2'*cos(q2) + cos(q1)*q1'*l1)^2/2")
+        .unwrap()
+        .expand();
+    assert_eq!(t1, t2);
+    assert_eq!(
+        t1.to_string(),
+        "l1^2*m*q1'^2/2 + l2^2*m*q2'^2/2 + l1*l2*m*q1'*q2'*cos(q1 - q2)"
+    );
+}
+
+#[test]
+fn exact_overflow_falls_back_to_float() {
+    // 3^40 does not fit in i64: the result is the float 3^40 (documented rule).
+    assert_eq!(p("3^40"), "1.2157665459056929e19");
+    assert_eq!(p("9223372036854775807 + 1"), "9.223372036854776e18");
+    assert_eq!(p("99999999999999999999"), "1e20");
+}
+
+#[test]
+fn structural_sharing_keeps_dags_small() {
+    let sc = s();
+    let mut e = sc.parse("sin(x)").unwrap();
+    for _ in 0..30 {
+        e = &e * &e + &e; // tree size doubles each time, the DAG grows by a few nodes
+    }
+    assert!(e.dag_size() < 200, "{}", e.dag_size());
+    let d = e.diff(sc.get("x").unwrap()).unwrap();
+    assert!(d.dag_size() < 2000, "{}", d.dag_size());
+}
