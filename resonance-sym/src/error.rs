@@ -126,6 +126,12 @@ pub enum Error {
         /// 1-based column of the operator.
         column: usize,
     },
+    /// An operation of the text whose numeric result is not a finite float.
+    #[error("column {column}: the result of this operation is not a finite number")]
+    NotFiniteResult {
+        /// 1-based column of the operator or function.
+        column: usize,
+    },
     /// Text nested too deeply to parse safely.
     #[error("column {column}: the expression nests deeper than {limit} levels")]
     TooDeep {

@@ -23,7 +23,8 @@ use crate::expr::{Expr, Func, Node};
 use crate::names::{closest, list};
 use crate::Error;
 
-/// The deepest nesting the parser accepts (it recurses, so this bounds the stack).
+/// The deepest nesting the parser accepts: parentheses, function calls, signs and
+/// exponents each open one level (the parser recurses, so this bounds the stack).
 pub const MAX_DEPTH: usize = 200;
 
 const FUNCTIONS: [&str; 9] = [
@@ -209,12 +210,14 @@ impl Parser<'_> {
             self.skip_ws();
             match self.peek() {
                 Some('+') => {
+                    let column = self.column();
                     self.pos += 1;
-                    left = left + self.product()?;
+                    left = finite(left + self.product()?, column)?;
                 }
                 Some('-' | '−') => {
+                    let column = self.column();
                     self.pos += 1;
-                    left = left - self.product()?;
+                    left = finite(left - self.product()?, column)?;
                 }
                 _ => break,
             }
@@ -228,17 +231,15 @@ impl Parser<'_> {
         loop {
             self.skip_ws();
             match (self.peek(), self.peek_at(1)) {
-                (Some('*'), Some(c)) if c != '*' => {
+                (Some('*'), c) if c != Some('*') => {
+                    let column = self.column();
                     self.pos += 1;
-                    left = left * self.unary()?;
-                }
-                (Some('*'), None) => {
-                    self.pos += 1;
-                    left = left * self.unary()?;
+                    left = finite(left * self.unary()?, column)?;
                 }
                 (Some('·' | '×'), _) => {
+                    let column = self.column();
                     self.pos += 1;
-                    left = left * self.unary()?;
+                    left = finite(left * self.unary()?, column)?;
                 }
                 (Some('/'), _) => {
                     let column = self.column();
@@ -247,7 +248,7 @@ impl Parser<'_> {
                     if right.is_zero() {
                         return Err(Error::DivisionByZero { column });
                     }
-                    left = left / right;
+                    left = finite(left / right, column)?;
                 }
                 _ => break,
             }
@@ -256,21 +257,17 @@ impl Parser<'_> {
     }
 
     fn unary(&mut self) -> Result<Expr, Error> {
-        self.enter()?;
         self.skip_ws();
-        let e = match self.peek() {
-            Some('-' | '−') => {
-                self.pos += 1;
-                -self.unary()?
-            }
-            Some('+') => {
-                self.pos += 1;
-                self.unary()?
-            }
-            _ => self.power()?,
+        let sign = match self.peek() {
+            Some('-' | '−') => -1,
+            Some('+') => 1,
+            _ => return self.power(),
         };
+        self.pos += 1;
+        self.enter()?;
+        let e = self.unary()?;
         self.depth -= 1;
-        Ok(e)
+        Ok(if sign < 0 { -e } else { e })
     }
 
     fn power(&mut self) -> Result<Expr, Error> {
@@ -286,11 +283,13 @@ impl Parser<'_> {
             return Ok(base);
         }
         self.pos += operator;
+        self.enter()?;
         let exp = self.unary()?;
+        self.depth -= 1;
         if base.is_zero() && exp.as_number().is_some_and(|n| n.is_negative()) {
             return Err(Error::DivisionByZero { column });
         }
-        Ok(base.pow(exp))
+        finite(base.pow(exp), column)
     }
 
     fn primary(&mut self) -> Result<Expr, Error> {
@@ -386,10 +385,11 @@ impl Parser<'_> {
                 return Err(self.unexpected(&what));
             }
             self.pos += 1;
-            return Ok(match f {
+            let value = match f {
                 Some(f) => Expr::function(f, &arg),
                 None => arg.sqrt(),
-            });
+            };
+            return finite(value, column);
         }
         self.pos = after_name;
         let e = match self.scope.get(&name) {
@@ -433,6 +433,15 @@ impl Parser<'_> {
             self.pos += 1;
         }
         Ok(e)
+    }
+}
+
+/// Refuses a numeric result that overflowed (or is undefined), so that whatever parses
+/// prints back as text that parses.
+fn finite(e: Expr, column: usize) -> Result<Expr, Error> {
+    match e.as_number() {
+        Some(n) if !n.to_f64().is_finite() => Err(Error::NotFiniteResult { column }),
+        _ => Ok(e),
     }
 }
 

@@ -2,7 +2,8 @@
 //!
 //! Automatic (cheap, always safe for real arguments): flattening, exact arithmetic,
 //! like-term and like-power collection, a numeric coefficient distributed over a single sum
-//! (`2*(x + y)` is `2*x + 2*y`, as in SymPy), `(a*b)^n = a^n b^n` and `(x^a)^n = x^(a n)`
+//! (`2*(x + y)` is `2*x + 2*y`, as in SymPy; a sum beside other factors is kept primitive
+//! instead, `2*z*(x + y)`, which keeps products associative), `(a*b)^n = a^n b^n` and `(x^a)^n = x^(a n)`
 //! for integer `n`, odd/even symmetry of the functions, exact values at multiples of π/2,
 //! and the textbook trigonometric contractions inside sums:
 //!
@@ -179,7 +180,9 @@ pub(crate) fn mul(factors: Vec<Expr>) -> Expr {
     if coeff.is_one() && out.len() == 1 {
         return out.pop().unwrap_or_else(|| Expr::int(1));
     }
-    if out.len() == 1 {
+    if out.len() == 1 && !coeff.is_float() {
+        // Only exact numbers distribute: a float coefficient times a sum stays a product,
+        // so that float products stay associative (0.5*(x + y)/z reads back the same).
         if let Node::Add(terms) = out[0].node() {
             let c = Expr::number(coeff);
             return add(terms.iter().map(|t| mul(vec![c.clone(), t.clone()])).collect());
@@ -303,16 +306,13 @@ fn pow_numbers(b: Number, e: Number) -> Option<Expr> {
 }
 
 /// Whether `e` reads as negative: a negative number, a product with a negative coefficient,
-/// or a sum whose first non-numeric term reads as negative. Negating flips the answer
-/// (except for zero), which makes `sin(-x) = -sin(x)` canonical.
+/// or a sum whose first term reads as negative. Negating flips the answer (except for
+/// zero), which makes `sin(-x) = -sin(x)` and `-g*l*m*(1 - cos(theta))` canonical.
 pub(crate) fn reads_negative(e: &Expr) -> bool {
     match e.node() {
         Node::Number(n) => n.is_negative(),
         Node::Mul(_) => split_coeff(e).0.is_negative(),
-        Node::Add(v) => v
-            .iter()
-            .find(|t| t.as_number().is_none())
-            .is_some_and(reads_negative),
+        Node::Add(v) => reads_negative(&v[0]),
         _ => false,
     }
 }
