@@ -181,7 +181,10 @@ impl Expr {
         let mut terms = vec![self.subs(point)];
         for (var, value) in point {
             let slope = self.diff(var)?.subs(point);
-            terms.push(mul(vec![slope, add(vec![var.clone(), mul(vec![Expr::int(-1), value.clone()])])]));
+            terms.push(mul(vec![
+                slope,
+                add(vec![var.clone(), mul(vec![Expr::int(-1), value.clone()])]),
+            ]));
         }
         Ok(add(terms))
     }

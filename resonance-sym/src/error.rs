@@ -41,7 +41,9 @@ pub enum Error {
         what: &'static str,
     },
     /// `pi` names the built-in constant π.
-    #[error("'{name}' cannot be a {what} name: it is the built-in constant π; choose another name")]
+    #[error(
+        "'{name}' cannot be a {what} name: it is the built-in constant π; choose another name"
+    )]
     BuiltinName {
         /// The refused name.
         name: String,

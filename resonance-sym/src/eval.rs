@@ -56,7 +56,7 @@ fn lower(e: &Expr) -> Lowered {
             Some(n) if n.is_negative() => Lowered::Prod {
                 coeff: None,
                 num: Vec::new(),
-                den: vec![pow(b, &Expr::number(n.neg()))],
+                den: vec![pow(b, &Expr::number(-n))],
             },
             Some(Number::Rational(1, 2)) => Lowered::Sqrt(b.clone()),
             Some(n) => match n.as_integer().and_then(|k| i32::try_from(k).ok()) {
@@ -73,7 +73,7 @@ fn lower(e: &Expr) -> Lowered {
                 let (b, x) = base_exp(f);
                 match x.as_number() {
                     Some(n) if n.is_negative() && matches!(f.node(), Node::Pow(..)) => {
-                        den.push(pow(b, &Expr::number(n.neg())))
+                        den.push(pow(b, &Expr::number(-n)))
                     }
                     _ => num.push(f.clone()),
                 }
@@ -409,11 +409,10 @@ impl Program {
     /// ```
     pub fn eval_batch(&mut self, inputs: &[f64], out: &mut [f64]) -> Result<(), Error> {
         let (n_in, n_out) = (self.inputs.len(), self.outputs.len());
-        let points = if n_in > 0 {
-            inputs.len() / n_in
-        } else {
-            out.len() / n_out.max(1)
-        };
+        let points = inputs
+            .len()
+            .checked_div(n_in)
+            .unwrap_or(out.len() / n_out.max(1));
         self.check("inputs", points * n_in, inputs.len())?;
         self.check("out", points * n_out, out.len())?;
         for p in 0..points {

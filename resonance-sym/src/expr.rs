@@ -551,27 +551,29 @@ fn cmp_atom(a: &Expr, b: &Expr) -> Ordering {
     if a == b {
         return Ordering::Equal;
     }
-    rank(a).cmp(&rank(b)).then_with(|| match (a.node(), b.node()) {
-        (Node::Number(x), Node::Number(y)) => x.total_cmp(*y),
-        (Node::Constant(x), Node::Constant(y)) => x.cmp(y),
-        (
-            Node::Coordinate {
-                name: n1,
-                speed: s1,
-                order: o1,
-            },
-            Node::Coordinate {
-                name: n2,
-                speed: s2,
-                order: o2,
-            },
-        ) => n1.cmp(n2).then_with(|| o1.cmp(o2)).then_with(|| s1.cmp(s2)),
-        (Node::Function(f, x), Node::Function(g, y)) => f.cmp(g).then_with(|| x.cmp(y)),
-        (Node::Pow(..), Node::Pow(..)) => cmp_factor(a, b),
-        (Node::Add(x), Node::Add(y)) => cmp_lists(x, y),
-        (Node::Mul(_), Node::Mul(_)) => a.cmp(b),
-        _ => Ordering::Equal,
-    })
+    rank(a)
+        .cmp(&rank(b))
+        .then_with(|| match (a.node(), b.node()) {
+            (Node::Number(x), Node::Number(y)) => x.total_cmp(*y),
+            (Node::Constant(x), Node::Constant(y)) => x.cmp(y),
+            (
+                Node::Coordinate {
+                    name: n1,
+                    speed: s1,
+                    order: o1,
+                },
+                Node::Coordinate {
+                    name: n2,
+                    speed: s2,
+                    order: o2,
+                },
+            ) => n1.cmp(n2).then_with(|| o1.cmp(o2)).then_with(|| s1.cmp(s2)),
+            (Node::Function(f, x), Node::Function(g, y)) => f.cmp(g).then_with(|| x.cmp(y)),
+            (Node::Pow(..), Node::Pow(..)) => cmp_factor(a, b),
+            (Node::Add(x), Node::Add(y)) => cmp_lists(x, y),
+            (Node::Mul(_), Node::Mul(_)) => a.cmp(b),
+            _ => Ordering::Equal,
+        })
 }
 
 impl Ord for Expr {

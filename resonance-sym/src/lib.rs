@@ -44,3 +44,8 @@ pub use eval::Program;
 pub use expr::{Expr, Func, Node};
 pub use number::Number;
 pub use parse::Scope;
+
+/// The README section's examples run as doc tests, so the text cannot go stale.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeDoctests;

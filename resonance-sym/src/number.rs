@@ -112,8 +112,7 @@ impl Number {
         matches!(self, Number::Float(_))
     }
 
-    /// Sum.
-    pub fn add(self, other: Number) -> Number {
+    fn sum(self, other: Number) -> Number {
         match (self, other) {
             (Number::Rational(a, b), Number::Rational(c, d)) => {
                 let (a, b, c, d) = (a as i128, b as i128, c as i128, d as i128);
@@ -124,19 +123,13 @@ impl Number {
         }
     }
 
-    /// Product.
-    pub fn mul(self, other: Number) -> Number {
+    fn product(self, other: Number) -> Number {
         match (self, other) {
             (Number::Rational(a, b), Number::Rational(c, d)) => {
                 Number::from_i128(a as i128 * c as i128, b as i128 * d as i128)
             }
             _ => Number::float(self.to_f64() * other.to_f64()),
         }
-    }
-
-    /// Negation.
-    pub fn neg(self) -> Number {
-        self.mul(Number::MINUS_ONE)
     }
 
     /// Reciprocal; `None` for exact zero.
@@ -178,8 +171,9 @@ impl Number {
         }
         let root = |v: i64| -> Option<i64> {
             let guess = (v as f64).powf(1.0 / k as f64).round() as i64;
-            (guess.saturating_sub(1)..=guess.saturating_add(1))
-                .find(|&r| r >= 0 && u32::try_from(k).ok().and_then(|k| r.checked_pow(k)) == Some(v))
+            (guess.saturating_sub(1)..=guess.saturating_add(1)).find(|&r| {
+                r >= 0 && u32::try_from(k).ok().and_then(|k| r.checked_pow(k)) == Some(v)
+            })
         };
         Some(Number::Rational(root(n)?, root(d)?))
     }
@@ -195,6 +189,36 @@ impl Number {
                 .total_cmp(&other.to_f64())
                 .then_with(|| self.is_float().cmp(&other.is_float())),
         }
+    }
+}
+
+impl std::ops::Add for Number {
+    type Output = Number;
+    /// Exact for rationals (float when the result does not fit in i64).
+    fn add(self, other: Number) -> Number {
+        self.sum(other)
+    }
+}
+
+impl std::ops::Sub for Number {
+    type Output = Number;
+    fn sub(self, other: Number) -> Number {
+        self.sum(-other)
+    }
+}
+
+impl std::ops::Mul for Number {
+    type Output = Number;
+    /// Exact for rationals (float when the result does not fit in i64).
+    fn mul(self, other: Number) -> Number {
+        self.product(other)
+    }
+}
+
+impl std::ops::Neg for Number {
+    type Output = Number;
+    fn neg(self) -> Number {
+        self.product(Number::MINUS_ONE)
     }
 }
 
@@ -262,19 +286,22 @@ mod tests {
     fn exact_arithmetic_and_overflow_fallback() {
         let half = Number::rational(1, 2).unwrap();
         let third = Number::rational(1, 3).unwrap();
-        assert_eq!(half.add(third), Number::rational(5, 6).unwrap());
-        assert_eq!(half.mul(third), Number::rational(1, 6).unwrap());
+        assert_eq!((half + third), Number::rational(5, 6).unwrap());
+        assert_eq!((half * third), Number::rational(1, 6).unwrap());
         assert_eq!(Number::rational(4, -6).unwrap(), Number::Rational(-2, 3));
         assert_eq!(Number::int(2).powi(-3), Number::rational(1, 8));
         assert_eq!(Number::ZERO.powi(-1), None);
         // 2^70 does not fit in i64: the float 2^70.
         assert_eq!(Number::int(2).powi(70), Some(Number::Float(2f64.powi(70))));
         let big = Number::int(i64::MAX);
-        assert_eq!(big.add(Number::ONE), Number::Float(9.223372036854775807e18));
-        assert_eq!(Number::int(i64::MIN).neg(), Number::Float(9.223372036854775808e18));
+        assert_eq!(big + Number::ONE, Number::Float(9.223372036854776e18));
+        assert_eq!(-Number::int(i64::MIN), Number::Float(9.223372036854776e18));
         assert_eq!(Number::int(27).exact_root(3), Some(Number::int(3)));
         assert_eq!(Number::int(2).exact_root(2), None);
-        assert_eq!(Number::rational(4, 9).unwrap().exact_root(2), Number::rational(2, 3));
+        assert_eq!(
+            Number::rational(4, 9).unwrap().exact_root(2),
+            Number::rational(2, 3)
+        );
     }
 
     #[test]

@@ -450,6 +450,9 @@ fn function_named(name: &str) -> Option<Option<Func>> {
     match name {
         "sqrt" => Some(None),
         "log" => Some(Some(Func::Ln)),
-        _ => Func::ALL.iter().find(|f| f.name() == name).map(|f| Some(*f)),
+        _ => Func::ALL
+            .iter()
+            .find(|f| f.name() == name)
+            .map(|f| Some(*f)),
     }
 }

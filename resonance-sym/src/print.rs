@@ -228,7 +228,10 @@ fn number(n: Number, style: Style) -> (String, u8) {
             } else {
                 text
             };
-            (text.replacen('-', minus, 1), if x < 0.0 { UNARY } else { ATOM })
+            (
+                text.replacen('-', minus, 1),
+                if x < 0.0 { UNARY } else { ATOM },
+            )
         }
     }
 }
@@ -310,7 +313,9 @@ fn print_function(f: Func, x: &Expr, style: Style, power: Option<String>) -> Str
                 (Func::Abs, Style::Unicode) => format!("|{arg}|"),
                 (Func::Sign, Style::Unicode) => format!("sgn({arg})"),
                 // sin²(θ), as the book writes it.
-                (_, Style::Unicode) => format!("{}{}({arg})", f.name(), power.as_deref().unwrap_or("")),
+                (_, Style::Unicode) => {
+                    format!("{}{}({arg})", f.name(), power.as_deref().unwrap_or(""))
+                }
                 _ => format!("{}({arg})", f.name()),
             };
             body
@@ -386,7 +391,7 @@ fn print_product(e: &Expr, style: Style) -> (String, u8) {
     let mut num: Vec<(String, u8)> = Vec::new();
     let mut den: Vec<(String, u8)> = Vec::new();
     let negative = coeff.is_negative();
-    let c = if negative { coeff.neg() } else { coeff };
+    let c = if negative { -coeff } else { coeff };
     match c {
         Number::Rational(p, q) => {
             if p != 1 {
@@ -403,7 +408,7 @@ fn print_product(e: &Expr, style: Style) -> (String, u8) {
         let is_pow = matches!(f.node(), Node::Pow(..));
         match x.as_number() {
             Some(n) if is_pow && n.is_negative() => {
-                let flipped = Expr::number(n.neg());
+                let flipped = Expr::number(-n);
                 den.push(if flipped.is_one() {
                     print_prec(b, style)
                 } else {

@@ -35,7 +35,7 @@ pub(crate) fn add(terms: Vec<Expr>) -> Expr {
     let mut collected: Vec<(Expr, Number)> = Vec::new();
     for t in &flat {
         if let Some(n) = t.as_number() {
-            constant = constant.add(n);
+            constant = constant + n;
             continue;
         }
         let (c, rest) = split_coeff(t);
@@ -45,7 +45,7 @@ pub(crate) fn add(terms: Vec<Expr>) -> Expr {
             Expr::intern(Node::Mul(rest.to_vec()))
         };
         match index.get(&rest) {
-            Some(&i) => collected[i].1 = collected[i].1.add(c),
+            Some(&i) => collected[i].1 = collected[i].1 + c,
             None => {
                 index.insert(rest.clone(), collected.len());
                 collected.push((rest, c));
@@ -99,7 +99,7 @@ pub(crate) fn mul(factors: Vec<Expr>) -> Expr {
     stack.reverse();
     while let Some(f) = stack.pop() {
         match f.node() {
-            Node::Number(n) => coeff = coeff.mul(*n),
+            Node::Number(n) => coeff = coeff * *n,
             Node::Mul(v) => stack.extend(v.iter().rev().cloned()),
             _ => {
                 // A sum factor is primitive: its numeric content goes to the coefficient
@@ -108,7 +108,7 @@ pub(crate) fn mul(factors: Vec<Expr>) -> Expr {
                 let f = match f.node() {
                     Node::Add(_) => {
                         let (content, primitive) = primitive_part(&f);
-                        coeff = coeff.mul(content);
+                        coeff = coeff * content;
                         primitive
                     }
                     Node::Pow(b, x) if matches!(b.node(), Node::Add(_)) => {
@@ -117,7 +117,7 @@ pub(crate) fn mul(factors: Vec<Expr>) -> Expr {
                                 let (content, primitive) = primitive_part(b);
                                 match content.powi(k) {
                                     Some(c) if !content.is_one() => {
-                                        coeff = coeff.mul(c);
+                                        coeff = coeff * c;
                                         pow(&primitive, x)
                                     }
                                     _ => f,
@@ -158,7 +158,7 @@ pub(crate) fn mul(factors: Vec<Expr>) -> Expr {
             pow(&b, &add(exps))
         };
         match p.node() {
-            Node::Number(n) => coeff = coeff.mul(*n),
+            Node::Number(n) => coeff = coeff * *n,
             Node::Mul(_) => {
                 again = true;
                 out.push(p);
@@ -185,7 +185,10 @@ pub(crate) fn mul(factors: Vec<Expr>) -> Expr {
         // so that float products stay associative (0.5*(x + y)/z reads back the same).
         if let Node::Add(terms) = out[0].node() {
             let c = Expr::number(coeff);
-            return add(terms.iter().map(|t| mul(vec![c.clone(), t.clone()])).collect());
+            return add(terms
+                .iter()
+                .map(|t| mul(vec![c.clone(), t.clone()]))
+                .collect());
         }
     }
     if !coeff.is_one() {
@@ -203,7 +206,7 @@ fn primitive_part(sum: &Expr) -> (Number, Expr) {
     };
     let mut content = rational_content(terms).unwrap_or(Number::ONE);
     if reads_negative(sum) {
-        content = content.neg();
+        content = -content;
     }
     if content.is_one() {
         return (content, sum.clone());
@@ -213,7 +216,7 @@ fn primitive_part(sum: &Expr) -> (Number, Expr) {
         .iter()
         .map(|t| {
             let (c, rest) = split_coeff(t);
-            let c = c.mul(inv);
+            let c = c * inv;
             match rest.len() {
                 0 => Expr::number(c),
                 1 => with_coeff(c, &rest[0]),
@@ -320,12 +323,10 @@ pub(crate) fn reads_negative(e: &Expr) -> bool {
 fn neg(e: &Expr) -> Expr {
     match e.node() {
         // Term by term, so that `mul` may call this on a sum factor without recursing.
-        Node::Add(terms) => add(
-            terms
-                .iter()
-                .map(|t| mul(vec![Expr::int(-1), t.clone()]))
-                .collect(),
-        ),
+        Node::Add(terms) => add(terms
+            .iter()
+            .map(|t| mul(vec![Expr::int(-1), t.clone()]))
+            .collect()),
         _ => mul(vec![Expr::int(-1), e.clone()]),
     }
 }
@@ -337,7 +338,7 @@ fn trig_at_pi(f: Func, x: &Expr) -> Option<Expr> {
         (c, [p]) if matches!(p.node(), Node::Pi) => c,
         _ => return None,
     };
-    let twice = c.mul(Number::int(2)).as_integer()?;
+    let twice = (c * Number::int(2)).as_integer()?;
     let quarter = twice.rem_euclid(4); // angle = quarter * π/2 (mod 2π)
     let value = match (f, quarter) {
         (Func::Sin, 0 | 2) | (Func::Cos, 1 | 3) | (Func::Tan, 0 | 2) => 0,
@@ -367,7 +368,11 @@ pub(crate) fn function(f: Func, x: &Expr) -> Expr {
         (Func::Exp, Node::Function(Func::Ln, y)) => return y.clone(),
         (Func::Ln, Node::Function(Func::Exp, y)) => return y.clone(),
         (Func::Abs, Node::Function(Func::Abs | Func::Exp, _)) => return x.clone(),
-        (Func::Abs, Node::Pow(_, e)) if e.as_number().and_then(Number::as_integer).is_some_and(|k| k % 2 == 0) => {
+        (Func::Abs, Node::Pow(_, e))
+            if e.as_number()
+                .and_then(Number::as_integer)
+                .is_some_and(|k| k % 2 == 0) =>
+        {
             return x.clone()
         }
         (Func::Sign, Node::Function(Func::Sign, _)) => return x.clone(),
@@ -392,8 +397,16 @@ fn function_of_number(f: Func, n: Number) -> Option<Expr> {
         (Func::Sin | Func::Tan, _) if n.is_zero() => exact(0),
         (Func::Cos | Func::Exp, _) if n.is_zero() => exact(1),
         (Func::Ln, _) if n.is_one() => exact(0),
-        (Func::Abs, Number::Rational(..)) => Some(Expr::number(if n.is_negative() { n.neg() } else { n })),
-        (Func::Sign, Number::Rational(..)) => exact(if n.is_zero() { 0 } else if n.is_negative() { -1 } else { 1 }),
+        (Func::Abs, Number::Rational(..)) => {
+            Some(Expr::number(if n.is_negative() { -n } else { n }))
+        }
+        (Func::Sign, Number::Rational(..)) => exact(if n.is_zero() {
+            0
+        } else if n.is_negative() {
+            -1
+        } else {
+            1
+        }),
         (Func::Ln, Number::Float(x)) if x <= 0.0 => None,
         (_, Number::Float(x)) => Some(Expr::number(Number::float(f.apply(x)))),
         _ => None,
@@ -515,7 +528,12 @@ fn contract_trig(terms: &[Expr]) -> Option<Vec<Expr>> {
     let mut index: HashMap<Key, Vec<(usize, usize)>> = HashMap::new();
     for (t, rs) in all.iter().enumerate() {
         for (r, reading) in rs.iter().enumerate() {
-            let key = (reading.pattern, reading.a.id(), reading.b.id(), reading.rest.clone());
+            let key = (
+                reading.pattern,
+                reading.a.id(),
+                reading.b.id(),
+                reading.rest.clone(),
+            );
             index.entry(key).or_default().push((t, r));
         }
     }
@@ -549,12 +567,12 @@ fn contract_trig(terms: &[Expr]) -> Option<Vec<Expr>> {
                         let cos2 = pow(&function(Func::Cos, &r.a), &Expr::int(2));
                         add(vec![
                             scaled(r.coeff, Expr::int(1)),
-                            scaled(p.coeff.add(r.coeff.neg()), cos2),
+                            scaled(p.coeff - r.coeff, cos2),
                         ])
                     }
                     Pattern::CosCos | Pattern::SinCos => {
                         let same = p.coeff == r.coeff;
-                        let opposite = p.coeff == r.coeff.neg();
+                        let opposite = p.coeff == -r.coeff;
                         if !same && !opposite {
                             continue;
                         }
@@ -773,7 +791,7 @@ fn expand(e: &Expr, memo: &mut HashMap<usize, Expr>) -> Expr {
             let b = expand(b, memo);
             let x = expand(x, memo);
             match (b.node(), x.as_number().and_then(Number::as_integer)) {
-                (Node::Add(_), Some(k)) if k >= 2 && k <= 64 => {
+                (Node::Add(_), Some(k)) if (2..=64).contains(&k) => {
                     let mut acc = b.clone();
                     for _ in 1..k {
                         acc = distribute(&[acc, b.clone()]);
@@ -883,7 +901,10 @@ fn pull_common(terms: &[Expr]) -> Expr {
     divisor.extend(common.iter().map(|(b, x)| pow(b, &Expr::number(*x))));
     let divisor = mul(divisor);
     let inv = pow(&divisor, &Expr::int(-1));
-    let inner = add(terms.iter().map(|t| mul(vec![t.clone(), inv.clone()])).collect());
+    let inner = add(terms
+        .iter()
+        .map(|t| mul(vec![t.clone(), inv.clone()]))
+        .collect());
     let mut out = vec![inner];
     out.extend(common.iter().map(|(b, x)| pow(b, &Expr::number(*x))));
     // The numeric content stays outside the sum only beside other factors (canonical form

@@ -27,7 +27,10 @@ fn compiled_equals_tree_walk_on_random_expressions() {
             program.eval(&point, &mut out).unwrap();
             for (e, &got) in exprs.iter().zip(&out) {
                 let want = e.eval(&vars, &point).unwrap();
-                assert!(same(got, want), "{e} at {point:?}: compiled {got}, tree {want}");
+                assert!(
+                    same(got, want),
+                    "{e} at {point:?}: compiled {got}, tree {want}"
+                );
                 finite += usize::from(want.is_finite());
             }
         }
@@ -62,10 +65,14 @@ fn shared_subexpressions_are_computed_once() {
 fn batch_equals_point_by_point() {
     let (_, vars) = scope();
     let mut rng = Rng::new(5);
-    let exprs: Vec<Expr> = (0..3).map(|_| random_expr(&mut rng, &vars, 4, true)).collect();
+    let exprs: Vec<Expr> = (0..3)
+        .map(|_| random_expr(&mut rng, &vars, 4, true))
+        .collect();
     let mut p = Program::compile(&exprs, &vars).unwrap();
     let points = 17;
-    let inputs: Vec<f64> = (0..points * vars.len()).map(|_| rng.uniform(-1.0, 1.0)).collect();
+    let inputs: Vec<f64> = (0..points * vars.len())
+        .map(|_| rng.uniform(-1.0, 1.0))
+        .collect();
     let mut batch = vec![0.0; points * exprs.len()];
     p.eval_batch(&inputs, &mut batch).unwrap();
     let mut one = vec![0.0; exprs.len()];
@@ -83,26 +90,26 @@ fn evaluator_errors() {
     let x = s.coordinate("x").unwrap();
     let e = s.parse("mass*x'^2/2").unwrap();
     assert_eq!(
-        Program::compile(&[e.clone()], &[m.clone(), x.clone()])
+        Program::compile(std::slice::from_ref(&e), &[m.clone(), x.clone()])
             .unwrap_err()
             .to_string(),
         "the expressions use 'x'', which is not among the inputs; inputs: mass, x"
     );
     assert_eq!(
-        Program::compile(&[e.clone()], &[m.clone(), m.clone()])
+        Program::compile(std::slice::from_ref(&e), &[m.clone(), m.clone()])
             .unwrap_err()
             .to_string(),
         "input 'mass' of the program is given twice; inputs are distinct variables \
          (constants, time, coordinates and their derivatives)"
     );
     assert_eq!(
-        Program::compile(&[e.clone()], &[e.clone()])
+        Program::compile(std::slice::from_ref(&e), std::slice::from_ref(&e))
             .unwrap_err()
             .to_string(),
         "input 'mass*x'^2/2' of the program is not a variable; inputs are distinct variables \
          (constants, time, coordinates and their derivatives)"
     );
-    let mut p = Program::compile(&[e.clone()], &[m.clone(), x.dt().unwrap()]).unwrap();
+    let mut p = Program::compile(std::slice::from_ref(&e), &[m.clone(), x.dt().unwrap()]).unwrap();
     let mut out = [0.0; 1];
     assert_eq!(
         p.eval(&[1.0], &mut out).unwrap_err().to_string(),
@@ -126,7 +133,7 @@ fn evaluator_errors() {
 fn constants_pi_and_time() {
     let s = Scope::new();
     let e = s.parse("sin(pi*time/3) + 1/3").unwrap();
-    let mut p = Program::compile(&[e.clone()], &[Expr::time()]).unwrap();
+    let mut p = Program::compile(std::slice::from_ref(&e), &[Expr::time()]).unwrap();
     let mut out = [0.0];
     p.eval(&[0.5], &mut out).unwrap();
     let want = (std::f64::consts::PI * 0.5 / 3.0).sin() + 1.0 / 3.0;

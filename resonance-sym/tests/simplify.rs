@@ -44,7 +44,10 @@ fn identities_applied_automatically() {
         ("exp(x)^2", "exp(2*x)"),
         // sin² + cos² = 1, in any context, with any common factor
         ("sin(x)^2 + cos(x)^2", "1"),
-        ("m*l1^2*x'^2*sin(q1)^2 + m*l1^2*x'^2*cos(q1)^2", "l1^2*m*x'^2"),
+        (
+            "m*l1^2*x'^2*sin(q1)^2 + m*l1^2*x'^2*cos(q1)^2",
+            "l1^2*m*x'^2",
+        ),
         ("3*sin(x)^2 + 5*cos(x)^2", "3 + 2*cos(x)^2"),
         ("a*sin(x + y)^2 + a*cos(x + y)^2 + b", "a + b"),
         // angle sums and differences
@@ -54,12 +57,21 @@ fn identities_applied_automatically() {
         ("sin(q1)*cos(q2) - cos(q1)*sin(q2)", "sin(q1 - q2)"),
         ("cos(q2)*sin(q1) - sin(q2)*cos(q1)", "sin(q1 - q2)"),
         ("sin(q2)*cos(q1) - cos(q2)*sin(q1)", "-sin(q1 - q2)"),
-        ("2*l1*l2*m*(cos(q1)*cos(q2) + sin(q1)*sin(q2))", "2*l1*l2*m*cos(q1 - q2)"),
-        ("k*x'*y'*sin(q1)*sin(q2) + k*x'*y'*cos(q1)*cos(q2) + a", "a + k*x'*y'*cos(q1 - q2)"),
+        (
+            "2*l1*l2*m*(cos(q1)*cos(q2) + sin(q1)*sin(q2))",
+            "2*l1*l2*m*cos(q1 - q2)",
+        ),
+        (
+            "k*x'*y'*sin(q1)*sin(q2) + k*x'*y'*cos(q1)*cos(q2) + a",
+            "a + k*x'*y'*cos(q1 - q2)",
+        ),
         ("cos(q2 - q1)", "cos(q1 - q2)"),
         ("sin(q2 - q1)", "-sin(q1 - q2)"),
         // mismatched coefficients are left alone
-        ("2*sin(q1)*sin(q2) + cos(q1)*cos(q2)", "2*sin(q1)*sin(q2) + cos(q1)*cos(q2)"),
+        (
+            "2*sin(q1)*sin(q2) + cos(q1)*cos(q2)",
+            "2*sin(q1)*sin(q2) + cos(q1)*cos(q2)",
+        ),
         // a sum factor never reads negative
         ("-(m + k)*x", "-x*(k + m)"),
         ("(-m - k)^2", "(k + m)^2"),
@@ -72,9 +84,7 @@ fn identities_applied_automatically() {
 #[test]
 fn three_link_angles_contract_pairwise() {
     let e = s()
-        .parse(
-            "(cos(q1) + cos(q2) + cos(q3))^2 + (sin(q1) + sin(q2) + sin(q3))^2",
-        )
+        .parse("(cos(q1) + cos(q2) + cos(q3))^2 + (sin(q1) + sin(q2) + sin(q3))^2")
         .unwrap()
         .expand();
     assert_eq!(
@@ -94,7 +104,11 @@ fn opt_in_rewrites() {
         "1/(x^2 + 2*x*y + y^2)"
     );
     assert_eq!(
-        scope.parse("a*x^2*y + 2*a*x*y^3").unwrap().factor_terms().to_string(),
+        scope
+            .parse("a*x^2*y + 2*a*x*y^3")
+            .unwrap()
+            .factor_terms()
+            .to_string(),
         "a*x*y*(x + 2*y^2)"
     );
     assert_eq!(
@@ -103,12 +117,20 @@ fn opt_in_rewrites() {
         "a lone number is distributed over a sum in canonical form"
     );
     assert_eq!(
-        scope.parse("6*a*x + 9*a*y").unwrap().factor_terms().to_string(),
+        scope
+            .parse("6*a*x + 9*a*y")
+            .unwrap()
+            .factor_terms()
+            .to_string(),
         "3*a*(2*x + 3*y)"
     );
     let x = scope.get("x").unwrap();
     assert_eq!(
-        scope.parse("a*x^2 + b*x^2 + c*x + k").unwrap().collect(x).to_string(),
+        scope
+            .parse("a*x^2 + b*x^2 + c*x + k")
+            .unwrap()
+            .collect(x)
+            .to_string(),
         "k + c*x + x^2*(a + b)"
     );
 }
@@ -121,7 +143,9 @@ fn order_independent_printing() {
     let (_, vars) = scope();
     let mut rng = Rng::new(99);
     for _ in 0..200 {
-        let terms: Vec<Expr> = (0..5).map(|_| random_expr_with(&mut rng, &vars, 3, false, false)).collect();
+        let terms: Vec<Expr> = (0..5)
+            .map(|_| random_expr_with(&mut rng, &vars, 3, false, false))
+            .collect();
         let forward = Expr::sum(terms.iter().cloned());
         let backward = Expr::sum(terms.iter().rev().cloned());
         let nested = terms[4].clone()
@@ -132,7 +156,10 @@ fn order_independent_printing() {
         assert_eq!(forward.to_string(), nested.to_string());
         assert_eq!(forward.to_latex(), backward.to_latex());
         let prod_a = Expr::product(terms.iter().cloned());
-        let prod_b = terms[3].clone() * terms[1].clone() * (terms[4].clone() * terms[0].clone()) * terms[2].clone();
+        let prod_b = terms[3].clone()
+            * terms[1].clone()
+            * (terms[4].clone() * terms[0].clone())
+            * terms[2].clone();
         assert_eq!(prod_a, prod_b);
         assert_eq!(prod_a.to_unicode(), prod_b.to_unicode());
     }

@@ -49,7 +49,13 @@ pub fn random_expr(rng: &mut Rng, vars: &[Expr], depth: u32, safe: bool) -> Expr
 }
 
 /// As [`random_expr`]; without `floats` every number is an exact rational.
-pub fn random_expr_with(rng: &mut Rng, vars: &[Expr], depth: u32, safe: bool, floats: bool) -> Expr {
+pub fn random_expr_with(
+    rng: &mut Rng,
+    vars: &[Expr],
+    depth: u32,
+    safe: bool,
+    floats: bool,
+) -> Expr {
     if depth == 0 || rng.below(4) == 0 {
         return match rng.below(5) {
             1 if !floats => Expr::rational(rng.below(7) as i64 + 1, 4).unwrap(),
