@@ -21,6 +21,17 @@ use std::ops;
 use crate::expr::{base_exp, split_coeff, Expr, Func, Node};
 use crate::number::Number;
 
+/// Small inputs are grouped by linear scan; larger ones through a hash of the key.
+const LINEAR: usize = 12;
+
+/// Combined hash of a slice of interned expressions (their cached hashes).
+fn slice_hash(v: &[Expr]) -> u64 {
+    use std::hash::{Hash, Hasher};
+    let mut h = std::hash::DefaultHasher::new();
+    v.hash(&mut h);
+    h.finish()
+}
+
 /// A sum in canonical form.
 pub(crate) fn add(terms: Vec<Expr>) -> Expr {
     let mut flat = Vec::with_capacity(terms.len());
@@ -31,35 +42,56 @@ pub(crate) fn add(terms: Vec<Expr>) -> Expr {
         }
     }
     let mut constant = Number::ZERO;
-    let mut index: HashMap<Expr, usize> = HashMap::new();
-    let mut collected: Vec<(Expr, Number)> = Vec::new();
-    for t in &flat {
+    // (a term with this rest, the summed coefficient, whether the coefficient changed)
+    let mut collected: Vec<(Expr, Number, bool)> = Vec::with_capacity(flat.len());
+    let mut index: HashMap<u64, Vec<usize>> = HashMap::new();
+    let hashed = flat.len() > LINEAR;
+    for t in flat {
         if let Some(n) = t.as_number() {
             constant = constant + n;
             continue;
         }
-        let (c, rest) = split_coeff(t);
-        let rest = if rest.len() == 1 {
-            rest[0].clone()
+        let (c, rest) = split_coeff(&t);
+        let key = if hashed { slice_hash(rest) } else { 0 };
+        let found = if hashed {
+            index.get(&key).and_then(|candidates| {
+                candidates
+                    .iter()
+                    .copied()
+                    .find(|&i| split_coeff(&collected[i].0).1 == rest)
+            })
         } else {
-            Expr::intern(Node::Mul(rest.to_vec()))
+            collected
+                .iter()
+                .position(|(u, _, _)| split_coeff(u).1 == rest)
         };
-        match index.get(&rest) {
-            Some(&i) => collected[i].1 = collected[i].1 + c,
+        match found {
+            Some(i) => {
+                collected[i].1 = collected[i].1 + c;
+                collected[i].2 = true;
+            }
             None => {
-                index.insert(rest.clone(), collected.len());
-                collected.push((rest, c));
+                if hashed {
+                    index.entry(key).or_default().push(collected.len());
+                }
+                collected.push((t.clone(), c, false));
             }
         }
     }
     // Undefined (NaN) absorbs everything: x + 0/0 is undefined, not a sum.
-    if constant.to_f64().is_nan() || collected.iter().any(|(_, c)| c.to_f64().is_nan()) {
+    if constant.to_f64().is_nan() || collected.iter().any(|(_, c, _)| c.to_f64().is_nan()) {
         return Expr::undefined();
     }
     let mut out: Vec<Expr> = collected
         .into_iter()
-        .filter(|(_, c)| !c.is_zero())
-        .map(|(rest, c)| with_coeff(c, &rest))
+        .filter(|(_, c, _)| !c.is_zero())
+        .map(|(t, c, changed)| {
+            if changed {
+                with_coeff_slice(c, split_coeff(&t).1)
+            } else {
+                t
+            }
+        })
         .collect();
     if !constant.is_zero() {
         out.push(Expr::number(constant));
@@ -77,23 +109,25 @@ pub(crate) fn add(terms: Vec<Expr>) -> Expr {
     }
 }
 
-/// `c * rest` for a product `rest` without coefficient.
-fn with_coeff(c: Number, rest: &Expr) -> Expr {
-    if c.is_one() {
-        return rest.clone();
+/// `c * f1 * f2 * ...` for canonical, sorted factors without coefficient.
+fn with_coeff_slice(c: Number, rest: &[Expr]) -> Expr {
+    match (c.is_one(), rest.len()) {
+        (true, 1) => rest[0].clone(),
+        (true, _) => Expr::intern(Node::Mul(rest.to_vec())),
+        _ => {
+            let mut v = Vec::with_capacity(rest.len() + 1);
+            v.push(Expr::number(c));
+            v.extend(rest.iter().cloned());
+            Expr::intern(Node::Mul(v))
+        }
     }
-    let mut v = vec![Expr::number(c)];
-    match rest.node() {
-        Node::Mul(f) => v.extend(f.iter().cloned()),
-        _ => v.push(rest.clone()),
-    }
-    Expr::intern(Node::Mul(v))
 }
 
 /// A product in canonical form.
 pub(crate) fn mul(factors: Vec<Expr>) -> Expr {
     let mut coeff = Number::ONE;
     let mut index: HashMap<Expr, usize> = HashMap::new();
+    // (the first factor with this base, the exponents of later ones)
     let mut powers: Vec<(Expr, Vec<Expr>)> = Vec::new();
     let mut stack: Vec<Expr> = factors;
     stack.reverse();
@@ -129,11 +163,23 @@ pub(crate) fn mul(factors: Vec<Expr>) -> Expr {
                     _ => f,
                 };
                 let (b, e) = base_exp(&f);
-                match index.get(b) {
-                    Some(&i) => powers[i].1.push(e.clone()),
+                let found = if powers.len() > LINEAR {
+                    index.get(b).copied()
+                } else {
+                    powers.iter().position(|(u, _)| base_exp(u).0 == b)
+                };
+                match found {
+                    Some(i) => powers[i].1.push(e.clone()),
                     None => {
-                        index.insert(b.clone(), powers.len());
-                        powers.push((b.clone(), vec![e.clone()]));
+                        if powers.len() >= LINEAR {
+                            if index.is_empty() {
+                                for (j, (u, _)) in powers.iter().enumerate() {
+                                    index.insert(base_exp(u).0.clone(), j);
+                                }
+                            }
+                            index.insert(b.clone(), powers.len());
+                        }
+                        powers.push((f.clone(), Vec::new()));
                     }
                 }
             }
@@ -147,15 +193,13 @@ pub(crate) fn mul(factors: Vec<Expr>) -> Expr {
     }
     let mut out = Vec::with_capacity(powers.len() + 1);
     let mut again = false;
-    for (b, exps) in powers {
-        let p = if exps.len() == 1 {
-            if exps[0].is_one() {
-                b
-            } else {
-                Expr::intern(Node::Pow(b, exps[0].clone()))
-            }
+    for (first, mut more) in powers {
+        let p = if more.is_empty() {
+            first
         } else {
-            pow(&b, &add(exps))
+            let (b, e) = base_exp(&first);
+            more.push(e.clone());
+            pow(b, &add(more))
         };
         match p.node() {
             Node::Number(n) => coeff = coeff * *n,
@@ -217,10 +261,10 @@ fn primitive_part(sum: &Expr) -> (Number, Expr) {
         .map(|t| {
             let (c, rest) = split_coeff(t);
             let c = c * inv;
-            match rest.len() {
-                0 => Expr::number(c),
-                1 => with_coeff(c, &rest[0]),
-                _ => with_coeff(c, &Expr::intern(Node::Mul(rest.to_vec()))),
+            if rest.is_empty() {
+                Expr::number(c)
+            } else {
+                with_coeff_slice(c, rest)
             }
         })
         .collect();
@@ -520,6 +564,14 @@ fn readings(term: &Expr) -> Vec<Reading> {
 
 /// One pass of the contractions over a sorted list of terms; `None` when nothing applies.
 fn contract_trig(terms: &[Expr]) -> Option<Vec<Expr>> {
+    // Cheap test first: most sums have fewer than two terms with a sine or cosine.
+    let with_trig = terms
+        .iter()
+        .filter(|t| split_coeff(t).1.iter().any(|f| trig_factor(f).is_some()))
+        .count();
+    if with_trig < 2 {
+        return None;
+    }
     let all: Vec<Vec<Reading>> = terms.iter().map(readings).collect();
     if all.iter().filter(|r| !r.is_empty()).count() < 2 {
         return None;
