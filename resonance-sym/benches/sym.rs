@@ -51,11 +51,9 @@ fn energies(c: &Chain) -> (Expr, Expr) {
 
 /// What Lagrange's method differentiates: ∂T/∂q_k and d/dt ∂T/∂u_k for every k.
 fn differentiate(c: &Chain, t: &Expr) -> Vec<Expr> {
-    let mut out = Vec::new();
-    for k in 0..c.q.len() {
-        out.push(t.diff(&c.q[k]).unwrap());
-        out.push(t.diff(&c.u[k]).unwrap().dt().unwrap());
-    }
+    let mut out: Vec<Expr> = c.q.iter().map(|q| t.diff(q).unwrap()).collect();
+    let momenta: Vec<Expr> = c.u.iter().map(|u| t.diff(u).unwrap()).collect();
+    out.extend(resonance_sym::dt_all(&momenta).unwrap());
     out
 }
 

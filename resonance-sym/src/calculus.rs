@@ -4,16 +4,14 @@
 //! Every walk is memoized on node identity, so its cost is the number of distinct nodes of
 //! the DAG, not the size of the printed tree.
 
-use std::collections::HashMap;
-
-use crate::expr::{Expr, Func, Node};
+use crate::expr::{Expr, FastMap, Func, Node};
 use crate::simplify::{add, function, mul, pow};
 use crate::Error;
 
 /// The derivative of one atom with respect to what is being differentiated by.
 type AtomRule<'a> = dyn Fn(&Expr) -> Result<Expr, Error> + 'a;
 
-fn derive(e: &Expr, atom: &AtomRule<'_>, memo: &mut HashMap<usize, Expr>) -> Result<Expr, Error> {
+fn derive(e: &Expr, atom: &AtomRule<'_>, memo: &mut FastMap<usize, Expr>) -> Result<Expr, Error> {
     if let Some(d) = memo.get(&e.id()) {
         return Ok(d.clone());
     }
@@ -109,7 +107,7 @@ impl Expr {
             });
         }
         let atom = |a: &Expr| Ok(Expr::int(i64::from(a == var)));
-        derive(self, &atom, &mut HashMap::new())
+        derive(self, &atom, &mut FastMap::default())
     }
 
     /// The total time derivative, by the chain rule: `d/dt q = q'`, `d/dt q' = q''`,
@@ -127,21 +125,7 @@ impl Expr {
     /// # Ok::<(), resonance_sym::Error>(())
     /// ```
     pub fn dt(&self) -> Result<Expr, Error> {
-        let atom = |a: &Expr| match a.node() {
-            Node::Time => Ok(Expr::int(1)),
-            Node::Coordinate { name, speed, order } => {
-                let order = order.checked_add(1).ok_or_else(|| Error::DerivativeOrder {
-                    name: name.to_string(),
-                })?;
-                Ok(Expr::intern(Node::Coordinate {
-                    name: name.clone(),
-                    speed: speed.clone(),
-                    order,
-                }))
-            }
-            _ => Ok(Expr::int(0)),
-        };
-        derive(self, &atom, &mut HashMap::new())
+        dt_all(std::slice::from_ref(self)).map(|mut v| v.remove(0))
     }
 
     /// Replaces every occurrence of each `from` (any subexpression, usually a variable)
@@ -159,8 +143,8 @@ impl Expr {
     /// # Ok::<(), resonance_sym::Error>(())
     /// ```
     pub fn subs(&self, pairs: &[(Expr, Expr)]) -> Expr {
-        let map: HashMap<usize, Expr> = pairs.iter().map(|(f, t)| (f.id(), t.clone())).collect();
-        subs(self, &map, &mut HashMap::new())
+        let map: FastMap<usize, Expr> = pairs.iter().map(|(f, t)| (f.id(), t.clone())).collect();
+        subs(self, &map, &mut FastMap::default())
     }
 
     /// The first-order Taylor expansion about an operating point, given as
@@ -226,6 +210,37 @@ impl Expr {
     }
 }
 
+/// The total time derivatives of several expressions at once, sharing the work on their
+/// common subexpressions (what `d/dt ∂L/∂q̇_k` for every `k` needs: the point velocities
+/// appear in all of them).
+///
+/// ```
+/// use resonance_sym::{dt_all, Scope};
+/// let mut s = Scope::new();
+/// s.coordinates(["x", "y"])?;
+/// let d = dt_all(&[s.parse("x*y")?, s.parse("sin(x*y)")?])?;
+/// assert_eq!(d[1].to_string(), "cos(x*y)*(x'*y + x*y')");
+/// # Ok::<(), resonance_sym::Error>(())
+/// ```
+pub fn dt_all(exprs: &[Expr]) -> Result<Vec<Expr>, Error> {
+    let atom = |a: &Expr| match a.node() {
+        Node::Time => Ok(Expr::int(1)),
+        Node::Coordinate { name, speed, order } => {
+            let order = order.checked_add(1).ok_or_else(|| Error::DerivativeOrder {
+                name: name.to_string(),
+            })?;
+            Ok(Expr::intern(Node::Coordinate {
+                name: name.clone(),
+                speed: speed.clone(),
+                order,
+            }))
+        }
+        _ => Ok(Expr::int(0)),
+    };
+    let mut memo = FastMap::default();
+    exprs.iter().map(|e| derive(e, &atom, &mut memo)).collect()
+}
+
 /// The Jacobian of an expression vector: `J[i][j] = ∂f_i/∂x_j`.
 ///
 /// ```
@@ -244,7 +259,7 @@ pub fn jacobian(exprs: &[Expr], vars: &[Expr]) -> Result<Vec<Vec<Expr>>, Error> 
     exprs.iter().map(|e| e.gradient(vars)).collect()
 }
 
-fn subs(e: &Expr, map: &HashMap<usize, Expr>, memo: &mut HashMap<usize, Expr>) -> Expr {
+fn subs(e: &Expr, map: &FastMap<usize, Expr>, memo: &mut FastMap<usize, Expr>) -> Expr {
     if let Some(to) = map.get(&e.id()) {
         return to.clone();
     }

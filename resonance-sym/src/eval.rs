@@ -9,7 +9,7 @@
 //! `+`/`-` in canonical order, products as numerator / denominator, integer powers by
 //! `powi`), so they agree to rounding.
 
-use std::collections::HashMap;
+use crate::expr::FastMap;
 use std::f64::consts::PI;
 
 use crate::expr::{base_exp, split_coeff, Expr, Func, Node};
@@ -116,7 +116,7 @@ impl Expr {
                 found: values.len(),
             });
         }
-        let env: HashMap<&Expr, f64> = vars.iter().zip(values.iter().copied()).collect();
+        let env: FastMap<&Expr, f64> = vars.iter().zip(values.iter().copied()).collect();
         walk(self, &env, vars)
     }
 }
@@ -130,7 +130,7 @@ fn unbound(e: &Expr, inputs: &[Expr]) -> Error {
     }
 }
 
-fn walk(e: &Expr, env: &HashMap<&Expr, f64>, vars: &[Expr]) -> Result<f64, Error> {
+fn walk(e: &Expr, env: &FastMap<&Expr, f64>, vars: &[Expr]) -> Result<f64, Error> {
     Ok(match lower(e) {
         Lowered::Const(c) => c,
         Lowered::Var => *env.get(e).ok_or_else(|| unbound(e, vars))?,
@@ -214,7 +214,7 @@ pub struct Program {
 }
 
 struct Compiler {
-    slots: HashMap<Expr, u32>,
+    slots: FastMap<Expr, u32>,
     code: Vec<Instr>,
     registers: Vec<f64>,
 }
@@ -316,7 +316,7 @@ impl Program {
     /// be an input.
     pub fn compile(exprs: &[Expr], inputs: &[Expr]) -> Result<Program, Error> {
         let mut c = Compiler {
-            slots: HashMap::new(),
+            slots: FastMap::default(),
             code: Vec::new(),
             registers: Vec::new(),
         };

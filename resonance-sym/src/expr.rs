@@ -11,7 +11,7 @@
 
 use std::cmp::Ordering;
 use std::collections::HashMap;
-use std::hash::{BuildHasherDefault, DefaultHasher, Hash, Hasher};
+use std::hash::{BuildHasherDefault, Hash, Hasher};
 use std::sync::{Arc, Mutex, OnceLock, Weak};
 
 use crate::names::check_name;
@@ -162,6 +162,41 @@ impl std::fmt::Debug for Expr {
     }
 }
 
+/// A fast, deterministic hasher (the multiply-rotate hash of rustc's FxHash): node hashes
+/// and memo tables hash small keys, where SipHash's protection is not needed.
+#[derive(Default, Clone, Copy)]
+pub(crate) struct FxHasher(u64);
+
+const FX_SEED: u64 = 0x51_7c_c1_b7_27_22_0a_95;
+
+impl Hasher for FxHasher {
+    fn finish(&self) -> u64 {
+        self.0
+    }
+    fn write(&mut self, bytes: &[u8]) {
+        for chunk in bytes.chunks(8) {
+            let mut word = [0u8; 8];
+            word[..chunk.len()].copy_from_slice(chunk);
+            self.write_u64(u64::from_le_bytes(word));
+        }
+    }
+    fn write_u8(&mut self, n: u8) {
+        self.write_u64(n.into());
+    }
+    fn write_u32(&mut self, n: u32) {
+        self.write_u64(n.into());
+    }
+    fn write_usize(&mut self, n: usize) {
+        self.write_u64(n as u64);
+    }
+    fn write_u64(&mut self, n: u64) {
+        self.0 = (self.0.rotate_left(5) ^ n).wrapping_mul(FX_SEED);
+    }
+}
+
+/// A hash map with the fast hasher, for memo tables keyed by node identity.
+pub(crate) type FastMap<K, V> = HashMap<K, V, BuildHasherDefault<FxHasher>>;
+
 /// Identity hasher for keys that are already hashes.
 #[derive(Default)]
 struct IdHasher(u64);
@@ -200,19 +235,31 @@ fn table() -> &'static Mutex<Table> {
 impl Expr {
     /// Interns a node that is already canonical.
     pub(crate) fn intern(node: Node) -> Expr {
-        let mut hasher = DefaultHasher::new();
+        let mut hasher = FxHasher::default();
         node.hash(&mut hasher);
-        let hash = hasher.finish();
+        // Final mix, so that nearby keys spread over the table.
+        let hash = {
+            let h = hasher.finish();
+            (h ^ (h >> 29)).wrapping_mul(0xBF58_476D_1CE4_E5B9) ^ (h >> 32)
+        };
         let mut table = table().lock().unwrap_or_else(|e| e.into_inner());
-        if let Some(bucket) = table.buckets.get(&hash) {
-            for weak in bucket {
+        let mut dead = 0;
+        if let Some(bucket) = table.buckets.get_mut(&hash) {
+            let before = bucket.len();
+            // Drop the entries of freed nodes as we pass (a node freed and built again
+            // would otherwise pile up dead entries under its hash).
+            bucket.retain(|w| w.strong_count() > 0);
+            dead = before - bucket.len();
+            for weak in bucket.iter() {
                 if let Some(inner) = weak.upgrade() {
                     if inner.node == node {
+                        table.entries -= dead;
                         return Expr(inner);
                     }
                 }
             }
         }
+        table.entries -= dead;
         let inner = Arc::new(Inner { node, hash });
         table
             .buckets

@@ -38,7 +38,7 @@ pub mod parse;
 pub mod print;
 pub mod simplify;
 
-pub use calculus::jacobian;
+pub use calculus::{dt_all, jacobian};
 pub use error::Error;
 pub use eval::Program;
 pub use expr::{Expr, Func, Node};

@@ -29,6 +29,13 @@ fn gcd(mut a: i128, mut b: i128) -> i128 {
     a
 }
 
+fn gcd64(mut a: u64, mut b: u64) -> u64 {
+    while b != 0 {
+        (a, b) = (b, a % b);
+    }
+    a
+}
+
 impl Number {
     /// Exact zero.
     pub const ZERO: Number = Number::Rational(0, 1);
@@ -61,7 +68,16 @@ impl Number {
 
     /// Reduces `num / den` (den != 0), falling back to a float when it does not fit in i64.
     fn from_i128(num: i128, den: i128) -> Number {
-        let g = gcd(num, den).max(1);
+        if den == 1 {
+            if let Ok(n) = i64::try_from(num) {
+                return Number::Rational(n, 1);
+            }
+        }
+        let g = match (i64::try_from(num), i64::try_from(den)) {
+            (Ok(n), Ok(d)) => i128::from(gcd64(n.unsigned_abs(), d.unsigned_abs())),
+            _ => gcd(num, den),
+        }
+        .max(1);
         let (mut n, mut d) = (num / g, den / g);
         if d < 0 {
             n = -n;

@@ -15,10 +15,9 @@
 //!
 //! Opt-in: [`Expr::expand`], [`Expr::factor_terms`], [`Expr::collect`].
 
-use std::collections::HashMap;
 use std::ops;
 
-use crate::expr::{base_exp, split_coeff, Expr, Func, Node};
+use crate::expr::{base_exp, split_coeff, Expr, FastMap, Func, Node};
 use crate::number::Number;
 
 /// Small inputs are grouped by linear scan; larger ones through a hash of the key.
@@ -27,7 +26,7 @@ const LINEAR: usize = 12;
 /// Combined hash of a slice of interned expressions (their cached hashes).
 fn slice_hash(v: &[Expr]) -> u64 {
     use std::hash::{Hash, Hasher};
-    let mut h = std::hash::DefaultHasher::new();
+    let mut h = crate::expr::FxHasher::default();
     v.hash(&mut h);
     h.finish()
 }
@@ -44,7 +43,7 @@ pub(crate) fn add(terms: Vec<Expr>) -> Expr {
     let mut constant = Number::ZERO;
     // (a term with this rest, the summed coefficient, whether the coefficient changed)
     let mut collected: Vec<(Expr, Number, bool)> = Vec::with_capacity(flat.len());
-    let mut index: HashMap<u64, Vec<usize>> = HashMap::new();
+    let mut index: FastMap<u64, Vec<usize>> = FastMap::default();
     let hashed = flat.len() > LINEAR;
     for t in flat {
         if let Some(n) = t.as_number() {
@@ -126,7 +125,7 @@ fn with_coeff_slice(c: Number, rest: &[Expr]) -> Expr {
 /// A product in canonical form.
 pub(crate) fn mul(factors: Vec<Expr>) -> Expr {
     let mut coeff = Number::ONE;
-    let mut index: HashMap<Expr, usize> = HashMap::new();
+    let mut index: FastMap<Expr, usize> = FastMap::default();
     // (the first factor with this base, the exponents of later ones)
     let mut powers: Vec<(Expr, Vec<Expr>)> = Vec::new();
     let mut stack: Vec<Expr> = factors;
@@ -577,7 +576,7 @@ fn contract_trig(terms: &[Expr]) -> Option<Vec<Expr>> {
         return None;
     }
     type Key = (Pattern, usize, usize, Vec<usize>);
-    let mut index: HashMap<Key, Vec<(usize, usize)>> = HashMap::new();
+    let mut index: FastMap<Key, Vec<(usize, usize)>> = FastMap::default();
     for (t, rs) in all.iter().enumerate() {
         for (r, reading) in rs.iter().enumerate() {
             let key = (
@@ -758,7 +757,7 @@ impl Expr {
     /// # Ok::<(), resonance_sym::Error>(())
     /// ```
     pub fn expand(&self) -> Expr {
-        let mut memo = HashMap::new();
+        let mut memo = FastMap::default();
         expand(self, &mut memo)
     }
 
@@ -775,7 +774,7 @@ impl Expr {
     /// # Ok::<(), resonance_sym::Error>(())
     /// ```
     pub fn factor_terms(&self) -> Expr {
-        let mut memo = HashMap::new();
+        let mut memo = FastMap::default();
         factor_terms(self, &mut memo)
     }
 
@@ -829,7 +828,7 @@ impl Expr {
     }
 }
 
-fn expand(e: &Expr, memo: &mut HashMap<usize, Expr>) -> Expr {
+fn expand(e: &Expr, memo: &mut FastMap<usize, Expr>) -> Expr {
     if let Some(v) = memo.get(&e.id()) {
         return v.clone();
     }
@@ -888,7 +887,7 @@ fn distribute(factors: &[Expr]) -> Expr {
     add(terms)
 }
 
-fn factor_terms(e: &Expr, memo: &mut HashMap<usize, Expr>) -> Expr {
+fn factor_terms(e: &Expr, memo: &mut FastMap<usize, Expr>) -> Expr {
     if let Some(v) = memo.get(&e.id()) {
         return v.clone();
     }
