@@ -208,30 +208,28 @@ fn coordinate(name: &str, speed: Option<&str>, order: u8, style: Style) -> Strin
 
 fn number(n: Number, style: Style) -> (String, u8) {
     let text = n.to_string();
-    let minus = if style == Style::Unicode { "−" } else { "-" };
+    // Only a leading sign becomes the Unicode minus (not the one of an exponent).
+    let signed = |t: String| match (style, t.strip_prefix('-')) {
+        (Style::Unicode, Some(rest)) => format!("−{rest}"),
+        _ => t,
+    };
     match n {
-        Number::Rational(p, 1) => (
-            text.replacen('-', minus, 1),
-            if p < 0 { UNARY } else { ATOM },
-        ),
+        Number::Rational(p, 1) => (signed(text), if p < 0 { UNARY } else { ATOM }),
         Number::Rational(p, q) if style == Style::Latex => {
             let sign = if p < 0 { "-" } else { "" };
             (
                 format!("{sign}\\frac{{{}}}{{{q}}}", p.unsigned_abs()),
-                if p < 0 { UNARY } else { ATOM },
+                if p < 0 { UNARY } else { PRODUCT },
             )
         }
-        Number::Rational(..) => (text.replacen('-', minus, 1), PRODUCT),
+        Number::Rational(..) => (signed(text), PRODUCT),
         Number::Float(x) => {
             let text = if style == Style::Latex {
                 latex_float(&text)
             } else {
                 text
             };
-            (
-                text.replacen('-', minus, 1),
-                if x < 0.0 { UNARY } else { ATOM },
-            )
+            (signed(text), if x < 0.0 { UNARY } else { ATOM })
         }
     }
 }

@@ -1,0 +1,91 @@
+//! Unicode and LaTeX printing, and plain text, of one set of expressions.
+
+use resonance_sym::Scope;
+
+fn s() -> Scope {
+    let mut s = Scope::new();
+    s.constants([
+        "m", "g", "l", "k", "m1", "m2", "l1", "l2", "zeta", "Omega", "m_cart", "mass",
+    ])
+    .unwrap();
+    s.coordinate_with_speed("theta", "omega").unwrap();
+    s.coordinates(["x", "q1", "q2", "phi_1"]).unwrap();
+    s
+}
+
+/// (input, text, Unicode, LaTeX)
+const CASES: [(&str, &str, &str, &str); 10] = [
+    (
+        r#"m*l^2*omega^2/2 - m*g*l*(1 - cos(theta))"#,
+        r#"l^2*m*omega^2/2 - g*l*m*(1 - cos(theta))"#,
+        r#"l²·m·ω²/2 − g·l·m·(1 − cos(θ))"#,
+        r#"\frac{l^{2} m \omega^{2}}{2} - g l m \left(1 - \cos\left(\theta\right)\right)"#,
+    ),
+    (
+        r#"l1*l2*m2*cos(q1 - q2)*q1''"#,
+        r#"l1*l2*m2*q1''*cos(q1 - q2)"#,
+        r#"l₁·l₂·m₂·q̈₁·cos(q₁ − q₂)"#,
+        r#"l_{1} l_{2} m_{2} \ddot{q}_{1} \cos\left(q_{1} - q_{2}\right)"#,
+    ),
+    (
+        r#"-k*x/m - 2*zeta*Omega*x'"#,
+        r#"-k*x/m - 2*Omega*zeta*x'"#,
+        r#"−k·x/m − 2·Ω·ζ·ẋ"#,
+        r#"-\frac{k x}{m} - 2 \Omega \zeta \dot{x}"#,
+    ),
+    (
+        r#"sqrt(k/m) + sqrt(x^2 + 1) + 1/sqrt(x)"#,
+        r#"1/sqrt(x) + sqrt(1 + x^2) + sqrt(k/m)"#,
+        r#"1/√x + √(1 + x²) + √(k/m)"#,
+        r#"\frac{1}{\sqrt{x}} + \sqrt{1 + x^{2}} + \sqrt{\frac{k}{m}}"#,
+    ),
+    (
+        r#"abs(x)^3 + sign(x) + exp(-x/2) + ln(x)"#,
+        r#"exp(-x/2) + ln(x) + abs(x)^3 + sign(x)"#,
+        r#"exp(−x/2) + ln(x) + |x|³ + sgn(x)"#,
+        r#"e^{-\frac{x}{2}} + \ln\left(x\right) + \left|x\right|^{3} + \operatorname{sgn}\left(x\right)"#,
+    ),
+    (
+        r#"sin(theta)^2*omega' + tan(x)^3"#,
+        r#"omega'*sin(theta)^2 + tan(x)^3"#,
+        r#"ω̇·sin²(θ) + tan³(x)"#,
+        r#"\dot{\omega} \sin^{2}\left(\theta\right) + \tan^{3}\left(x\right)"#,
+    ),
+    (
+        r#"x''' + q1'''' + phi_1' + m_cart*mass"#,
+        r#"m_cart*mass + phi_1' + q1'''' + x'''"#,
+        r#"m_cart·mass + φ̇₁ + q₁′′′′ + x′′′"#,
+        r#"m_{cart} \mathrm{mass} + \dot{\phi}_{1} + q^{(4)}_{1} + \dddot{x}"#,
+    ),
+    (
+        r#"x^(3/2) + x^(-3/2) + x^k + 2^x + (1/2)^x"#,
+        r#"(1/2)^x + 2^x + 1/x^(3/2) + x^(3/2) + x^k"#,
+        r#"(1/2)^x + 2^x + 1/x^(3/2) + x^(3/2) + x^k"#,
+        r#"\left(\frac{1}{2}\right)^{x} + 2^{x} + \frac{1}{x^{\frac{3}{2}}} + x^{\frac{3}{2}} + x^{k}"#,
+    ),
+    (
+        r#"-3/4*x + 1.5e-7*x^2 - 2.5 + pi*time"#,
+        r#"-2.5 + pi*time - 3*x/4 + 1.5e-7*x^2"#,
+        r#"−2.5 + π·t − 3·x/4 + 1.5e-7·x²"#,
+        r#"-2.5 + \pi t - \frac{3 x}{4} + 1.5 \cdot 10^{-7} x^{2}"#,
+    ),
+    (
+        r#"(m1 + m2)*l1^2*q1'' + sin(q1)/(m1*l2)"#,
+        r#"sin(q1)/(l2*m1) + l1^2*q1''*(m1 + m2)"#,
+        r#"sin(q₁)/(l₂·m₁) + l₁²·q̈₁·(m₁ + m₂)"#,
+        r#"\frac{\sin\left(q_{1}\right)}{l_{2} m_{1}} + l_{1}^{2} \ddot{q}_{1} \left(m_{1} + m_{2}\right)"#,
+    ),
+];
+
+#[test]
+fn text_unicode_and_latex() {
+    let sc = s();
+    for (input, text, unicode, latex) in CASES {
+        let e = sc.parse(input).unwrap();
+        assert_eq!(e.to_string(), text, "text of {input}");
+        assert_eq!(e.to_unicode(), unicode, "Unicode of {input}");
+        assert_eq!(e.to_latex(), latex, "LaTeX of {input}");
+        // The text form reads back to the same expression.
+        assert_eq!(sc.parse(text).unwrap(), e, "{text}");
+    }
+}
