@@ -283,3 +283,46 @@ fn second_derivatives_match_sympy() {
 
 const SYMPY_D2: f64 = 1.7408363356610757;
 const SYMPY_DY: f64 = 1.0319231523772707;
+
+/// The double pendulum's equations of motion by Lagrange's method, built from the point
+/// positions: the text, and the values against SymPy 1.14 (literals computed with
+/// `m1, m2, l1, l2, g = 13/10, 7/10, 9/10, 11/10, 981/100`, `q = (3/10, -8/10)`,
+/// `q' = (11/10, -5/10)`, `q'' = (-4/10, 17/10)`, 30 digits).
+#[test]
+fn double_pendulum_lagrange_equations_match_sympy() {
+    let mut s = Scope::new();
+    let params = s.constants(["m1", "m2", "l1", "l2", "g"]).unwrap();
+    let q1 = s.coordinate("q1").unwrap();
+    let q2 = s.coordinate("q2").unwrap();
+    let x1 = s.parse("l1*sin(q1)").unwrap();
+    let y1 = s.parse("-l1*cos(q1)").unwrap();
+    let x2 = &x1 + s.parse("l2*sin(q2)").unwrap();
+    let y2 = &y1 - s.parse("l2*cos(q2)").unwrap();
+    let (m1, m2, g) = (&params[0], &params[1], &params[4]);
+    let kinetic = m1 * (x1.dt().unwrap().pow(2) + y1.dt().unwrap().pow(2)) / 2
+        + m2 * (x2.dt().unwrap().pow(2) + y2.dt().unwrap().pow(2)) / 2;
+    let potential = m1 * g * &y1 + m2 * g * &y2;
+    let lagrangian = &kinetic - &potential;
+    let speeds = [q1.dt().unwrap(), q2.dt().unwrap()];
+    let momenta: Vec<Expr> = speeds.iter().map(|u| lagrangian.diff(u).unwrap()).collect();
+    let rates = resonance_sym::dt_all(&momenta).unwrap();
+    let eom: Vec<Expr> = rates
+        .iter()
+        .zip([&q1, &q2])
+        .map(|(r, q)| (r - lagrangian.diff(q).unwrap()).expand())
+        .collect();
+    assert_eq!(
+        eom[0].to_string(),
+        "l1^2*m1*q1'' + l1^2*m2*q1'' + g*l1*m1*sin(q1) + g*l1*m2*sin(q1) \
+         + l1*l2*m2*q2'^2*sin(q1 - q2) + l1*l2*m2*q2''*cos(q1 - q2)"
+    );
+    let mut vars = params.clone();
+    vars.extend([q1.clone(), q2.clone(), speeds[0].clone(), speeds[1].clone()]);
+    vars.extend([speeds[0].dt().unwrap(), speeds[1].dt().unwrap()]);
+    let values = [1.3, 0.7, 0.9, 1.1, 9.81, 0.3, -0.8, 1.1, -0.5, -0.4, 1.7];
+    let sympy = [5.25907907500805, -4.851833656319211];
+    for (e, want) in eom.iter().zip(sympy) {
+        let got = e.eval(&vars, &values).unwrap();
+        assert!(close(got, want, 1e-13), "{e}: {got} vs SymPy {want}");
+    }
+}
