@@ -199,3 +199,33 @@ fn structural_sharing_keeps_dags_small() {
     let d = e.diff(sc.get("x").unwrap()).unwrap();
     assert!(d.dag_size() < 2000, "{}", d.dag_size());
 }
+
+/// Expressions are shared across threads: the intern table is global and locked, so the
+/// same expression built on several threads at once is one node.
+#[test]
+fn threads_build_the_same_nodes() {
+    fn assert_send_sync<T: Send + Sync>() {}
+    assert_send_sync::<Expr>();
+    assert_send_sync::<resonance_sym::Program>();
+    let build = || {
+        let sc = s();
+        (0..200)
+            .map(|i| {
+                sc.parse(&format!(
+                    "(l1*cos(q1) + {i}*l2*cos(q2))^2 + (l1*sin(q1) + {i}*l2*sin(q2))^2"
+                ))
+                .unwrap()
+                .expand()
+            })
+            .collect::<Vec<_>>()
+    };
+    let handles: Vec<_> = (0..4).map(|_| std::thread::spawn(build)).collect();
+    let results: Vec<Vec<Expr>> = handles.into_iter().map(|h| h.join().unwrap()).collect();
+    for r in &results[1..] {
+        assert_eq!(r, &results[0]);
+    }
+    assert_eq!(
+        results[0][3].to_string(),
+        "l1^2 + 9*l2^2 + 6*l1*l2*cos(q1 - q2)"
+    );
+}
