@@ -11,8 +11,10 @@
 //! primary = number | name { "'" } | function "(" sum ")" | "(" sum ")"
 //! ```
 //!
-//! `'` is the time derivative of a coordinate (`theta'`, `theta''`). `·`, `×` and `−` are
-//! read as `*`, `*` and `-`, so pasted Unicode works; `log` is `ln`. Integers too large for
+//! `'` is the time derivative of a coordinate (`theta'`, `theta''`); `log` is `ln`; `t` is
+//! `time` unless declared. What [`Expr::to_unicode`] writes reads back too: `·`, `×`, `−`,
+//! Greek letters and subscripts of declared names (`θ₁`), dots of derivatives (`θ̇`, `q̈`),
+//! primes `′`, superscript powers (`x²`, `sin²(θ)`), `√x`, `|x|`, `sgn`, `π`. Integers too large for
 //! `i64` become floats (the documented overflow rule of the crate). The parser never
 //! panics: every failure is an [`Error`] with the 1-based column, what was expected and what
 //! was found, and an unknown name comes with the closest declared one.
@@ -110,6 +112,42 @@ impl Scope {
         self.declare(name, e.clone())?;
         self.declare(speed, e.dt()?)?;
         Ok(e)
+    }
+
+    /// Each declared quantity (and a coordinate's first two derivatives) as the Unicode
+    /// printer writes it, for reading Unicode text back.
+    fn unicode_names(&self) -> Vec<(String, Expr)> {
+        let mut out = Vec::new();
+        for name in &self.order {
+            let e = &self.names[name];
+            out.push((e.to_unicode(), e.clone()));
+            if let Node::Coordinate {
+                name: coordinate,
+                speed,
+                order: 0,
+            } = e.node()
+            {
+                let mut d = e.clone();
+                for order in 1..=2 {
+                    match d.dt() {
+                        Ok(next) => d = next,
+                        Err(_) => break,
+                    }
+                    out.push((d.to_unicode(), d.clone()));
+                    if speed.is_some() {
+                        // θ̇ and θ̈ also name the derivatives of a coordinate whose speed
+                        // has its own name (ω).
+                        let dotted = Expr::intern(Node::Coordinate {
+                            name: coordinate.clone(),
+                            speed: None,
+                            order,
+                        });
+                        out.push((dotted.to_unicode(), d.clone()));
+                    }
+                }
+            }
+        }
+        out
     }
 
     /// The expression a declared name stands for.
@@ -272,6 +310,13 @@ impl Parser<'_> {
 
     fn power(&mut self) -> Result<Expr, Error> {
         let base = self.primary()?;
+        let column = self.column();
+        if let Some(k) = self.superscript()? {
+            if base.is_zero() && k < 0 {
+                return Err(Error::DivisionByZero { column });
+            }
+            return finite(base.pow(k), column);
+        }
         self.skip_ws();
         let column = self.column();
         let operator = match (self.peek(), self.peek_at(1)) {
@@ -297,7 +342,26 @@ impl Parser<'_> {
         match self.peek() {
             Some(c) if c.is_ascii_digit() => self.number(),
             Some('.') if self.peek_at(1).is_some_and(|c| c.is_ascii_digit()) => self.number(),
-            Some(c) if c.is_ascii_alphabetic() || c == '_' => self.name(),
+            Some(c) if c.is_ascii_alphabetic() || c == '_' || is_greek(c) => self.name(),
+            Some('|') => {
+                self.pos += 1;
+                self.enter()?;
+                let e = self.sum()?;
+                self.depth -= 1;
+                self.skip_ws();
+                if self.peek() != Some('|') {
+                    return Err(self.unexpected("'|'"));
+                }
+                self.pos += 1;
+                Ok(e.abs())
+            }
+            Some('√') => {
+                self.pos += 1;
+                self.enter()?;
+                let e = self.primary()?;
+                self.depth -= 1;
+                Ok(e.sqrt())
+            }
             Some('(') => {
                 self.pos += 1;
                 let e = self.sum()?;
@@ -352,14 +416,19 @@ impl Parser<'_> {
 
     fn name(&mut self) -> Result<Expr, Error> {
         let start = self.pos;
-        while self
-            .peek()
-            .is_some_and(|c| c.is_ascii_alphanumeric() || c == '_')
-        {
+        while self.peek().is_some_and(is_name_char) {
             self.pos += 1;
         }
         let name: String = self.chars[start..self.pos].iter().collect();
         let column = start + 1;
+        if !name.is_ascii() {
+            return self.unicode_name(name, column);
+        }
+        // `sin²(θ)`: a power written between a function's name and its argument.
+        let mut power = None;
+        if function_named(&name).is_some() {
+            power = self.superscript()?;
+        }
         let after_name = self.pos;
         self.skip_ws();
         if self.peek() == Some('(') {
@@ -389,12 +458,20 @@ impl Parser<'_> {
                 Some(f) => Expr::function(f, &arg),
                 None => arg.sqrt(),
             };
+            let value = match power {
+                Some(k) => value.pow(k),
+                None => value,
+            };
             return finite(value, column);
+        }
+        if power.is_some() {
+            self.skip_ws();
+            return Err(self.unexpected(&format!("'(' after the function '{name}'")));
         }
         self.pos = after_name;
         let e = match self.scope.get(&name) {
             Some(e) => e.clone(),
-            None if name == "time" => Expr::time(),
+            None if name == "time" || name == "t" => Expr::time(),
             None if name == "pi" => Expr::pi(),
             None if function_named(&name).is_some() => {
                 self.skip_ws();
@@ -436,6 +513,90 @@ impl Parser<'_> {
     }
 }
 
+impl Parser<'_> {
+    /// A superscript integer such as `²` or `⁻¹`, if one follows.
+    fn superscript(&mut self) -> Result<Option<i64>, Error> {
+        let start = self.pos;
+        let negative = self.peek() == Some('⁻');
+        if negative {
+            self.pos += 1;
+        }
+        let mut value: i64 = 0;
+        let mut digits = 0;
+        while let Some(d) = self.peek().and_then(superscript_digit) {
+            value = value.saturating_mul(10).saturating_add(d);
+            digits += 1;
+            self.pos += 1;
+        }
+        if digits == 0 {
+            if negative {
+                return Err(self.unexpected("a superscript digit after '⁻'"));
+            }
+            self.pos = start;
+            return Ok(None);
+        }
+        Ok(Some(if negative { -value } else { value }))
+    }
+
+    /// A name written as the Unicode printer writes it: `θ`, `ω̇`, `q̈₁`, `x′′′`, `π`.
+    fn unicode_name(&mut self, name: String, column: usize) -> Result<Expr, Error> {
+        if name == "π" {
+            return Ok(Expr::pi());
+        }
+        let primes = name.chars().rev().take_while(|&c| c == '′').count();
+        let base: String = name.chars().take(name.chars().count() - primes).collect();
+        let table = self.scope.unicode_names();
+        let Some(mut e) = table
+            .iter()
+            .find(|(u, _)| *u == base)
+            .map(|(_, e)| e.clone())
+        else {
+            return Err(Error::UnknownName {
+                column,
+                suggestion: closest(&name, table.iter().map(|(u, _)| u.as_str()))
+                    .map(str::to_string),
+                declared: list(self.scope.names()),
+                name,
+            });
+        };
+        for _ in 0..primes {
+            if !matches!(e.node(), Node::Coordinate { .. }) {
+                return Err(Error::NotDifferentiable {
+                    column,
+                    name,
+                    kind: "a constant",
+                });
+            }
+            e = e.dt().map_err(|_| Error::Syntax {
+                column,
+                expected: "at most 255 time derivatives".to_string(),
+                found: "another '′'".to_string(),
+            })?;
+        }
+        Ok(e)
+    }
+}
+
+fn is_greek(c: char) -> bool {
+    crate::print::GREEK.iter().any(|(_, g)| g.starts_with(c)) || c == 'π'
+}
+
+/// Characters of a name: ASCII identifier characters, and for names written in Unicode,
+/// Greek letters, subscript digits, the dots of time derivatives and primes.
+fn is_name_char(c: char) -> bool {
+    c.is_ascii_alphanumeric()
+        || c == '_'
+        || is_greek(c)
+        || ('₀'..='₉').contains(&c)
+        || c == '\u{307}'
+        || c == '\u{308}'
+        || c == '′'
+}
+
+fn superscript_digit(c: char) -> Option<i64> {
+    "⁰¹²³⁴⁵⁶⁷⁸⁹".chars().position(|d| d == c).map(|i| i as i64)
+}
+
 /// Refuses a numeric result that overflowed (or is undefined), so that whatever parses
 /// prints back as text that parses.
 fn finite(e: Expr, column: usize) -> Result<Expr, Error> {
@@ -450,6 +611,7 @@ fn function_named(name: &str) -> Option<Option<Func>> {
     match name {
         "sqrt" => Some(None),
         "log" => Some(Some(Func::Ln)),
+        "sgn" => Some(Some(Func::Sign)),
         _ => Func::ALL
             .iter()
             .find(|f| f.name() == name)

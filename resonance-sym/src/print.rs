@@ -64,7 +64,7 @@ impl Expr {
     }
 }
 
-const GREEK: [(&str, &str); 34] = [
+pub(crate) const GREEK: [(&str, &str); 34] = [
     ("alpha", "α"),
     ("beta", "β"),
     ("gamma", "γ"),

@@ -158,6 +158,32 @@ fn round_trip_random_expressions() {
     }
 }
 
+/// The Unicode printer's output reads back too (Greek letters, dots for derivatives,
+/// superscript powers, `√`, `|x|`, `·` and `−`).
+#[test]
+fn round_trip_unicode() {
+    let (sc, vars) = scope();
+    let mut rng = Rng::new(8);
+    for i in 0..2000 {
+        let e = random_expr(&mut rng, &vars, 1 + i % 5, i % 2 == 0);
+        let text = e.to_unicode();
+        let back = sc
+            .parse(&text)
+            .unwrap_or_else(|err| panic!("{text}: {err}"));
+        assert_eq!(back, e, "{text} read back as {back}");
+    }
+    assert_eq!(
+        sc.parse("θ̈ + ω̇ + q̈ + q′′′ + sin²(θ) + |q|³ + √(a + b) + π·t")
+            .unwrap()
+            .to_string(),
+        "pi*time + q'' + q''' + 2*omega' + sin(theta)^2 + abs(q)^3 + sqrt(a + b)"
+    );
+    assert_eq!(
+        sc.parse("a·θ₂").unwrap_err().to_string(),
+        "column 3: unknown name 'θ₂'; did you mean 'θ'?; declared names: a, b, c, q, theta, omega"
+    );
+}
+
 /// Arbitrary text never panics; whatever parses also round-trips.
 #[test]
 fn arbitrary_text_never_panics() {
@@ -213,6 +239,17 @@ fn arbitrary_text_never_panics() {
         "x1",
         "\t",
         "\n",
+        "²",
+        "⁻",
+        "¹",
+        "|",
+        "√",
+        "ω",
+        "₁",
+        "\u{308}",
+        "′",
+        "π",
+        "sgn",
     ];
     let mut rng = Rng::new(1);
     let mut parsed = 0;

@@ -85,7 +85,8 @@ fn text_unicode_and_latex() {
         assert_eq!(e.to_string(), text, "text of {input}");
         assert_eq!(e.to_unicode(), unicode, "Unicode of {input}");
         assert_eq!(e.to_latex(), latex, "LaTeX of {input}");
-        // The text form reads back to the same expression.
+        // The text and Unicode forms read back to the same expression.
         assert_eq!(sc.parse(text).unwrap(), e, "{text}");
+        assert_eq!(sc.parse(unicode).unwrap(), e, "{unicode}");
     }
 }
