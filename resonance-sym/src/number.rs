@@ -61,6 +61,9 @@ impl Number {
     pub fn float(x: f64) -> Number {
         if x == 0.0 {
             Number::ZERO
+        } else if x.is_nan() {
+            // One NaN (the undefined value), whatever bits the operation produced.
+            Number::Float(f64::NAN)
         } else {
             Number::Float(x)
         }

@@ -182,8 +182,14 @@ impl Scope {
         };
         let e = p.sum()?;
         p.skip_ws();
-        if p.pos < p.chars.len() {
-            return Err(p.unexpected("an operator or the end of the text"));
+        if let Some(c) = p.peek() {
+            // `2x` or `m(x + 1)`: say how to multiply.
+            let expected = if c.is_alphanumeric() || c == '(' || c == '.' {
+                "an operator or the end of the text (write '*' to multiply)"
+            } else {
+                "an operator or the end of the text"
+            };
+            return Err(p.unexpected(expected));
         }
         Ok(e)
     }

@@ -346,7 +346,9 @@ fn pow_numbers(b: Number, e: Number) -> Option<Expr> {
             let root = b.exact_root(q)?;
             Some(root.powi(p).map_or_else(Expr::undefined, Expr::number))
         }
-        _ if !b.is_negative() => Some(Expr::number(Number::float(b.to_f64().powf(e.to_f64())))),
+        _ if !b.is_negative() || e.to_f64().fract() == 0.0 => {
+            Some(Expr::number(Number::float(b.to_f64().powf(e.to_f64()))))
+        }
         _ => None,
     }
 }
@@ -696,7 +698,7 @@ impl Expr {
         pow(self, &Expr::number(Number::Rational(1, 2)))
     }
 
-    /// `f(self)`.
+    /// `f(x)` for any of the functions (the named methods below are shorthands).
     pub fn function(f: Func, x: &Expr) -> Expr {
         function(f, x)
     }

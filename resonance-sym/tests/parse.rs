@@ -74,7 +74,14 @@ fn error_positions_and_messages() {
         ("x +* m", "column 4: expected a number, a name or '(', found '*'"),
         ("(x", "column 3: expected ')', found the end of the text"),
         ("x)", "column 2: expected an operator or the end of the text, found ')'"),
-        ("x m", "column 3: expected an operator or the end of the text, found 'm'"),
+        (
+            "x m",
+            "column 3: expected an operator or the end of the text (write '*' to multiply), found 'm'",
+        ),
+        (
+            "2x",
+            "column 2: expected an operator or the end of the text (write '*' to multiply), found 'x'",
+        ),
         ("sin x", "column 5: expected '(' after the function 'sin', found 'x'"),
         ("m(x)", "column 2: expected an operator such as '*' after 'm', found '('"),
         ("sin(x, m)", "column 6: expected ')' (sin takes one argument), found ','"),
