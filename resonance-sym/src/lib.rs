@@ -49,6 +49,7 @@ pub use eval::Program;
 pub use expr::{Expr, Func, Node};
 pub use number::Number;
 pub use parse::Scope;
+pub use print::latex_matrix;
 
 /// The README section's examples run as doc tests, so the text cannot go stale.
 #[cfg(doctest)]

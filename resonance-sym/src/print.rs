@@ -64,6 +64,37 @@ impl Expr {
     }
 }
 
+/// A matrix of expressions (such as a mass matrix from [`Expr::hessian`]) as a LaTeX
+/// `pmatrix`.
+///
+/// ```
+/// use resonance_sym::{latex_matrix, Scope};
+/// let mut s = Scope::new();
+/// s.constants(["m", "k"])?;
+/// let m = [
+///     vec![s.parse("m")?, s.parse("0")?],
+///     vec![s.parse("0")?, s.parse("m/2")?],
+/// ];
+/// assert_eq!(latex_matrix(&m),
+///     r"\begin{pmatrix} m & 0 \\ 0 & \frac{m}{2} \end{pmatrix}");
+/// # Ok::<(), resonance_sym::Error>(())
+/// ```
+pub fn latex_matrix(rows: &[Vec<Expr>]) -> String {
+    let body: Vec<String> = rows
+        .iter()
+        .map(|row| {
+            row.iter()
+                .map(Expr::to_latex)
+                .collect::<Vec<_>>()
+                .join(" & ")
+        })
+        .collect();
+    format!(
+        "\\begin{{pmatrix}} {} \\end{{pmatrix}}",
+        body.join(" \\\\ ")
+    )
+}
+
 pub(crate) const GREEK: [(&str, &str); 34] = [
     ("alpha", "α"),
     ("beta", "β"),

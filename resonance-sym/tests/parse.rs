@@ -147,6 +147,19 @@ fn declarations() {
          _acc, __hist and __futr to names itself); choose another name"
     );
     assert_eq!(sc.names().collect::<Vec<_>>(), ["m"]);
+    assert_eq!(
+        resonance_sym::Expr::float(f64::INFINITY)
+            .unwrap_err()
+            .to_string(),
+        "inf is not a finite number; expressions hold finite numbers only"
+    );
+    assert_eq!(
+        resonance_sym::Expr::constant("x y")
+            .unwrap_err()
+            .to_string(),
+        "'x y' is not a valid constant name: use ASCII letters, digits and '_', starting \
+         with a letter or '_' (for example 'x_y')"
+    );
 }
 
 /// print → parse gives back the same node, for random expressions (floats included: the
