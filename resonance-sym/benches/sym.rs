@@ -86,29 +86,39 @@ fn evaluate(cr: &mut Criterion) {
     let c = chain(n);
     let (t, v) = energies(&c);
     let l = &t - &v;
-    // The equations of motion d/dt ∂L/∂u_k − ∂L/∂q_k, one per link: what a RHS evaluates.
-    let eom: Vec<Expr> = (0..n)
-        .map(|k| l.diff(&c.u[k]).unwrap().dt().unwrap() - l.diff(&c.q[k]).unwrap())
-        .collect();
+    // What the right-hand side of M(q) q'' = f(q, q') evaluates at each step: the mass
+    // matrix (upper triangle, 55 entries) and the forcing f = -(d/dt ∂L/∂u − ∂L/∂q) at
+    // q'' = 0 (10 entries).
+    let momenta: Vec<Expr> = c.u.iter().map(|u| l.diff(u).unwrap()).collect();
+    let rates = resonance_sym::dt_all(&momenta).unwrap();
+    let at_rest: Vec<(Expr, Expr)> = c.a.iter().map(|a| (a.clone(), Expr::int(0))).collect();
+    let mut eom: Vec<Expr> = Vec::new();
+    for (i, p) in momenta.iter().enumerate() {
+        for u in &c.u[i..] {
+            eom.push(p.diff(u).unwrap());
+        }
+    }
+    for (rate, q) in rates.iter().zip(&c.q) {
+        eom.push(-(rate - l.diff(q).unwrap()).subs(&at_rest));
+    }
     let mut inputs: Vec<Expr> = Vec::new();
     inputs.extend(c.masses.iter().cloned());
     inputs.extend(c.lengths.iter().cloned());
     inputs.push(c.g.clone());
     inputs.extend(c.q.iter().cloned());
     inputs.extend(c.u.iter().cloned());
-    inputs.extend(c.a.iter().cloned());
     let values: Vec<f64> = (0..inputs.len())
         .map(|i| 0.3 + 0.7 * ((i * 37 % 11) as f64) / 11.0)
         .collect();
     let mut program = Program::compile(&eom, &inputs).unwrap();
     eprintln!(
-        "10-link equations of motion: {} outputs, {} DAG nodes, {} instructions",
+        "10-link right-hand side (mass matrix + forcing): {} outputs, {} DAG nodes, {} instructions",
         eom.len(),
         Expr::sum(eom.iter().cloned()).dag_size(),
         program.n_instructions()
     );
     let mut out = vec![0.0; eom.len()];
-    let mut group = cr.benchmark_group("10-link equations of motion, one evaluation");
+    let mut group = cr.benchmark_group("10-link right-hand side, one evaluation");
     group.bench_function("compiled program", |b| {
         b.iter(|| {
             program.eval(black_box(&values), &mut out).unwrap();
