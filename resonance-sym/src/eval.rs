@@ -168,7 +168,7 @@ fn walk(e: &Expr, env: &FastMap<&Expr, f64>, vars: &[Expr]) -> Result<f64, Error
     })
 }
 
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 enum Op {
     Add(u32, u32),
     Sub(u32, u32),
@@ -215,6 +215,9 @@ pub struct Program {
 
 struct Compiler {
     slots: FastMap<Expr, u32>,
+    /// Value numbering: an instruction already emitted with the same operands is reused,
+    /// which also shares the common prefixes of product and sum chains.
+    emitted: FastMap<Op, u32>,
     code: Vec<Instr>,
     registers: Vec<f64>,
 }
@@ -226,8 +229,17 @@ impl Compiler {
     }
 
     fn emit(&mut self, op: Op) -> u32 {
+        let op = match op {
+            Op::Add(a, b) => Op::Add(a.min(b), a.max(b)),
+            Op::Mul(a, b) => Op::Mul(a.min(b), a.max(b)),
+            other => other,
+        };
+        if let Some(&dst) = self.emitted.get(&op) {
+            return dst;
+        }
         let dst = self.fresh(0.0);
         self.code.push(Instr { op, dst });
+        self.emitted.insert(op, dst);
         dst
     }
 
@@ -317,6 +329,7 @@ impl Program {
     pub fn compile(exprs: &[Expr], inputs: &[Expr]) -> Result<Program, Error> {
         let mut c = Compiler {
             slots: FastMap::default(),
+            emitted: FastMap::default(),
             code: Vec::new(),
             registers: Vec::new(),
         };
