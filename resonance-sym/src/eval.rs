@@ -301,7 +301,12 @@ impl Compiler {
             }
             Lowered::Powi(b, k) => {
                 let b = self.compile(&b, inputs)?;
-                self.emit(Op::Powi(b, k))
+                if k == 2 {
+                    // x*x is what powi(x, 2) computes, bit for bit, without the call.
+                    self.emit(Op::Mul(b, b))
+                } else {
+                    self.emit(Op::Powi(b, k))
+                }
             }
             Lowered::Powf(b, x) => {
                 let b = self.compile(&b, inputs)?;
