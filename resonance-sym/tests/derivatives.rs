@@ -326,3 +326,46 @@ fn double_pendulum_lagrange_equations_match_sympy() {
         assert!(close(got, want, 1e-13), "{e}: {got} vs SymPy {want}");
     }
 }
+
+/// The total time derivative of random expressions equals the finite difference of the
+/// expression along a known motion (q, theta polynomials in time; a, b, c constant).
+#[test]
+fn random_time_derivatives_match_motion() {
+    let (_, vars) = scope(); // a, b, c, q, q', theta, omega
+    let q2 = vars[3].dt().unwrap().dt().unwrap();
+    let theta2 = vars[5].dt().unwrap().dt().unwrap();
+    let mut all = vars.clone();
+    all.extend([q2, theta2, Expr::time()]);
+    let state = |t: f64| -> Vec<f64> {
+        vec![
+            0.7,
+            -0.4,
+            1.3,
+            0.2 + 0.9 * t - 0.3 * t * t + 0.1 * t * t * t,
+            0.9 - 0.6 * t + 0.3 * t * t,
+            -0.5 + 0.4 * t + 0.2 * t * t,
+            0.4 + 0.4 * t,
+            -0.6 + 0.6 * t,
+            0.4,
+            t,
+        ]
+    };
+    let mut rng = Rng::new(77);
+    for i in 0..300 {
+        // Expressions of the first derivatives only, so the motion defines them fully.
+        let mut e = random_expr(&mut rng, &vars, 4, true);
+        if i % 3 == 0 {
+            e = e * Expr::time().cos();
+        }
+        let d = e.dt().unwrap();
+        let t = rng.uniform(-1.0, 1.0);
+        let h = 1e-5;
+        let numeric = (e.eval(&all, &state(t + h)).unwrap() - e.eval(&all, &state(t - h)).unwrap())
+            / (2.0 * h);
+        let exact = d.eval(&all, &state(t)).unwrap();
+        assert!(
+            close(exact, numeric, 1e-6),
+            "d/dt {e} = {d} at t={t}: {exact} vs {numeric}"
+        );
+    }
+}

@@ -1,0 +1,61 @@
+//! No public entry point panics on odd input: random expressions with divisions by zero,
+//! huge powers and domain errors go through every operation of the crate.
+
+mod common;
+
+use common::{random_expr, scope, Rng};
+use resonance_sym::{jacobian, Expr, Program};
+
+#[test]
+fn every_operation_on_random_expressions() {
+    let (sc, vars) = scope();
+    let mut rng = Rng::new(123_456);
+    let huge = [
+        Expr::int(i64::MAX),
+        Expr::int(i64::MIN),
+        Expr::rational(1, i64::MAX).unwrap(),
+        Expr::float(1e300).unwrap(),
+        Expr::float(-1e-300).unwrap(),
+        Expr::int(0),
+        Expr::pi(),
+    ];
+    let mut values = vec![0.0; vars.len()];
+    for round in 0..300 {
+        let mut e = random_expr(&mut rng, &vars, 4, false);
+        let h = &huge[rng.below(huge.len() as u64) as usize];
+        e = match round % 6 {
+            0 => &e / h,
+            1 => e.pow(h),
+            2 => h.pow(&e),
+            3 => &e * h + h,
+            4 => (&e - h).ln().sqrt(),
+            _ => e.abs().sign().tan(),
+        };
+        let _ = e.expand();
+        let _ = e.factor_terms();
+        let _ = e.collect(&vars[3]);
+        for v in &vars {
+            let _ = e.diff(v).unwrap();
+        }
+        let _ = e.dt().unwrap();
+        let _ = e.linearize(&[(vars[3].clone(), Expr::int(0))]).unwrap();
+        let _ = jacobian(&[e.clone()], &vars).unwrap();
+        let _ = e.subs(&[(vars[0].clone(), h.clone())]);
+        let (text, uni, tex) = (e.to_string(), e.to_unicode(), e.to_latex());
+        assert!(!text.is_empty() && !uni.is_empty() && !tex.is_empty());
+        let _ = sc.parse(&text);
+        let _ = sc.parse(&uni);
+        for x in values.iter_mut() {
+            *x = rng.uniform(-3.0, 3.0);
+        }
+        let mut p = Program::compile(&[e.clone()], &vars).unwrap();
+        let mut out = [0.0];
+        p.eval(&values, &mut out).unwrap();
+        let tree = e.eval(&vars, &values).unwrap();
+        assert!(
+            (out[0].is_nan() && tree.is_nan()) || out[0] == tree,
+            "{e}: {} vs {tree}",
+            out[0]
+        );
+    }
+}
