@@ -211,6 +211,29 @@ pub struct Program {
     code: Vec<Instr>,
     outputs: Vec<u32>,
     registers: Vec<f64>,
+    /// Registers of the batch evaluator, `LANES` points side by side; made by the first
+    /// batch and reused.
+    lanes: Vec<[f64; LANES]>,
+}
+
+/// Points evaluated side by side by [`Program::eval_batch`]: each instruction runs over a
+/// short array, which amortizes the dispatch and lets the compiler vectorize.
+const LANES: usize = 8;
+
+fn lanewise(x: &[f64; LANES], f: impl Fn(f64) -> f64) -> [f64; LANES] {
+    let mut r = [0.0; LANES];
+    for (r, &x) in r.iter_mut().zip(x) {
+        *r = f(x);
+    }
+    r
+}
+
+fn lanewise2(x: &[f64; LANES], y: &[f64; LANES], f: impl Fn(f64, f64) -> f64) -> [f64; LANES] {
+    let mut r = [0.0; LANES];
+    for i in 0..LANES {
+        r[i] = f(x[i], y[i]);
+    }
+    r
 }
 
 struct Compiler {
@@ -364,6 +387,7 @@ impl Program {
             code: c.code,
             outputs,
             registers: c.registers,
+            lanes: Vec::new(),
         })
     }
 
@@ -433,11 +457,50 @@ impl Program {
             .unwrap_or(out.len() / n_out.max(1));
         self.check("inputs", points * n_in, inputs.len())?;
         self.check("out", points * n_out, out.len())?;
-        for p in 0..points {
+        if self.lanes.is_empty() && points > 1 {
+            self.lanes = self.registers.iter().map(|&v| [v; LANES]).collect();
+        }
+        let mut first = 0;
+        while points - first >= LANES {
+            self.run_lanes(&inputs[first * n_in..], &mut out[first * n_out..]);
+            first += LANES;
+        }
+        for p in first..points {
             let (i, o) = (p * n_in, p * n_out);
             self.run(&inputs[i..i + n_in], &mut out[o..o + n_out]);
         }
         Ok(())
+    }
+
+    /// `LANES` points at once (the same operations as [`Program::run`], lane by lane, so
+    /// the results are the same bits).
+    fn run_lanes(&mut self, inputs: &[f64], out: &mut [f64]) {
+        let (n_in, n_out) = (self.inputs.len(), self.outputs.len());
+        let r = &mut self.lanes;
+        for (k, reg) in r.iter_mut().take(n_in).enumerate() {
+            for (lane, v) in reg.iter_mut().enumerate() {
+                *v = inputs[lane * n_in + k];
+            }
+        }
+        for ins in &self.code {
+            let v = match ins.op {
+                Op::Add(a, b) => lanewise2(&r[a as usize], &r[b as usize], |x, y| x + y),
+                Op::Sub(a, b) => lanewise2(&r[a as usize], &r[b as usize], |x, y| x - y),
+                Op::Mul(a, b) => lanewise2(&r[a as usize], &r[b as usize], |x, y| x * y),
+                Op::Div(a, b) => lanewise2(&r[a as usize], &r[b as usize], |x, y| x / y),
+                Op::Neg(a) => lanewise(&r[a as usize], |x| -x),
+                Op::Powi(a, k) => lanewise(&r[a as usize], |x| x.powi(k)),
+                Op::Powf(a, b) => lanewise2(&r[a as usize], &r[b as usize], f64::powf),
+                Op::Sqrt(a) => lanewise(&r[a as usize], f64::sqrt),
+                Op::Fun(f, a) => lanewise(&r[a as usize], |x| f.apply(x)),
+            };
+            r[ins.dst as usize] = v;
+        }
+        for (k, &s) in self.outputs.iter().enumerate() {
+            for (lane, &v) in r[s as usize].iter().enumerate() {
+                out[lane * n_out + k] = v;
+            }
+        }
     }
 
     fn check(&self, what: &'static str, expected: usize, found: usize) -> Result<(), Error> {

@@ -57,5 +57,16 @@ fn every_operation_on_random_expressions() {
             "{e}: {} vs {tree}",
             out[0]
         );
+        // A batch of 9 points (8 side by side, 1 alone) gives the same bits.
+        let rows: Vec<f64> = (0..9 * vars.len())
+            .map(|_| rng.uniform(-3.0, 3.0))
+            .collect();
+        let mut batch = [0.0; 9];
+        p.eval_batch(&rows, &mut batch).unwrap();
+        for (k, &b) in batch.iter().enumerate() {
+            p.eval(&rows[k * vars.len()..(k + 1) * vars.len()], &mut out)
+                .unwrap();
+            assert!(b.to_bits() == out[0].to_bits() || (b.is_nan() && out[0].is_nan()));
+        }
     }
 }
