@@ -33,6 +33,8 @@
 //! # Ok::<(), resonance_sym::Error>(())
 //! ```
 
+#![warn(missing_docs)]
+
 pub mod calculus;
 pub mod error;
 pub mod eval;
