@@ -121,7 +121,7 @@ impl Expr {
     /// s.coordinate("q")?;
     /// let x = s.parse("l*sin(q)")?;
     /// assert_eq!(x.dt()?.to_string(), "l*q'*cos(q)");
-    /// assert_eq!(x.dt()?.dt()?.to_string(), "-l*q'^2*sin(q) + l*q''*cos(q)");
+    /// assert_eq!(x.dt()?.dt()?.to_string(), "l*q''*cos(q) - l*q'^2*sin(q)");
     /// # Ok::<(), resonance_sym::Error>(())
     /// ```
     pub fn dt(&self) -> Result<Expr, Error> {

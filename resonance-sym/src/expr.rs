@@ -626,8 +626,10 @@ fn cmp_atom(a: &Expr, b: &Expr) -> Ordering {
 impl Ord for Expr {
     /// The canonical order: by the non-numeric factors, compared from the most significant
     /// one down (factors rank constants < time < coordinates and their derivatives <
-    /// functions < sums, each by name), then by the numeric coefficient. Numbers come
-    /// first, so sums print as `1 - cos(theta)`.
+    /// functions < sums, each by name), then by the numeric coefficient; a number comes
+    /// before everything else (`1 - cos(theta)`). Products sort their factors by it; sums
+    /// first put the terms with the highest time derivatives and degree first (accelerations
+    /// lead an equation of motion) and break ties by it.
     fn cmp(&self, other: &Expr) -> Ordering {
         if self == other {
             return Ordering::Equal;

@@ -95,7 +95,7 @@ pub(crate) fn add(terms: Vec<Expr>) -> Expr {
     if !constant.is_zero() {
         out.push(Expr::number(constant));
     }
-    out.sort();
+    out.sort_by(term_order);
     if out.len() >= 2 {
         if let Some(rewritten) = contract_trig(&out) {
             return add(rewritten);
@@ -106,6 +106,28 @@ pub(crate) fn add(terms: Vec<Expr>) -> Expr {
         1 => out.pop().unwrap_or_else(|| Expr::int(0)),
         _ => Expr::intern(Node::Add(out)),
     }
+}
+
+/// The order of the terms of a sum: by the highest time derivative of a coordinate among
+/// the term's factors, highest first; then by the degree in the coordinates and their
+/// derivatives, highest first; then canonically. Equations of motion then read as the book
+/// writes them, accelerations first (`l^2*m*theta'' + g*l*m*sin(theta)`), and polynomials
+/// by falling degree (`x^3 + 3*x^2 + 3*x + 1`).
+pub(crate) fn term_order(a: &Expr, b: &Expr) -> std::cmp::Ordering {
+    fn key(t: &Expr) -> (i16, i64) {
+        let mut highest = -1;
+        let mut degree: i64 = 0;
+        for f in split_coeff(t).1 {
+            let (base, exp) = base_exp(f);
+            if let Some(order) = base.derivative_order() {
+                highest = highest.max(i16::from(order));
+                let k = exp.as_number().and_then(Number::as_integer).unwrap_or(1);
+                degree = degree.saturating_add(k);
+            }
+        }
+        (highest, degree)
+    }
+    key(b).cmp(&key(a)).then_with(|| a.cmp(b))
 }
 
 /// `c * f1 * f2 * ...` for canonical, sorted factors without coefficient.
@@ -789,7 +811,7 @@ impl Expr {
     /// s.constants(["a", "b", "c"])?;
     /// let x = s.coordinate("x")?;
     /// let e = s.parse("a*x'' + b*x'' + c*x''^2 + c")?;
-    /// assert_eq!(e.collect(&x.dt()?.dt()?).to_string(), "c + c*x''^2 + x''*(a + b)");
+    /// assert_eq!(e.collect(&x.dt()?.dt()?).to_string(), "c*x''^2 + x''*(a + b) + c");
     /// # Ok::<(), resonance_sym::Error>(())
     /// ```
     pub fn collect(&self, var: &Expr) -> Expr {

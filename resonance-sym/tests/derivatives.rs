@@ -146,7 +146,7 @@ fn double_pendulum_point_velocities_by_the_chain_rule() {
     let a2x = v2x.dt().unwrap();
     assert_eq!(
         a2x.to_string(),
-        "-l1*q1'^2*sin(q1) - l2*q2'^2*sin(q2) + l1*q1''*cos(q1) + l2*q2''*cos(q2)"
+        "l1*q1''*cos(q1) + l2*q2''*cos(q2) - l1*q1'^2*sin(q1) - l2*q2'^2*sin(q2)"
     );
 
     // Motion: q_i(t) = c_i + w_i t + k_i t^2 (so q_i' and q_i'' are known exactly).
@@ -195,13 +195,13 @@ fn time_derivative_rules() {
     let e = s.parse("F*cos(time)*theta + time^2").unwrap();
     assert_eq!(
         e.dt().unwrap().to_string(),
-        "2*time - F*theta*sin(time) + F*omega*cos(time)"
+        "F*omega*cos(time) - F*theta*sin(time) + 2*time"
     );
     assert_eq!(theta.dt().unwrap().dt().unwrap().to_string(), "omega'");
     // ∂/∂time keeps the coordinates fixed; d/dt follows them.
     assert_eq!(
         e.diff(&Expr::time()).unwrap().to_string(),
-        "2*time - F*theta*sin(time)"
+        "-F*theta*sin(time) + 2*time"
     );
     let mut deep = theta.clone();
     for _ in 0..255 {
@@ -313,8 +313,8 @@ fn double_pendulum_lagrange_equations_match_sympy() {
         .collect();
     assert_eq!(
         eom[0].to_string(),
-        "l1^2*m1*q1'' + l1^2*m2*q1'' + g*l1*m1*sin(q1) + g*l1*m2*sin(q1) \
-         + l1*l2*m2*q2'^2*sin(q1 - q2) + l1*l2*m2*q2''*cos(q1 - q2)"
+        "l1^2*m1*q1'' + l1^2*m2*q1'' + l1*l2*m2*q2''*cos(q1 - q2) \
+         + l1*l2*m2*q2'^2*sin(q1 - q2) + g*l1*m1*sin(q1) + g*l1*m2*sin(q1)"
     );
     let mut vars = params.clone();
     vars.extend([q1.clone(), q2.clone(), speeds[0].clone(), speeds[1].clone()]);

@@ -33,12 +33,12 @@ fn syntax() {
         ("2**-1", "1/2"),
         ("+x - -x", "2*x"),
         ("k/m/x", "k/(m*x)"),
-        ("x'' + theta' + omega' + theta''", "omega + 2*omega' + x''"),
+        ("x'' + theta' + omega' + theta''", "2*omega' + x'' + omega"),
         ("sqrt(k/m)", "sqrt(k/m)"),
         ("log(x) + ln(x)", "2*ln(x)"),
         ("abs(x)*sign(x)", "abs(x)*sign(x)"),
         ("tan(time)*pi", "pi*tan(time)"),
-        (" 1.5e3 *x + .25 + 2E-1", "0.45 + 1500.0*x"),
+        (" 1.5e3 *x + .25 + 2E-1", "1500.0*x + 0.45"),
         ("m·g × l − k", "-k + g*l*m"),
         ("exp( x )", "exp(x)"),
     ];
@@ -196,7 +196,7 @@ fn round_trip_unicode() {
         sc.parse("θ̈ + ω̇ + q̈ + q′′′ + sin²(θ) + |q|³ + √(a + b) + π·t")
             .unwrap()
             .to_string(),
-        "pi*time + q'' + q''' + 2*omega' + sin(theta)^2 + abs(q)^3 + sqrt(a + b)"
+        "q''' + q'' + 2*omega' + pi*time + sin(theta)^2 + abs(q)^3 + sqrt(a + b)"
     );
     assert_eq!(
         sc.parse("a·θ₂").unwrap_err().to_string(),

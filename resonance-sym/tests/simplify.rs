@@ -40,7 +40,7 @@ fn identities_applied_automatically() {
         ("tan(-x)", "-tan(x)"),
         ("exp(ln(x)) + ln(exp(y))", "x + y"),
         ("abs(-2*x) + abs(abs(y))", "2*abs(x) + abs(y)"),
-        ("abs(x)^2 + sign(-3)", "-1 + x^2"),
+        ("abs(x)^2 + sign(-3)", "x^2 - 1"),
         ("exp(x)^2", "exp(2*x)"),
         // sin² + cos² = 1, in any context, with any common factor
         ("sin(x)^2 + cos(x)^2", "1"),
@@ -63,7 +63,7 @@ fn identities_applied_automatically() {
         ),
         (
             "k*x'*y'*sin(q1)*sin(q2) + k*x'*y'*cos(q1)*cos(q2) + a",
-            "a + k*x'*y'*cos(q1 - q2)",
+            "k*x'*y'*cos(q1 - q2) + a",
         ),
         ("cos(q2 - q1)", "cos(q1 - q2)"),
         ("sin(q2 - q1)", "-sin(q1 - q2)"),
@@ -97,8 +97,8 @@ fn three_link_angles_contract_pairwise() {
 fn opt_in_rewrites() {
     let scope = s();
     let e = scope.parse("(x + 1)^3").unwrap();
-    assert_eq!(e.to_string(), "(1 + x)^3");
-    assert_eq!(e.expand().to_string(), "1 + 3*x + 3*x^2 + x^3");
+    assert_eq!(e.to_string(), "(x + 1)^3");
+    assert_eq!(e.expand().to_string(), "x^3 + 3*x^2 + 3*x + 1");
     assert_eq!(
         scope.parse("1/(x + y)^2").unwrap().expand().to_string(),
         "1/(x^2 + 2*x*y + y^2)"
@@ -109,7 +109,7 @@ fn opt_in_rewrites() {
             .unwrap()
             .factor_terms()
             .to_string(),
-        "a*x*y*(x + 2*y^2)"
+        "a*x*y*(2*y^2 + x)"
     );
     assert_eq!(
         scope.parse("6*x + 9*y").unwrap().factor_terms().to_string(),
@@ -131,7 +131,7 @@ fn opt_in_rewrites() {
             .unwrap()
             .collect(x)
             .to_string(),
-        "k + c*x + x^2*(a + b)"
+        "x^2*(a + b) + c*x + k"
     );
 }
 
