@@ -485,7 +485,6 @@ fn print_product(e: &Expr, style: Style) -> (String, u8) {
     };
     if negative {
         // `-x*y` reads as `(-x)*y`, the same product: no parentheses needed.
-        let _ = prec;
         (format!("{minus}{body}"), UNARY)
     } else {
         (body, prec)
