@@ -290,9 +290,28 @@ impl Expr {
         Arc::as_ptr(&self.0) as usize
     }
 
-    /// A number.
+    /// A number (normalized: `Number::Rational(2, 4)` is `1/2`).
     pub fn number(n: Number) -> Expr {
-        Expr::intern(Node::Number(n))
+        Expr::intern(Node::Number(n.normalized()))
+    }
+
+    /// The name of a variable: a constant's, a coordinate's (also for its derivatives, see
+    /// [`derivative_order`](Expr::derivative_order)), or `time`.
+    ///
+    /// ```
+    /// use resonance_sym::Expr;
+    /// let theta = Expr::coordinate_with_speed("theta", "omega")?;
+    /// assert_eq!(theta.dt()?.name(), Some("theta"));
+    /// assert_eq!(Expr::time().name(), Some("time"));
+    /// assert_eq!(Expr::int(2).name(), None);
+    /// # Ok::<(), resonance_sym::Error>(())
+    /// ```
+    pub fn name(&self) -> Option<&str> {
+        match self.node() {
+            Node::Constant(n) | Node::Coordinate { name: n, .. } => Some(n),
+            Node::Time => Some("time"),
+            _ => None,
+        }
     }
 
     /// The exact integer `n`.

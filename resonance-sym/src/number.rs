@@ -69,6 +69,15 @@ impl Number {
         }
     }
 
+    /// The canonical form of a number built directly from the enum: a rational reduced with
+    /// a positive denominator (a zero denominator gives NaN), float zero as exact zero.
+    pub fn normalized(self) -> Number {
+        match self {
+            Number::Rational(n, d) => Number::rational(n, d).unwrap_or(Number::Float(f64::NAN)),
+            Number::Float(x) => Number::float(x),
+        }
+    }
+
     /// Reduces `num / den` (den != 0), falling back to a float when it does not fit in i64.
     fn from_i128(num: i128, den: i128) -> Number {
         if den == 1 {
@@ -321,6 +330,12 @@ mod tests {
             Number::rational(4, 9).unwrap().exact_root(2),
             Number::rational(2, 3)
         );
+        assert_eq!(
+            Number::Rational(2, -4).normalized(),
+            Number::Rational(-1, 2)
+        );
+        assert!(Number::Rational(1, 0).normalized().to_f64().is_nan());
+        assert_eq!(Number::Float(0.0).normalized(), Number::ZERO);
     }
 
     #[test]
