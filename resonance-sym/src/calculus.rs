@@ -259,6 +259,22 @@ pub fn jacobian(exprs: &[Expr], vars: &[Expr]) -> Result<Vec<Vec<Expr>>, Error> 
     exprs.iter().map(|e| e.gradient(vars)).collect()
 }
 
+/// The Hessian of each expression of a vector: `H[k][i][j] = ∂²f_k/∂x_i∂x_j`.
+///
+/// ```
+/// use resonance_sym::{hessians, Scope};
+/// let mut s = Scope::new();
+/// let x = s.coordinate("x")?;
+/// let y = s.coordinate("y")?;
+/// let h = hessians(&[s.parse("x^2*y")?, s.parse("x*y")?], &[x, y])?;
+/// assert_eq!(h[0][0][1].to_string(), "2*x");
+/// assert_eq!(h[1][1][0].to_string(), "1");
+/// # Ok::<(), resonance_sym::Error>(())
+/// ```
+pub fn hessians(exprs: &[Expr], vars: &[Expr]) -> Result<Vec<Vec<Vec<Expr>>>, Error> {
+    exprs.iter().map(|e| e.hessian(vars)).collect()
+}
+
 fn subs(e: &Expr, map: &FastMap<usize, Expr>, memo: &mut FastMap<usize, Expr>) -> Expr {
     if let Some(to) = map.get(&e.id()) {
         return to.clone();

@@ -6,7 +6,8 @@
 //! * Canonical form on construction, with the textbook trigonometric contractions
 //!   ([`simplify`]); [`Expr::expand`], [`Expr::factor_terms`], [`Expr::collect`] on demand.
 //! * Calculus: [`Expr::diff`], the total time derivative [`Expr::dt`], [`Expr::subs`],
-//!   [`Expr::linearize`], [`jacobian`], [`Expr::hessian`].
+//!   [`Expr::linearize`] (first-order Taylor), [`jacobian`], [`Expr::hessian`],
+//!   [`hessians`], [`dt_all`].
 //! * [`Scope`] parses text such as `m*l^2*omega^2/2 - m*g*l*(1 - cos(theta))`.
 //! * [`Program`] compiles an expression vector to a flat, allocation-free evaluator.
 //! * Printing: `Display` (parseable text), [`Expr::to_unicode`], [`Expr::to_latex`].
@@ -45,7 +46,7 @@ pub mod parse;
 pub mod print;
 pub mod simplify;
 
-pub use calculus::{dt_all, jacobian};
+pub use calculus::{dt_all, hessians, jacobian};
 pub use error::Error;
 pub use eval::Program;
 pub use expr::{Expr, Func, Node};
