@@ -2,8 +2,10 @@
 //!
 //! [`Program::compile`] turns an expression vector into one flat list of instructions over
 //! a register file. Each distinct node becomes one register, so common subexpressions,
-//! across all the outputs, are computed once (hash-consing makes equal subtrees one node).
-//! Evaluation then writes into the preallocated registers: no allocation per call.
+//! across all the outputs, are computed once (hash-consing makes equal subtrees one node;
+//! value numbering also shares the common prefixes of product and sum chains), and a
+//! product used only by the next sum is fused into it. Evaluation then writes into the
+//! preallocated registers: no allocation per call.
 //!
 //! Both the program and [`Expr::eval`] lower every node the same way (sums as a chain of
 //! `+`/`-` in canonical order, products as numerator / denominator, integer powers by
@@ -179,6 +181,10 @@ enum Op {
     Powf(u32, u32),
     Sqrt(u32),
     Fun(Func, u32),
+    /// `a + b*c`, two roundings (the same bits as the two operations).
+    MulAdd(u32, u32, u32),
+    /// `a - b*c`.
+    MulSub(u32, u32, u32),
 }
 
 #[derive(Clone, Copy, Debug)]
@@ -350,6 +356,57 @@ impl Compiler {
     }
 }
 
+/// Folds a product used only by the sum or difference that follows into one `MulAdd` or
+/// `MulSub` instruction: fewer dispatches, the same arithmetic.
+fn fuse_multiply_add(code: Vec<Instr>, outputs: &[u32], registers: usize) -> Vec<Instr> {
+    let mut uses = vec![0u32; registers];
+    let mut product: Vec<Option<(u32, u32)>> = vec![None; registers];
+    for ins in &code {
+        let operands: &[u32] = match &ins.op {
+            Op::Add(a, b) | Op::Sub(a, b) | Op::Mul(a, b) | Op::Div(a, b) | Op::Powf(a, b) => {
+                &[*a, *b]
+            }
+            Op::Neg(a) | Op::Powi(a, _) | Op::Sqrt(a) | Op::Fun(_, a) => std::slice::from_ref(a),
+            Op::MulAdd(..) | Op::MulSub(..) => &[],
+        };
+        for &o in operands {
+            uses[o as usize] += 1;
+        }
+        if let Op::Mul(a, b) = ins.op {
+            product[ins.dst as usize] = Some((a, b));
+        }
+    }
+    for &o in outputs {
+        uses[o as usize] += 1;
+    }
+    let single = |s: u32| uses[s as usize] == 1 && product[s as usize].is_some();
+    let mut fused_away = vec![false; registers];
+    let mut out: Vec<Instr> = Vec::with_capacity(code.len());
+    for ins in code {
+        let op = match ins.op {
+            Op::Add(a, b) if single(b) => {
+                let (x, y) = product[b as usize].unwrap_or((0, 0));
+                fused_away[b as usize] = true;
+                Op::MulAdd(a, x, y)
+            }
+            Op::Add(a, b) if single(a) => {
+                let (x, y) = product[a as usize].unwrap_or((0, 0));
+                fused_away[a as usize] = true;
+                Op::MulAdd(b, x, y)
+            }
+            Op::Sub(a, b) if single(b) => {
+                let (x, y) = product[b as usize].unwrap_or((0, 0));
+                fused_away[b as usize] = true;
+                Op::MulSub(a, x, y)
+            }
+            other => other,
+        };
+        out.push(Instr { op, dst: ins.dst });
+    }
+    out.retain(|ins| !fused_away[ins.dst as usize]);
+    out
+}
+
 impl Program {
     /// Compiles `exprs` as functions of `inputs` (distinct variables, in the order
     /// [`eval`](Program::eval) takes their values). Every variable the expressions use must
@@ -382,9 +439,10 @@ impl Program {
         for e in exprs {
             outputs.push(c.compile(e, inputs)?);
         }
+        let code = fuse_multiply_add(c.code, &outputs, c.registers.len());
         Ok(Program {
             inputs: inputs.to_vec(),
-            code: c.code,
+            code,
             outputs,
             registers: c.registers,
             lanes: Vec::new(),
@@ -420,6 +478,8 @@ impl Program {
                 Op::Powf(a, b) => r[a as usize].powf(r[b as usize]),
                 Op::Sqrt(a) => r[a as usize].sqrt(),
                 Op::Fun(f, a) => f.apply(r[a as usize]),
+                Op::MulAdd(a, b, c) => r[a as usize] + r[b as usize] * r[c as usize],
+                Op::MulSub(a, b, c) => r[a as usize] - r[b as usize] * r[c as usize],
             };
             r[ins.dst as usize] = v;
         }
@@ -493,6 +553,22 @@ impl Program {
                 Op::Powf(a, b) => lanewise2(&r[a as usize], &r[b as usize], f64::powf),
                 Op::Sqrt(a) => lanewise(&r[a as usize], f64::sqrt),
                 Op::Fun(f, a) => lanewise(&r[a as usize], |x| f.apply(x)),
+                Op::MulAdd(a, b, c) => {
+                    let (x, y, z) = (&r[a as usize], &r[b as usize], &r[c as usize]);
+                    let mut v = [0.0; LANES];
+                    for i in 0..LANES {
+                        v[i] = x[i] + y[i] * z[i];
+                    }
+                    v
+                }
+                Op::MulSub(a, b, c) => {
+                    let (x, y, z) = (&r[a as usize], &r[b as usize], &r[c as usize]);
+                    let mut v = [0.0; LANES];
+                    for i in 0..LANES {
+                        v[i] = x[i] - y[i] * z[i];
+                    }
+                    v
+                }
             };
             r[ins.dst as usize] = v;
         }

@@ -56,9 +56,9 @@ fn shared_subexpressions_are_computed_once() {
     let alone = Program::compile(&[a], &inputs).unwrap().n_instructions()
         + Program::compile(&[b], &inputs).unwrap().n_instructions();
     // q1 - q2, its cos and its sin are computed once for both outputs.
-    // a: q1 - q2, cos, sin, two products (5); b adds cos^2, l2*cos^2 and the sum (3).
-    assert_eq!(together.n_instructions(), 8);
-    assert_eq!(alone, 11);
+    // a: q1 - q2, cos, sin, two products (5); b adds cos^2 and l2*cos^2 + sin, fused (2).
+    assert_eq!(together.n_instructions(), 7);
+    assert_eq!(alone, 10);
 }
 
 #[test]
