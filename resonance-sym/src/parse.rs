@@ -249,25 +249,30 @@ impl Parser<'_> {
 
     fn sum(&mut self) -> Result<Expr, Error> {
         self.enter()?;
-        let mut left = self.product()?;
+        // The terms are summed once at the end, so a long sum costs n log n, not n².
+        let mut terms = vec![self.product()?];
+        let mut last_operator = None;
         loop {
             self.skip_ws();
             match self.peek() {
                 Some('+') => {
-                    let column = self.column();
+                    last_operator = Some(self.column());
                     self.pos += 1;
-                    left = finite(left + self.product()?, column)?;
+                    terms.push(self.product()?);
                 }
                 Some('-' | '−') => {
-                    let column = self.column();
+                    last_operator = Some(self.column());
                     self.pos += 1;
-                    left = finite(left - self.product()?, column)?;
+                    terms.push(-self.product()?);
                 }
                 _ => break,
             }
         }
         self.depth -= 1;
-        Ok(left)
+        match last_operator {
+            Some(column) => finite(Expr::sum(terms), column),
+            None => Ok(terms.pop().unwrap_or_else(|| Expr::int(0))),
+        }
     }
 
     fn product(&mut self) -> Result<Expr, Error> {

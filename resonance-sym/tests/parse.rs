@@ -294,3 +294,15 @@ fn arbitrary_text_never_panics() {
         let _ = sc.parse(&String::from_utf8_lossy(&bytes));
     }
 }
+
+/// A generated text with thousands of terms parses in one pass over the sum.
+#[test]
+fn long_sums_parse() {
+    let sc = s();
+    let text: Vec<String> = (1..=5000).map(|i| format!("{i}*x^{i}")).collect();
+    let started = std::time::Instant::now();
+    let e = sc.parse(&text.join(" + ")).unwrap();
+    assert_eq!(e.children().len(), 5000);
+    assert_eq!(e.children()[0].to_string(), "5000*x^5000");
+    assert!(started.elapsed().as_secs_f64() < 20.0);
+}
