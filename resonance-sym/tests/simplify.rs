@@ -229,3 +229,79 @@ fn threads_build_the_same_nodes() {
         "l1^2 + 9*l2^2 + 6*l1*l2*cos(q1 - q2)"
     );
 }
+
+/// The automatic contractions and the opt-in rewrites never change a value: random sums of
+/// trigonometric products (built term by term, so the contractions fire) evaluate as the
+/// plain sum of their terms, and expand / factor_terms / collect keep every value.
+#[test]
+fn rewrites_preserve_values() {
+    use common::{close, random_expr};
+    let sc = s();
+    let names = ["a", "b", "q1", "q2", "q3", "x"];
+    let vars: Vec<Expr> = names.iter().map(|n| sc.get(n).unwrap().clone()).collect();
+    let angles = [&vars[2], &vars[3], &vars[4]];
+    let mut rng = Rng::new(2718);
+    let mut contracted = 0;
+    for _ in 0..400 {
+        let mut terms = Vec::new();
+        for _ in 0..1 + rng.below(6) {
+            let mut factors = vec![Expr::int(rng.below(3) as i64 + 1)];
+            if rng.below(2) == 0 {
+                factors[0] = -&factors[0];
+            }
+            if rng.below(2) == 0 {
+                factors.push(vars[rng.below(2) as usize].clone());
+            }
+            for _ in 0..1 + rng.below(2) {
+                let angle = angles[rng.below(3) as usize];
+                let f = if rng.below(2) == 0 {
+                    angle.sin()
+                } else {
+                    angle.cos()
+                };
+                factors.push(if rng.below(4) == 0 { f.pow(2) } else { f });
+            }
+            terms.push(Expr::product(factors));
+        }
+        // A pair that must contract, so that every round exercises the rules.
+        let (i, j) = (rng.below(3) as usize, rng.below(3) as usize);
+        if i != j {
+            terms.push(angles[i].cos() * angles[j].cos());
+            terms.push(angles[i].sin() * angles[j].sin());
+        }
+        let sum = terms
+            .iter()
+            .skip(1)
+            .fold(terms[0].clone(), |acc, t| acc + t);
+        let flat_size: usize = terms.iter().map(Expr::dag_size).sum();
+        if sum.dag_size() < flat_size {
+            contracted += 1;
+        }
+        for _ in 0..3 {
+            let point: Vec<f64> = (0..vars.len()).map(|_| rng.uniform(-3.0, 3.0)).collect();
+            let want: f64 = terms.iter().map(|t| t.eval(&vars, &point).unwrap()).sum();
+            let got = sum.eval(&vars, &point).unwrap();
+            assert!(
+                close(got, want, 1e-12),
+                "{terms:?} summed to {sum}: {got} vs {want}"
+            );
+        }
+    }
+    assert!(contracted > 100, "{contracted}");
+    for _ in 0..300 {
+        let e = random_expr(&mut rng, &vars, 4, true);
+        let point: Vec<f64> = (0..vars.len()).map(|_| rng.uniform(-2.0, 2.0)).collect();
+        let want = e.eval(&vars, &point).unwrap();
+        for (what, r) in [
+            ("expand", e.expand()),
+            ("factor_terms", e.factor_terms()),
+            ("collect", e.collect(&vars[5])),
+        ] {
+            let got = r.eval(&vars, &point).unwrap();
+            assert!(
+                close(got, want, 1e-9),
+                "{what} of {e} = {r}: {got} vs {want}"
+            );
+        }
+    }
+}
