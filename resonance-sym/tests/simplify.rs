@@ -48,7 +48,13 @@ fn identities_applied_automatically() {
             "m*l1^2*x'^2*sin(q1)^2 + m*l1^2*x'^2*cos(q1)^2",
             "l1^2*m*x'^2",
         ),
-        ("3*sin(x)^2 + 5*cos(x)^2", "3 + 2*cos(x)^2"),
+        // ... and the other ways of writing a group's value, to its shortest form
+        ("3*sin(x)^2 + 5*cos(x)^2", "5 - 2*sin(x)^2"),
+        ("5 + sin(x)^2", "5 + sin(x)^2"),
+        ("6 - cos(x)^2", "5 + sin(x)^2"),
+        ("3*sin(x)^2 + 5*cos(x)^2 - 3", "2*cos(x)^2"),
+        ("1 - cos(x)^2", "sin(x)^2"),
+        ("m - m*sin(q1)^2", "m*cos(q1)^2"),
         ("a*sin(x + y)^2 + a*cos(x + y)^2 + b", "a + b"),
         // angle sums and differences
         ("sin(q1)*sin(q2) + cos(q1)*cos(q2)", "cos(q1 - q2)"),
@@ -66,6 +72,19 @@ fn identities_applied_automatically() {
             "k*x'*y'*cos(q1 - q2) + a",
         ),
         ("cos(q2 - q1)", "cos(q1 - q2)"),
+        // a group's value decides its form, however it was written
+        (
+            "cos(q1 - q2) - 3*cos(q1)*cos(q2)",
+            "sin(q1)*sin(q2) - 2*cos(q1)*cos(q2)",
+        ),
+        ("cos(q1 - q2) - sin(q1)*sin(q2)", "cos(q1)*cos(q2)"),
+        ("cos(q1 + q2) + cos(q1 - q2)", "2*cos(q1)*cos(q2)"),
+        ("sin(q1 + q2) - sin(q1)*cos(q2)", "sin(q2)*cos(q1)"),
+        ("sin(q1 - q2) + sin(q2 - q1)", "0"),
+        (
+            "cos(q1)*cos(q2) + cos(q1 + q2)",
+            "-sin(q1)*sin(q2) + 2*cos(q1)*cos(q2)",
+        ),
         ("sin(q2 - q1)", "-sin(q1 - q2)"),
         // mismatched coefficients are left alone
         (
@@ -242,7 +261,7 @@ fn rewrites_preserve_values() {
     let angles = [&vars[2], &vars[3], &vars[4]];
     let mut rng = Rng::new(2718);
     let mut contracted = 0;
-    for _ in 0..400 {
+    for _ in 0..1000 {
         let mut terms = Vec::new();
         for _ in 0..1 + rng.below(6) {
             let mut factors = vec![Expr::int(rng.below(3) as i64 + 1)];
@@ -252,14 +271,21 @@ fn rewrites_preserve_values() {
             if rng.below(2) == 0 {
                 factors.push(vars[rng.below(2) as usize].clone());
             }
-            for _ in 0..1 + rng.below(2) {
+            // At most one squared factor per term: a term in two square groups at once
+            // (cos²q1 cos²q3 beside both bare rests) is the documented case where the
+            // result can depend on the building order.
+            for k in 0..1 + rng.below(2) {
                 let angle = angles[rng.below(3) as usize];
                 let f = if rng.below(2) == 0 {
                     angle.sin()
                 } else {
                     angle.cos()
                 };
-                factors.push(if rng.below(4) == 0 { f.pow(2) } else { f });
+                factors.push(if k == 0 && rng.below(4) == 0 {
+                    f.pow(2)
+                } else {
+                    f
+                });
             }
             terms.push(Expr::product(factors));
         }
@@ -273,6 +299,14 @@ fn rewrites_preserve_values() {
             .iter()
             .skip(1)
             .fold(terms[0].clone(), |acc, t| acc + t);
+        // The same terms in another order give the same node.
+        let reversed = terms
+            .iter()
+            .rev()
+            .skip(1)
+            .fold(terms[terms.len() - 1].clone(), |acc, t| t + acc);
+        assert_eq!(sum, reversed, "{terms:?}");
+        assert_eq!(sum, Expr::sum(terms.iter().cloned()), "{terms:?}");
         let flat_size: usize = terms.iter().map(Expr::dag_size).sum();
         if sum.dag_size() < flat_size {
             contracted += 1;
