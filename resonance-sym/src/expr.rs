@@ -123,6 +123,45 @@ struct Inner {
     hash: u64,
 }
 
+impl Drop for Inner {
+    /// Frees a deep expression with a loop instead of one nested call per level, so that
+    /// dropping `sin(sin(...(x)))` a million levels deep does not exhaust the stack.
+    fn drop(&mut self) {
+        let mut stack: Vec<Expr> = Vec::new();
+        take_children(&mut self.node, &mut stack);
+        while let Some(e) = stack.pop() {
+            // The last handle to a node: take its children before it is freed.
+            if let Ok(mut inner) = Arc::try_unwrap(e.0) {
+                take_children(&mut inner.node, &mut stack);
+            }
+        }
+    }
+}
+
+/// Moves the children that this node alone holds onto `stack` (the shared ones are
+/// released at once: they are not freed, so they cannot recurse).
+fn take_children(node: &mut Node, stack: &mut Vec<Expr>) {
+    let mut keep = |e: Expr| {
+        if Arc::strong_count(&e.0) == 1 {
+            stack.push(e);
+        }
+    };
+    if matches!(
+        node,
+        Node::Add(_) | Node::Mul(_) | Node::Pow(..) | Node::Function(..)
+    ) {
+        match std::mem::replace(node, Node::Pi) {
+            Node::Add(v) | Node::Mul(v) => v.into_iter().for_each(&mut keep),
+            Node::Pow(b, e) => {
+                keep(b);
+                keep(e);
+            }
+            Node::Function(_, x) => keep(x),
+            _ => {}
+        }
+    }
+}
+
 /// A symbolic expression: a cheap, thread-safe handle to an interned, canonical node.
 ///
 /// Build one with the constructors ([`Expr::constant`], [`Expr::coordinate`], ...), the

@@ -12,9 +12,10 @@
 //! * [`Program`] compiles an expression vector to a flat, allocation-free evaluator.
 //! * Printing: `Display` (parseable text), [`Expr::to_unicode`], [`Expr::to_latex`].
 //!
-//! Limits: expressions are real (`ln(exp x) = x`, `|x|² = x²`); the walks recurse, so an
+//! Limits: expressions are real (`ln(exp x) = x`, `|x|² = x²`); building, measuring and
+//! freeing are iterative, but printing, differentiating and evaluating recurse, so an
 //! expression nested tens of thousands of levels deep (built by hand; the parser stops at
-//! [`parse::MAX_DEPTH`]) can exhaust the stack; float arithmetic is not associative, so
+//! [`parse::MAX_DEPTH`]) can exhaust the stack there; float arithmetic is not associative, so
 //! float coefficients may differ in the last bit with the order of construction.
 //!
 //! The crate is pure Rust and light, because the `#[system]` macro depends on it and every

@@ -70,3 +70,17 @@ fn every_operation_on_random_expressions() {
         }
     }
 }
+
+/// Deep expressions built by hand (the parser stops at its nesting limit) can be built,
+/// measured, compiled... and freed without exhausting the stack.
+#[test]
+fn deep_expressions_are_freed_without_recursion() {
+    let x = Expr::coordinate("x").unwrap();
+    let mut e = x.clone();
+    for _ in 0..300_000 {
+        e = e.sin();
+    }
+    assert_eq!(e.dag_size(), 300_001);
+    assert_eq!(e.variables(), [x]);
+    drop(e);
+}
