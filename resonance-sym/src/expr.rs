@@ -121,6 +121,9 @@ pub enum Node {
 struct Inner {
     node: Node,
     hash: u64,
+    /// For a sum: whether it is primitive (no numeric content, does not read negative),
+    /// computed once so that products need not rescan their sum factors.
+    primitive: bool,
 }
 
 impl Drop for Inner {
@@ -299,7 +302,15 @@ impl Expr {
             }
         }
         table.entries -= dead;
-        let inner = Arc::new(Inner { node, hash });
+        let primitive = match &node {
+            Node::Add(terms) => crate::simplify::is_primitive(terms),
+            _ => false,
+        };
+        let inner = Arc::new(Inner {
+            node,
+            hash,
+            primitive,
+        });
         table
             .buckets
             .entry(hash)
@@ -317,6 +328,11 @@ impl Expr {
             table.sweep_at = (2 * live).max(4096);
         }
         Expr(inner)
+    }
+
+    /// Whether this is a primitive sum (see [`crate::simplify`]).
+    pub(crate) fn is_primitive_sum(&self) -> bool {
+        self.0.primitive
     }
 
     /// The node this expression is.

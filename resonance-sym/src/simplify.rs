@@ -284,6 +284,9 @@ fn primitive_part(sum: &Expr) -> (Number, Expr) {
     let Node::Add(terms) = sum.node() else {
         return (Number::ONE, sum.clone());
     };
+    if sum.is_primitive_sum() {
+        return (Number::ONE, sum.clone());
+    }
     let mut content = rational_content(terms).unwrap_or(Number::ONE);
     if reads_negative(sum) {
         content = -content;
@@ -307,6 +310,13 @@ fn primitive_part(sum: &Expr) -> (Number, Expr) {
     // Dividing every term by the same number keeps them distinct, sorted and canonical,
     // except that the contractions may now apply: build through `add`.
     (content, add(scaled))
+}
+
+/// Whether the sum of these (canonical) terms is primitive: content 1, first term not
+/// negative. Computed once per sum node, when it is interned.
+pub(crate) fn is_primitive(terms: &[Expr]) -> bool {
+    terms.first().is_none_or(|t| !reads_negative(t))
+        && rational_content(terms).unwrap_or(Number::ONE).is_one()
 }
 
 /// gcd(numerators) / lcm(denominators) of the coefficients, when all are rational.
