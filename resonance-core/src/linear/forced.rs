@@ -28,7 +28,7 @@ use nalgebra::Complex;
 use resonance_sym::names;
 
 use super::divided::{dd1, dd2, Node};
-use super::exact::sdof_state;
+use super::exact::{sdof_free, sdof_state};
 use super::SingleDoFLinearSystem;
 use crate::error::{finite, Error, Result};
 use crate::parameters::Group;
@@ -351,24 +351,33 @@ pub fn sdof_forced(
     }
 
     let n = times.len();
-    let mut out = ForcedMotion {
-        positions: Vec::with_capacity(n),
-        speeds: Vec::with_capacity(n),
-        accelerations: Vec::with_capacity(n),
-        forces: Vec::with_capacity(n),
+    // The free part carries the initial conditions minus the steady states; on an even
+    // grid it comes from the blocked closed form, elsewhere sample by sample.
+    let uniform = is_uniform(times);
+    let (mut positions, mut speeds) = if uniform {
+        let [x, v, _] = sdof_free(m, c, k, xh0, vh0, times);
+        (x, v)
+    } else {
+        times
+            .iter()
+            .map(|&t| sdof_state(sigma, kappa, xh0, vh0, t - t0))
+            .unzip()
     };
-    for &t in times {
-        let tau = t - t0;
-        let (mut x, mut v) = sdof_state(sigma, kappa, xh0, vh0, tau);
-        let mut f = 0.0;
-        for (h, amplitude) in &steady {
-            let e = phasor(h.frequency, t);
+    // The force column is evaluated directly, so it is F(t) to the last bit.
+    let mut forces: Vec<f64> = times
+        .iter()
+        .map(|&t| steady.iter().map(|(h, _)| h.value(t)).sum())
+        .collect();
+    for (h, amplitude) in &steady {
+        for_each_phasor(h.frequency, times, uniform, |i, e| {
             let xe = amplitude * e;
-            x += xe.re;
-            v -= h.frequency * xe.im;
-            f += h.cosine * e.re + h.sine * e.im;
-        }
-        if !resonant.is_empty() {
+            positions[i] += xe.re;
+            speeds[i] -= h.frequency * xe.im;
+        });
+    }
+    if !resonant.is_empty() {
+        for (i, &t) in times.iter().enumerate() {
+            let tau = t - t0;
             // The roots' nodes, shared by every resonant term (a complex pair's second
             // exponential is the conjugate of the first), and the impulse response
             // e^(z tau)[r1, r2].
@@ -389,17 +398,22 @@ pub fn sdof_forced(
                     e: phasor(h.frequency, tau),
                 };
                 let e2 = dd2(&forcing_node, &n1, &n2) * (tau * tau);
-                x += (g * e2).re;
-                v += (g * (iw * e2 + impulse)).re;
+                positions[i] += (g * e2).re;
+                speeds[i] += (g * (iw * e2 + impulse)).re;
                 let e = phasor(h.frequency, t);
-                f += h.cosine * e.re + h.sine * e.im;
+                forces[i] += h.cosine * e.re + h.sine * e.im;
             }
         }
-        out.positions.push(x);
-        out.speeds.push(v);
-        out.accelerations.push(f / m - 2.0 * sigma * v - kappa * x);
-        out.forces.push(f);
     }
+    let accelerations = (0..n)
+        .map(|i| forces[i] / m - 2.0 * sigma * speeds[i] - kappa * positions[i])
+        .collect();
+    let out = ForcedMotion {
+        positions,
+        speeds,
+        accelerations,
+        forces,
+    };
     for (what, values) in [
         ("position", &out.positions),
         ("speed", &out.speeds),
@@ -414,6 +428,45 @@ pub fn sdof_forced(
         }
     }
     Ok(out)
+}
+
+/// Samples per block of the phasor recurrence (as in [`super::exact::sdof_free`]).
+const BLOCK: usize = 64;
+
+/// Whether `times` are evenly spaced to rounding, so block recurrences apply.
+fn is_uniform(times: &[f64]) -> bool {
+    let n = times.len();
+    if n < 3 {
+        return true;
+    }
+    let (t0, h) = (times[0], (times[n - 1] - times[0]) / (n - 1) as f64);
+    let tolerance = 1e-12 * (t0.abs() + times[n - 1].abs() + h.abs());
+    times
+        .iter()
+        .enumerate()
+        .all(|(i, &t)| (t - (t0 + h * i as f64)).abs() <= tolerance)
+}
+
+/// Calls `f(i, e^(i w t_i))` for every sample. On an even grid each block of samples
+/// starts from the phasor at its own time and multiplies by e^(i w j h), computed once,
+/// so no rounding is carried from block to block and most samples cost one complex
+/// product instead of a sine and a cosine.
+fn for_each_phasor(w: f64, times: &[f64], uniform: bool, mut f: impl FnMut(usize, C)) {
+    let n = times.len();
+    if !uniform || n < 2 {
+        for (i, &t) in times.iter().enumerate() {
+            f(i, phasor(w, t));
+        }
+        return;
+    }
+    let h = (times[n - 1] - times[0]) / (n - 1) as f64;
+    let steps: Vec<C> = (0..BLOCK.min(n)).map(|j| phasor(w, j as f64 * h)).collect();
+    for start in (0..n).step_by(BLOCK) {
+        let anchor = phasor(w, times[start]);
+        for (j, step) in steps[..BLOCK.min(n - start)].iter().enumerate() {
+            f(start + j, anchor * step);
+        }
+    }
 }
 
 /// `e^(i w t)`, exactly 1 for a constant term.
