@@ -1,6 +1,5 @@
 use crate::error::Result;
 use crate::linear::SingleDoFLinearSystem;
-use crate::system::System;
 
 /// A mass on a spring and a damper whose other ends ride on a moving base: `mass` 1 kg,
 /// `damping` 0 kg/s, `stiffness` 100 N/m, coordinate `position` 0 m (the absolute position
@@ -30,18 +29,5 @@ pub fn base_excitation() -> SingleDoFLinearSystem {
 }
 
 fn build() -> Result<SingleDoFLinearSystem> {
-    let mut sys = SingleDoFLinearSystem::named("BaseExcitationSystem");
-    for (name, value, unit) in [
-        ("mass", 1.0, "kg"),
-        ("damping", 0.0, "kg/s"),
-        ("stiffness", 100.0, "N/m"),
-    ] {
-        sys.set_constant(name, value)?;
-        sys.set_unit(name, unit)?;
-    }
-    sys.set_coordinate("position", 0.0)?;
-    sys.set_unit("position", "m")?;
-    sys.set_speed("velocity", 0.0)?;
-    sys.set_canonical_coefficients(["mass", "damping", "stiffness"], |[m, c, k]| (m, c, k))?;
-    Ok(sys)
+    super::mass_spring_damper::mass_on_spring_and_damper("BaseExcitationSystem")
 }

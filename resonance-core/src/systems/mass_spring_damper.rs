@@ -15,7 +15,15 @@ pub fn mass_spring_damper() -> SingleDoFLinearSystem {
 }
 
 fn build() -> Result<SingleDoFLinearSystem> {
-    let mut sys = SingleDoFLinearSystem::named("MassSpringDamperSystem");
+    let mut sys = mass_on_spring_and_damper("MassSpringDamperSystem")?;
+    crate::plot::builtin::draw_mass_spring_damper(&mut sys)?;
+    Ok(sys)
+}
+
+/// The constants, coordinate, speed and coefficients shared by the mass-spring-damper and
+/// the base-excitation systems (their equations differ only in the forcing).
+pub(super) fn mass_on_spring_and_damper(type_name: &str) -> Result<SingleDoFLinearSystem> {
+    let mut sys = SingleDoFLinearSystem::named(type_name);
     for (name, value, unit) in [
         ("mass", 1.0, "kg"),
         ("damping", 0.0, "kg/s"),
@@ -28,6 +36,5 @@ fn build() -> Result<SingleDoFLinearSystem> {
     sys.set_unit("position", "m")?;
     sys.set_speed("velocity", 0.0)?;
     sys.set_canonical_coefficients(["mass", "damping", "stiffness"], |[m, c, k]| (m, c, k))?;
-    crate::plot::builtin::draw_mass_spring_damper(&mut sys)?;
     Ok(sys)
 }
