@@ -9,9 +9,13 @@ use crate::simplify::{add, function, mul, pow};
 use crate::Error;
 
 /// The derivative of one atom with respect to what is being differentiated by.
-type AtomRule<'a> = dyn Fn(&Expr) -> Result<Expr, Error> + 'a;
+pub(crate) type AtomRule<'a> = dyn Fn(&Expr) -> Result<Expr, Error> + 'a;
 
-fn derive(e: &Expr, atom: &AtomRule<'_>, memo: &mut FastMap<usize, Expr>) -> Result<Expr, Error> {
+pub(crate) fn derive(
+    e: &Expr,
+    atom: &AtomRule<'_>,
+    memo: &mut FastMap<usize, Expr>,
+) -> Result<Expr, Error> {
     if let Some(d) = memo.get(&e.id()) {
         return Ok(d.clone());
     }
@@ -275,7 +279,7 @@ pub fn hessians(exprs: &[Expr], vars: &[Expr]) -> Result<Vec<Vec<Vec<Expr>>>, Er
     exprs.iter().map(|e| e.hessian(vars)).collect()
 }
 
-fn subs(e: &Expr, map: &FastMap<usize, Expr>, memo: &mut FastMap<usize, Expr>) -> Expr {
+pub(crate) fn subs(e: &Expr, map: &FastMap<usize, Expr>, memo: &mut FastMap<usize, Expr>) -> Expr {
     if let Some(to) = map.get(&e.id()) {
         return to.clone();
     }

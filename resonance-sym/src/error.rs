@@ -170,6 +170,85 @@ pub enum Error {
         /// The length given.
         found: usize,
     },
+    /// Text of an input that failed, with where it was given.
+    #[error("in the {place}: {error}")]
+    In {
+        /// Which input: "kinetic energy", "generalized force on 'x'", ...
+        place: String,
+        /// What went wrong there.
+        error: Box<Error>,
+    },
+    /// An input of Lagrange's method that uses a name it does not know.
+    #[error("the {place} uses '{name}', which is not declared{}; declared names: {declared}", did_you_mean(.suggestion))]
+    Undeclared {
+        /// The name.
+        name: String,
+        /// Where it appears.
+        place: String,
+        /// The closest declared name, if one is close.
+        suggestion: Option<String>,
+        /// The names that may be used there.
+        declared: String,
+    },
+    /// A speed where a coordinate is needed.
+    #[error("'{name}' is the speed of the coordinate '{coordinate}', but {place} needs a coordinate; use '{coordinate}'")]
+    SpeedAsCoordinate {
+        /// The speed given.
+        name: String,
+        /// Its coordinate.
+        coordinate: String,
+        /// Where it was given.
+        place: String,
+    },
+    /// A name of the wrong kind.
+    #[error("'{name}' is {kind}, but {place} needs {needed}")]
+    WrongKind {
+        /// The name given.
+        name: String,
+        /// What it is.
+        kind: &'static str,
+        /// Where it was given.
+        place: String,
+        /// What is needed there.
+        needed: &'static str,
+    },
+    /// An acceleration in an energy, the dissipation function or a generalized force.
+    #[error("the {place} uses the acceleration '{name}'; energies, the dissipation function and generalized forces may use the coordinates, their speeds, constants and time, but not accelerations")]
+    AccelerationInInput {
+        /// The acceleration.
+        name: String,
+        /// Where it appears.
+        place: String,
+    },
+    /// A speed in the potential energy.
+    #[error("the potential energy uses the speed '{name}', but a potential energy depends only on the coordinates, constants and time; put terms with speeds in the kinetic energy, or in the dissipation function if they dissipate energy")]
+    SpeedInPotential {
+        /// The speed.
+        name: String,
+    },
+    /// Lagrange's method without coordinates.
+    #[error("Lagrange's method needs at least one generalized coordinate; declare one in the scope, for example `s.coordinate_with_speed(\"theta\", \"omega\")`")]
+    NoCoordinates,
+    /// A speed the kinetic energy does not depend on.
+    #[error("the kinetic energy does not depend on the speed '{speed}', so row '{speed}' of the mass matrix is zero and its acceleration cannot be found: every coordinate needs inertia; check the kinetic energy for a missing term")]
+    MassMatrixZeroRow {
+        /// The speed.
+        speed: String,
+    },
+    /// A mass matrix singular at every point tried.
+    #[error("the mass matrix is singular (smallest to largest pivot {ratio} at generic states): the accelerations cannot be found; check the kinetic energy for two coordinates that describe the same motion")]
+    SingularMassMatrix {
+        /// The smallest over the largest pivot of the elimination, as text (`0e0`).
+        ratio: String,
+    },
+    /// An operating point that is not an equilibrium.
+    #[error("the operating point {point} is not an equilibrium: the generalized forces there do not vanish ({residual}); choose an equilibrium, or call linearize_anyway to linearize about it all the same")]
+    NotAnEquilibrium {
+        /// The operating point, `q = value, ...`.
+        point: String,
+        /// The remaining forces, `on q: force, ...`.
+        residual: String,
+    },
 }
 
 /// A valid identifier close to `name`, for the example in the message.
