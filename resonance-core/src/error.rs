@@ -448,6 +448,26 @@ pub enum Error {
     /// Writing CSV failed.
     #[error("could not write CSV: {0}")]
     Csv(#[from] csv::Error),
+
+    /// Derived equations whose constants were not all given values.
+    #[error("no value was given for the constants {}; the equations of motion use them, so give each a value (for example `(\"{}\", 1.0)`)", resonance_sym::names::list(.names), .names.first().map(String::as_str).unwrap_or(""))]
+    MissingConstants {
+        /// The constants without a value, in declaration order.
+        names: Vec<String>,
+    },
+
+    /// A linearization whose matrices depend on time.
+    #[error("entry ({row}, {col}) of the linearized {matrix} matrix depends on time ({entry}), so the linear system would have time-varying coefficients, which a MultiDoFLinearSystem cannot hold; simulate the nonlinear system, or keep the time dependence in generalized forces that do not depend on the coordinates")]
+    TimeVaryingLinearization {
+        /// Which matrix: "mass", "damping" or "stiffness".
+        matrix: &'static str,
+        /// 0-based row.
+        row: usize,
+        /// 0-based column.
+        col: usize,
+        /// The entry, as text.
+        entry: String,
+    },
 }
 
 fn did_you_mean(suggestion: &Option<String>) -> String {

@@ -13,6 +13,7 @@ pub mod parameters;
 mod response;
 pub mod sampling;
 // issue 6: `pub mod plot;` (and drawing modules) goes here.
+pub mod derived;
 pub mod system;
 pub mod systems;
 pub mod trajectory;

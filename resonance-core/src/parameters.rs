@@ -439,6 +439,22 @@ impl Parameters {
     where
         F: Fn([f64; N]) -> f64 + Send + Sync + 'static,
     {
+        let func: ScalarFn = Arc::new(move |args: &[f64]| {
+            let mut a = [0.0; N];
+            a.copy_from_slice(args);
+            f(a)
+        });
+        self.add_measurement_function(name, &arguments, func)
+    }
+
+    /// Adds measurement `name`, a function of the named `arguments` known only at run
+    /// time (a measurement given as an expression).
+    pub fn add_measurement_function(
+        &mut self,
+        name: &str,
+        arguments: &[&str],
+        func: ScalarFn,
+    ) -> Result<()> {
         if let Some((g, _)) = self.find(name) {
             return Err(Error::NameTaken {
                 name: name.to_string(),
@@ -451,13 +467,8 @@ impl Parameters {
                 name: name.to_string(),
             });
         }
-        let slots = self.resolve(&format!("the measurement '{name}'"), &arguments)?;
+        let slots = self.resolve(&format!("the measurement '{name}'"), arguments)?;
         let varies = slots.iter().any(|&s| self.varies(s));
-        let func: ScalarFn = Arc::new(move |args: &[f64]| {
-            let mut a = [0.0; N];
-            a.copy_from_slice(args);
-            f(a)
-        });
         self.measurements.push(Measurement {
             name: name.to_string(),
             unit: None,

@@ -727,6 +727,14 @@ impl EquationsOfMotion {
                 .chain(&self.speeds)
                 .position(|v| v.to_string() == *name);
             let Some(i) = found else {
+                if name.ends_with('\'') {
+                    return Err(Error::WrongKind {
+                        name: name.to_string(),
+                        kind: "an acceleration",
+                        place: "the operating point".to_string(),
+                        needed: "coordinates and speeds (its accelerations are zero)",
+                    });
+                }
                 let declared: Vec<String> = self
                     .coordinates
                     .iter()

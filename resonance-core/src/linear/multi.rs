@@ -12,7 +12,8 @@ use crate::sampling::Sampling;
 use crate::system::{write_system, System};
 use crate::trajectory::Trajectory;
 
-type MatricesFn = Arc<dyn Fn(&[f64]) -> (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>) + Send + Sync>;
+pub(crate) type MatricesFn =
+    Arc<dyn Fn(&[f64]) -> (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>) + Send + Sync>;
 
 /// A linear system of many degrees of freedom `M v' + C v + K x = F(t)`; coordinate i
 /// has speed i. M, C and K may be of any form (non-symmetric too, as in the bicycle);
@@ -84,6 +85,18 @@ impl MultiDoFLinearSystem {
             a.copy_from_slice(args);
             f(a)
         }));
+        Ok(())
+    }
+
+    /// Sets the matrices function with arguments known only at run time (for systems
+    /// derived symbolically).
+    pub(crate) fn set_matrices_function(
+        &mut self,
+        arguments: &[&str],
+        f: MatricesFn,
+    ) -> Result<()> {
+        self.parameters.bind_constants(COEFFICIENTS, arguments)?;
+        self.matrices = Some(f);
         Ok(())
     }
 

@@ -148,6 +148,17 @@ impl NonlinearCore {
         Ok(())
     }
 
+    /// Attaches mass-matrix equations of any size (for systems derived symbolically,
+    /// whose argument count is known only at run time).
+    pub(crate) fn attach_mass_matrix(
+        &mut self,
+        arguments: &[&str],
+        dof: usize,
+        f: super::equations::MassFn<f64>,
+    ) -> Result<()> {
+        self.attach(arguments, Form::MassMatrix { f, dual: None, dof })
+    }
+
     /// The slots of the equations, resolved when they were attached (and kept right when
     /// other names are removed).
     pub(crate) fn slots(&self) -> Vec<Slot> {

@@ -1,0 +1,405 @@
+//! Systems derived symbolically: equations of motion from Lagrange's method
+//! ([`resonance_sym::Lagrange`]) as a nonlinear system of the core, and their
+//! linearization as a [`MultiDoFLinearSystem`], so every response, modal tool and plot
+//! works on them unchanged; and measurements given as expressions.
+//!
+//! The equations are compiled once ([`resonance_sym::Program`]: a flat instruction list,
+//! common subexpressions shared) and read their constants from the system's
+//! [`Parameters`](crate::Parameters) through slots resolved once, so constants stay
+//! settable by name afterwards.
+//!
+//! ```
+//! use resonance_core::prelude::*;
+//! use resonance_core::derived::LagrangianSystem;
+//! use resonance_sym::{Lagrange, Scope};
+//!
+//! let mut s = Scope::new();
+//! s.constants(["m", "g", "l"])?;
+//! s.coordinate_with_speed("theta", "omega")?;
+//! let mut lm = Lagrange::new(&s)?;
+//! lm.kinetic_energy("m*l^2*omega^2/2")?.potential_energy("-m*g*l*cos(theta)")?;
+//! let mut sys = LagrangianSystem::new(
+//!     lm.equations_of_motion()?,
+//!     &[("m", 1.0), ("g", 9.81), ("l", 1.0)],
+//! )?;
+//! sys.set_coordinate("theta", 0.1)?;
+//! let linear = sys.linear_system(&[])?; // about theta = 0
+//! let wn = (9.81_f64).sqrt();
+//! assert!((linear.canonical_matrices()?.stiffness[(0, 0)] - 9.81).abs() < 1e-12);
+//! sys.set_constant("l", 4.0)?; // still settable by name
+//! let t = sys.free_response(1.0)?;
+//! assert_eq!(t.column_names(), ["theta", "theta_acc", "omega"]);
+//! # let _ = wn;
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+
+use std::fmt;
+use std::sync::{Arc, Mutex, PoisonError};
+
+use nalgebra::DMatrix;
+use resonance_sym::{EquationsOfMotion, Expr, Linearization, Node, Program, Scope, Term};
+
+use crate::error::{Error, Result};
+use crate::linear::{LinearSystem, MultiDoFLinearSystem};
+use crate::nonlinear::{MultiDoFNonLinearSystem, NonlinearCore, NonlinearSystem};
+use crate::parameters::{Group, Parameters};
+use crate::system::{write_system, System};
+use crate::trajectory::Trajectory;
+
+/// A compiled program shared by a system's clones: an evaluation locks it, and one that
+/// finds it busy (another thread) runs a copy, so no evaluation waits or allocates in the
+/// usual single-threaded run.
+#[derive(Clone)]
+struct Shared(Arc<Mutex<(Program, Vec<f64>)>>);
+
+impl Shared {
+    fn new(program: Program) -> Self {
+        let out = vec![0.0; program.n_outputs()];
+        Shared(Arc::new(Mutex::new((program, out))))
+    }
+
+    /// Evaluates at `inputs` and hands the outputs to `with`. The inputs always match the
+    /// compiled ones (the slots were resolved from them), so the evaluation cannot fail;
+    /// were it to, the outputs are NaN and the integrator reports a non-finite value.
+    fn eval<R>(&self, inputs: &[f64], with: impl FnOnce(&[f64]) -> R) -> R {
+        let run = |program: &mut Program, out: &mut Vec<f64>| {
+            if program.eval(inputs, out).is_err() {
+                out.fill(f64::NAN);
+            }
+        };
+        match self.0.try_lock() {
+            Ok(mut guard) => {
+                let (program, out) = &mut *guard;
+                run(program, out);
+                with(out)
+            }
+            Err(_) => {
+                let (mut program, mut out) = self
+                    .0
+                    .lock()
+                    .unwrap_or_else(PoisonError::into_inner)
+                    .clone();
+                run(&mut program, &mut out);
+                with(&out)
+            }
+        }
+    }
+}
+
+/// The parameter name of a variable: a constant's or coordinate's own name, a speed's
+/// name (or `<coordinate>_dot` when it has none), `time`.
+fn parameter_name(v: &Expr) -> String {
+    match v.node() {
+        Node::Coordinate {
+            name,
+            speed,
+            order: 1,
+        } => match speed {
+            Some(s) => s.to_string(),
+            None => format!("{name}_dot"),
+        },
+        _ => v
+            .name()
+            .map(str::to_string)
+            .unwrap_or_else(|| v.to_string()),
+    }
+}
+
+/// The equations of motion from Lagrange's method as a nonlinear system of the core:
+/// `M(q, t) q̈ = f(q, q̇, t)` compiled, integrated by the solvers of
+/// [`NonlinearSystem`], with the symbolic linearization about an operating point as a
+/// [`MultiDoFLinearSystem`].
+///
+/// Its coordinates and speeds are those of the equations (initially 0; a speed without a
+/// name of its own is called `<coordinate>_dot`), its constants those of the scope.
+#[derive(Clone)]
+pub struct LagrangianSystem {
+    inner: MultiDoFNonLinearSystem,
+    equations: EquationsOfMotion,
+}
+
+impl LagrangianSystem {
+    /// The system of `equations` with the constants' values (every constant of the
+    /// scope needs one).
+    pub fn new(equations: EquationsOfMotion, constants: &[(&str, f64)]) -> Result<Self> {
+        let mut inner = MultiDoFNonLinearSystem::named("LagrangianSystem");
+        let names: Vec<String> = equations.constants().iter().map(parameter_name).collect();
+        for (name, _) in constants {
+            if !names.iter().any(|n| n == name) {
+                return Err(Error::UnknownName {
+                    name: name.to_string(),
+                    context: "the constants of the equations of motion".to_string(),
+                    suggestion: resonance_sym::names::closest(
+                        name,
+                        names.iter().map(String::as_str),
+                    )
+                    .map(str::to_string),
+                    available: names.clone(),
+                });
+            }
+        }
+        let missing: Vec<String> = names
+            .iter()
+            .filter(|n| !constants.iter().any(|(c, _)| c == n))
+            .cloned()
+            .collect();
+        if !missing.is_empty() {
+            return Err(Error::MissingConstants { names: missing });
+        }
+        for name in &names {
+            if let Some((_, value)) = constants.iter().find(|(c, _)| c == name) {
+                inner.set_constant(name, *value)?;
+            }
+        }
+        for (q, u) in equations.coordinates().iter().zip(equations.speeds()) {
+            inner.set_coordinate(&parameter_name(q), 0.0)?;
+            inner.set_speed(&parameter_name(u), 0.0)?;
+        }
+        let mut inputs: Vec<Expr> = equations.constants().to_vec();
+        inputs.extend(equations.coordinates().iter().cloned());
+        inputs.extend(equations.speeds().iter().cloned());
+        inputs.push(Expr::time());
+        let mut outputs: Vec<Expr> = equations.mass_matrix().iter().flatten().cloned().collect();
+        outputs.extend(equations.forcing().iter().cloned());
+        let program = Shared::new(Program::compile(&outputs, &inputs)?);
+        let n = equations.coordinates().len();
+        let arguments: Vec<String> = inputs.iter().map(parameter_name).collect();
+        let arguments: Vec<&str> = arguments.iter().map(String::as_str).collect();
+        let f = Arc::new(move |args: &[f64], m: &mut [f64], rhs: &mut [f64]| {
+            program.eval(args, |out| {
+                m.copy_from_slice(&out[..n * n]);
+                rhs.copy_from_slice(&out[n * n..]);
+            })
+        });
+        inner.core_mut().attach_mass_matrix(&arguments, n, f)?;
+        Ok(Self { inner, equations })
+    }
+
+    /// The symbolic equations of motion.
+    pub fn equations(&self) -> &EquationsOfMotion {
+        &self.equations
+    }
+
+    /// The linear system about the equilibrium `point` (coordinates and speeds not named
+    /// are 0; see [`EquationsOfMotion::linearize`]), with this system's current
+    /// constants. Its coordinates and speeds are the deviations from the operating point,
+    /// initially the current values minus the point's. A point that is not an equilibrium
+    /// for the current constants is refused with the forces that remain.
+    pub fn linear_system(&self, point: &[(&str, Expr)]) -> Result<MultiDoFLinearSystem> {
+        let lin = self.equations.linearize_anyway(point)?;
+        let constants = self.constant_values();
+        let residual: Vec<f64> = lin
+            .residual()
+            .iter()
+            .map(|r| r.eval(self.equations.constants(), &constants))
+            .collect::<std::result::Result<_, _>>()?;
+        let scale = lin
+            .stiffness()
+            .iter()
+            .flatten()
+            .chain(lin.mass().iter().flatten())
+            .filter_map(|e| e.eval(self.equations.constants(), &constants).ok())
+            .fold(0.0_f64, |m, x| m.max(x.abs()));
+        if residual.iter().any(|r| r.abs() > 1e-12 * scale.max(1.0)) {
+            let forces: Vec<String> = self
+                .equations
+                .coordinates()
+                .iter()
+                .zip(&residual)
+                .filter(|(_, r)| **r != 0.0)
+                .map(|(q, r)| format!("on {q}: {r}"))
+                .collect();
+            let point: Vec<String> = lin
+                .operating_point()
+                .iter()
+                .map(|(v, x)| format!("{v} = {x}"))
+                .collect();
+            return Err(resonance_sym::Error::NotAnEquilibrium {
+                point: point.join(", "),
+                residual: forces.join(", "),
+            }
+            .into());
+        }
+        self.build_linear(&lin, &constants)
+    }
+
+    /// As [`linear_system`](Self::linear_system), about any operating point (the
+    /// accelerations taken zero there); the remaining forces are left out of the linear
+    /// system, which has no constant forcing.
+    pub fn linear_system_anyway(&self, point: &[(&str, Expr)]) -> Result<MultiDoFLinearSystem> {
+        let lin = self.equations.linearize_anyway(point)?;
+        self.build_linear(&lin, &self.constant_values())
+    }
+
+    fn constant_values(&self) -> Vec<f64> {
+        self.equations
+            .constants()
+            .iter()
+            .map(|c| {
+                self.inner
+                    .parameters()
+                    .constant(&parameter_name(c))
+                    .unwrap_or(f64::NAN)
+            })
+            .collect()
+    }
+
+    fn build_linear(&self, lin: &Linearization, constants: &[f64]) -> Result<MultiDoFLinearSystem> {
+        for (matrix, m) in [
+            ("mass", lin.mass()),
+            ("damping", lin.damping()),
+            ("stiffness", lin.stiffness()),
+        ] {
+            for (row, entries) in m.iter().enumerate() {
+                if let Some(col) = entries.iter().position(|e| e.depends_on(&Expr::time())) {
+                    return Err(Error::TimeVaryingLinearization {
+                        matrix,
+                        row,
+                        col,
+                        entry: entries[col].to_string(),
+                    });
+                }
+            }
+        }
+        let mut sys = MultiDoFLinearSystem::new();
+        let names: Vec<String> = self
+            .equations
+            .constants()
+            .iter()
+            .map(parameter_name)
+            .collect();
+        let p = self.inner.parameters();
+        for name in &names {
+            sys.set_constant(name, p.constant(name)?)?;
+            if let Ok(Some(unit)) = p.unit(name) {
+                sys.set_unit(name, &unit)?;
+            }
+        }
+        let point = lin.operating_point();
+        let n = lin.coordinates().len();
+        for (i, v) in lin.coordinates().iter().chain(lin.speeds()).enumerate() {
+            let name = parameter_name(v);
+            let at = point[i].1.eval(self.equations.constants(), constants)?;
+            let current = if i < n {
+                p.coordinate(&name)?
+            } else {
+                p.speed(&name)?
+            };
+            if i < n {
+                sys.set_coordinate(&name, current - at)?;
+            } else {
+                sys.set_speed(&name, current - at)?;
+            }
+        }
+        let outputs: Vec<Expr> = [lin.mass(), lin.damping(), lin.stiffness()]
+            .iter()
+            .flat_map(|m| m.iter().flatten().cloned())
+            .collect();
+        let program = Shared::new(Program::compile(&outputs, self.equations.constants())?);
+        let arguments: Vec<&str> = names.iter().map(String::as_str).collect();
+        sys.set_matrices_function(
+            &arguments,
+            Arc::new(move |args: &[f64]| {
+                program.eval(args, |out| {
+                    let m =
+                        |k: usize| DMatrix::from_row_slice(n, n, &out[k * n * n..(k + 1) * n * n]);
+                    (m(0), m(1), m(2))
+                })
+            }),
+        )?;
+        // The checks of the canonical matrices (square, finite, M invertible) run now.
+        sys.canonical_matrices()?;
+        Ok(sys)
+    }
+}
+
+impl NonlinearSystem for LagrangianSystem {
+    fn core(&self) -> &NonlinearCore {
+        self.inner.core()
+    }
+    fn core_mut(&mut self) -> &mut NonlinearCore {
+        self.inner.core_mut()
+    }
+}
+
+impl System for LagrangianSystem {
+    fn type_name(&self) -> &str {
+        self.inner.type_name()
+    }
+    fn parameters(&self) -> &Parameters {
+        self.inner.parameters()
+    }
+    fn parameters_mut(&mut self) -> &mut Parameters {
+        self.inner.parameters_mut()
+    }
+    fn result(&self) -> Option<Arc<Trajectory>> {
+        self.inner.result()
+    }
+    fn defined_functions(&self) -> Vec<(&'static str, bool)> {
+        self.inner.defined_functions()
+    }
+}
+
+impl fmt::Display for LagrangianSystem {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write_system(self, f)?;
+        writeln!(f)?;
+        writeln!(f, "Equations of motion")?;
+        writeln!(f, "===================")?;
+        writeln!(f, "{}", self.equations)
+    }
+}
+
+impl fmt::Debug for LagrangianSystem {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        fmt::Display::fmt(self, f)
+    }
+}
+
+/// Measurements given as expressions (text or [`Expr`]) of a system's constants,
+/// coordinates, speeds, earlier measurements and `time`; compiled once.
+///
+/// ```
+/// use resonance_core::prelude::*;
+/// use resonance_core::derived::ExpressionMeasurements;
+/// let mut sys = MultiDoFLinearSystem::new();
+/// sys.set_constant("l", 2.0)?;
+/// sys.set_coordinate("theta", 0.5)?;
+/// sys.set_speed("omega", 0.0)?;
+/// sys.add_measurement_expression("x", "l*sin(theta)")?;
+/// assert_eq!(sys.parameters().measurement("x")?, 2.0 * 0.5_f64.sin());
+/// # Ok::<(), resonance_core::Error>(())
+/// ```
+pub trait ExpressionMeasurements: System {
+    /// Adds measurement `name`, the value of `expression`.
+    fn add_measurement_expression(&mut self, name: &str, expression: impl Term) -> Result<()>
+    where
+        Self: Sized,
+    {
+        let p = self.parameters();
+        let mut scope = Scope::new();
+        for c in p.names(Group::Constant).chain(p.names(Group::Measurement)) {
+            scope.constant(c)?;
+        }
+        let coordinates: Vec<&str> = p.names(Group::Coordinate).collect();
+        let speeds: Vec<&str> = p.names(Group::Speed).collect();
+        for (i, q) in coordinates.iter().enumerate() {
+            match speeds.get(i) {
+                Some(u) => scope.coordinate_with_speed(q, u)?,
+                None => scope.coordinate(q)?,
+            };
+        }
+        let e = expression.to_expr(&scope)?;
+        let inputs = e.variables();
+        let arguments: Vec<String> = inputs.iter().map(parameter_name).collect();
+        let arguments: Vec<&str> = arguments.iter().map(String::as_str).collect();
+        let program = Shared::new(Program::compile(std::slice::from_ref(&e), &inputs)?);
+        self.parameters_mut().add_measurement_function(
+            name,
+            &arguments,
+            Arc::new(move |args: &[f64]| program.eval(args, |out| out[0])),
+        )
+    }
+}
+
+impl<S: System> ExpressionMeasurements for S {}

@@ -1,0 +1,259 @@
+//! Systems derived by Lagrange's method, run through the core: against hand-written
+//! nonlinear systems, the built-in ball-channel pendulum, closed-form linearizations,
+//! and the messages of bad input.
+
+use resonance::derived::{ExpressionMeasurements, LagrangianSystem};
+use resonance::prelude::*;
+use resonance::sym::{Expr, Lagrange, Scope};
+use resonance::systems::nonlinear_ball_channel_pendulum;
+
+type R = Result<(), Box<dyn std::error::Error>>;
+
+fn max_difference(a: &[f64], b: &[f64]) -> f64 {
+    assert_eq!(a.len(), b.len());
+    a.iter()
+        .zip(b)
+        .fold(0.0_f64, |m, (x, y)| m.max((x - y).abs()))
+}
+
+fn derived_pendulum() -> Result<LagrangianSystem, Box<dyn std::error::Error>> {
+    let mut s = Scope::new();
+    s.constants(["m", "g", "l"])?;
+    s.coordinate_with_speed("theta", "omega")?;
+    let mut lm = Lagrange::new(&s)?;
+    lm.kinetic_energy("m*l^2*omega^2/2")?
+        .potential_energy("m*g*l*(1 - cos(theta))")?;
+    Ok(LagrangianSystem::new(
+        lm.equations_of_motion()?,
+        &[("m", 1.0), ("g", 9.81), ("l", 1.0)],
+    )?)
+}
+
+fn hand_written_pendulum(l: f64) -> Result<SingleDoFNonLinearSystem, Error> {
+    let mut sys = SingleDoFNonLinearSystem::new();
+    sys.set_constant("g", 9.81)?;
+    sys.set_constant("l", l)?;
+    sys.set_coordinate("theta", 1.0)?;
+    sys.set_speed("omega", 0.0)?;
+    sys.set_equations(["g", "l", "theta", "omega"], |[g, l, theta, omega]| {
+        [omega, -g / l * theta.sin()]
+    })?;
+    Ok(sys)
+}
+
+#[test]
+fn derived_pendulum_equals_the_hand_written_one() -> R {
+    let mut derived = derived_pendulum()?;
+    derived.set_coordinate("theta", 1.0)?;
+    let a = derived.free_response(5.0)?;
+    let b = hand_written_pendulum(1.0)?.free_response(5.0)?;
+    assert_eq!(a.column_names(), b.column_names());
+    for column in ["theta", "theta_acc", "omega"] {
+        let d = max_difference(a.column(column)?, b.column(column)?);
+        assert!(d < 1e-8, "{column}: {d}");
+    }
+    // Constants stay settable by name: a longer pendulum, and the mass drops out.
+    derived.set_constant("l", 2.5)?;
+    derived.set_constant("m", 7.0)?;
+    let a = derived.free_response(5.0)?;
+    let b = hand_written_pendulum(2.5)?.free_response(5.0)?;
+    let d = max_difference(a.column("theta")?, b.column("theta")?);
+    assert!(d < 1e-8, "after set_constant: {d}");
+    Ok(())
+}
+
+fn derived_ball_channel() -> Result<LagrangianSystem, Box<dyn std::error::Error>> {
+    let mut s = Scope::new();
+    s.constants(["mp", "mb", "r", "l", "g"])?;
+    s.coordinate_with_speed("theta", "alpha")?;
+    s.coordinate_with_speed("phi", "beta")?;
+    let mut lm = Lagrange::new(&s)?;
+    lm.kinetic_energy(
+        "mp*(l*alpha)^2/2 + mb/2*((-r*alpha*cos(theta) + r*beta*cos(theta + phi))^2 \
+         + (-r*alpha*sin(theta) + r*beta*sin(theta + phi))^2)",
+    )?
+    .potential_energy("mp*g*(l - l*cos(theta)) + mb*g*(l + r*cos(theta) - r*cos(theta + phi))")?;
+    let mut sys = LagrangianSystem::new(
+        lm.equations_of_motion()?,
+        &[
+            ("mp", 0.012),
+            ("mb", 0.0035),
+            ("r", 0.1),
+            ("l", 0.2),
+            ("g", 9.81),
+        ],
+    )?;
+    sys.set_coordinate("theta", 10.0_f64.to_radians())?;
+    sys.set_coordinate("phi", -10.0_f64.to_radians())?;
+    Ok(sys)
+}
+
+#[test]
+fn derived_ball_channel_pendulum_equals_the_built_in_one() -> R {
+    let mut derived = derived_ball_channel()?;
+    derived.add_measurement_expression("ball_x", "-r*sin(theta) + r*sin(theta + phi)")?;
+    let a = derived.free_response(3.0)?;
+    let mut built_in = nonlinear_ball_channel_pendulum();
+    let b = built_in.free_response(3.0)?;
+    for column in ["theta", "phi", "alpha", "beta", "ball_x"] {
+        let d = max_difference(a.column(column)?, b.column(column)?);
+        assert!(d < 1e-8, "{column}: {d}");
+    }
+    // The linear system about the bottom: the M and K of spec 1.9, and the same as the
+    // core's own (dual-number) linearization of the built-in system.
+    let linear = derived.linear_system(&[])?;
+    let mine = linear.canonical_matrices()?;
+    let theirs = built_in.linearize(&[0.0, 0.0])?.matrices;
+    let (mp, mb, r, l, g) = (0.012, 0.0035, 0.1, 0.2, 9.81);
+    let mass = dmatrix![mp * l * l + mb * r * r, -mb * r * r; -mb * r * r, mb * r * r];
+    let stiffness = dmatrix![g * l * mp, g * mb * r; g * mb * r, g * mb * r];
+    assert!(
+        (&mine.mass - &mass).abs().max() < 1e-15,
+        "{} vs {mass}",
+        mine.mass
+    );
+    assert!(
+        (&mine.stiffness - &stiffness).abs().max() < 1e-15,
+        "{} vs {stiffness}",
+        mine.stiffness
+    );
+    assert!((&mine.stiffness - &theirs.stiffness).abs().max() < 1e-12);
+    assert!((&mine.mass - &theirs.mass).abs().max() < 1e-12);
+    assert_eq!(mine.damping, DMatrix::zeros(2, 2));
+    // The deviations start at the current coordinates (the operating point is 0).
+    assert_eq!(
+        linear.parameters().coordinate("phi")?,
+        -10.0_f64.to_radians()
+    );
+    Ok(())
+}
+
+#[test]
+fn linearized_double_pendulum_matches_small_swings() -> R {
+    let mut s = Scope::new();
+    s.constants(["m1", "m2", "l1", "l2", "g"])?;
+    s.coordinate_with_speed("q1", "u1")?;
+    s.coordinate_with_speed("q2", "u2")?;
+    let mut lm = Lagrange::new(&s)?;
+    lm.kinetic_energy(
+        "m1*(l1*u1)^2/2 + m2*((l1*cos(q1)*u1 + l2*cos(q2)*u2)^2 \
+         + (l1*sin(q1)*u1 + l2*sin(q2)*u2)^2)/2",
+    )?
+    .potential_energy("-m1*g*l1*cos(q1) - m2*g*(l1*cos(q1) + l2*cos(q2))")?;
+    let values = [
+        ("m1", 2.0),
+        ("m2", 1.0),
+        ("l1", 1.5),
+        ("l2", 1.0),
+        ("g", 9.81),
+    ];
+    let mut sys = LagrangianSystem::new(lm.equations_of_motion()?, &values)?;
+    let (a, b) = (1e-5, -2e-5);
+    sys.set_coordinate("q1", a)?;
+    sys.set_coordinate("q2", b)?;
+    let mut linear = sys.linear_system(&[])?;
+    let m = linear.canonical_matrices()?;
+    let (m1, m2, l1, l2, g) = (2.0, 1.0, 1.5, 1.0, 9.81);
+    let mass = dmatrix![(m1 + m2) * l1 * l1, m2 * l1 * l2; m2 * l1 * l2, m2 * l2 * l2];
+    let stiffness = dmatrix![(m1 + m2) * g * l1, 0.0; 0.0, m2 * g * l2];
+    assert!((&m.mass - &mass).abs().max() < 1e-14);
+    assert!((&m.stiffness - &stiffness).abs().max() < 1e-14);
+    // Small swings: the exact linear response and the nonlinear integration agree to
+    // the order of the neglected terms (amplitude cubed).
+    let lin = linear.free_response(4.0)?;
+    let non = sys.free_response(4.0)?;
+    for column in ["q1", "q2"] {
+        let d = max_difference(lin.column(column)?, non.column(column)?);
+        assert!(d < 1e-10, "{column}: {d}");
+    }
+    // Upside down is an equilibrium too, and an unstable one: K is negative definite.
+    let upright = sys.linear_system(&[("q1", Expr::pi()), ("q2", Expr::pi())])?;
+    let k = upright.canonical_matrices()?.stiffness;
+    assert!((&k + &stiffness).abs().max() < 1e-14);
+    Ok(())
+}
+
+#[test]
+fn expression_measurements_are_columns() -> R {
+    let mut sys = derived_pendulum()?;
+    sys.set_coordinate("theta", 0.4)?;
+    sys.add_measurement_expression("x", "l*sin(theta)")?;
+    sys.add_measurement_expression("energy", "m*l^2*omega^2/2 + m*g*l*(1 - cos(theta))")?;
+    sys.add_measurement_expression("drift", "x + time")?;
+    let t = sys.free_response(2.0)?;
+    let theta = t.column("theta")?;
+    let x = t.column("x")?;
+    for (x, th) in x.iter().zip(theta) {
+        assert!((x - th.sin()).abs() < 1e-15);
+    }
+    let e0 = 9.81 * (1.0 - 0.4_f64.cos());
+    for e in t.column("energy")? {
+        assert!((e - e0).abs() < 1e-9 * e0, "energy {e} vs {e0}");
+    }
+    let drift = t.column("drift")?;
+    assert!((drift[100] - (x[100] + 1.0)).abs() < 1e-15);
+    Ok(())
+}
+
+#[test]
+fn messages_of_bad_input() -> R {
+    let mut s = Scope::new();
+    s.constants(["m", "g", "l"])?;
+    s.coordinate_with_speed("theta", "omega")?;
+    let mut lm = Lagrange::new(&s)?;
+    lm.kinetic_energy("m*l^2*omega^2/2")?
+        .potential_energy("-m*g*l*cos(theta)")?;
+    let eom = lm.equations_of_motion()?;
+    let err = LagrangianSystem::new(eom.clone(), &[("m", 1.0)]).unwrap_err();
+    assert_eq!(
+        err.to_string(),
+        "no value was given for the constants g, l; the equations of motion use them, so \
+         give each a value (for example `(\"g\", 1.0)`)"
+    );
+    let err = LagrangianSystem::new(eom.clone(), &[("mass", 1.0)]).unwrap_err();
+    assert_eq!(
+        err.to_string(),
+        "unknown name 'mass' in the constants of the equations of motion; the system has: \
+         m, g, l"
+    );
+    let sys = LagrangianSystem::new(eom, &[("m", 1.0), ("g", 9.81), ("l", 1.0)])?;
+    let err = sys
+        .linear_system(&[("theta", Expr::float(0.5)?)])
+        .unwrap_err();
+    assert_eq!(
+        err.to_string(),
+        "the operating point theta = 0.5, omega = 0 is not an equilibrium: the generalized \
+         forces there do not vanish (on theta: -4.703164533707231); choose an equilibrium, \
+         or call linearize_anyway to linearize about it all the same"
+    );
+    let anyway = sys.linear_system_anyway(&[("theta", Expr::float(0.5)?)])?;
+    let k = anyway.canonical_matrices()?.stiffness[(0, 0)];
+    assert!((k - 9.81 * 0.5_f64.cos()).abs() < 1e-14);
+    let err = sys.linear_system(&[("omega'", Expr::int(0))]).unwrap_err();
+    assert_eq!(
+        err.to_string(),
+        "'omega'' is an acceleration, but the operating point needs coordinates and speeds \
+         (its accelerations are zero)"
+    );
+
+    // A generalized force that depends on the coordinate and time: a parametrically
+    // excited pendulum has no time-invariant linearization.
+    let mut s = Scope::new();
+    s.constants(["m", "g", "l", "a", "w"])?;
+    s.coordinate_with_speed("theta", "omega")?;
+    let mut lm = Lagrange::new(&s)?;
+    lm.kinetic_energy("m*l^2*omega^2/2")?
+        .potential_energy("-m*(g + a*cos(w*time))*l*cos(theta)")?;
+    let values = [("m", 1.0), ("g", 9.81), ("l", 1.0), ("a", 2.0), ("w", 3.0)];
+    let sys = LagrangianSystem::new(lm.equations_of_motion()?, &values)?;
+    let err = sys.linear_system(&[]).unwrap_err();
+    assert_eq!(
+        err.to_string(),
+        "entry (0, 0) of the linearized stiffness matrix depends on time \
+         (l*m*(g + a*cos(w*time))), so the linear system would have time-varying \
+         coefficients, which a MultiDoFLinearSystem cannot hold; simulate the nonlinear \
+         system, or keep the time dependence in generalized forces that do not depend on \
+         the coordinates"
+    );
+    Ok(())
+}
