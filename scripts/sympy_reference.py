@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """Reference values for resonance's Lagrange's method, from SymPy.
 
-Writes tests/fixtures/lagrange_sympy.json: for each system, its energies as text (the
+Writes tests/fixtures/lagrange_sympy.json: for each system (the five of issue 8, and three
+that exercise gyroscopic terms, a time-dependent mass matrix and a kinetic energy part
+without speeds), its energies as text (the
 same text the Rust tests parse), and at several random states and constants the mass
 matrix and forcing of sympy.physics.mechanics.LagrangesMethod, and at random operating
 points the M, C, K of LagrangesMethod.linearize. Numbers have 17 significant digits.
@@ -80,6 +82,36 @@ SYSTEMS = [
         "potential": "k*(r - l0)**2/2 - m*g*r*cos(theta)",
         "dissipation": "0",
         "forces": {},
+    },
+    {
+        "name": "particle in a rotating frame",
+        "constants": ["m", "k", "W", "c"],
+        "coordinates": ["x", "y"],
+        "speeds": ["vx", "vy"],
+        "kinetic": "m*((vx - W*y)**2 + (vy + W*x)**2)/2",
+        "potential": "k*(x**2 + y**2)/2",
+        "dissipation": "c*(vx**2 + vy**2)/2",
+        "forces": {},
+    },
+    {
+        "name": "pendulum of varying length",
+        "constants": ["m", "g", "l0", "a", "w"],
+        "coordinates": ["theta"],
+        "speeds": ["omega"],
+        "kinetic": "m*((l0 + a*sin(w*time))**2*omega**2 + (a*w*cos(w*time))**2)/2",
+        "potential": "-m*g*(l0 + a*sin(w*time))*cos(theta)",
+        "dissipation": "0",
+        "forces": {},
+    },
+    {
+        "name": "bead on a rotating hoop",
+        "constants": ["m", "R", "W", "g"],
+        "coordinates": ["theta"],
+        "speeds": ["omega"],
+        "kinetic": "m*R**2*(omega**2 + W**2*sin(theta)**2)/2",
+        "potential": "-m*g*R*cos(theta)",
+        "dissipation": "0",
+        "forces": {"theta": "-m*R**2*omega**3/10"},
     },
     {
         "name": "3-link pendulum",

@@ -668,6 +668,31 @@ impl EquationsOfMotion {
             .collect()
     }
 
+    /// M and f in Unicode, as aligned rows (`M = [ … ]`, then `f = [ … ]`).
+    ///
+    /// ```
+    /// use resonance_sym::{Lagrange, Scope};
+    /// let mut s = Scope::new();
+    /// s.constants(["m", "k"])?;
+    /// s.coordinate_with_speed("x", "v")?;
+    /// let mut lm = Lagrange::new(&s)?;
+    /// lm.kinetic_energy("m*v^2/2")?.potential_energy("k*x^2/2")?;
+    /// assert_eq!(lm.equations_of_motion()?.to_unicode(), "M = [ m ]\nf = [ −k·x ]\n");
+    /// # Ok::<(), resonance_sym::Error>(())
+    /// ```
+    pub fn to_unicode(&self) -> String {
+        struct Text<'a>(&'a EquationsOfMotion);
+        impl fmt::Display for Text<'_> {
+            fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                write_matrix(f, "M", &self.0.mass)?;
+                let forcing: Vec<Vec<Expr>> =
+                    self.0.forcing.iter().map(|e| vec![e.clone()]).collect();
+                write_matrix(f, "f", &forcing)
+            }
+        }
+        Text(self).to_string()
+    }
+
     /// M and f as LaTeX, `M q̈ = f`.
     pub fn to_latex(&self) -> String {
         let accelerations: Vec<Vec<Expr>> = self

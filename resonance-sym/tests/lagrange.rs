@@ -73,7 +73,7 @@ fn square(flat: &[f64], n: usize) -> Vec<Vec<f64>> {
 fn equations_of_motion_match_sympy() {
     let fixtures: Value = serde_json::from_str(FIXTURES).unwrap();
     let systems = fixtures["systems"].as_array().unwrap();
-    assert_eq!(systems.len(), 5);
+    assert_eq!(systems.len(), 8);
     for system in systems {
         let name = system["name"].as_str().unwrap();
         let (eom, constants, _) = derive(system);
@@ -128,15 +128,16 @@ fn linearizations_match_sympy() {
                 .map(|(name, &x)| (name.as_str(), Expr::float(x).unwrap()))
                 .collect();
             let lin = eom.linearize_anyway(&point).unwrap();
-            assert!(!lin.is_equilibrium());
-            let c = numbers(&case["constants"]);
+            assert!(!lin.is_equilibrium() || lin.is_time_varying());
+            // The fixture's matrices are at time 0 (only the varying-length pendulum's
+            // depend on time).
+            let mut c = numbers(&case["constants"]);
+            c.push(0.0);
+            let mut vars = constants.clone();
+            vars.push(Expr::time());
             let eval = |m: &[Vec<Expr>]| -> Vec<Vec<f64>> {
                 m.iter()
-                    .map(|row| {
-                        row.iter()
-                            .map(|e| e.eval(&constants, &c).unwrap())
-                            .collect()
-                    })
+                    .map(|row| row.iter().map(|e| e.eval(&vars, &c).unwrap()).collect())
                     .collect()
             };
             assert_close(
@@ -412,4 +413,32 @@ fn bad_input_messages() {
         "the value of 'q1' in the operating point uses 'x', which is not declared; declared \
          names: m1, m2, l1, l2, g"
     );
+}
+
+#[test]
+fn kinetic_energy_that_is_not_quadratic_in_the_speeds() {
+    // A relativistic oscillator, T = m c² (1 − √(1 − v²/c²)): the general route
+    // (differentiation) gives M = m γ³ and f = −k x.
+    let mut s = Scope::new();
+    let vars = s.constants(["m", "c", "k"]).unwrap();
+    let x = s.coordinate_with_speed("x", "v").unwrap();
+    let mut lm = Lagrange::new(&s).unwrap();
+    lm.kinetic_energy("m*c^2*(1 - sqrt(1 - v^2/c^2))")
+        .unwrap()
+        .potential_energy("k*x^2/2")
+        .unwrap();
+    let eom = lm.equations_of_motion().unwrap();
+    let mut inputs = vars.clone();
+    inputs.extend([x.clone(), x.dt().unwrap()]);
+    let (m, c, k, xv, v) = (1.5, 3.0, 2.0, 0.3, 2.2);
+    let values = [m, c, k, xv, v];
+    let mass = eom.mass_matrix()[0][0].eval(&inputs, &values).unwrap();
+    let gamma = 1.0 / (1.0 - v * v / (c * c)).sqrt();
+    assert!((mass - m * gamma.powi(3)).abs() < 1e-13 * mass, "{mass}");
+    let f = eom.forcing()[0].eval(&inputs, &values).unwrap();
+    assert!((f + k * xv).abs() < 1e-14, "{f}");
+    // Linearized at rest: the classical oscillator.
+    let lin = eom.linearize(&[]).unwrap();
+    assert_eq!(lin.mass()[0][0].to_string(), "m");
+    assert_eq!(lin.stiffness()[0][0].to_string(), "k");
 }
