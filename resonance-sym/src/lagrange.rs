@@ -409,9 +409,12 @@ impl Lagrange {
             }
         }
         Some(Quadratic {
+            // Common factors pulled out, (m1 + m2)*l1^2 rather than l1^2*m1 + l1^2*m2:
+            // as the textbook writes it, and each entry is then one product, which
+            // differentiates in a few steps and cancels exactly in the Christoffel symbols.
             mass: mass
                 .into_iter()
-                .map(|row| row.into_iter().map(add).collect())
+                .map(|row| row.into_iter().map(|e| add(e).factor_terms()).collect())
                 .collect(),
             linear: linear.into_iter().map(add).collect(),
             rest: add(rest),

@@ -251,7 +251,7 @@ fn double_pendulum_prints_cos_of_the_difference() {
     let (_, lm) = double_pendulum();
     let eom = lm.equations_of_motion().unwrap();
     let m = eom.mass_matrix();
-    assert_eq!(m[0][0].to_string(), "l1^2*m1 + l1^2*m2");
+    assert_eq!(m[0][0].to_string(), "l1^2*(m1 + m2)");
     assert_eq!(m[0][1].to_string(), "l1*l2*m2*cos(q1 - q2)");
     assert_eq!(m[1][0], m[0][1]);
     assert_eq!(m[1][1].to_string(), "l2^2*m2");
