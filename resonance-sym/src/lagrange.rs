@@ -8,11 +8,15 @@
 //! in mass-matrix form `M(q) q̈ = f(q, q̇, t)`, and their linearization about an operating
 //! point to `M δq̈ + C δq̇ + K δq = F(t)`.
 //!
-//! Why this route is fast: the mass matrix is the Hessian of T by the speeds, and the
-//! forcing needs `d/dt ∂T/∂q̇ₖ` only with the accelerations set to zero, so the
-//! accelerations are never created. Every derivative by one variable is taken over all
-//! the equations at once, sharing one memo table (the equations share most of their
-//! nodes), and M is never inverted symbolically.
+//! Why this route is fast: T is read off its structure as the quadratic form
+//! `½ q̇ᵀ M q̇ + bᵀ q̇ + T₀` (no expansion), so M comes without differentiating, and the
+//! velocity terms of f come from the Christoffel symbols of M, whose entries are small
+//! products: the accelerations are never created, and the three parts of each symbol
+//! cancel before anything is multiplied by the speeds. A kinetic energy that is not
+//! quadratic in the speeds is differentiated as it is. The linearization differentiates f
+//! with the other half of the operating point put in first (at rest the velocity terms
+//! vanish), each variable over all the equations with one shared memo table. M is never
+//! inverted symbolically.
 //!
 //! ```
 //! use resonance_sym::{Lagrange, Scope};
@@ -305,13 +309,12 @@ impl Lagrange {
     /// two generic points (a speed T does not depend on, or two coordinates describing one
     /// motion, are refused).
     pub fn equations_of_motion(&self) -> Result<EquationsOfMotion, Error> {
-        // Expanded, T is a sum of monomials in the speeds, which the canonical form
-        // contracts (sin a sin b + cos a cos b = cos(a - b)), so every derivative below
-        // comes out contracted too.
-        let kinetic = self.kinetic.expand();
-        let (mass, inertia) = match self.quadratic(&kinetic) {
+        // T is read as a quadratic form in the speeds (the usual case), else
+        // differentiated as it is.
+        let (mass, inertia) = match self.polynomial(&self.kinetic) {
             Some(parts) => self.inertia_quadratic(parts),
-            None => self.inertia_general(&kinetic)?,
+            // Expanded, T is a sum of monomials, which the canonical form contracts.
+            None => self.inertia_general(&self.kinetic.expand())?,
         };
         for (k, row) in mass.iter().enumerate() {
             if row.iter().all(Expr::is_zero) {
@@ -360,65 +363,122 @@ impl Lagrange {
         }
     }
 
-    /// T (expanded) as `½ q̇ᵀ M q̇ + bᵀ q̇ + T₀` with M, b, T₀ free of speeds, when every
-    /// term is such a monomial (the usual case); `None` otherwise.
-    fn quadratic(&self, kinetic: &Expr) -> Option<Quadratic> {
+    /// T as `½ q̇ᵀ M q̇ + bᵀ q̇ + T₀` read off its structure, without expanding it:
+    /// every node becomes a polynomial of degree ≤ 2 in the speeds whose coefficients are
+    /// speed-free expressions (`None` when a speed sits inside a function, a division or
+    /// a power other than a square, or the degree passes 2). Coefficients are summed
+    /// before they are multiplied, so `cos a cos b + sin a sin b` meet in one sum and
+    /// contract, as in the expanded form, at a fraction of the cost.
+    fn polynomial(&self, kinetic: &Expr) -> Option<Quadratic> {
         let n = self.coordinates.len();
-        let mut mass: Vec<Vec<Vec<Expr>>> = vec![vec![Vec::new(); n]; n];
-        let mut linear: Vec<Vec<Expr>> = vec![Vec::new(); n];
-        let mut rest = Vec::new();
-        let terms = match kinetic.node() {
-            Node::Add(terms) => terms.clone(),
-            _ => vec![kinetic.clone()],
-        };
-        let speed_index = |e: &Expr| self.speeds.iter().position(|u| u == e);
-        for term in terms {
-            let factors = match term.node() {
-                Node::Mul(f) => f.clone(),
-                _ => vec![term.clone()],
-            };
-            let mut found: Vec<usize> = Vec::new();
-            let mut others = Vec::new();
-            for f in factors {
-                if let Some(j) = speed_index(&f) {
-                    found.push(j);
-                    continue;
-                }
-                if let Node::Pow(b, x) = f.node() {
-                    if let (Some(j), true) = (speed_index(b), x.as_number() == Some(Number::int(2)))
-                    {
-                        found.extend([j, j]);
-                        continue;
-                    }
-                }
-                if f.variables().iter().any(|v| speed_index(v).is_some()) {
-                    return None;
-                }
-                others.push(f);
-            }
-            let c = mul(others);
-            match found[..] {
-                [] => rest.push(c),
-                [j] => linear[j].push(c),
-                [j, k] if j == k => mass[j][j].push(mul(vec![Expr::int(2), c])),
-                [j, k] => {
-                    mass[j][k].push(c.clone());
-                    mass[k][j].push(c);
-                }
-                _ => return None,
+        let mut memo: FastMap<usize, Poly> = FastMap::default();
+        let p = self.poly(kinetic, &mut memo)?;
+        let mut mass = vec![vec![Expr::int(0); n]; n];
+        for ((i, j), parts) in p.c2 {
+            let c = add(parts);
+            if i == j {
+                mass[i][i] = mul(vec![Expr::int(2), c]).factor_terms();
+            } else {
+                let c = c.factor_terms();
+                mass[i][j] = c.clone();
+                mass[j][i] = c;
             }
         }
+        let mut linear = vec![Expr::int(0); n];
+        for (j, parts) in p.c1 {
+            linear[j] = add(parts);
+        }
         Some(Quadratic {
-            // Common factors pulled out, (m1 + m2)*l1^2 rather than l1^2*m1 + l1^2*m2:
-            // as the textbook writes it, and each entry is then one product, which
-            // differentiates in a few steps and cancels exactly in the Christoffel symbols.
-            mass: mass
-                .into_iter()
-                .map(|row| row.into_iter().map(|e| add(e).factor_terms()).collect())
-                .collect(),
-            linear: linear.into_iter().map(add).collect(),
-            rest: add(rest),
+            mass,
+            linear,
+            rest: add(p.c0),
         })
+    }
+
+    fn poly(&self, e: &Expr, memo: &mut FastMap<usize, Poly>) -> Option<Poly> {
+        if let Some(p) = memo.get(&e.id()) {
+            return Some(p.clone());
+        }
+        let constant = || Poly {
+            c0: vec![e.clone()],
+            ..Poly::default()
+        };
+        let p = match e.node() {
+            Node::Coordinate { order: 1, .. } => match self.speeds.iter().position(|u| u == e) {
+                Some(j) => Poly {
+                    c1: vec![(j, vec![Expr::int(1)])],
+                    ..Poly::default()
+                },
+                None => constant(),
+            },
+            Node::Coordinate { order, .. } if *order >= 2 => return None,
+            Node::Add(terms) => {
+                let mut out = Poly::default();
+                let mut all_constant = true;
+                for t in terms {
+                    let p = self.poly(t, memo)?;
+                    all_constant &= p.is_constant();
+                    out.absorb(p);
+                }
+                if all_constant {
+                    constant()
+                } else {
+                    out
+                }
+            }
+            Node::Mul(factors) => {
+                let polys = factors
+                    .iter()
+                    .map(|f| self.poly(f, memo))
+                    .collect::<Option<Vec<Poly>>>()?;
+                if polys.iter().all(Poly::is_constant) {
+                    constant()
+                } else {
+                    // The speed-free factors as one coefficient, then the others.
+                    let mut fixed = Vec::new();
+                    let mut varying = Vec::new();
+                    for (p, f) in polys.into_iter().zip(factors) {
+                        if p.is_constant() {
+                            fixed.push(f.clone());
+                        } else {
+                            varying.push(p);
+                        }
+                    }
+                    let mut acc = Poly {
+                        c0: vec![mul(fixed)],
+                        ..Poly::default()
+                    };
+                    for p in &varying {
+                        acc = acc.times(p)?;
+                    }
+                    acc
+                }
+            }
+            Node::Pow(b, x) => {
+                let pb = self.poly(b, memo)?;
+                if pb.is_constant() {
+                    if self.poly(x, memo)?.is_constant() {
+                        constant()
+                    } else {
+                        return None;
+                    }
+                } else if x.as_number() == Some(Number::int(2)) {
+                    pb.times(&pb)?
+                } else {
+                    return None;
+                }
+            }
+            Node::Function(_, x) => {
+                if self.poly(x, memo)?.is_constant() {
+                    constant()
+                } else {
+                    return None;
+                }
+            }
+            _ => constant(),
+        };
+        memo.insert(e.id(), p.clone());
+        Some(p)
     }
 
     /// M and the inertia part of f, `∂T/∂q − (d/dt ∂T/∂q̇ without the accelerations)`,
@@ -538,6 +598,91 @@ impl Lagrange {
             ]));
         }
         Ok((mass, inertia))
+    }
+}
+
+/// A polynomial of degree ≤ 2 in the speeds: each coefficient is a list of speed-free
+/// parts to be summed; `c1` is keyed by speed, `c2` by speed pairs `(i, j)` with `i ≤ j`.
+#[derive(Clone, Default)]
+struct Poly {
+    c0: Vec<Expr>,
+    c1: Vec<(usize, Vec<Expr>)>,
+    c2: std::collections::BTreeMap<(usize, usize), Vec<Expr>>,
+}
+
+impl Poly {
+    fn is_constant(&self) -> bool {
+        self.c1.is_empty() && self.c2.is_empty()
+    }
+
+    fn degree(&self) -> usize {
+        if !self.c2.is_empty() {
+            2
+        } else if !self.c1.is_empty() {
+            1
+        } else {
+            0
+        }
+    }
+
+    fn absorb(&mut self, other: Poly) {
+        self.c0.extend(other.c0);
+        for (j, parts) in other.c1 {
+            match self.c1.iter_mut().find(|(i, _)| *i == j) {
+                Some((_, mine)) => mine.extend(parts),
+                None => self.c1.push((j, parts)),
+            }
+        }
+        for (key, parts) in other.c2 {
+            self.c2.entry(key).or_default().extend(parts);
+        }
+    }
+
+    /// The product, or `None` past degree 2. Each coefficient is summed first.
+    fn times(&self, other: &Poly) -> Option<Poly> {
+        if self.degree() + other.degree() > 2 {
+            return None;
+        }
+        let sum = |parts: &[Expr]| add(parts.to_vec());
+        let (a0, b0) = (sum(&self.c0), sum(&other.c0));
+        let mut out = Poly::default();
+        if !a0.is_zero() && !b0.is_zero() {
+            out.c0.push(mul(vec![a0.clone(), b0.clone()]));
+        }
+        for (x0, x1) in [(&a0, &other.c1), (&b0, &self.c1)] {
+            if x0.is_zero() {
+                continue;
+            }
+            for (j, parts) in x1 {
+                let term = mul(vec![x0.clone(), sum(parts)]);
+                match out.c1.iter_mut().find(|(i, _)| i == j) {
+                    Some((_, mine)) => mine.push(term),
+                    None => out.c1.push((*j, vec![term])),
+                }
+            }
+        }
+        for (i, pi) in &self.c1 {
+            let ci = sum(pi);
+            for (j, pj) in &other.c1 {
+                let key = ((*i).min(*j), (*i).max(*j));
+                out.c2
+                    .entry(key)
+                    .or_default()
+                    .push(mul(vec![ci.clone(), sum(pj)]));
+            }
+        }
+        for (x0, x2) in [(&a0, &other.c2), (&b0, &self.c2)] {
+            if x0.is_zero() {
+                continue;
+            }
+            for (key, parts) in x2 {
+                out.c2
+                    .entry(*key)
+                    .or_default()
+                    .push(mul(vec![x0.clone(), sum(parts)]));
+            }
+        }
+        Some(out)
     }
 }
 
