@@ -5,7 +5,7 @@
 //!
 //! The equations are compiled once ([`resonance_sym::Program`]: a flat instruction list,
 //! common subexpressions shared) and read their constants from the system's
-//! [`Parameters`](crate::Parameters) through slots resolved once, so constants stay
+//! [`Parameters`] through slots resolved once, so constants stay
 //! settable by name afterwards.
 //!
 //! ```

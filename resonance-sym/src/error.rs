@@ -179,16 +179,17 @@ pub enum Error {
         error: Box<Error>,
     },
     /// An input of Lagrange's method that uses a name it does not know.
-    #[error("the {place} uses '{name}', which is not declared{}; declared names: {declared}", did_you_mean(.suggestion))]
+    #[error("the {place} uses '{name}', which is not declared{}; declared names: {declared}", did_you_mean(&.suggestion.as_deref().map(str::to_string)))]
     Undeclared {
         /// The name.
         name: String,
-        /// Where it appears.
-        place: String,
+        /// Where it appears (boxed, like `declared`, to keep the error small: results of
+        /// the recursive parser carry it).
+        place: Box<str>,
         /// The closest declared name, if one is close.
-        suggestion: Option<String>,
+        suggestion: Option<Box<str>>,
         /// The names that may be used there.
-        declared: String,
+        declared: Box<str>,
     },
     /// A speed where a coordinate is needed.
     #[error("'{name}' is the speed of the coordinate '{coordinate}', but {place} needs a coordinate; use '{coordinate}'")]
@@ -208,7 +209,7 @@ pub enum Error {
         /// What it is.
         kind: &'static str,
         /// Where it was given.
-        place: String,
+        place: Box<str>,
         /// What is needed there.
         needed: &'static str,
     },

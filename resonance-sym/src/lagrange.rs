@@ -212,9 +212,9 @@ impl Lagrange {
                     let declared: Vec<String> = self.declared();
                     return Err(Error::Undeclared {
                         suggestion: closest(&name, declared.iter().map(String::as_str))
-                            .map(str::to_string),
-                        declared: list(&declared),
-                        place: place.to_string(),
+                            .map(Into::into),
+                        declared: list(&declared).into(),
+                        place: place.into(),
                         name,
                     });
                 }
@@ -292,9 +292,9 @@ impl Lagrange {
                 let declared: Vec<String> = self.coordinates.iter().map(Expr::to_string).collect();
                 return Err(Error::Undeclared {
                     name: coordinate.to_string(),
-                    place,
+                    place: place.into(),
                     suggestion: None,
-                    declared: list(&declared),
+                    declared: list(&declared).into(),
                 });
             }
         };
@@ -711,7 +711,7 @@ fn coordinate_named(scope: &Scope, name: &str, place: &str) -> Result<Expr, Erro
             _ => Err(Error::WrongKind {
                 name: name.to_string(),
                 kind: "a constant",
-                place: place.to_string(),
+                place: place.into(),
                 needed: "a coordinate",
             }),
         },
@@ -727,10 +727,9 @@ fn coordinate_named(scope: &Scope, name: &str, place: &str) -> Result<Expr, Erro
                 .collect();
             Err(Error::Undeclared {
                 name: name.to_string(),
-                place: place.trim_start_matches("the ").to_string(),
-                suggestion: closest(name, coordinates.iter().map(String::as_str))
-                    .map(str::to_string),
-                declared: list(&coordinates),
+                place: place.trim_start_matches("the ").into(),
+                suggestion: closest(name, coordinates.iter().map(String::as_str)).map(Into::into),
+                declared: list(&coordinates).into(),
             })
         }
     }
@@ -904,7 +903,7 @@ impl EquationsOfMotion {
                     return Err(Error::WrongKind {
                         name: name.to_string(),
                         kind: "an acceleration",
-                        place: "the operating point".to_string(),
+                        place: "the operating point".into(),
                         needed: "coordinates and speeds (its accelerations are zero)",
                     });
                 }
@@ -916,10 +915,9 @@ impl EquationsOfMotion {
                     .collect();
                 return Err(Error::Undeclared {
                     name: name.to_string(),
-                    place: "operating point".to_string(),
-                    suggestion: closest(name, declared.iter().map(String::as_str))
-                        .map(str::to_string),
-                    declared: list(&declared),
+                    place: "operating point".into(),
+                    suggestion: closest(name, declared.iter().map(String::as_str)).map(Into::into),
+                    declared: list(&declared).into(),
                 });
             };
             if values[i].is_some() {
@@ -931,9 +929,9 @@ impl EquationsOfMotion {
                 if !matches!(v.node(), Node::Constant(_)) || !self.constants.contains(&v) {
                     return Err(Error::Undeclared {
                         name: v.to_string(),
-                        place: format!("value of '{name}' in the operating point"),
+                        place: format!("value of '{name}' in the operating point").into(),
                         suggestion: None,
-                        declared: list(self.constants.iter().map(Expr::to_string)),
+                        declared: list(self.constants.iter().map(Expr::to_string)).into(),
                     });
                 }
             }

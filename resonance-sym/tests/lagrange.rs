@@ -442,3 +442,11 @@ fn kinetic_energy_that_is_not_quadratic_in_the_speeds() {
     assert_eq!(lin.mass()[0][0].to_string(), "m");
     assert_eq!(lin.stiffness()[0][0].to_string(), "k");
 }
+
+#[test]
+fn the_new_error_variants_keep_the_error_small() {
+    // The recursive parser returns Result<Expr, Error> at every level; a larger error
+    // makes each frame larger, and the deep-nesting test of the parser runs out of stack
+    // in debug builds. The variants of Lagrange's method box their longer texts.
+    assert!(std::mem::size_of::<Error>() <= 80);
+}
