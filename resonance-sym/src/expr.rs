@@ -121,6 +121,48 @@ pub enum Node {
 struct Inner {
     node: Node,
     hash: u64,
+    /// For a sum: whether it is primitive (no numeric content, does not read negative),
+    /// computed once so that products need not rescan their sum factors.
+    primitive: bool,
+}
+
+impl Drop for Inner {
+    /// Frees a deep expression with a loop instead of one nested call per level, so that
+    /// dropping `sin(sin(...(x)))` a million levels deep does not exhaust the stack.
+    fn drop(&mut self) {
+        let mut stack: Vec<Expr> = Vec::new();
+        take_children(&mut self.node, &mut stack);
+        while let Some(e) = stack.pop() {
+            // The last handle to a node: take its children before it is freed.
+            if let Ok(mut inner) = Arc::try_unwrap(e.0) {
+                take_children(&mut inner.node, &mut stack);
+            }
+        }
+    }
+}
+
+/// Moves the children that this node alone holds onto `stack` (the shared ones are
+/// released at once: they are not freed, so they cannot recurse).
+fn take_children(node: &mut Node, stack: &mut Vec<Expr>) {
+    let mut keep = |e: Expr| {
+        if Arc::strong_count(&e.0) == 1 {
+            stack.push(e);
+        }
+    };
+    if matches!(
+        node,
+        Node::Add(_) | Node::Mul(_) | Node::Pow(..) | Node::Function(..)
+    ) {
+        match std::mem::replace(node, Node::Pi) {
+            Node::Add(v) | Node::Mul(v) => v.into_iter().for_each(&mut keep),
+            Node::Pow(b, e) => {
+                keep(b);
+                keep(e);
+            }
+            Node::Function(_, x) => keep(x),
+            _ => {}
+        }
+    }
 }
 
 /// A symbolic expression: a cheap, thread-safe handle to an interned, canonical node.
@@ -260,7 +302,15 @@ impl Expr {
             }
         }
         table.entries -= dead;
-        let inner = Arc::new(Inner { node, hash });
+        let primitive = match &node {
+            Node::Add(terms) => crate::simplify::is_primitive(terms),
+            _ => false,
+        };
+        let inner = Arc::new(Inner {
+            node,
+            hash,
+            primitive,
+        });
         table
             .buckets
             .entry(hash)
@@ -278,6 +328,11 @@ impl Expr {
             table.sweep_at = (2 * live).max(4096);
         }
         Expr(inner)
+    }
+
+    /// Whether this is a primitive sum (see [`crate::simplify`]).
+    pub(crate) fn is_primitive_sum(&self) -> bool {
+        self.0.primitive
     }
 
     /// The node this expression is.
