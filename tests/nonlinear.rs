@@ -130,7 +130,7 @@ fn coulomb_oscillator_matches_its_piecewise_solution() -> R {
     assert_eq!(names[9..], ["v sticks"]);
     for (n, event) in sys.events().iter().enumerate() {
         assert!(
-            (event.time - 0.5 * (n + 1) as f64).abs() < 1e-6,
+            (event.time - 0.5 * (n + 1) as f64).abs() < 1e-9,
             "{event:?}"
         );
     }
@@ -536,6 +536,21 @@ fn bad_input_gives_typed_errors_with_the_full_story() -> R {
         ),
         "the coefficient of restitution is 1.5, but it must be between 0 (a dead stop) and 1 (a perfectly elastic bounce)"
     );
+    // A coordinate added after the equations: refused, not a panic.
+    assert_eq!(
+        message(pendulum(1.0)?.set_coordinate("extra", 0.0).unwrap_err()),
+        "this single degree of freedom system already has the coordinate 'theta'; it can have only one, so remove 'theta' before adding 'extra', or use a MultiDoFLinearSystem"
+    );
+    let mut multi = MultiDoFNonLinearSystem::new();
+    multi.set_coordinate("x", 1.0)?;
+    multi.set_speed("v", 0.0)?;
+    multi.set_equations(["x", "v"], |[x, v]| [v, -x])?;
+    multi.set_coordinate("y", 0.0)?;
+    multi.set_speed("w", 0.0)?;
+    let expected = "the equations return 2 values, but the system has 4 states (x, y, v, w); return one derivative per state, in state order: the derivatives of the coordinates first, then those of the speeds";
+    assert_eq!(message(multi.linearize(&[0.0, 0.0]).unwrap_err()), expected);
+    assert_eq!(message(multi.free_response(1.0).unwrap_err()), expected);
+    assert_eq!(message(multi.derivatives(0.0).unwrap_err()), expected);
     assert_eq!(
         message(pendulum(1.0)?.linearize(&[0.5]).unwrap_err()),
         format!("theta = 0.5, omega = 0 is not an equilibrium (a generalized force of {:e} remains at rest there); linearize about an equilibrium, for example the one `equilibrium()` finds", 9.81 * 0.5_f64.sin())
@@ -683,5 +698,68 @@ fn equations_may_read_measurements() -> R {
         .fold(0.0, f64::max);
     assert!(gap < 1e-14, "{gap:e}");
     assert_eq!(through.column("pull")?, through.column("theta_acc")?);
+    Ok(())
+}
+
+#[test]
+fn period_of_nonlinear_motion() -> R {
+    let wn = 9.81_f64.sqrt();
+    let theta0 = 170.0_f64.to_radians();
+    let exact = 4.0 * elliptic_k((theta0 / 2.0).sin()) / wn;
+    let sys = pendulum(theta0)?;
+    assert!((sys.period(20.0)? / exact - 1.0).abs() < 1e-8);
+    assert!(sys.result().is_none() && sys.events().is_empty());
+    // Coulomb friction shifts each half cycle's center but keeps its length: T = 1 s.
+    let coulomb = coulomb_oscillator()?;
+    assert!((coulomb.period(10.0)? - 1.0).abs() < 1e-9);
+    // At rest at the bottom there is nothing to time.
+    let still = pendulum(0.0)?;
+    assert_eq!(
+        still.period(5.0).unwrap_err().to_string(),
+        "the period is undefined: the speed 'omega' did not pass through zero three times within 5 s, so the motion does not oscillate there (friction may have stopped it); search longer, or check the initial state"
+    );
+    Ok(())
+}
+
+#[test]
+fn stiff_problems_need_radau5() -> R {
+    // A heavily overdamped oscillator (rates 1e-4 and 1e4 per second): Radau5 against
+    // the exact linear free response, and against DOP853's step count.
+    let (m, c, k) = (1.0, 1e4, 1.0);
+    let mut exact = SingleDoFLinearSystem::new();
+    let mut stiff = SingleDoFNonLinearSystem::new();
+    exact.set_constant("m", m)?;
+    exact.set_constant("c", c)?;
+    exact.set_constant("k", k)?;
+    exact.set_coordinate("x", 1.0)?;
+    exact.set_speed("v", 0.0)?;
+    exact.set_canonical_coefficients(["m", "c", "k"], |[m, c, k]| (m, c, k))?;
+    let reference = exact.free_response(Sampling::until(10.0).at_rate(10.0))?;
+    for (name, value) in [("m", m), ("c", c), ("k", k)] {
+        stiff.set_constant(name, value)?;
+    }
+    stiff.set_coordinate("x", 1.0)?;
+    stiff.set_speed("v", 0.0)?;
+    stiff.set_mass_matrix_equations(["m", "c", "k", "x", "v"], |[m, c, k, x, v]| {
+        ([[m]], [-c * v - k * x])
+    })?;
+    stiff.set_solver(Solver::new(Method::Radau5))?;
+    let t = stiff.free_response(Sampling::until(10.0).at_rate(10.0))?;
+    let worst = t
+        .column("x")?
+        .iter()
+        .zip(reference.column("x")?)
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
+    assert!(worst < 1e-8, "{worst:e}");
+    let implicit = stiff.run_stats().expect("it ran").accepted_steps;
+    // An explicit method is held to steps of about 3.3 / 1e4 s by stability alone.
+    stiff.set_solver(Solver::default().tolerances(1e-6, 1e-8))?;
+    stiff.free_response(Sampling::until(10.0).at_rate(10.0))?;
+    let explicit = stiff.run_stats().expect("it ran").accepted_steps;
+    assert!(
+        explicit > 10_000 && implicit < 1_000,
+        "{explicit} vs {implicit}"
+    );
     Ok(())
 }
