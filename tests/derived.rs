@@ -120,6 +120,12 @@ fn derived_ball_channel_pendulum_equals_the_built_in_one() -> R {
     assert!((&mine.stiffness - &theirs.stiffness).abs().max() < 1e-12);
     assert!((&mine.mass - &theirs.mass).abs().max() < 1e-12);
     assert_eq!(mine.damping, DMatrix::zeros(2, 2));
+    // The core's own linearization works on the derived system too (by finite
+    // differences, as its equations are compiled f64 code).
+    let numeric = derived.linearize(&[0.0, 0.0])?;
+    let scale = mine.stiffness.abs().max();
+    assert!((&numeric.matrices.stiffness - &mine.stiffness).abs().max() < 1e-7 * scale);
+    assert!((&numeric.matrices.mass - &mine.mass).abs().max() < 1e-12);
     // The deviations start at the current coordinates (the operating point is 0).
     assert_eq!(
         linear.parameters().coordinate("phi")?,
@@ -222,9 +228,10 @@ fn messages_of_bad_input() -> R {
         .unwrap_err();
     assert_eq!(
         err.to_string(),
-        "the operating point theta = 0.5, omega = 0 is not an equilibrium: the generalized \
-         forces there do not vanish (on theta: -4.703164533707231); choose an equilibrium, \
-         or call linearize_anyway to linearize about it all the same"
+        "the operating point theta = 0.5, omega = 0 is not an equilibrium for the current \
+         constants: the generalized forces there do not vanish (on theta: \
+         -4.703164533707231); choose an equilibrium, or call linear_system_anyway to \
+         linearize about it all the same"
     );
     let anyway = sys.linear_system_anyway(&[("theta", Expr::float(0.5)?)])?;
     let k = anyway.canonical_matrices()?.stiffness[(0, 0)];
@@ -255,5 +262,32 @@ fn messages_of_bad_input() -> R {
          system, or keep the time dependence in generalized forces that do not depend on \
          the coordinates"
     );
+    Ok(())
+}
+
+#[test]
+fn clones_run_in_parallel_threads() -> R {
+    // Clones share the compiled program; an evaluation that finds it busy runs a copy.
+    let mut sys = derived_ball_channel()?;
+    let reference = sys.free_response(2.0)?;
+    let runs: Vec<Vec<f64>> = std::thread::scope(|scope| {
+        let handles: Vec<_> = (0..3)
+            .map(|_| {
+                let mut clone = sys.clone();
+                scope.spawn(move || {
+                    clone
+                        .free_response(2.0)
+                        .map(|t| t.column("phi").map(<[f64]>::to_vec))
+                })
+            })
+            .collect();
+        handles
+            .into_iter()
+            .map(|h| h.join().expect("no panic").expect("run").expect("column"))
+            .collect()
+    });
+    for phi in runs {
+        assert_eq!(phi, reference.column("phi")?);
+    }
     Ok(())
 }

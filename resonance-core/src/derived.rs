@@ -214,11 +214,10 @@ impl LagrangianSystem {
                 .iter()
                 .map(|(v, x)| format!("{v} = {x}"))
                 .collect();
-            return Err(resonance_sym::Error::NotAnEquilibrium {
+            return Err(Error::NotAnOperatingEquilibrium {
                 point: point.join(", "),
                 residual: forces.join(", "),
-            }
-            .into());
+            });
         }
         self.build_linear(&lin, &constants)
     }

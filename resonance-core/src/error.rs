@@ -479,6 +479,15 @@ pub enum Error {
         /// The entry, as text.
         entry: String,
     },
+
+    /// An operating point of a derived system that is not an equilibrium.
+    #[error("the operating point {point} is not an equilibrium for the current constants: the generalized forces there do not vanish ({residual}); choose an equilibrium, or call linear_system_anyway to linearize about it all the same")]
+    NotAnOperatingEquilibrium {
+        /// The operating point, `q = value, ...`.
+        point: String,
+        /// The remaining forces, `on q: force, ...`.
+        residual: String,
+    },
 }
 
 fn did_you_mean(suggestion: &Option<String>) -> String {
