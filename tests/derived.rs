@@ -291,3 +291,65 @@ fn clones_run_in_parallel_threads() -> R {
     }
     Ok(())
 }
+
+#[test]
+fn forced_damped_cart_pendulum_equals_the_hand_written_one() -> R {
+    // A pendulum on a cart on a spring, with viscous damping on the cart (Rayleigh's
+    // function) and a harmonic force on it (a generalized force that depends on time).
+    let mut s = Scope::new();
+    s.constants(["M", "m", "l", "g", "k", "c", "F", "w"])?;
+    s.coordinate_with_speed("x", "v")?;
+    s.coordinate_with_speed("theta", "omega")?;
+    let mut lm = Lagrange::new(&s)?;
+    lm.kinetic_energy("M*v^2/2 + m*((v + l*cos(theta)*omega)^2 + (l*sin(theta)*omega)^2)/2")?
+        .potential_energy("k*x^2/2 - m*g*l*cos(theta)")?
+        .dissipation("c*v^2/2")?
+        .generalized_force("x", "F*sin(w*time)")?;
+    let values = [
+        ("M", 2.0),
+        ("m", 0.5),
+        ("l", 0.8),
+        ("g", 9.81),
+        ("k", 30.0),
+        ("c", 0.7),
+        ("F", 3.0),
+        ("w", 4.0),
+    ];
+    let mut derived = LagrangianSystem::new(lm.equations_of_motion()?, &values)?;
+    derived.set_coordinate("theta", 0.9)?;
+
+    let mut hand = MultiDoFNonLinearSystem::new();
+    for (name, value) in values {
+        hand.set_constant(name, value)?;
+    }
+    hand.set_coordinate("x", 0.0)?;
+    hand.set_coordinate("theta", 0.9)?;
+    hand.set_speed("v", 0.0)?;
+    hand.set_speed("omega", 0.0)?;
+    hand.set_mass_matrix_equations(
+        [
+            "M", "m", "l", "g", "k", "c", "F", "w", "x", "theta", "v", "omega", "time",
+        ],
+        |[big, m, l, g, k, c, f, w, x, th, v, om, t]| {
+            let (s, co) = th.sin_cos();
+            let mass = [[big + m, m * l * co], [m * l * co, m * l * l]];
+            let forces = [
+                m * l * s * om * om - k * x - c * v + f * (w * t).sin(),
+                -m * g * l * s,
+            ];
+            (mass, forces)
+        },
+    )?;
+    let a = derived.free_response(5.0)?;
+    let b = hand.free_response(5.0)?;
+    for column in ["x", "theta", "v", "omega", "x_acc"] {
+        let d = max_difference(a.column(column)?, b.column(column)?);
+        assert!(d < 1e-8, "{column}: {d}");
+    }
+    // Linearized: C holds the cart damping, K the spring and gravity.
+    let linear = derived.linear_system(&[])?.canonical_matrices()?;
+    assert_eq!(linear.damping, dmatrix![0.7, 0.0; 0.0, 0.0]);
+    let k = dmatrix![30.0, 0.0; 0.0, 0.5 * 9.81 * 0.8];
+    assert!((&linear.stiffness - &k).abs().max() < 1e-14);
+    Ok(())
+}
