@@ -1022,7 +1022,7 @@ impl EquationsOfMotion {
             let mut out = vec![vec![Expr::int(0); n]; n];
             for (j, column) in rows.iter().enumerate() {
                 for (k, e) in subs_all(column, &pairs, memo).into_iter().enumerate() {
-                    out[k][j] = -e;
+                    out[k][j] = (-e).factor_terms();
                 }
             }
             out

@@ -264,7 +264,7 @@ fn double_pendulum_prints_cos_of_the_difference() {
     assert!(latex.contains(r"\cos\left(q_{1} - q_{2}\right)"), "{latex}");
     let lin = eom.linearize(&[]).unwrap();
     assert_eq!(lin.mass()[0][1].to_string(), "l1*l2*m2");
-    assert_eq!(lin.stiffness()[0][0].to_string(), "g*l1*m1 + g*l1*m2");
+    assert_eq!(lin.stiffness()[0][0].to_string(), "g*l1*(m1 + m2)");
     assert_eq!(lin.stiffness()[1][1].to_string(), "g*l2*m2");
     assert!(lin.stiffness()[0][1].is_zero());
 }
