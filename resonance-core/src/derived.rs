@@ -46,43 +46,50 @@ use crate::parameters::{Group, Parameters};
 use crate::system::{write_system, System};
 use crate::trajectory::Trajectory;
 
-/// A compiled program shared by a system's clones: an evaluation locks it, and one that
-/// finds it busy (another thread) runs a copy, so no evaluation waits or allocates in the
-/// usual single-threaded run.
+/// A compiled program shared by a system's clones and threads: each evaluation takes a
+/// copy from a pool (making one the first time a thread needs it) and puts it back, so
+/// evaluations never wait for each other and allocate nothing once warm.
 #[derive(Clone)]
-struct Shared(Arc<Mutex<(Program, Vec<f64>)>>);
+struct Shared {
+    template: Arc<Program>,
+    pool: Arc<Mutex<Vec<Instance>>>,
+}
+
+/// A program with its output buffer.
+type Instance = (Program, Vec<f64>);
 
 impl Shared {
     fn new(program: Program) -> Self {
         let out = vec![0.0; program.n_outputs()];
-        Shared(Arc::new(Mutex::new((program, out))))
+        Shared {
+            template: Arc::new(program.clone()),
+            pool: Arc::new(Mutex::new(vec![(program, out)])),
+        }
     }
 
     /// Evaluates at `inputs` and hands the outputs to `with`. The inputs always match the
     /// compiled ones (the slots were resolved from them), so the evaluation cannot fail;
     /// were it to, the outputs are NaN and the integrator reports a non-finite value.
     fn eval<R>(&self, inputs: &[f64], with: impl FnOnce(&[f64]) -> R) -> R {
-        let run = |program: &mut Program, out: &mut Vec<f64>| {
-            if program.eval(inputs, out).is_err() {
-                out.fill(f64::NAN);
-            }
-        };
-        match self.0.try_lock() {
-            Ok(mut guard) => {
-                let (program, out) = &mut *guard;
-                run(program, out);
-                with(out)
-            }
-            Err(_) => {
-                let (mut program, mut out) = self
-                    .0
-                    .lock()
-                    .unwrap_or_else(PoisonError::into_inner)
-                    .clone();
-                run(&mut program, &mut out);
-                with(&out)
-            }
+        let taken = self
+            .pool
+            .lock()
+            .unwrap_or_else(PoisonError::into_inner)
+            .pop();
+        let (mut program, mut out) = taken.unwrap_or_else(|| {
+            let program = (*self.template).clone();
+            let out = vec![0.0; program.n_outputs()];
+            (program, out)
+        });
+        if program.eval(inputs, &mut out).is_err() {
+            out.fill(f64::NAN);
         }
+        let result = with(&out);
+        self.pool
+            .lock()
+            .unwrap_or_else(PoisonError::into_inner)
+            .push((program, out));
+        result
     }
 }
 
