@@ -353,3 +353,24 @@ fn forced_damped_cart_pendulum_equals_the_hand_written_one() -> R {
     assert!((&linear.stiffness - &k).abs().max() < 1e-14);
     Ok(())
 }
+
+#[test]
+fn speeds_without_names_of_their_own() -> R {
+    // A coordinate declared without a speed name: its speed is x' in the equations and
+    // x_dot in the system, and either name works in an operating point.
+    let mut s = Scope::new();
+    s.constants(["m", "k"])?;
+    s.coordinate("x")?;
+    let mut lm = Lagrange::new(&s)?;
+    lm.kinetic_energy("m*x'^2/2")?.potential_energy("k*x^2/2")?;
+    let mut sys = LagrangianSystem::new(lm.equations_of_motion()?, &[("m", 2.0), ("k", 8.0)])?;
+    sys.set_coordinate("x", 1.0)?;
+    let t = sys.free_response(Sampling::until(1.0).at_rate(1.0))?;
+    assert_eq!(t.column_names(), ["x", "x_acc", "x_dot"]);
+    assert!((t.column("x")?[1] - 2.0_f64.cos()).abs() < 1e-9); // wn = 2 rad/s
+    for name in ["x_dot", "x'"] {
+        let linear = sys.linear_system(&[(name, Expr::int(0))])?;
+        assert_eq!(linear.canonical_matrices()?.stiffness[(0, 0)], 8.0);
+    }
+    Ok(())
+}

@@ -193,7 +193,9 @@ impl LagrangianSystem {
     /// initially the current values minus the point's. A point that is not an equilibrium
     /// for the current constants is refused with the forces that remain.
     pub fn linear_system(&self, point: &[(&str, Expr)]) -> Result<MultiDoFLinearSystem> {
-        let lin = self.equations.linearize_anyway(point)?;
+        let named = self.point(point);
+        let named: Vec<(&str, Expr)> = named.iter().map(|(n, v)| (n.as_str(), v.clone())).collect();
+        let lin = self.equations.linearize_anyway(&named)?;
         let constants = self.constant_values();
         let residual: Vec<f64> = lin
             .residual()
@@ -233,8 +235,27 @@ impl LagrangianSystem {
     /// accelerations taken zero there); the remaining forces are left out of the linear
     /// system, which has no constant forcing.
     pub fn linear_system_anyway(&self, point: &[(&str, Expr)]) -> Result<MultiDoFLinearSystem> {
-        let lin = self.equations.linearize_anyway(point)?;
+        let named = self.point(point);
+        let named: Vec<(&str, Expr)> = named.iter().map(|(n, v)| (n.as_str(), v.clone())).collect();
+        let lin = self.equations.linearize_anyway(&named)?;
         self.build_linear(&lin, &self.constant_values())
+    }
+
+    /// The operating point with the system's names of speeds (`q_dot`) read as the
+    /// equations' (`q'`).
+    fn point(&self, point: &[(&str, Expr)]) -> Vec<(String, Expr)> {
+        point
+            .iter()
+            .map(|(name, value)| {
+                let symbolic = self
+                    .equations
+                    .speeds()
+                    .iter()
+                    .find(|u| parameter_name(u) == *name)
+                    .map_or_else(|| name.to_string(), Expr::to_string);
+                (symbolic, value.clone())
+            })
+            .collect()
     }
 
     fn constant_values(&self) -> Vec<f64> {
