@@ -266,6 +266,14 @@ fn double_pendulum_prints_cos_of_the_difference() {
     assert_eq!(lin.mass()[0][1].to_string(), "l1*l2*m2");
     assert_eq!(lin.stiffness()[0][0].to_string(), "g*l1*(m1 + m2)");
     assert_eq!(lin.stiffness()[1][1].to_string(), "g*l2*m2");
+    let latex = lin.to_latex();
+    assert!(
+        latex.starts_with(
+            r"M = \begin{pmatrix} l_{1}^{2} \left(m_{1} + m_{2}\right) & l_{1} l_{2} m_{2}"
+        ),
+        "{latex}"
+    );
+    assert!(latex.contains("\nK = "), "{latex}");
     assert!(lin.stiffness()[0][1].is_zero());
 }
 
