@@ -120,12 +120,17 @@ fn derived_ball_channel_pendulum_equals_the_built_in_one() -> R {
     assert!((&mine.stiffness - &theirs.stiffness).abs().max() < 1e-12);
     assert!((&mine.mass - &theirs.mass).abs().max() < 1e-12);
     assert_eq!(mine.damping, DMatrix::zeros(2, 2));
-    // The core's own linearization works on the derived system too (by finite
-    // differences, as its equations are compiled f64 code).
-    let numeric = derived.linearize(&[0.0, 0.0])?;
-    let scale = mine.stiffness.abs().max();
-    assert!((&numeric.matrices.stiffness - &mine.stiffness).abs().max() < 1e-7 * scale);
-    assert!((&numeric.matrices.mass - &mine.mass).abs().max() < 1e-12);
+    // The core's own linearization works on the derived system too, exactly: the
+    // derived equations come with dual numbers (their compiled directional derivatives).
+    let dual = derived.linearize(&[0.0, 0.0])?;
+    assert!(dual.exact);
+    assert!((&dual.matrices.stiffness - &mine.stiffness).abs().max() < 1e-15);
+    assert!((&dual.matrices.mass - &mine.mass).abs().max() < 1e-15);
+    // And its Newton search finds the bottom from nearby.
+    derived.set_coordinate("theta", 0.05)?;
+    derived.set_coordinate("phi", -0.04)?;
+    let bottom = derived.equilibrium()?;
+    assert!(bottom.iter().all(|q| q.abs() < 1e-12), "{bottom:?}");
     // The deviations start at the current coordinates (the operating point is 0).
     assert_eq!(
         linear.parameters().coordinate("phi")?,

@@ -34,9 +34,10 @@
 //! ```
 
 use std::fmt;
-use std::sync::{Arc, Mutex, PoisonError};
+use std::sync::{Arc, Mutex, OnceLock, PoisonError};
 
 use nalgebra::DMatrix;
+use num_dual::Dual64;
 use resonance_sym::{EquationsOfMotion, Expr, Linearization, Node, Program, Scope, Term};
 
 use crate::error::{Error, Result};
@@ -91,6 +92,24 @@ impl Shared {
             .push((program, out));
         result
     }
+}
+
+/// `outputs` and their directional derivatives along fresh tangent constants, compiled
+/// with the inputs followed by the tangents.
+fn tangents(outputs: &[Expr], inputs: &[Expr]) -> Option<Shared> {
+    let names: Vec<String> = inputs.iter().map(parameter_name).collect();
+    let mut prefix = "tangent".to_string();
+    while names.iter().any(|n| n.starts_with(&prefix)) {
+        prefix.push('_');
+    }
+    let tangents: Vec<Expr> = (0..inputs.len())
+        .map(|j| Expr::constant(&format!("{prefix}{j}")))
+        .collect::<std::result::Result<_, _>>()
+        .ok()?;
+    let d = resonance_sym::lagrange::directional_derivatives(outputs, inputs, &tangents).ok()?;
+    let all: Vec<Expr> = outputs.iter().cloned().chain(d).collect();
+    let vars: Vec<Expr> = inputs.iter().cloned().chain(tangents).collect();
+    Program::compile(&all, &vars).ok().map(Shared::new)
 }
 
 /// The parameter name of a variable: a constant's or coordinate's own name, a speed's
@@ -178,7 +197,33 @@ impl LagrangianSystem {
                 rhs.copy_from_slice(&out[n * n..]);
             })
         });
-        inner.core_mut().attach_mass_matrix(&arguments, n, f)?;
+        // Dual numbers for the core's exact linearization and equilibrium search: the
+        // values and their directional derivatives (symbolic, compiled on first use).
+        let tangent_program: Arc<OnceLock<Option<Shared>>> = Arc::new(OnceLock::new());
+        let dual = Arc::new(
+            move |args: &[Dual64], m: &mut [Dual64], rhs: &mut [Dual64]| {
+                let program = tangent_program.get_or_init(|| tangents(&outputs, &inputs));
+                let Some(program) = program else {
+                    m.fill(Dual64::from(f64::NAN));
+                    rhs.fill(Dual64::from(f64::NAN));
+                    return;
+                };
+                let x: Vec<f64> = args
+                    .iter()
+                    .map(|a| a.re)
+                    .chain(args.iter().map(|a| a.eps))
+                    .collect();
+                program.eval(&x, |out| {
+                    let k = n * n + n;
+                    for (i, d) in m.iter_mut().chain(rhs.iter_mut()).enumerate() {
+                        *d = Dual64::new(out[i], out[k + i]);
+                    }
+                })
+            },
+        );
+        inner
+            .core_mut()
+            .attach_mass_matrix(&arguments, n, f, Some(dual))?;
         Ok(Self { inner, equations })
     }
 

@@ -735,6 +735,42 @@ fn coordinate_named(scope: &Scope, name: &str, place: &str) -> Result<Expr, Erro
     }
 }
 
+/// The directional derivatives `Σⱼ ∂e/∂xⱼ tⱼ` of several expressions along the
+/// `tangents` (any expressions, usually fresh constants), in one pass with a shared memo
+/// table: what forward-mode automatic differentiation (dual numbers) of the compiled
+/// expressions computes, as expressions.
+///
+/// ```
+/// use resonance_sym::{lagrange::directional_derivatives, Expr, Scope};
+/// let mut s = Scope::new();
+/// let x = s.coordinate("x")?;
+/// let t = Expr::constant("t_x")?;
+/// let d = directional_derivatives(&[s.parse("x^3")?], &[x], &[t])?;
+/// assert_eq!(d[0].to_string(), "3*t_x*x^2");
+/// # Ok::<(), resonance_sym::Error>(())
+/// ```
+pub fn directional_derivatives(
+    exprs: &[Expr],
+    vars: &[Expr],
+    tangents: &[Expr],
+) -> Result<Vec<Expr>, Error> {
+    if vars.len() != tangents.len() {
+        return Err(Error::Length {
+            what: "tangents",
+            expected: vars.len(),
+            found: tangents.len(),
+        });
+    }
+    let atom = |a: &Expr| {
+        Ok(match vars.iter().position(|v| v == a) {
+            Some(j) => tangents[j].clone(),
+            None => Expr::int(0),
+        })
+    };
+    let mut memo = FastMap::default();
+    exprs.iter().map(|e| derive(e, &atom, &mut memo)).collect()
+}
+
 /// `out[j][k] = ∂exprs[k]/∂vars[j]`, one pass per variable over all the expressions with
 /// a shared memo table.
 fn diff_all(exprs: &[Expr], vars: &[Expr]) -> Vec<Vec<Expr>> {

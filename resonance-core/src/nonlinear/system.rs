@@ -155,8 +155,9 @@ impl NonlinearCore {
         arguments: &[&str],
         dof: usize,
         f: super::equations::MassFn<f64>,
+        dual: Option<super::equations::MassFn<num_dual::Dual64>>,
     ) -> Result<()> {
-        self.attach(arguments, Form::MassMatrix { f, dual: None, dof })
+        self.attach(arguments, Form::MassMatrix { f, dual, dof })
     }
 
     /// The slots of the equations, resolved when they were attached (and kept right when
