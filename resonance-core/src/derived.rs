@@ -6,7 +6,9 @@
 //! The equations are compiled once ([`resonance_sym::Program`]: a flat instruction list,
 //! common subexpressions shared) and read their constants from the system's
 //! [`Parameters`] through slots resolved once, so constants stay
-//! settable by name afterwards.
+//! settable by name afterwards. The equations also come with dual numbers (their
+//! directional derivatives, compiled on first use), so [`NonlinearSystem::linearize`] and
+//! [`NonlinearSystem::equilibrium`] are exact on them.
 //!
 //! ```
 //! use resonance_core::prelude::*;
