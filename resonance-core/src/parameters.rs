@@ -113,6 +113,38 @@ pub struct Frame<'a> {
     pub measurements: &'a [f64],
 }
 
+/// The argument list of one function with its constants filled in once (per run), so
+/// that evaluating it at an instant copies only the values that vary. Built by
+/// [`Parameters::arguments`]; rebuild it when a constant changes.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct Arguments {
+    values: Vec<f64>,
+    /// Positions in `values` that take the frame's values, and from where.
+    varying: Vec<(usize, Slot)>,
+}
+
+impl Arguments {
+    /// The arguments at `frame`, as [`Parameters::gather`] would give them.
+    #[inline]
+    pub(crate) fn at(&mut self, frame: &Frame<'_>) -> &[f64] {
+        for &(k, slot) in &self.varying {
+            self.values[k] = match slot {
+                // Filled in by `Parameters::arguments`, never listed here.
+                Slot::Constant(_) => continue,
+                Slot::Coordinate(i) => frame.coordinates[i],
+                Slot::Speed(i) => frame.speeds[i],
+                Slot::Measurement(i) => frame.measurements[i],
+                Slot::Time => frame.time,
+            };
+        }
+        &self.values
+    }
+}
+
+/// Every measurement's [`Arguments`], in order.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct Measurer(Vec<Arguments>);
+
 /// The named quantities of a system, in insertion order within each group.
 ///
 /// This is the storage behind every [`System`](crate::System); students use it through the
@@ -538,6 +570,55 @@ impl Parameters {
             Slot::Measurement(i) => frame.measurements[i],
             Slot::Time => frame.time,
         }));
+    }
+
+    /// The arguments of `slots` with the constants filled in now, for evaluating one
+    /// function at many instants (see [`Arguments`]).
+    pub(crate) fn arguments(&self, slots: &[Slot]) -> Arguments {
+        let mut values = Vec::with_capacity(slots.len());
+        let mut varying = Vec::new();
+        for (k, &slot) in slots.iter().enumerate() {
+            match slot {
+                Slot::Constant(i) => values.push(self.constants[i].value),
+                other => {
+                    values.push(0.0);
+                    varying.push((k, other));
+                }
+            }
+        }
+        Arguments { values, varying }
+    }
+
+    /// Every measurement's [`Arguments`], for [`Parameters::measure_with`].
+    pub(crate) fn measurer(&self) -> Measurer {
+        Measurer(
+            self.measurements
+                .iter()
+                .map(|m| self.arguments(&m.slots))
+                .collect(),
+        )
+    }
+
+    /// [`Parameters::measure`] with arguments prepared by [`Parameters::measurer`] (with
+    /// the current constants): the same values, without re-gathering the constants.
+    pub(crate) fn measure_with(
+        &self,
+        measurer: &mut Measurer,
+        time: f64,
+        coordinates: &[f64],
+        speeds: &[f64],
+        out: &mut [f64],
+    ) {
+        for (i, (m, args)) in self.measurements.iter().zip(&mut measurer.0).enumerate() {
+            let (done, rest) = out.split_at_mut(i);
+            let frame = Frame {
+                time,
+                coordinates,
+                speeds,
+                measurements: done,
+            };
+            rest[0] = (m.func)(args.at(&frame));
+        }
     }
 
     /// The current coordinate and speed values.

@@ -59,14 +59,15 @@ pub(crate) fn assemble(p: &Parameters, h: StateHistory) -> Result<Trajectory> {
             .chain((0..n).map(|i| table.column(&speed_names[i])))
             .collect::<Result<_>>()?;
         let mut values = vec![vec![0.0; table.len()]; m];
-        let (mut q, mut u, mut out, mut scratch) =
-            (vec![0.0; n], vec![0.0; n], vec![0.0; m], Vec::new());
+        let (mut q, mut u, mut out) = (vec![0.0; n], vec![0.0; n], vec![0.0; m]);
+        // The constants are gathered once; each sample copies only its state.
+        let mut measurer = p.measurer();
         for (k, &t) in table.time().iter().enumerate() {
             for i in 0..n {
                 q[i] = columns[i][k];
                 u[i] = columns[n + i][k];
             }
-            p.measure(t, &q, &u, &mut out, &mut scratch);
+            p.measure_with(&mut measurer, t, &q, &u, &mut out);
             for (column, &v) in values.iter_mut().zip(&out) {
                 column[k] = v;
             }

@@ -10,7 +10,7 @@ use std::sync::Arc;
 
 use num_dual::{Dual64, DualNum};
 
-use crate::parameters::{Frame, Group, Parameters, Slot};
+use crate::parameters::{Arguments, Frame, Group, Measurer, Parameters, Slot};
 
 /// The label under which the equations register their arguments.
 pub(crate) const EQUATIONS: &str = "equations of motion";
@@ -196,9 +196,12 @@ pub(crate) enum Fatal {
 
 #[derive(Default)]
 struct Scratch {
-    args: Vec<f64>,
+    /// The equations' arguments, constants filled in once per run (or constant switch).
+    args: Arguments,
+    /// The same for each friction element's levels.
+    levels: Vec<Arguments>,
+    measurer: Measurer,
     measurements: Vec<f64>,
-    tmp: Vec<f64>,
     mass: Vec<f64>,
     forces: Vec<f64>,
     lu: Vec<f64>,
@@ -238,7 +241,7 @@ impl<'a> Model<'a> {
                 .iter()
                 .any(|f| f.slots.iter().any(|s| matches!(s, Slot::Measurement(_))));
         let k = frictions.len();
-        Self {
+        let model = Self {
             params: RefCell::new(params),
             form,
             slots,
@@ -250,7 +253,24 @@ impl<'a> Model<'a> {
             scratch: RefCell::new(Scratch::default()),
             fatal: RefCell::new(None),
             evaluations: std::cell::Cell::new(0),
-        }
+        };
+        model.refresh();
+        model
+    }
+
+    /// Gathers the constants into the argument lists again; needed after a constant
+    /// changed (an event's switch), since evaluations copy only the varying values.
+    pub(crate) fn refresh(&self) {
+        let params = self.params.borrow();
+        let mut s = self.scratch.borrow_mut();
+        s.args = params.arguments(&self.slots);
+        s.levels = self
+            .frictions
+            .iter()
+            .map(|f| params.arguments(&f.slots))
+            .collect();
+        s.measurer = params.measurer();
+        s.measurements.resize(params.count(Group::Measurement), 0.0);
     }
 
     /// Evaluates the derivatives in the current modes, returning false (and recording
@@ -263,8 +283,7 @@ impl<'a> Model<'a> {
         let s = &mut *s;
         let (q, u) = y.split_at(n);
         if self.reads_measurements {
-            s.measurements.resize(params.count(Group::Measurement), 0.0);
-            params.measure(t, q, u, &mut s.measurements, &mut s.tmp);
+            params.measure_with(&mut s.measurer, t, q, u, &mut s.measurements);
         }
         let frame = Frame {
             time: t,
@@ -272,7 +291,7 @@ impl<'a> Model<'a> {
             speeds: u,
             measurements: &s.measurements,
         };
-        params.gather(&self.slots, &frame, &mut s.args);
+        let args = s.args.at(&frame);
         let modes = self.modes.borrow();
         let mut holding = self.holding.borrow_mut();
         // Friction levels (kinetic) of the slipping elements.
@@ -281,8 +300,7 @@ impl<'a> Model<'a> {
         for (j, fr) in self.frictions.iter().enumerate() {
             let level = match modes[j] {
                 Mode::Slip(sign) => {
-                    params.gather(&fr.slots, &frame, &mut s.tmp);
-                    let (fk, _) = (fr.levels)(&s.tmp);
+                    let (fk, _) = (fr.levels)(s.levels[j].at(&frame));
                     if !(fk.is_finite() && fk >= 0.0) {
                         self.record(Fatal::BadFriction {
                             time: t,
@@ -304,7 +322,7 @@ impl<'a> Model<'a> {
         stuck.extend((0..modes.len()).filter(|&j| modes[j] == Mode::Stick));
         match self.form {
             Form::Explicit { f, .. } => {
-                f(&s.args, dy);
+                f(args, dy);
                 for (j, fr) in self.frictions.iter().enumerate() {
                     let a = &mut dy[n + fr.speed];
                     match modes[j] {
@@ -322,7 +340,7 @@ impl<'a> Model<'a> {
             Form::MassMatrix { f, .. } => {
                 s.mass.resize(n * n, 0.0);
                 s.forces.resize(n, 0.0);
-                f(&s.args, &mut s.mass, &mut s.forces);
+                f(args, &mut s.mass, &mut s.forces);
                 for (j, fr) in self.frictions.iter().enumerate() {
                     s.forces[fr.speed] -= kinetic[j];
                 }
@@ -449,9 +467,8 @@ impl<'a> Model<'a> {
         let mut s = self.scratch.borrow_mut();
         let s = &mut *s;
         let (q, u) = y.split_at(self.n);
-        s.measurements.resize(params.count(Group::Measurement), 0.0);
         if self.reads_measurements {
-            params.measure(t, q, u, &mut s.measurements, &mut s.tmp);
+            params.measure_with(&mut s.measurer, t, q, u, &mut s.measurements);
         }
         let frame = Frame {
             time: t,
@@ -459,8 +476,7 @@ impl<'a> Model<'a> {
             speeds: u,
             measurements: &s.measurements,
         };
-        params.gather(&self.frictions[j].slots, &frame, &mut s.args);
-        (self.frictions[j].levels)(&s.args)
+        (self.frictions[j].levels)(s.levels[j].at(&frame))
     }
 }
 

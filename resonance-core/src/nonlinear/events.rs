@@ -174,6 +174,17 @@ pub(crate) struct Driver<'m, 'a> {
     dy: Vec<f64>,
     /// A buffer for one sample.
     sample: Vec<f64>,
+    /// Buffers reused every step (no allocation per step): a state on the dense output,
+    /// switching function values, the nodes' times and their values (node-major), and
+    /// the measurements and arguments of the event functions.
+    point: Vec<f64>,
+    after: Vec<f64>,
+    node_times: Vec<f64>,
+    node_values: Vec<f64>,
+    measurements: Vec<f64>,
+    args: Vec<f64>,
+    /// The switching function values during root location.
+    probe: Vec<f64>,
     /// When each switching function last triggered.
     last: std::collections::HashMap<usize, f64>,
 }
@@ -205,8 +216,9 @@ impl<'m, 'a> Driver<'m, 'a> {
             events,
             times,
             next: 0,
-            states: vec![Vec::with_capacity(times.len()); dim],
-            rates: vec![Vec::with_capacity(times.len()); dim],
+            // Not `vec![v; dim]`: cloning a vector drops its capacity.
+            states: (0..dim).map(|_| Vec::with_capacity(times.len())).collect(),
+            rates: (0..dim).map(|_| Vec::with_capacity(times.len())).collect(),
             log: Vec::new(),
             friction_names,
             too_many: None,
@@ -214,6 +226,13 @@ impl<'m, 'a> Driver<'m, 'a> {
             dy: vec![0.0; dim],
             last: std::collections::HashMap::new(),
             sample: Vec::new(),
+            point: vec![0.0; dim],
+            after: Vec::new(),
+            node_times: Vec::new(),
+            node_values: Vec::new(),
+            measurements: Vec::new(),
+            args: Vec::new(),
+            probe: Vec::new(),
         }
     }
 
@@ -250,33 +269,40 @@ impl<'m, 'a> Driver<'m, 'a> {
     /// `|holding force| - static level` (sticking).
     fn values(&mut self, t: f64, y: &[f64]) -> Vec<f64> {
         let mut out = Vec::with_capacity(self.events.len() + self.model.frictions.len());
+        self.values_into(t, y, &mut out);
+        out
+    }
+
+    /// [`Driver::values`] appended to `out`, without allocating.
+    fn values_into(&mut self, t: f64, y: &[f64], out: &mut Vec<f64>) {
         if !self.events.is_empty() {
             let params = self.model.params.borrow();
             let n = self.model.n;
             let (q, u) = y.split_at(n);
-            let mut m = vec![0.0; params.count(Group::Measurement)];
-            params.measure(t, q, u, &mut m, &mut Vec::new());
+            self.measurements
+                .resize(params.count(Group::Measurement), 0.0);
+            params.measure(t, q, u, &mut self.measurements, &mut self.args);
             let frame = Frame {
                 time: t,
                 coordinates: q,
                 speeds: u,
-                measurements: &m,
+                measurements: &self.measurements,
             };
-            let mut args = Vec::new();
             for e in &self.events {
-                params.gather(&e.slots, &frame, &mut args);
-                out.push((e.g)(&args));
+                params.gather(&e.slots, &frame, &mut self.args);
+                out.push((e.g)(&self.args));
             }
         }
-        if !self.model.frictions.is_empty() {
-            let modes = self.model.modes.borrow().clone();
-            let need_eval = modes.contains(&Mode::Stick);
+        let k = self.model.frictions.len();
+        if k > 0 {
+            let need_eval = self.model.modes.borrow().contains(&Mode::Stick);
             if need_eval {
                 self.model.eval(t, y, &mut self.dy);
             }
-            for (j, mode) in modes.iter().enumerate() {
+            for j in 0..k {
+                let mode = self.model.modes.borrow()[j];
                 let speed = self.model.n + self.model.frictions[j].speed;
-                out.push(match *mode {
+                out.push(match mode {
                     Mode::Slip(sign) => sign * y[speed],
                     Mode::Stick => {
                         let hold = self.model.holding.borrow()[j];
@@ -287,7 +313,6 @@ impl<'m, 'a> Driver<'m, 'a> {
                 });
             }
         }
-        out
     }
 
     fn direction(&self, source: Source) -> Crossing {
@@ -316,6 +341,37 @@ impl<'m, 'a> Driver<'m, 'a> {
         }
     }
 
+    /// Outputs the samples of the step ending at `(t, y)`: those before `event` when one
+    /// occurs in the step, else all up to `t`.
+    fn samples(
+        &mut self,
+        t: f64,
+        y: &[f64],
+        event: Option<f64>,
+        dense: &mut dyn FnMut(f64, &mut [f64]),
+    ) {
+        let mut ys = std::mem::take(&mut self.sample);
+        ys.resize(y.len(), 0.0);
+        while self.next < self.times.len() {
+            let ts = self.times[self.next];
+            let inside = match event {
+                Some(te) => ts < te,
+                None => ts <= t,
+            };
+            if !inside {
+                break;
+            }
+            if ts == t {
+                ys.copy_from_slice(y);
+            } else {
+                dense(ts, &mut ys);
+            }
+            self.output(ts, &ys);
+            self.next += 1;
+        }
+        self.sample = ys;
+    }
+
     /// Locates the root of switching function `k` in `[a, b]` on the dense output.
     fn locate(
         &mut self,
@@ -334,8 +390,14 @@ impl<'m, 'a> Driver<'m, 'a> {
             if !(c > a && c < b) {
                 c = 0.5 * (a + b);
             }
-            let yc = at(dense, c, 2 * self.model.n);
-            let gc = self.values(c, &yc)[k];
+            let mut yc = std::mem::take(&mut self.point);
+            dense(c, &mut yc);
+            let mut g = std::mem::take(&mut self.probe);
+            g.clear();
+            self.values_into(c, &yc, &mut g);
+            let gc = g[k];
+            self.point = yc;
+            self.probe = g;
             if gc == 0.0 {
                 return c;
             }
@@ -371,19 +433,37 @@ impl StepObserver for Driver<'_, '_> {
         if self.model.fatal.borrow().is_some() {
             return Control::Stop;
         }
-        let after = self.values(t, y);
+        if self.events.is_empty() && self.model.frictions.is_empty() {
+            // Nothing can switch: only the samples of this step.
+            self.samples(t, y, None, dense);
+            return Control::Continue;
+        }
+        let mut after = std::mem::take(&mut self.after);
+        after.clear();
+        self.values_into(t, y, &mut after);
+        let m = after.len();
         // The switching functions are checked at interior points too, so that a function
         // that crosses zero and back within one long step (a ball's whole flight, when
         // the motion is a polynomial the method integrates exactly) is not missed.
-        let mut nodes = vec![(t_prev, self.before.clone())];
-        if !after.is_empty() {
+        let mut times = std::mem::take(&mut self.node_times);
+        let mut values = std::mem::take(&mut self.node_values);
+        times.clear();
+        values.clear();
+        times.push(t_prev);
+        values.extend_from_slice(&self.before);
+        if m > 0 {
+            let mut yi = std::mem::take(&mut self.point);
+            yi.resize(dim, 0.0);
             for i in 1..SUBDIVISIONS {
                 let ti = t_prev + (t - t_prev) * i as f64 / SUBDIVISIONS as f64;
-                let yi = at(dense, ti, dim);
-                nodes.push((ti, self.values(ti, &yi)));
+                dense(ti, &mut yi);
+                times.push(ti);
+                self.values_into(ti, &yi, &mut values);
             }
+            self.point = yi;
         }
-        nodes.push((t, after.clone()));
+        times.push(t);
+        values.extend_from_slice(&after);
         // The earliest crossing in this step.
         let mut first: Option<(f64, usize)> = None;
         let mut records: Vec<(f64, usize)> = Vec::new();
@@ -391,9 +471,9 @@ impl StepObserver for Driver<'_, '_> {
             let source = self.source(k);
             let direction = self.direction(source);
             let passive = matches!(source, Source::User(i) if matches!(self.events[i].action, ResolvedAction::Record));
-            for w in 0..nodes.len() - 1 {
-                let (a, ga) = (nodes[w].0, nodes[w].1[k]);
-                let (b, gb) = (nodes[w + 1].0, nodes[w + 1].1[k]);
+            for w in 0..times.len() - 1 {
+                let (a, ga) = (times[w], values[w * m + k]);
+                let (b, gb) = (times[w + 1], values[(w + 1) * m + k]);
                 if !direction.crossed(ga, gb) {
                     continue;
                 }
@@ -408,6 +488,8 @@ impl StepObserver for Driver<'_, '_> {
                 }
             }
         }
+        self.node_times = times;
+        self.node_values = values;
         let limit = first.map_or(t, |(te, _)| te);
         records.sort_by(|a, b| a.0.total_cmp(&b.0));
         for &(tr, k) in records.iter().filter(|r| r.0 <= limit) {
@@ -418,26 +500,10 @@ impl StepObserver for Driver<'_, '_> {
                 state,
             });
         }
-        // Samples before the event (all of this step's when there is none).
-        while self.next < self.times.len() {
-            let ts = self.times[self.next];
-            let inside = if first.is_some() { ts < limit } else { ts <= t };
-            if !inside {
-                break;
-            }
-            let mut ys = std::mem::take(&mut self.sample);
-            ys.resize(dim, 0.0);
-            if ts == t {
-                ys.copy_from_slice(y);
-            } else {
-                dense(ts, &mut ys);
-            }
-            self.output(ts, &ys);
-            self.sample = ys;
-            self.next += 1;
-        }
+        self.samples(t, y, first.map(|(te, _)| te), dense);
         let Some((te, k)) = first else {
-            self.before = after;
+            // The old values' buffer serves the next step.
+            self.after = std::mem::replace(&mut self.before, after);
             return Control::Continue;
         };
         // An endless cascade: too many events, or the same one again after a vanishing
@@ -498,6 +564,8 @@ impl StepObserver for Driver<'_, '_> {
                         // The value was checked finite when the event was added.
                         let _ = params.set_constant(&name, value);
                     }
+                    drop(params);
+                    self.model.refresh();
                 }
                 ResolvedAction::Jump { targets, slots, f } => {
                     let params = self.model.params.borrow();
