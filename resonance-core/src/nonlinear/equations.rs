@@ -292,6 +292,44 @@ impl<'a> Model<'a> {
             measurements: &s.measurements,
         };
         let args = s.args.at(&frame);
+        if self.frictions.is_empty() {
+            // The common case, without the friction bookkeeping below (same results).
+            match self.form {
+                Form::Explicit { f, .. } => {
+                    f(args, dy);
+                    return self.check_finite(t, y, dy);
+                }
+                Form::MassMatrix { f, .. } if n == 1 => {
+                    s.mass.resize(1, 0.0);
+                    s.forces.resize(1, 0.0);
+                    f(args, &mut s.mass, &mut s.forces);
+                    let m = s.mass[0];
+                    if m == 0.0 || !m.is_finite() {
+                        self.record(Fatal::Singular {
+                            time: t,
+                            state: y.to_vec(),
+                            ratio: 0.0,
+                        });
+                        dy.fill(0.0);
+                        return false;
+                    }
+                    dy[0] = u[0];
+                    dy[1] = s.forces[0] / m;
+                    if !dy[1].is_finite() {
+                        self.record(Fatal::NonFinite {
+                            time: t,
+                            state: y.to_vec(),
+                            index: 1,
+                            value: dy[1],
+                        });
+                        dy.fill(0.0);
+                        return false;
+                    }
+                    return true;
+                }
+                Form::MassMatrix { .. } => {}
+            }
+        }
         let modes = self.modes.borrow();
         let mut holding = self.holding.borrow_mut();
         // Friction levels (kinetic) of the slipping elements.
@@ -441,6 +479,11 @@ impl<'a> Model<'a> {
         }
         s.kinetic = kinetic;
         s.stuck = stuck;
+        self.check_finite(t, y, dy)
+    }
+
+    /// Whether every derivative is finite; if not, records the first that is not.
+    fn check_finite(&self, t: f64, y: &[f64], dy: &mut [f64]) -> bool {
         if let Some(i) = dy.iter().position(|v| !v.is_finite()) {
             self.record(Fatal::NonFinite {
                 time: t,
