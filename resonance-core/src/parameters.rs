@@ -694,3 +694,49 @@ impl Parameters {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The prepared arguments give what `gather` and `measure` give, at any instant, and
+    /// take a changed constant only when prepared again.
+    #[test]
+    fn prepared_arguments_match_gathering() -> Result<()> {
+        let mut p = Parameters::new();
+        p.set_constant("k", 3.0)?;
+        p.set_coordinate("x", 0.5)?;
+        p.set_speed("v", -2.0)?;
+        p.add_measurement("spring", ["k", "x"], |[k, x]| -k * x)?;
+        p.add_measurement("power", ["spring", "v", "time"], |[f, v, t]| f * v + t)?;
+        let slots = p.resolve("a test", &["v", "k", "time", "spring", "x", "k"])?;
+        let mut args = p.arguments(&slots);
+        let mut measurer = p.measurer();
+        let (mut gathered, mut scratch) = (Vec::new(), Vec::new());
+        for (t, x, v) in [(0.0, 0.5, -2.0), (1.5, -0.25, 4.0)] {
+            let (mut m1, mut m2) = ([0.0; 2], [0.0; 2]);
+            p.measure(t, &[x], &[v], &mut m1, &mut scratch);
+            p.measure_with(&mut measurer, t, &[x], &[v], &mut m2);
+            assert_eq!(m1, m2);
+            assert_eq!(m1, [-3.0 * x, -3.0 * x * v + t]);
+            let frame = Frame {
+                time: t,
+                coordinates: &[x],
+                speeds: &[v],
+                measurements: &m1,
+            };
+            p.gather(&slots, &frame, &mut gathered);
+            assert_eq!(args.at(&frame), gathered.as_slice());
+        }
+        p.set_constant("k", 5.0)?;
+        let frame = Frame {
+            time: 0.0,
+            coordinates: &[1.0],
+            speeds: &[0.0],
+            measurements: &[0.0, 0.0],
+        };
+        assert_eq!(args.at(&frame)[1], 3.0);
+        assert_eq!(p.arguments(&slots).at(&frame)[1], 5.0);
+        Ok(())
+    }
+}
