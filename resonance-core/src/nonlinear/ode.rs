@@ -426,11 +426,13 @@ fn dop853(
     mirrored: &[f64],
     out: &mut [f64],
 ) {
-    let s1 = 1.0 - s;
-    for i in 0..y0.len() {
-        let dy = y1[i] - y0[i];
-        let c3 = 2.0 * dy - h * (f0[i] + f1[i]);
-        out[i] = mirrored[i] + (2.0 * s - 1.0) * (dy + s * s1 * c3);
+    let (s1, odd) = (1.0 - s, 2.0 * s - 1.0);
+    // Zipped, so that the loop has no bounds checks (it runs once per sample).
+    let inputs = y0.iter().zip(y1).zip(f0.iter().zip(f1)).zip(mirrored);
+    for (o, (((a, b), (fa, fb)), m)) in out.iter_mut().zip(inputs) {
+        let dy = b - a;
+        let c3 = 2.0 * dy - h * (fa + fb);
+        *o = m + odd * (dy + s * s1 * c3);
     }
 }
 
