@@ -1,6 +1,8 @@
 //! Exact free responses: closed forms for one degree of freedom, the matrix exponential
 //! for many. Nothing here integrates numerically.
 
+use std::ops::Range;
+
 use nalgebra::{DMatrix, DVector};
 
 /// Below this |d| tau^2 the cos/sin (or cosh/sinh) pair is summed as a power series, which
@@ -130,58 +132,150 @@ pub fn state_matrix(minv_k: &DMatrix<f64>, minv_c: &DMatrix<f64>) -> DMatrix<f64
 /// The free response of x' = A x on the evenly spaced `times`, from `x0` at the first time
 /// (exact for any A, defective ones included): one history per state.
 ///
-/// The transition matrices e^(A j h), j = 1..64, are computed once; each block of 64
-/// samples then follows from the block's first state with no rounding carried from sample
-/// to sample inside the block. Coefficients are stored so that every inner loop runs along
-/// contiguous time samples, which the compiler vectorizes.
+/// ```
+/// use nalgebra::{DMatrix, DVector};
+/// use resonance_core::linear::exact::transition_free;
+/// // x' = v, v' = -x from (1, 0): x = cos t.
+/// let a = DMatrix::from_row_slice(2, 2, &[0.0, 1.0, -1.0, 0.0]);
+/// let times: Vec<f64> = (0..=1000).map(|k| k as f64 * 0.01).collect();
+/// let states = transition_free(&a, &DVector::from_vec(vec![1.0, 0.0]), &times);
+/// assert!((states[0][1000] - 10.0f64.cos()).abs() < 1e-13);
+/// ```
 pub fn transition_free(a: &DMatrix<f64>, x0: &DVector<f64>, times: &[f64]) -> Vec<Vec<f64>> {
-    let s = a.nrows();
+    transition_readout(a, &DMatrix::identity(a.nrows(), a.nrows()), x0, times)
+}
+
+/// Samples per register tile of [`transition_readout`]'s inner loop.
+const TILE: usize = 8;
+
+/// The outputs `y = R x` of x' = A x on the evenly spaced `times`, from `x0` at the first
+/// time: one history per row of the readout `R` (the states themselves, accelerations,
+/// forces: anything linear in the state, computed in the same pass).
+///
+/// The matrices `R e^(A j h)`, j < 64, are computed once and stored along time, so a
+/// block of 64 samples is a product of contiguous coefficient rows with the block's first
+/// state, summed in registers eight samples at a time; each block's first state is
+/// `e^(A 64 h)` times the previous one, so rounding is carried from block to block, never
+/// from sample to sample.
+///
+/// ```
+/// use nalgebra::{DMatrix, DVector};
+/// use resonance_core::linear::exact::transition_readout;
+/// // x' = v, v' = -x: read out the acceleration -x only.
+/// let a = DMatrix::from_row_slice(2, 2, &[0.0, 1.0, -1.0, 0.0]);
+/// let times: Vec<f64> = (0..=100).map(|k| k as f64 * 0.1).collect();
+/// let acc = transition_readout(&a, &a.rows(1, 1).into_owned(), &DVector::from_vec(vec![1.0, 0.0]), &times);
+/// assert!((acc[0][100] + 10.0f64.cos()).abs() < 1e-13);
+/// ```
+pub fn transition_readout(
+    a: &DMatrix<f64>,
+    readout: &DMatrix<f64>,
+    x0: &DVector<f64>,
+    times: &[f64],
+) -> Vec<Vec<f64>> {
     let n = times.len();
     let h = if n > 1 {
         (times[n - 1] - times[0]) / (n - 1) as f64
     } else {
         0.0
     };
-    let block = BLOCK.min(n.saturating_sub(1)).max(1);
-    let phi = (a * h).exp();
-    // coefficients[(i * s + l) * block + j] = (e^(A (j + 1) h))[(i, l)]
-    let mut coefficients = vec![0.0; s * s * block];
-    let mut power = phi.clone();
-    for j in 0..block {
-        for i in 0..s {
-            for l in 0..s {
-                coefficients[(i * s + l) * block + j] = power[(i, l)];
+    let mut outputs: Vec<Vec<f64>> = (0..readout.nrows()).map(|_| vec![0.0; n]).collect();
+    let x0: Vec<f64> = x0.iter().copied().collect();
+    Blocked::new(a, readout, h, n).run(&x0, &mut outputs, 0..n);
+    outputs
+}
+
+/// The precomputed transitions of [`transition_readout`] for one step `h`, reusable for
+/// several runs of samples (the forced responses restart after each event).
+pub(crate) struct Blocked {
+    s: usize,
+    block: usize,
+    tiles: usize,
+    /// One panel of s x TILE coefficients per readout row and tile of samples, zero
+    /// padded past the block: `panel[l * TILE + q] = (R e^(A j h))[(r, l)]` for
+    /// `j = tile * TILE + q`.
+    coefficients: Vec<f64>,
+    /// e^(A j h) row-major for j = 0..=block: the steps to the next run's first state.
+    powers: Vec<Vec<f64>>,
+}
+
+impl Blocked {
+    /// Transitions for runs of up to `samples` samples (blocks are no longer than that).
+    pub(crate) fn new(a: &DMatrix<f64>, readout: &DMatrix<f64>, h: f64, samples: usize) -> Self {
+        let (s, m) = (a.nrows(), readout.nrows());
+        let block = BLOCK.min(samples).max(1);
+        let tiles = block.div_ceil(TILE);
+        let panel = s * TILE;
+        let mut coefficients = vec![0.0; m * tiles * panel];
+        let phi = (a * h).exp();
+        let mut power = DMatrix::identity(s, s);
+        let mut powers = Vec::with_capacity(block + 1);
+        for j in 0..=block {
+            powers.push(power.transpose().as_slice().to_vec());
+            if j == block {
+                break;
             }
-        }
-        power = &phi * &power;
-    }
-    let mut states = vec![vec![0.0; n]; s];
-    if n == 0 {
-        return states;
-    }
-    for (history, &x) in states.iter_mut().zip(x0.iter()) {
-        history[0] = x;
-    }
-    let mut start = vec![0.0; s];
-    let mut first = 0;
-    while first + 1 < n {
-        let count = block.min(n - 1 - first);
-        for (value, history) in start.iter_mut().zip(&states) {
-            *value = history[first];
-        }
-        for (i, history) in states.iter_mut().enumerate() {
-            let out = &mut history[first + 1..first + 1 + count];
-            out.fill(0.0);
-            for (l, &x) in start.iter().enumerate() {
-                let c = &coefficients[(i * s + l) * block..(i * s + l) * block + count];
-                for (o, c) in out.iter_mut().zip(c) {
-                    *o += c * x;
+            let rows = readout * &power;
+            let (tile, q) = (j / TILE, j % TILE);
+            for r in 0..m {
+                for l in 0..s {
+                    coefficients[(r * tiles + tile) * panel + l * TILE + q] = rows[(r, l)];
                 }
             }
+            power = &phi * &power;
         }
-        first += count;
+        Self {
+            s,
+            block,
+            tiles,
+            coefficients,
+            powers,
+        }
     }
-    states
+
+    /// Fills the samples `range` of every output history from the state `x0` at the
+    /// range's first sample, and returns the state one step past its last sample.
+    pub(crate) fn run(
+        &self,
+        x0: &[f64],
+        outputs: &mut [Vec<f64>],
+        range: Range<usize>,
+    ) -> Vec<f64> {
+        let (s, tiles, panel) = (self.s, self.tiles, self.s * TILE);
+        let mut state = x0.to_vec();
+        let mut next = vec![0.0; s];
+        let mut first = range.start;
+        loop {
+            let count = self.block.min(range.end.saturating_sub(first));
+            for (r, history) in outputs.iter_mut().enumerate() {
+                let out = &mut history[first..first + count];
+                let panels = &self.coefficients[r * tiles * panel..(r + 1) * tiles * panel];
+                for (o, panel) in out.chunks_mut(TILE).zip(panels.chunks_exact(panel)) {
+                    let mut sum = [0.0; TILE];
+                    for (c, &x) in panel.chunks_exact(TILE).zip(&state) {
+                        for (sum, c) in sum.iter_mut().zip(c) {
+                            *sum += c * x;
+                        }
+                    }
+                    o.copy_from_slice(&sum[..o.len()]);
+                }
+            }
+            // The same sums in the same order as the outputs, so a state read out at a
+            // sample and the state carried to it agree to the bit.
+            for (o, row) in next.iter_mut().zip(self.powers[count].chunks_exact(s)) {
+                let mut sum = 0.0;
+                for (p, x) in row.iter().zip(&state) {
+                    sum += p * x;
+                }
+                *o = sum;
+            }
+            std::mem::swap(&mut state, &mut next);
+            first += count;
+            if first >= range.end {
+                return state;
+            }
+        }
+    }
 }
 
 /// `rows * histories`: output history i is the sum over j of rows[(i, j)] times history j

@@ -576,6 +576,23 @@ fn matvec(m: &[f64], x: &[f64], out: &mut [f64]) {
     }
 }
 
+/// Applies an event to the augmented state `w` of a system with `n` coordinates.
+fn apply(action: &Action, kicks: &[DVector<f64>], n: usize, w: &mut [f64]) {
+    match action {
+        Action::Set(o, z) => {
+            // NaN marks a state the event leaves alone (the double integrals).
+            for (l, &v) in z.iter().enumerate().filter(|(_, v)| !v.is_nan()) {
+                w[o + l] = v;
+            }
+        }
+        Action::Kick(g, amount) => {
+            for r in 0..n {
+                w[n + r] += kicks[*g][r] * amount;
+            }
+        }
+    }
+}
+
 fn respond<S: LinearSystem + ?Sized>(
     sys: &S,
     forcing: &[(&str, &Forcing)],
@@ -806,72 +823,112 @@ fn respond<S: LinearSystem + ?Sized>(
         .iter()
         .map(|(_, h)| evaluator.value(h, grid[0].0))
         .collect::<Result<_>>()?;
-    let mut coordinates = vec![Vec::with_capacity(samples); n];
-    let mut speeds = vec![Vec::with_capacity(samples); n];
-    let mut accelerations = vec![Vec::with_capacity(samples); n];
     let forced_index: Vec<usize> = (0..n).filter(|&i| forced[i]).collect();
-    let mut forces = vec![Vec::with_capacity(samples); forced_index.len()];
-    let force_rows = row_major(DMatrix::from_fn(forced_index.len(), size, |r, c| {
-        force_rows[(forced_index[r], c)]
-    }));
-    let mut ground_values = Vec::with_capacity(if ground.is_some() { samples } else { 0 });
-    let resolution = (h_out / subdivisions as f64).max(f64::MIN_POSITIVE) * 1e-10;
-    let mut transitions = Transitions::new(&a_aug, resolution);
-    let mut next = vec![0.0; size];
-    let mut acc = vec![0.0; n];
-    let mut force = vec![0.0; forced_index.len()];
-    let mut pending = 0;
-    for j in 0..grid.len() {
-        let (t, output) = grid[j];
-        if j > 0 {
-            matvec(transitions.get(t - grid[j - 1].0), &w, &mut next);
-            std::mem::swap(&mut w, &mut next);
+    let (coordinates, speeds, accelerations, forces, ground_values) = if holds.is_empty()
+        && grid.len() == samples
+    {
+        // Every step is a sample step and every event falls on a sample: between events
+        // the augmented system is autonomous on a uniform grid, so every output is a
+        // readout of one blocked transition (see `exact::transition_readout`), restarted
+        // from the exact state after each event.
+        let f = forced_index.len();
+        let g = usize::from(ground.is_some());
+        let mut readout = DMatrix::zeros(3 * n + f + g, size);
+        readout
+            .view_mut((0, 0), (2 * n, 2 * n))
+            .fill_with_identity();
+        readout
+            .view_mut((2 * n, 0), (n, size))
+            .copy_from(&a_aug.rows(n, n));
+        for (r, &i) in forced_index.iter().enumerate() {
+            readout.row_mut(3 * n + r).copy_from(&force_rows.row(i));
         }
-        while pending < events.len() && events[pending].0 <= t + tol {
-            match &events[pending].1 {
-                Action::Set(o, z) => {
-                    // NaN marks a state the event leaves alone (the double integrals).
-                    for (l, &v) in z.iter().enumerate().filter(|(_, v)| !v.is_nan()) {
-                        w[o + l] = v;
-                    }
-                }
-                Action::Kick(g, amount) => {
-                    for r in 0..n {
-                        w[n + r] += kicks[*g][r] * amount;
-                    }
-                }
+        if g == 1 {
+            for (c, &d) in displacing.iter().enumerate() {
+                readout[(3 * n + f, c)] = d;
             }
-            pending += 1;
         }
-        if let Some(&(t_next, _)) = grid.get(j + 1) {
-            for (h, (o, hold)) in holds.iter().enumerate() {
-                let now = hold_values[h];
-                let then = evaluator.value(hold, t_next)?;
-                w[*o] = now;
-                w[o + 1] = (then - now) / (t_next - t);
-                hold_values[h] = then;
+        let blocked = super::exact::Blocked::new(&a_aug, &readout, h_out, samples);
+        let mut outputs: Vec<Vec<f64>> = (0..readout.nrows()).map(|_| vec![0.0; samples]).collect();
+        let (mut start, mut pending) = (0, 0);
+        while start < samples {
+            while pending < events.len() && events[pending].0 <= times[start] + tol {
+                apply(&events[pending].1, &kicks, n, &mut w);
+                pending += 1;
             }
+            let end = match events.get(pending) {
+                Some(&(time, _)) => times.partition_point(|&t| t + tol < time),
+                None => samples,
+            }
+            .max(start + 1);
+            w = blocked.run(&w, &mut outputs, start..end);
+            start = end;
+        }
+        let ground_values = if g == 1 {
+            outputs.pop().unwrap_or_default()
         } else {
-            for (h, (o, _)) in holds.iter().enumerate() {
-                w[*o] = hold_values[h];
+            Vec::new()
+        };
+        let forces = outputs.split_off(3 * n);
+        let accelerations = outputs.split_off(2 * n);
+        let speeds = outputs.split_off(n);
+        (outputs, speeds, accelerations, forces, ground_values)
+    } else {
+        let mut coordinates = vec![Vec::with_capacity(samples); n];
+        let mut speeds = vec![Vec::with_capacity(samples); n];
+        let mut accelerations = vec![Vec::with_capacity(samples); n];
+        let mut forces = vec![Vec::with_capacity(samples); forced_index.len()];
+        let force_rows = row_major(DMatrix::from_fn(forced_index.len(), size, |r, c| {
+            force_rows[(forced_index[r], c)]
+        }));
+        let mut ground_values = Vec::with_capacity(if ground.is_some() { samples } else { 0 });
+        let resolution = (h_out / subdivisions as f64).max(f64::MIN_POSITIVE) * 1e-10;
+        let mut transitions = Transitions::new(&a_aug, resolution);
+        let mut next = vec![0.0; size];
+        let mut acc = vec![0.0; n];
+        let mut force = vec![0.0; forced_index.len()];
+        let mut pending = 0;
+        for j in 0..grid.len() {
+            let (t, output) = grid[j];
+            if j > 0 {
+                matvec(transitions.get(t - grid[j - 1].0), &w, &mut next);
+                std::mem::swap(&mut w, &mut next);
+            }
+            while pending < events.len() && events[pending].0 <= t + tol {
+                apply(&events[pending].1, &kicks, n, &mut w);
+                pending += 1;
+            }
+            if let Some(&(t_next, _)) = grid.get(j + 1) {
+                for (h, (o, hold)) in holds.iter().enumerate() {
+                    let now = hold_values[h];
+                    let then = evaluator.value(hold, t_next)?;
+                    w[*o] = now;
+                    w[o + 1] = (then - now) / (t_next - t);
+                    hold_values[h] = then;
+                }
+            } else {
+                for (h, (o, _)) in holds.iter().enumerate() {
+                    w[*o] = hold_values[h];
+                }
+            }
+            if output.is_some() {
+                matvec(&acc_rows, &w, &mut acc);
+                matvec(&force_rows, &w, &mut force);
+                for i in 0..n {
+                    coordinates[i].push(w[i]);
+                    speeds[i].push(w[n + i]);
+                    accelerations[i].push(acc[i]);
+                }
+                for (column, &f) in forces.iter_mut().zip(&force) {
+                    column.push(f);
+                }
+                if ground.is_some() {
+                    ground_values.push(displacing.iter().zip(w.iter()).map(|(d, x)| d * x).sum());
+                }
             }
         }
-        if output.is_some() {
-            matvec(&acc_rows, &w, &mut acc);
-            matvec(&force_rows, &w, &mut force);
-            for i in 0..n {
-                coordinates[i].push(w[i]);
-                speeds[i].push(w[n + i]);
-                accelerations[i].push(acc[i]);
-            }
-            for (column, &f) in forces.iter_mut().zip(&force) {
-                column.push(f);
-            }
-            if ground.is_some() {
-                ground_values.push(displacing.iter().zip(w.iter()).map(|(d, x)| d * x).sum());
-            }
-        }
-    }
+        (coordinates, speeds, accelerations, forces, ground_values)
+    };
 
     let names: Vec<String> = p.names(Group::Coordinate).map(str::to_string).collect();
     let mut table = assemble(

@@ -159,8 +159,13 @@ pub fn free_response<S: LinearSystem + ?Sized>(sys: &S, sampling: Sampling) -> R
     } else {
         let a = matrices.state_matrix();
         let start = DVector::from_iterator(2 * n, x0.iter().chain(&v0).copied());
-        let mut states = exact::transition_free(&a, &start, &times);
-        let accelerations = exact::combine(&a.rows(n, n).clone_owned(), &states);
+        // States and accelerations (the lower rows of A) in one pass over the samples.
+        let mut readout = DMatrix::identity(3 * n, 2 * n);
+        readout
+            .view_mut((2 * n, 0), (n, 2 * n))
+            .copy_from(&a.rows(n, n));
+        let mut states = exact::transition_readout(&a, &readout, &start, &times);
+        let accelerations = states.split_off(2 * n);
         let speeds = states.split_off(n);
         StateHistory {
             times,
