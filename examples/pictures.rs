@@ -6,7 +6,6 @@
 
 use std::f64::consts::PI;
 
-use nalgebra::Complex;
 use resonance::plot::{BodePlot, ModeShapePlot};
 use resonance::prelude::*;
 
@@ -59,49 +58,25 @@ fn main() -> Result<(), resonance::Error> {
         .save(out.join("building_floors.png"))?;
 
     // ... its mode shapes from the undamped eigenproblem K v = w^2 M v ...
-    let m = building.canonical_matrices()?;
-    let l_inv = DMatrix::from_diagonal(&m.mass.diagonal().map(|v| 1.0 / v.sqrt()));
-    let eigen = (&l_inv * &m.stiffness * &l_inv).symmetric_eigen();
-    let mut order: Vec<usize> = (0..4).collect();
-    order.sort_by(|&a, &b| eigen.eigenvalues[a].total_cmp(&eigen.eigenvalues[b]));
-    let frequencies: Vec<f64> = order.iter().map(|&i| eigen.eigenvalues[i].sqrt()).collect();
-    let shapes: Vec<Vec<f64>> = order
-        .iter()
-        .map(|&i| {
-            (&l_inv * eigen.eigenvectors.column(i))
-                .iter()
-                .copied()
-                .collect()
-        })
-        .collect();
-    ModeShapePlot::new(shapes)?
-        .natural_frequencies(frequencies.clone())
-        .coordinate_names((1..=4).map(|i| format!("x{i}")).collect())
+    let modes = building.undamped_modes()?;
+    ModeShapePlot::from_modes(&modes)?
         .grounded(true)
         .size(1000, 520)
         .save(out.join("building_modes.png"))?;
 
     // ... and the Bode plot of its receptance from a force on floor 4 to floor 1, with 2 %
-    // stiffness-proportional damping so that the peaks are finite.
+    // stiffness-proportional damping (C = 0.02/ω1 K) so that the peaks are finite.
+    let m = building.canonical_matrices()?;
+    let damping = 0.02 / modes.frequencies()[0] * &m.stiffness;
+    let mut damped = building.clone();
+    damped.set_canonical_matrices([], move |_: [f64; 0]| {
+        (m.mass.clone(), damping.clone(), m.stiffness.clone())
+    })?;
     let w: Vec<f64> = (0..600)
         .map(|i| 0.1 * 30f64.powf(i as f64 / 599.0))
         .collect();
-    let damping = 0.02 / frequencies[0] * &m.stiffness;
-    let h: Vec<Complex<f64>> = w
-        .iter()
-        .map(|&w| {
-            let z = m.stiffness.map(|v| Complex::new(v, 0.0))
-                - m.mass.map(|v| Complex::new(w * w * v, 0.0))
-                + damping.map(|v| Complex::new(0.0, w * v));
-            let inv = z
-                .try_inverse()
-                .expect("the damped dynamic stiffness is invertible");
-            inv[(0, 3)]
-        })
-        .collect();
-    BodePlot::new(w, h)?
-        .natural_frequencies(frequencies)
-        .magnitude_label("|α₁₄| [dB re 1 m/N]")
+    BodePlot::from_receptance(&damped.receptance(&w)?, "x1", "x4")?
+        .natural_frequencies(modes.frequencies().to_vec())
         .size(900, 600)
         .save(out.join("building_bode.png"))?;
 

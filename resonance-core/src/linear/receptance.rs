@@ -28,6 +28,8 @@ use crate::parameters::Group;
 #[derive(Clone, Debug, PartialEq)]
 pub struct Receptance {
     coordinates: Vec<String>,
+    /// The coordinates' units, for labels (a receptance in m per N, rad per N·m).
+    units: Vec<Option<String>>,
     frequencies: Vec<f64>,
     n: usize,
     /// Frequency-major; each matrix column-major: H_ij(w_k) at `k n² + j n + i`.
@@ -77,12 +79,10 @@ impl Receptance {
                 return Err(Error::SingularDynamicStiffness { frequency: w });
             }
         }
+        let p = sys.parameters();
         Ok(Self {
-            coordinates: sys
-                .parameters()
-                .names(Group::Coordinate)
-                .map(str::to_string)
-                .collect(),
+            coordinates: p.names(Group::Coordinate).map(str::to_string).collect(),
+            units: (0..n).map(|i| p.coordinate_unit(i)).collect(),
             frequencies: frequencies.to_vec(),
             n,
             values,
@@ -109,6 +109,21 @@ impl Receptance {
     pub fn matrix(&self, k: usize) -> DMatrix<Complex<f64>> {
         let n = self.n;
         DMatrix::from_column_slice(n, n, &self.values[k * n * n..(k + 1) * n * n])
+    }
+
+    /// The unit of `H_output,input` (`m/N`, `rad/(N·m)`, ...) when both coordinates
+    /// have a length or angle unit the force unit follows from.
+    pub(crate) fn unit(&self, output: &str, input: &str) -> Result<Option<String>> {
+        let (i, j) = (self.index(output, "output")?, self.index(input, "input")?);
+        let force = match self.units[j].as_deref() {
+            Some("m") => "N",
+            Some("rad") => "N·m",
+            _ => return Ok(None),
+        };
+        Ok(self.units[i].as_ref().map(|out| match force {
+            "N" => format!("{out}/N"),
+            _ => format!("{out}/({force})"),
+        }))
     }
 
     fn index(&self, name: &str, role: &str) -> Result<usize> {

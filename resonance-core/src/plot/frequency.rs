@@ -5,7 +5,7 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use crate::error::{Error, Result};
-use crate::linear::{FrequencyResponse, SingleDoFLinearSystem};
+use crate::linear::{FrequencyResponse, MultiDoFLinearSystem, Receptance, SingleDoFLinearSystem};
 use crate::plot::axes::{self, title_font, AxisSpec, Curve, VLine, CURVE, CURVE2};
 use crate::plot::output::{fail, picture_methods, Draw, DEFAULT_SIZE};
 use crate::system::System;
@@ -337,6 +337,30 @@ impl BodePlot {
         })
     }
 
+    /// The Bode plot of one entry of a receptance: `output`'s displacement per unit force
+    /// on `input`, with the magnitude axis labelled by the pair and the unit (dB re
+    /// 1 m/N for coordinates in m). Every frequency must be positive.
+    ///
+    /// ```
+    /// use resonance_core::plot::BodePlot;
+    /// let building = resonance_core::systems::four_story_building();
+    /// let w: Vec<f64> = (0..300).map(|i| 0.1 * 30f64.powf(i as f64 / 299.0)).collect();
+    /// let modes = building.undamped_modes()?;
+    /// BodePlot::from_receptance(&building.receptance(&w)?, "x1", "x4")?
+    ///     .natural_frequencies(modes.frequencies().to_vec())
+    ///     .save(std::env::temp_dir().join("resonance-doc-building-bode.svg"))?;
+    /// # Ok::<(), resonance_core::Error>(())
+    /// ```
+    pub fn from_receptance(receptance: &Receptance, output: &str, input: &str) -> Result<Self> {
+        let values = receptance.entry(output, input)?;
+        let unit = receptance.unit(output, input)?;
+        let label = match unit {
+            Some(u) => format!("|H {output}, {input}| [dB re 1 {u}]"),
+            None => format!("|H {output}, {input}| [dB]"),
+        };
+        Ok(Self::new(receptance.frequencies().to_vec(), values)?.magnitude_label(label))
+    }
+
     /// Natural frequencies in rad/s, each drawn as a labelled vertical line.
     pub fn natural_frequencies(mut self, frequencies: Vec<f64>) -> Self {
         self.natural = frequencies;
@@ -468,9 +492,101 @@ impl SingleDoFLinearSystem {
     }
 }
 
+/// Points of [`MultiDoFLinearSystem::bode_plot`]'s default frequency grid.
+const BODE_POINTS: usize = 600;
+
+impl MultiDoFLinearSystem {
+    /// The Bode plot of the receptance from a force on `input` to `output` (coordinate
+    /// names) on a default grid: 600 log-spaced frequencies from a quarter of the lowest
+    /// undamped natural frequency to twice the highest, with a line at each. M and K
+    /// must be symmetric (see [`undamped_modes`](Self::undamped_modes)); for other
+    /// systems or grids use [`BodePlot::from_receptance`].
+    ///
+    /// ```
+    /// let building = resonance_core::systems::four_story_building();
+    /// building
+    ///     .bode_plot("x1", "x4")?
+    ///     .save(std::env::temp_dir().join("resonance-doc-bode-default.png"))?;
+    /// # Ok::<(), resonance_core::Error>(())
+    /// ```
+    ///
+    /// Without damping the magnitude is infinite at each natural frequency; the grid
+    /// does not hit them exactly, so the peaks are tall but finite.
+    pub fn bode_plot(&self, output: &str, input: &str) -> Result<BodePlot> {
+        let modes = self.undamped_modes()?;
+        let natural = modes.frequencies();
+        let (lowest, highest) = (natural[0], natural[natural.len() - 1]);
+        if lowest <= 0.0 {
+            return Err(Error::Undefined {
+                what: "the default frequency grid (ω1/4 to 2 ωn)",
+                why: "the lowest natural frequency is 0 (a rigid-body mode), so a log grid has no lower end; give your own frequencies to receptance() and use BodePlot::from_receptance".to_string(),
+            });
+        }
+        let (a, b) = ((lowest / 4.0).ln(), (2.0 * highest).ln());
+        let w: Vec<f64> = (0..BODE_POINTS)
+            .map(|i| (a + (b - a) * i as f64 / (BODE_POINTS - 1) as f64).exp())
+            .collect();
+        Ok(
+            BodePlot::from_receptance(&self.receptance(&w)?, output, input)?
+                .natural_frequencies(natural.to_vec()),
+        )
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::systems::four_story_building;
+
+    fn grid() -> Vec<f64> {
+        (0..100)
+            .map(|i| 0.1 * 30f64.powf(i as f64 / 99.0))
+            .collect()
+    }
+
+    #[test]
+    fn receptance_bode_equals_the_plain_data_one() {
+        let building = four_story_building();
+        let w = grid();
+        let h = building.receptance(&w).unwrap();
+        let plain = BodePlot::new(w.clone(), h.entry("x1", "x4").unwrap())
+            .unwrap()
+            .magnitude_label("|H x1, x4| [dB re 1 m/N]");
+        let from = BodePlot::from_receptance(&h, "x1", "x4").unwrap();
+        assert_eq!(from, plain);
+        assert_eq!(from.to_svg().unwrap(), plain.to_svg().unwrap());
+    }
+
+    #[test]
+    fn default_bode_has_the_natural_frequencies_and_the_grid() {
+        let building = four_story_building();
+        let modes = building.undamped_modes().unwrap();
+        let natural = modes.frequencies().to_vec();
+        let plot = building.bode_plot("x2", "x3").unwrap();
+        let w = plot.frequencies.clone();
+        assert_eq!(w.len(), BODE_POINTS);
+        assert!((w[0] - natural[0] / 4.0).abs() < 1e-12);
+        assert!((w[BODE_POINTS - 1] - 2.0 * natural[3]).abs() < 1e-12);
+        let h = building.receptance(&w).unwrap();
+        let plain = BodePlot::new(w, h.entry("x2", "x3").unwrap())
+            .unwrap()
+            .magnitude_label("|H x2, x3| [dB re 1 m/N]")
+            .natural_frequencies(natural);
+        assert_eq!(plot.to_svg().unwrap(), plain.to_svg().unwrap());
+    }
+
+    #[test]
+    fn unknown_coordinates_are_typed_errors() {
+        let building = four_story_building();
+        let h = building.receptance(&grid()).unwrap();
+        let e = BodePlot::from_receptance(&h, "x5", "x4").unwrap_err();
+        assert_eq!(e.to_string(), "unknown name 'x5' in the receptance (output coordinate) (did you mean 'x1'?); the system has: x1, x2, x3, x4");
+        let e = building.bode_plot("x1", "floor").unwrap_err();
+        assert_eq!(e.to_string(), "unknown name 'floor' in the receptance (input coordinate); the system has: x1, x2, x3, x4");
+        let with_zero = building.receptance(&[0.0, 1.0]).unwrap();
+        let e = BodePlot::from_receptance(&with_zero, "x1", "x1").unwrap_err();
+        assert_eq!(e.to_string(), "cannot draw the Bode plot: its frequency axis is logarithmic, so every frequency must be positive, and the first is 0 rad/s; start the grid at a small positive frequency");
+    }
 
     #[test]
     fn unwrapping_removes_jumps() {

@@ -4,6 +4,7 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use crate::error::{Error, Result};
+use crate::linear::UndampedModes;
 use crate::plot::axes::{self, title_font, AxisSpec, Curve, CURVE};
 use crate::plot::output::{fail, picture_methods, Draw};
 
@@ -73,6 +74,29 @@ impl ModeShapePlot {
         })
     }
 
+    /// The plot of computed undamped modes, with their natural frequencies and the
+    /// system's coordinate names (call [`grounded`](Self::grounded) for a chain fixed at
+    /// its base, like the building).
+    ///
+    /// ```
+    /// use resonance_core::plot::ModeShapePlot;
+    /// let building = resonance_core::systems::four_story_building();
+    /// ModeShapePlot::from_modes(&building.undamped_modes()?)?
+    ///     .grounded(true)
+    ///     .save(std::env::temp_dir().join("resonance-doc-building-modes.svg"))?;
+    /// # Ok::<(), resonance_core::Error>(())
+    /// ```
+    pub fn from_modes(modes: &UndampedModes) -> Result<Self> {
+        let shapes = modes
+            .shapes()
+            .column_iter()
+            .map(|c| c.iter().copied().collect())
+            .collect();
+        Ok(Self::new(shapes)?
+            .natural_frequencies(modes.frequencies().to_vec())
+            .coordinate_names(modes.coordinates().to_vec()))
+    }
+
     /// The modes' natural frequencies in rad/s, shown above each panel.
     pub fn natural_frequencies(mut self, frequencies: Vec<f64>) -> Self {
         self.natural = frequencies;
@@ -106,6 +130,22 @@ impl ModeShapePlot {
 }
 
 picture_methods!(ModeShapePlot);
+
+impl UndampedModes {
+    /// Plots the mode shapes to `path` (`.png` or `.svg`); use
+    /// [`ModeShapePlot::from_modes`] to ground the chain, add a title or resize.
+    ///
+    /// ```
+    /// let building = resonance_core::systems::four_story_building();
+    /// building
+    ///     .undamped_modes()?
+    ///     .plot(std::env::temp_dir().join("resonance-doc-modes-plot.png"))?;
+    /// # Ok::<(), resonance_core::Error>(())
+    /// ```
+    pub fn plot(&self, path: impl AsRef<std::path::Path>) -> Result<()> {
+        ModeShapePlot::from_modes(self)?.save(path)
+    }
+}
 
 /// The shape divided by its entry of largest magnitude, so that entry is +1.
 fn normalized(shape: &[f64]) -> Vec<f64> {
@@ -284,5 +324,24 @@ mod tests {
     #[test]
     fn normalization_makes_the_largest_entry_one() {
         assert_eq!(normalized(&[0.5, -2.0, 1.0]), vec![-0.25, 1.0, -0.5]);
+    }
+
+    #[test]
+    fn modes_plot_equals_the_plain_data_one() {
+        let building = crate::systems::four_story_building();
+        let modes = building.undamped_modes().unwrap();
+        let shapes = (0..4)
+            .map(|j| modes.shape(j).iter().copied().collect())
+            .collect();
+        let plain = ModeShapePlot::new(shapes)
+            .unwrap()
+            .natural_frequencies(modes.frequencies().to_vec())
+            .coordinate_names(vec!["x1".into(), "x2".into(), "x3".into(), "x4".into()])
+            .grounded(true);
+        let from = ModeShapePlot::from_modes(&modes).unwrap().grounded(true);
+        assert_eq!(from, plain);
+        assert_eq!(from.to_svg().unwrap(), plain.to_svg().unwrap());
+        let path = std::path::Path::new("/tmp/resonance-test-modes.txt");
+        assert_eq!(modes.plot(path).unwrap_err().to_string(), "cannot tell which picture format to write for '/tmp/resonance-test-modes.txt': the file name must end in .png (a bitmap) or .svg (a vector drawing)");
     }
 }
