@@ -1,8 +1,6 @@
 //! Exact free responses: closed forms for one degree of freedom, the matrix exponential
 //! for many. Nothing here integrates numerically.
 
-use std::ops::Range;
-
 use nalgebra::{DMatrix, DVector};
 
 /// Below this |d| tau^2 the cos/sin (or cosh/sinh) pair is summed as a power series, which
@@ -146,7 +144,7 @@ pub fn transition_free(a: &DMatrix<f64>, x0: &DVector<f64>, times: &[f64]) -> Ve
 }
 
 /// Samples per register tile of [`transition_readout`]'s inner loop.
-const TILE: usize = 8;
+const TILE: usize = 16;
 
 /// The outputs `y = R x` of x' = A x on the evenly spaced `times`, from `x0` at the first
 /// time: one history per row of the readout `R` (the states themselves, accelerations,
@@ -154,7 +152,7 @@ const TILE: usize = 8;
 ///
 /// The matrices `R e^(A j h)`, j < 64, are computed once and stored along time, so a
 /// block of 64 samples is a product of contiguous coefficient rows with the block's first
-/// state, summed in registers eight samples at a time; each block's first state is
+/// state, summed in registers sixteen samples at a time; each block's first state is
 /// `e^(A 64 h)` times the previous one, so rounding is carried from block to block, never
 /// from sample to sample.
 ///
@@ -179,9 +177,11 @@ pub fn transition_readout(
     } else {
         0.0
     };
-    let mut outputs: Vec<Vec<f64>> = (0..readout.nrows()).map(|_| vec![0.0; n]).collect();
+    let mut outputs: Vec<Vec<f64>> = (0..readout.nrows())
+        .map(|_| Vec::with_capacity(n))
+        .collect();
     let x0: Vec<f64> = x0.iter().copied().collect();
-    Blocked::new(a, readout, h, n).run(&x0, &mut outputs, 0..n);
+    Blocked::new(a, readout, h, n).run(&x0, &mut outputs, n);
     outputs
 }
 
@@ -233,31 +233,31 @@ impl Blocked {
         }
     }
 
-    /// Fills the samples `range` of every output history from the state `x0` at the
-    /// range's first sample, and returns the state one step past its last sample.
-    pub(crate) fn run(
-        &self,
-        x0: &[f64],
-        outputs: &mut [Vec<f64>],
-        range: Range<usize>,
-    ) -> Vec<f64> {
+    /// Appends `samples` samples to every output history, from the state `x0` at the
+    /// first of them, and returns the state one step past the last. Appending (to
+    /// reserved histories) writes each value once: no zero fill, no copy.
+    pub(crate) fn run(&self, x0: &[f64], outputs: &mut [Vec<f64>], samples: usize) -> Vec<f64> {
         let (s, tiles, panel) = (self.s, self.tiles, self.s * TILE);
         let mut state = x0.to_vec();
         let mut next = vec![0.0; s];
-        let mut first = range.start;
+        let mut done = 0;
         loop {
-            let count = self.block.min(range.end.saturating_sub(first));
+            let count = self.block.min(samples - done);
             for (r, history) in outputs.iter_mut().enumerate() {
-                let out = &mut history[first..first + count];
                 let panels = &self.coefficients[r * tiles * panel..(r + 1) * tiles * panel];
-                for (o, panel) in out.chunks_mut(TILE).zip(panels.chunks_exact(panel)) {
+                for (start, panel) in (0..count).step_by(TILE).zip(panels.chunks_exact(panel)) {
                     let mut sum = [0.0; TILE];
                     for (c, &x) in panel.chunks_exact(TILE).zip(&state) {
                         for (sum, c) in sum.iter_mut().zip(c) {
                             *sum += c * x;
                         }
                     }
-                    o.copy_from_slice(&sum[..o.len()]);
+                    if count - start >= TILE {
+                        // A whole tile: a fixed-size copy the compiler inlines.
+                        history.extend_from_slice(&sum);
+                    } else {
+                        history.extend_from_slice(&sum[..count - start]);
+                    }
                 }
             }
             // The same sums in the same order as the outputs, so a state read out at a
@@ -270,8 +270,8 @@ impl Blocked {
                 *o = sum;
             }
             std::mem::swap(&mut state, &mut next);
-            first += count;
-            if first >= range.end {
+            done += count;
+            if done >= samples {
                 return state;
             }
         }
@@ -300,4 +300,28 @@ pub fn combine(rows: &DMatrix<f64>, histories: &[Vec<f64>]) -> Vec<Vec<f64>> {
         }
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn readouts_match_the_exponential_at_every_sample_for_any_length() {
+        let a = DMatrix::from_row_slice(2, 2, &[0.0, 1.0, -4.0, -0.4]);
+        let x0 = DVector::from_vec(vec![1.0, 0.5]);
+        let readout = DMatrix::from_row_slice(3, 2, &[1.0, 0.0, 0.0, 1.0, -4.0, -0.4]);
+        for n in [0, 1, 2, 15, 16, 17, 64, 65, 200] {
+            let times: Vec<f64> = (0..n).map(|k| 0.05 * k as f64).collect();
+            let out = transition_readout(&a, &readout, &x0, &times);
+            assert_eq!(out.len(), 3);
+            for (r, history) in out.iter().enumerate() {
+                assert_eq!(history.len(), n);
+                for (k, &t) in times.iter().enumerate() {
+                    let y = &readout * ((&a * t).exp() * &x0);
+                    assert!((history[k] - y[r]).abs() < 1e-13, "n = {n}, k = {k}");
+                }
+            }
+        }
+    }
 }

@@ -849,7 +849,9 @@ fn respond<S: LinearSystem + ?Sized>(
             }
         }
         let blocked = super::exact::Blocked::new(&a_aug, &readout, h_out, samples);
-        let mut outputs: Vec<Vec<f64>> = (0..readout.nrows()).map(|_| vec![0.0; samples]).collect();
+        let mut outputs: Vec<Vec<f64>> = (0..readout.nrows())
+            .map(|_| Vec::with_capacity(samples))
+            .collect();
         let (mut start, mut pending) = (0, 0);
         while start < samples {
             while pending < events.len() && events[pending].0 <= times[start] + tol {
@@ -861,7 +863,7 @@ fn respond<S: LinearSystem + ?Sized>(
                 None => samples,
             }
             .max(start + 1);
-            w = blocked.run(&w, &mut outputs, start..end);
+            w = blocked.run(&w, &mut outputs, end - start);
             start = end;
         }
         let ground_values = if g == 1 {
