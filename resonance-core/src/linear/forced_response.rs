@@ -6,6 +6,9 @@
 //! at every sample time, at every step, ramp and impulse time and, for sampled data, at
 //! every data time, so the only approximation is the first-order hold of closures. One
 //! matrix exponential is computed per distinct step length, so a uniform grid costs one.
+//! When no closure is held and every event falls on a sample, the samples between events
+//! are read out in blocks of precomputed transitions (`exact::transition_readout`), a
+//! vectorized product instead of one matrix-vector step per sample.
 
 use std::collections::HashMap;
 use std::sync::Arc;
