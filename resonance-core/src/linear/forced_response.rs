@@ -879,10 +879,14 @@ fn respond<S: LinearSystem + ?Sized>(
         let speeds = outputs.split_off(n);
         (outputs, speeds, accelerations, forces, ground_values)
     } else {
-        let mut coordinates = vec![Vec::with_capacity(samples); n];
-        let mut speeds = vec![Vec::with_capacity(samples); n];
-        let mut accelerations = vec![Vec::with_capacity(samples); n];
-        let mut forces = vec![Vec::with_capacity(samples); forced_index.len()];
+        // Built one by one: `vec![v; n]` clones `v`, and a clone does not keep its capacity.
+        let reserved = |count: usize| -> Vec<Vec<f64>> {
+            (0..count).map(|_| Vec::with_capacity(samples)).collect()
+        };
+        let mut coordinates = reserved(n);
+        let mut speeds = reserved(n);
+        let mut accelerations = reserved(n);
+        let mut forces = reserved(forced_index.len());
         let force_rows = row_major(DMatrix::from_fn(forced_index.len(), size, |r, c| {
             force_rows[(forced_index[r], c)]
         }));
