@@ -38,7 +38,6 @@ pub enum Error {
         existing: &'static str,
     },
 
-    // Forced single-DoF responses and frequency response (issue 3) add variants here.
     /// A frequency (or frequency ratio) argument is negative, or zero where a period is
     /// needed.
     #[error("the argument `{argument}` is {value}{unit}, but it must be {requirement}")]
@@ -149,7 +148,6 @@ pub enum Error {
     #[error("no canonical coefficients function is set; attach one with set_canonical_coefficients (for example `sys.set_canonical_coefficients([\"m\", \"c\", \"k\"], |[m, c, k]| (m, c, k))`)")]
     MissingCoefficients,
 
-    // Multi-DoF forcing, receptance and modal analysis (issue 4) add variants here.
     /// A forced response was asked of a system with no forcing attached.
     #[error("forced_response needs a forcing, and none is attached; attach one with add_forcing (for example `sys.add_forcing(\"x1\", Forcing::sine(1.0, 2.0))`), or call free_response for the unforced motion")]
     NoForcing,
@@ -302,7 +300,6 @@ pub enum Error {
         hint: &'static str,
     },
 
-    // Nonlinear systems and ODE integration (issue 5) add variants here.
     /// A nonlinear system was simulated before its equations were given.
     #[error("no equations of motion are set; attach them with set_equations (for example `sys.set_equations([\"g\", \"l\", \"theta\", \"omega\"], |[g, l, theta, omega]| [omega, -g / l * theta.sin()])`) or with set_mass_matrix_equations")]
     MissingEquations,
@@ -530,7 +527,6 @@ pub enum Error {
         available: Vec<String>,
     },
 
-    // Plots and drawings (issue 6) add variants here.
     /// A plot was asked to draw no columns.
     #[error("no columns were given to plot; name at least one, for example `trajectory.plot_columns(\"x.png\", &[\"x\"])`, or call `trajectory.plot(\"all.png\")` to draw every column")]
     NoColumnsToPlot,

@@ -18,6 +18,9 @@ pub(crate) fn column_count(p: &Parameters) -> usize {
 }
 
 fn check_finite(what: &str, name: &str, values: &[f64], times: &[f64]) -> Result<()> {
+    if all_finite(values) {
+        return Ok(());
+    }
     match values.iter().position(|v| !v.is_finite()) {
         None => Ok(()),
         Some(i) => Err(Error::Overflow {
@@ -26,6 +29,20 @@ fn check_finite(what: &str, name: &str, values: &[f64], times: &[f64]) -> Result
             time: times[i],
         }),
     }
+}
+
+/// Whether every value is finite, without an early exit so the loop vectorizes:
+/// `v - v` is 0 for a finite value and NaN otherwise, and NaN survives the sums.
+fn all_finite(values: &[f64]) -> bool {
+    let mut lanes = [0.0_f64; 8];
+    let mut chunks = values.chunks_exact(8);
+    for chunk in &mut chunks {
+        for (lane, v) in lanes.iter_mut().zip(chunk) {
+            *lane += v - v;
+        }
+    }
+    let rest: f64 = chunks.remainder().iter().map(|v| v - v).sum();
+    lanes.iter().sum::<f64>() + rest == 0.0
 }
 
 /// Lays out `x1, x1_acc, x2, x2_acc, ..., v1, v2, ..., measurements` with units, refusing
@@ -79,4 +96,25 @@ pub(crate) fn assemble(p: &Parameters, h: StateHistory) -> Result<Trajectory> {
         }
     }
     Ok(table)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::all_finite;
+
+    #[test]
+    fn finiteness_check_sees_every_position() {
+        for n in [0, 1, 7, 8, 9, 100] {
+            let mut values: Vec<f64> = (0..n).map(|i| i as f64 * 1e300).collect();
+            assert!(all_finite(&values), "{n}");
+            for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+                for i in 0..n {
+                    let keep = values[i];
+                    values[i] = bad;
+                    assert!(!all_finite(&values), "{n} {i} {bad}");
+                    values[i] = keep;
+                }
+            }
+        }
+    }
 }

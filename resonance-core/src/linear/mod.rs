@@ -1,32 +1,28 @@
 //! Linear systems in canonical form `M v' + C v + K x = F(t)`.
 
-pub mod exact;
-// issue 3: single-DoF forced responses, frequency response, transmissibility modules here.
 mod divided;
+pub mod exact;
 pub mod forced;
-pub mod frequency;
-mod multi;
-// issue 4: forcing inputs, forced_response, receptance, modal analysis modules here.
 mod forced_response;
 mod forcing;
+pub mod frequency;
 mod modal;
+mod multi;
 mod receptance;
 mod regime;
 mod single;
 
-// issue 3 re-exports here.
 pub use forced::{
     base_forcing, fourier_harmonics, sdof_forced, ForcedMotion, ForcingOptions,
     FourierCoefficients, Harmonic,
 };
-pub use frequency::{AmplitudePhase, FrequencyPoint, FrequencyResponse};
-pub use multi::MultiDoFLinearSystem;
-// issue 4 re-exports here.
 pub use forced_response::{
     forced_response, ground_excitation_response, GroundMotion, HOLD_POINTS_PER_PERIOD,
 };
 pub use forcing::Forcing;
+pub use frequency::{AmplitudePhase, FrequencyPoint, FrequencyResponse};
 pub use modal::{DampedMode, DampedModes, Stability, UndampedModes};
+pub use multi::MultiDoFLinearSystem;
 pub use receptance::Receptance;
 pub use regime::{DampingRegime, CRITICAL_TOLERANCE};
 pub use single::SingleDoFLinearSystem;

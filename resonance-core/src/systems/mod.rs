@@ -5,14 +5,11 @@ mod mass_spring_damper;
 
 pub use building::four_story_building;
 pub use mass_spring_damper::mass_spring_damper;
-// issue 3: base excitation.
 mod base_excitation;
 pub use base_excitation::base_excitation;
-// issue 5: nonlinear built-in systems.
 mod ball_channel;
 mod clock_pendulum;
 pub use ball_channel::nonlinear_ball_channel_pendulum;
 pub use clock_pendulum::nonlinear_clock_pendulum;
-// issue 4: the Meijaard 2007 benchmark bicycle.
 mod bicycle;
 pub use bicycle::{benchmark_par_to_canonical, bicycle, BenchmarkMatrices, BenchmarkParameters};
