@@ -32,16 +32,16 @@ fn check_finite(what: &str, name: &str, values: &[f64], times: &[f64]) -> Result
 }
 
 /// Whether every value is finite, without an early exit so the loop vectorizes:
-/// `v - v` is 0 for a finite value and NaN otherwise, and NaN survives the sums.
+/// `v * 0` is 0 for a finite value and NaN otherwise, and NaN survives the sums.
 fn all_finite(values: &[f64]) -> bool {
     let mut lanes = [0.0_f64; 8];
     let mut chunks = values.chunks_exact(8);
     for chunk in &mut chunks {
         for (lane, v) in lanes.iter_mut().zip(chunk) {
-            *lane += v - v;
+            *lane += v * 0.0;
         }
     }
-    let rest: f64 = chunks.remainder().iter().map(|v| v - v).sum();
+    let rest: f64 = chunks.remainder().iter().map(|v| v * 0.0).sum();
     lanes.iter().sum::<f64>() + rest == 0.0
 }
 
