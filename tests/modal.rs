@@ -369,12 +369,19 @@ fn receptance_matches_a_direct_complex_solve_and_the_closed_form() {
             });
             let direct = z.lu().try_inverse().unwrap();
             let scale = direct.norm();
-            assert!((h.matrix(k) - &direct).norm() < 1e-12 * scale, "w = {wk}");
+            assert!(
+                (h.matrix(k).unwrap() - &direct).norm() < 1e-12 * scale,
+                "w = {wk}"
+            );
         }
     }
     let h = sys.receptance(&w).unwrap();
     let top = h.entry("x5", "x1").unwrap();
-    assert_eq!(top[17], h.get(17, 4, 0));
+    assert_eq!(Some(top[17]), h.get(17, 4, 0));
+    assert_eq!(h.get(17, 5, 0), None);
+    assert_eq!(h.get(17, 0, 5), None);
+    assert_eq!(h.get(h.frequencies().len(), 0, 0), None);
+    assert!(h.matrix(h.frequencies().len()).is_none());
     // One DoF: H = 1/(k - m w² + i c w); lag = atan2(c w, k - m w²) in [0, pi].
     let mut msd = mass_spring_damper();
     msd.set_constant("damping", 4.0).unwrap();

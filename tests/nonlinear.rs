@@ -539,7 +539,7 @@ fn bad_input_gives_typed_errors_with_the_full_story() -> R {
     // A coordinate added after the equations: refused, not a panic.
     assert_eq!(
         message(pendulum(1.0)?.set_coordinate("extra", 0.0).unwrap_err()),
-        "this single degree of freedom system already has the coordinate 'theta'; it can have only one, so remove 'theta' before adding 'extra', or use a MultiDoFLinearSystem"
+        "this single degree of freedom system already has the coordinate 'theta'; it can have only one, so remove 'theta' before adding 'extra', or use a multi-DoF system (MultiDoFLinearSystem or MultiDoFNonLinearSystem)"
     );
     let mut multi = MultiDoFNonLinearSystem::new();
     multi.set_coordinate("x", 1.0)?;

@@ -227,11 +227,11 @@ fn naming_errors() {
     );
     assert_eq!(
         err(sys.set_coordinate("y", 0.0)),
-        "this single degree of freedom system already has the coordinate 'x'; it can have only one, so remove 'x' before adding 'y', or use a MultiDoFLinearSystem"
+        "this single degree of freedom system already has the coordinate 'x'; it can have only one, so remove 'x' before adding 'y', or use a multi-DoF system (MultiDoFLinearSystem or MultiDoFNonLinearSystem)"
     );
     assert_eq!(
         err(sys.set_speed("w", 0.0)),
-        "this single degree of freedom system already has the speed 'v'; it can have only one, so remove 'v' before adding 'w', or use a MultiDoFLinearSystem"
+        "this single degree of freedom system already has the speed 'v'; it can have only one, so remove 'v' before adding 'w', or use a multi-DoF system (MultiDoFLinearSystem or MultiDoFNonLinearSystem)"
     );
     assert_eq!(
         err(sys.set_constant("m", f64::NAN)),

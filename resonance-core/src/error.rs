@@ -100,7 +100,7 @@ pub enum Error {
     },
 
     /// A single-DoF system was given a second coordinate or speed.
-    #[error("this single degree of freedom system already has the {what} '{existing}'; it can have only one, so remove '{existing}' before adding '{name}', or use a MultiDoFLinearSystem")]
+    #[error("this single degree of freedom system already has the {what} '{existing}'; it can have only one, so remove '{existing}' before adding '{name}', or use a multi-DoF system (MultiDoFLinearSystem or MultiDoFNonLinearSystem)")]
     SecondCoordinate {
         /// "coordinate" or "speed".
         what: &'static str,

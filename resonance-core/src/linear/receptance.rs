@@ -99,16 +99,21 @@ impl Receptance {
         &self.coordinates
     }
 
-    /// `H_ij` at frequency number `k`: output coordinate i per unit force on j (panics
-    /// if an index is out of range, like slice indexing).
-    pub fn get(&self, k: usize, output: usize, input: usize) -> Complex<f64> {
-        self.values[k * self.n * self.n + input * self.n + output]
+    /// `H_ij` at frequency number `k`: output coordinate i per unit force on j, or
+    /// `None` when an index is out of range (as `slice::get`).
+    pub fn get(&self, k: usize, output: usize, input: usize) -> Option<Complex<f64>> {
+        let n = self.n;
+        if output >= n || input >= n {
+            return None;
+        }
+        self.values.get(k * n * n + input * n + output).copied()
     }
 
-    /// The full matrix H at frequency number `k` (panics if there is no frequency `k`).
-    pub fn matrix(&self, k: usize) -> DMatrix<Complex<f64>> {
+    /// The full matrix H at frequency number `k`, or `None` when there is no frequency `k`.
+    pub fn matrix(&self, k: usize) -> Option<DMatrix<Complex<f64>>> {
         let n = self.n;
-        DMatrix::from_column_slice(n, n, &self.values[k * n * n..(k + 1) * n * n])
+        let block = self.values.get(k * n * n..(k + 1) * n * n)?;
+        Some(DMatrix::from_column_slice(n, n, block))
     }
 
     /// The unit of `H_output,input` (`m/N`, `rad/(N·m)`, ...) when both coordinates
@@ -145,8 +150,9 @@ impl Receptance {
     /// `H_output,input(w)` at every frequency.
     pub fn entry(&self, output: &str, input: &str) -> Result<Vec<Complex<f64>>> {
         let (i, j) = (self.index(output, "output")?, self.index(input, "input")?);
+        let n = self.n;
         Ok((0..self.frequencies.len())
-            .map(|k| self.get(k, i, j))
+            .map(|k| self.values[k * n * n + j * n + i])
             .collect())
     }
 
