@@ -159,3 +159,22 @@ pub fn write_system<S: System + ?Sized>(sys: &S, f: &mut fmt::Formatter<'_>) -> 
     }
     Ok(())
 }
+
+/// Implements `Display` and `Debug` as the printed form of [`write_system`], for the
+/// system types whose printed form is exactly that.
+macro_rules! printed_as_system {
+    ($t:ty) => {
+        impl std::fmt::Display for $t {
+            fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+                $crate::system::write_system(self, f)
+            }
+        }
+
+        impl std::fmt::Debug for $t {
+            fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+                $crate::system::write_system(self, f)
+            }
+        }
+    };
+}
+pub(crate) use printed_as_system;

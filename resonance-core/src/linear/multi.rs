@@ -1,6 +1,5 @@
 //! `MultiDoFLinearSystem`: `M v' + C v + K x = F(t)` with matrices.
 
-use std::fmt;
 use std::sync::Arc;
 
 use nalgebra::DMatrix;
@@ -9,7 +8,7 @@ use super::{constant_arguments, free_response, CanonicalMatrices, LinearSystem, 
 use crate::error::{Error, Result};
 use crate::parameters::{Group, Parameters};
 use crate::sampling::Sampling;
-use crate::system::{write_system, System};
+use crate::system::System;
 use crate::trajectory::Trajectory;
 
 pub(crate) type MatricesFn =
@@ -155,14 +154,4 @@ impl LinearSystem for MultiDoFLinearSystem {
     }
 }
 
-impl fmt::Display for MultiDoFLinearSystem {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write_system(self, f)
-    }
-}
-
-impl fmt::Debug for MultiDoFLinearSystem {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write_system(self, f)
-    }
-}
+crate::system::printed_as_system!(MultiDoFLinearSystem);

@@ -1,7 +1,6 @@
 //! `SingleDoFLinearSystem`: `m v' + c v + k x = F(t)`.
 
 use std::f64::consts::PI;
-use std::fmt;
 use std::sync::Arc;
 
 use nalgebra::DMatrix;
@@ -12,7 +11,7 @@ use super::{
 use crate::error::{finite, Error, Result};
 use crate::parameters::Parameters;
 use crate::sampling::Sampling;
-use crate::system::{write_system, System};
+use crate::system::System;
 use crate::trajectory::Trajectory;
 
 type CoefficientsFn = Arc<dyn Fn(&[f64]) -> (f64, f64, f64) + Send + Sync>;
@@ -227,14 +226,4 @@ impl LinearSystem for SingleDoFLinearSystem {
     }
 }
 
-impl fmt::Display for SingleDoFLinearSystem {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write_system(self, f)
-    }
-}
-
-impl fmt::Debug for SingleDoFLinearSystem {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write_system(self, f)
-    }
-}
+crate::system::printed_as_system!(SingleDoFLinearSystem);

@@ -1,11 +1,10 @@
 //! `MultiDoFNonLinearSystem`: any number of coordinates, nonlinear equations.
 
-use std::fmt;
 use std::sync::Arc;
 
 use super::system::{NonlinearCore, NonlinearSystem};
 use crate::parameters::Parameters;
-use crate::system::{write_system, System};
+use crate::system::System;
 use crate::trajectory::Trajectory;
 
 /// A nonlinear system of any number of degrees of freedom, integrated numerically; coordinate i has speed i.
@@ -89,14 +88,4 @@ impl System for MultiDoFNonLinearSystem {
     }
 }
 
-impl fmt::Display for MultiDoFNonLinearSystem {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write_system(self, f)
-    }
-}
-
-impl fmt::Debug for MultiDoFNonLinearSystem {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write_system(self, f)
-    }
-}
+crate::system::printed_as_system!(MultiDoFNonLinearSystem);

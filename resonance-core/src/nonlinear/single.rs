@@ -1,11 +1,10 @@
 //! `SingleDoFNonLinearSystem`: one coordinate and its speed, nonlinear equations.
 
-use std::fmt;
 use std::sync::Arc;
 
 use super::system::{NonlinearCore, NonlinearSystem};
 use crate::parameters::Parameters;
-use crate::system::{write_system, System};
+use crate::system::System;
 use crate::trajectory::Trajectory;
 
 /// A nonlinear system of one degree of freedom, integrated numerically.
@@ -83,14 +82,4 @@ impl System for SingleDoFNonLinearSystem {
     }
 }
 
-impl fmt::Display for SingleDoFNonLinearSystem {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write_system(self, f)
-    }
-}
-
-impl fmt::Debug for SingleDoFNonLinearSystem {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write_system(self, f)
-    }
-}
+crate::system::printed_as_system!(SingleDoFNonLinearSystem);

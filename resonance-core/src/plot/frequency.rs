@@ -113,21 +113,9 @@ impl FrequencyResponsePlot {
         self.amplitude_label = label.into();
         self
     }
-
-    /// A title above the plot.
-    pub fn title(mut self, title: impl Into<String>) -> Self {
-        self.title = Some(title.into());
-        self
-    }
-
-    /// Sets the picture size in pixels (width, height), each from 100 to 10000.
-    pub fn size(mut self, width: u32, height: u32) -> Self {
-        self.size = (width, height);
-        self
-    }
 }
 
-picture_methods!(FrequencyResponsePlot);
+picture_methods!(FrequencyResponsePlot, builder);
 
 fn natural_lines(natural: &[f64], to_axis: impl Fn(f64) -> f64, labels: bool) -> Vec<VLine> {
     let many = natural.len() > 1;
@@ -372,21 +360,9 @@ impl BodePlot {
         self.magnitude_label = label.into();
         self
     }
-
-    /// A title above the plot.
-    pub fn title(mut self, title: impl Into<String>) -> Self {
-        self.title = Some(title.into());
-        self
-    }
-
-    /// Sets the picture size in pixels (width, height), each from 100 to 10000.
-    pub fn size(mut self, width: u32, height: u32) -> Self {
-        self.size = (width, height);
-        self
-    }
 }
 
-picture_methods!(BodePlot);
+picture_methods!(BodePlot, builder);
 
 impl Draw for BodePlot {
     fn pixels(&self) -> (u32, u32) {

@@ -115,21 +115,9 @@ impl ModeShapePlot {
         self.grounded = grounded;
         self
     }
-
-    /// A title above the panels.
-    pub fn title(mut self, title: impl Into<String>) -> Self {
-        self.title = Some(title.into());
-        self
-    }
-
-    /// Sets the picture size in pixels (width, height), each from 100 to 10000.
-    pub fn size(mut self, width: u32, height: u32) -> Self {
-        self.size = (width, height);
-        self
-    }
 }
 
-picture_methods!(ModeShapePlot);
+picture_methods!(ModeShapePlot, builder);
 
 impl UndampedModes {
     /// Plots the mode shapes to `path` (`.png` or `.svg`); use

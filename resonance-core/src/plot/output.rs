@@ -178,6 +178,23 @@ pub(crate) fn save<D: Draw>(picture: &D, path: &Path) -> Result<()> {
 
 /// Adds `save`, `to_png` and `to_svg` to a picture type that implements `Draw`.
 macro_rules! picture_methods {
+    // Plots built by chaining: also the `title` and `size` setters they all share.
+    ($t:ty, builder) => {
+        impl $t {
+            /// A title above the picture.
+            pub fn title(mut self, title: impl Into<String>) -> Self {
+                self.title = Some(title.into());
+                self
+            }
+
+            /// Sets the picture size in pixels (width, height), each from 100 to 10000.
+            pub fn size(mut self, width: u32, height: u32) -> Self {
+                self.size = (width, height);
+                self
+            }
+        }
+        $crate::plot::output::picture_methods!($t);
+    };
     ($t:ty) => {
         impl $t {
             /// Writes the picture to `path`, as PNG or SVG by its extension. The picture is
