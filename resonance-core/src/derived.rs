@@ -5,10 +5,10 @@
 //!
 //! The equations are compiled once ([`resonance_sym::Program`]: a flat instruction list,
 //! common subexpressions shared) and read their constants from the system's
-//! [`Parameters`] through slots resolved once, so constants stay
+//! [`Model`] through slots resolved once, so constants stay
 //! settable by name afterwards. The equations also come with dual numbers (their
-//! directional derivatives, compiled on first use), so [`NonlinearSystem::linearize`] and
-//! [`NonlinearSystem::equilibrium`] are exact on them.
+//! directional derivatives, compiled on first use), so [`NonLinearSystem::linearize`] and
+//! [`NonLinearSystem::equilibrium`] are exact on them.
 //!
 //! ```
 //! use resonance_core::prelude::*;
@@ -43,11 +43,13 @@ use num_dual::Dual64;
 use resonance_sym::{EquationsOfMotion, Expr, Linearization, Node, Program, Scope, Term};
 
 use crate::error::{Error, Result};
-use crate::linear::{LinearSystem, MultiDoFLinearSystem};
-use crate::nonlinear::{MultiDoFNonLinearSystem, NonlinearCore, NonlinearSystem};
-use crate::parameters::{Group, Parameters};
-use crate::system::{write_system, System};
-use crate::trajectory::Trajectory;
+use crate::linear::{
+    is_coefficients, LinearSystem, MatricesFn, MultiDoFLinearSystem, COEFFICIENTS,
+};
+use crate::model::{Attached, Model, Role};
+use crate::nonlinear::{MultiDoFNonLinearSystem, NonLinearSystem};
+use crate::parameters::Group;
+use crate::system::System;
 
 /// A compiled program shared by a system's clones and threads: each evaluation takes a
 /// copy from a pool (making one the first time a thread needs it) and puts it back, so
@@ -135,7 +137,7 @@ fn parameter_name(v: &Expr) -> String {
 
 /// The equations of motion from Lagrange's method as a nonlinear system of the core:
 /// `M(q, t) q̈ = f(q, q̇, t)` compiled, integrated by the solvers of
-/// [`NonlinearSystem`], with the symbolic linearization about an operating point as a
+/// [`NonLinearSystem`], with the symbolic linearization about an operating point as a
 /// [`MultiDoFLinearSystem`].
 ///
 /// Its coordinates and speeds are those of the equations (initially 0; a speed without a
@@ -176,12 +178,11 @@ impl LagrangianSystem {
         }
         for name in &names {
             if let Some((_, value)) = constants.iter().find(|(c, _)| c == name) {
-                inner.set_constant(name, *value)?;
+                inner.add_constant(name, *value)?;
             }
         }
         for (q, u) in equations.coordinates().iter().zip(equations.speeds()) {
-            inner.set_coordinate(&parameter_name(q), 0.0)?;
-            inner.set_speed(&parameter_name(u), 0.0)?;
+            inner.add_coordinate_with_speed(&parameter_name(q), 0.0, &parameter_name(u), 0.0)?;
         }
         let mut inputs: Vec<Expr> = equations.constants().to_vec();
         inputs.extend(equations.coordinates().iter().cloned());
@@ -192,7 +193,6 @@ impl LagrangianSystem {
         let program = Shared::new(Program::compile(&outputs, &inputs)?);
         let n = equations.coordinates().len();
         let arguments: Vec<String> = inputs.iter().map(parameter_name).collect();
-        let arguments: Vec<&str> = arguments.iter().map(String::as_str).collect();
         let f = Arc::new(move |args: &[f64], m: &mut [f64], rhs: &mut [f64]| {
             program.eval(args, |out| {
                 m.copy_from_slice(&out[..n * n]);
@@ -224,7 +224,7 @@ impl LagrangianSystem {
             },
         );
         inner
-            .core_mut()
+            .model_mut()
             .attach_mass_matrix(&arguments, n, f, Some(dual))?;
         Ok(Self { inner, equations })
     }
@@ -309,12 +309,7 @@ impl LagrangianSystem {
         self.equations
             .constants()
             .iter()
-            .map(|c| {
-                self.inner
-                    .parameters()
-                    .constant(&parameter_name(c))
-                    .unwrap_or(f64::NAN)
-            })
+            .map(|c| self.inner.constant(&parameter_name(c)).unwrap_or(f64::NAN))
             .collect()
     }
 
@@ -342,15 +337,16 @@ impl LagrangianSystem {
             .iter()
             .map(parameter_name)
             .collect();
-        let p = self.inner.parameters();
+        let p = self.inner.model().parameters();
         for name in &names {
-            sys.set_constant(name, p.constant(name)?)?;
+            sys.add_constant(name, p.constant(name)?)?;
             if let Ok(Some(unit)) = p.unit(name) {
                 sys.set_unit(name, &unit)?;
             }
         }
         let point = lin.operating_point();
         let n = lin.coordinates().len();
+        let mut deviations = Vec::with_capacity(2 * n);
         for (i, v) in lin.coordinates().iter().chain(lin.speeds()).enumerate() {
             let name = parameter_name(v);
             let at = point[i].1.eval(self.equations.constants(), constants)?;
@@ -359,64 +355,46 @@ impl LagrangianSystem {
             } else {
                 p.speed(&name)?
             };
-            if i < n {
-                sys.set_coordinate(&name, current - at)?;
-            } else {
-                sys.set_speed(&name, current - at)?;
-            }
+            deviations.push((name, current - at));
+        }
+        for i in 0..n {
+            let ((q, x), (u, v)) = (&deviations[i], &deviations[n + i]);
+            sys.add_coordinate_with_speed(q, *x, u, *v)?;
         }
         let outputs: Vec<Expr> = [lin.mass(), lin.damping(), lin.stiffness()]
             .iter()
             .flat_map(|m| m.iter().flatten().cloned())
             .collect();
         let program = Shared::new(Program::compile(&outputs, self.equations.constants())?);
-        let arguments: Vec<&str> = names.iter().map(String::as_str).collect();
-        sys.set_matrices_function(
-            &arguments,
-            Arc::new(move |args: &[f64]| {
-                program.eval(args, |out| {
-                    let m =
-                        |k: usize| DMatrix::from_row_slice(n, n, &out[k * n * n..(k + 1) * n * n]);
-                    (m(0), m(1), m(2))
-                })
-            }),
-        )?;
+        let f: MatricesFn = Arc::new(move |args: &[f64]| {
+            program.eval(args, |out| {
+                let m = |k: usize| DMatrix::from_row_slice(n, n, &out[k * n * n..(k + 1) * n * n]);
+                (m(0), m(1), m(2))
+            })
+        });
+        let model = sys.model_mut();
+        let slots = model.resolve_constants(COEFFICIENTS, &names)?;
+        model.attach(Attached::new(Role::Matrices(f), slots), is_coefficients);
         // The checks of the canonical matrices (square, finite, M invertible) run now.
         sys.canonical_matrices()?;
         Ok(sys)
     }
 }
 
-impl NonlinearSystem for LagrangianSystem {
-    fn core(&self) -> &NonlinearCore {
-        self.inner.core()
+impl System for LagrangianSystem {
+    fn model(&self) -> &Model {
+        self.inner.model()
     }
-    fn core_mut(&mut self) -> &mut NonlinearCore {
-        self.inner.core_mut()
+    fn model_mut(&mut self) -> &mut Model {
+        self.inner.model_mut()
     }
 }
 
-impl System for LagrangianSystem {
-    fn type_name(&self) -> &str {
-        self.inner.type_name()
-    }
-    fn parameters(&self) -> &Parameters {
-        self.inner.parameters()
-    }
-    fn parameters_mut(&mut self) -> &mut Parameters {
-        self.inner.parameters_mut()
-    }
-    fn result(&self) -> Option<Arc<Trajectory>> {
-        self.inner.result()
-    }
-    fn defined_functions(&self) -> Vec<(&'static str, bool)> {
-        self.inner.defined_functions()
-    }
-}
+impl NonLinearSystem for LagrangianSystem {}
 
 impl fmt::Display for LagrangianSystem {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write_system(self, f)?;
+        fmt::Display::fmt(self.model(), f)?;
         writeln!(f)?;
         writeln!(f, "Equations of motion")?;
         writeln!(f, "===================")?;
@@ -437,11 +415,10 @@ impl fmt::Debug for LagrangianSystem {
 /// use resonance_core::prelude::*;
 /// use resonance_core::derived::ExpressionMeasurements;
 /// let mut sys = MultiDoFLinearSystem::new();
-/// sys.set_constant("l", 2.0)?;
-/// sys.set_coordinate("theta", 0.5)?;
-/// sys.set_speed("omega", 0.0)?;
+/// sys.add_constant("l", 2.0)?;
+/// sys.add_coordinate_with_speed("theta", 0.5, "omega", 0.0)?;
 /// sys.add_measurement_expression("x", "l*sin(theta)")?;
-/// assert_eq!(sys.parameters().measurement("x")?, 2.0 * 0.5_f64.sin());
+/// assert_eq!(sys.measurement("x")?, 2.0 * 0.5_f64.sin());
 /// # Ok::<(), resonance_core::Error>(())
 /// ```
 pub trait ExpressionMeasurements: System {
@@ -450,7 +427,7 @@ pub trait ExpressionMeasurements: System {
     where
         Self: Sized,
     {
-        let p = self.parameters();
+        let p = self.model().parameters();
         let mut scope = Scope::new();
         for c in p.names(Group::Constant).chain(p.names(Group::Measurement)) {
             scope.constant(c)?;
@@ -466,9 +443,8 @@ pub trait ExpressionMeasurements: System {
         let e = expression.to_expr(&scope)?;
         let inputs = e.variables();
         let arguments: Vec<String> = inputs.iter().map(parameter_name).collect();
-        let arguments: Vec<&str> = arguments.iter().map(String::as_str).collect();
         let program = Shared::new(Program::compile(std::slice::from_ref(&e), &inputs)?);
-        self.parameters_mut().add_measurement_function(
+        self.model_mut().add_measurement_function(
             name,
             &arguments,
             Arc::new(move |args: &[f64]| program.eval(args, |out| out[0])),

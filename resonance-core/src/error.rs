@@ -29,6 +29,62 @@ pub enum Error {
         available: Vec<String>,
     },
 
+    /// `set_constant`, `set_coordinate` or `set_speed` of a name the system does not have
+    /// in that group (a typo, or a new name that should be added instead).
+    #[error("there is no {group} '{name}' to set{}; the {group}s are: {}; to add a new one, use {adder}", did_you_mean(.suggestion), list_or_none(.available))]
+    NothingToSet {
+        /// The name that was given.
+        name: String,
+        /// "constant", "coordinate" or "speed".
+        group: &'static str,
+        /// The closest name of that group, if one is close.
+        suggestion: Option<String>,
+        /// The names of that group.
+        available: Vec<String>,
+        /// The method that adds one: `add_constant` or `add_coordinate_with_speed`.
+        adder: &'static str,
+    },
+
+    /// A name of another group was given to a setter (`set_constant("position", ..)`).
+    #[error("'{name}' is a {group}, not a {wanted}; change it with {setter}")]
+    SetterGroup {
+        /// The name.
+        name: String,
+        /// What it is.
+        group: &'static str,
+        /// What the setter sets.
+        wanted: &'static str,
+        /// The setter for what it is (`set_coordinate`, ...), or how measurements change.
+        setter: &'static str,
+    },
+
+    /// A speed was to be removed on its own.
+    #[error("the speed '{speed}' belongs to the coordinate '{coordinate}' and cannot be removed alone; remove '{coordinate}', which removes both")]
+    SpeedRemovedAlone {
+        /// The speed.
+        speed: String,
+        /// Its coordinate.
+        coordinate: String,
+    },
+
+    /// A value was read or written through a slot that does not exist in the model.
+    #[error("the model has no {what} at position {index} (it has {count}); slots come from Model::slot and stay valid until a name is removed")]
+    NoSuchSlot {
+        /// "constant", "coordinate", "speed" or "measurement".
+        what: &'static str,
+        /// The position asked for.
+        index: usize,
+        /// How many there are.
+        count: usize,
+    },
+
+    /// A slot that cannot be written (a measurement, or `time`).
+    #[error("{what} cannot be set: it is computed (a measurement from its function, time by the simulation)")]
+    NotSettable {
+        /// "a measurement" or "time".
+        what: &'static str,
+    },
+
     /// A name is already used by another constant, coordinate, speed or measurement.
     #[error("'{name}' is already a {existing}: names must be unique across constants, coordinates, speeds and measurements; choose another name, or remove the {existing} first")]
     NameTaken {
@@ -64,11 +120,11 @@ pub enum Error {
     },
 
     /// The cosine and sine Fourier coefficients are not paired.
-    #[error("the Fourier coefficients do not pair up: `an` has {cosine} values and `bn` has {sine}; give one cosine and one sine coefficient per harmonic (pad the shorter one with zeros)")]
+    #[error("the Fourier coefficients do not pair up: `a` has {cosine} values and `b` has {sine}; give one cosine and one sine coefficient per harmonic (pad the shorter one with zeros)")]
     CoefficientLengths {
-        /// How many cosine coefficients `an`.
+        /// How many cosine coefficients `a`.
         cosine: usize,
-        /// How many sine coefficients `bn`.
+        /// How many sine coefficients `b`.
         sine: usize,
     },
 
@@ -145,11 +201,11 @@ pub enum Error {
     },
 
     /// A linear system was simulated before its equations were given.
-    #[error("no canonical coefficients function is set; attach one with set_canonical_coefficients (for example `sys.set_canonical_coefficients([\"m\", \"c\", \"k\"], |[m, c, k]| (m, c, k))`)")]
+    #[error("no canonical coefficients function is set; attach one with set_canonical_coefficients (for example `sys.set_canonical_coefficients(by_name([\"m\", \"c\", \"k\"], |[m, c, k]| (m, c, k)))`)")]
     MissingCoefficients,
 
     /// A forced response was asked of a system with no forcing attached.
-    #[error("forced_response needs a forcing, and none is attached; attach one with add_forcing (for example `sys.add_forcing(\"x1\", Forcing::sine(1.0, 2.0))`), or call free_response for the unforced motion")]
+    #[error("forced_response needs a forcing, and none is attached; attach one with add_forcing (for example `sys.add_forcing(\"x1\", Sine {{ amplitude: 1.0, frequency: 2.0 }}.into())`), or call free_response for the unforced motion")]
     NoForcing,
 
     /// A forcing closure reads a coordinate, a speed or a measurement of them.
@@ -301,7 +357,7 @@ pub enum Error {
     },
 
     /// A nonlinear system was simulated before its equations were given.
-    #[error("no equations of motion are set; attach them with set_equations (for example `sys.set_equations([\"g\", \"l\", \"theta\", \"omega\"], |[g, l, theta, omega]| [omega, -g / l * theta.sin()])`) or with set_mass_matrix_equations")]
+    #[error("no equations of motion are set; attach them with set_equations (for example `sys.set_equations(by_name([\"g\", \"l\", \"theta\", \"omega\"], |[g, l, theta, omega]| [omega, -g / l * theta.sin()]))`) or with set_mass_matrix_equations")]
     MissingEquations,
 
     /// Explicit equations return the wrong number of derivatives.
@@ -512,7 +568,7 @@ pub enum Error {
 
     /// A system without coordinates was simulated.
     #[error(
-        "the system has no coordinates; add one with set_coordinate and its speed with set_speed"
+        "the system has no coordinates; add one with its speed with add_coordinate_with_speed"
     )]
     NoCoordinates,
 
@@ -564,7 +620,7 @@ pub enum Error {
     },
 
     /// A configuration plot was asked of a system without a drawing function.
-    #[error("no configuration drawing function is set; attach one with set_configuration_drawing (for example `sys.set_configuration_drawing([\"x\"], |[x], canvas| {{ canvas.rectangle((*x, 0.0), 1.0, 1.0, 0.0); }})`)")]
+    #[error("no configuration drawing function is set; attach one with set_configuration_drawing (for example `sys.set_configuration_drawing(drawing_by_name([\"x\"], |[x], canvas| {{ canvas.rectangle((*x, 0.0), 1.0, 1.0, 0.0); }}))`)")]
     NoConfigurationDrawing,
 
     /// A drawing at a time of the trajectory was asked before any response was computed.
@@ -643,6 +699,37 @@ pub enum Error {
         /// The remaining forces, `on q: force, ...`.
         residual: String,
     },
+}
+
+impl Error {
+    /// The one constructor of [`Error::UnknownName`]: `name` was asked for in `context`
+    /// where `available` are the accepted names; the closest one is suggested.
+    pub fn unknown_name<S: AsRef<str>>(
+        name: &str,
+        context: impl Into<String>,
+        available: impl IntoIterator<Item = S>,
+    ) -> Self {
+        let available: Vec<String> = available
+            .into_iter()
+            .map(|s| s.as_ref().to_string())
+            .collect();
+        let suggestion = resonance_sym::names::closest(name, available.iter().map(String::as_str))
+            .map(str::to_string);
+        Error::UnknownName {
+            name: name.to_string(),
+            context: context.into(),
+            suggestion,
+            available,
+        }
+    }
+}
+
+fn list_or_none(names: &[String]) -> String {
+    if names.is_empty() {
+        "none".to_string()
+    } else {
+        resonance_sym::names::list(names)
+    }
 }
 
 fn did_you_mean(suggestion: &Option<String>) -> String {

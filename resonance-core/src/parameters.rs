@@ -51,7 +51,8 @@ pub enum Slot {
 }
 
 impl Slot {
-    fn group(self) -> Option<(Group, usize)> {
+    /// The group and position, or `None` for `time`.
+    pub fn group(self) -> Option<(Group, usize)> {
         match self {
             Slot::Constant(i) => Some((Group::Constant, i)),
             Slot::Coordinate(i) => Some((Group::Coordinate, i)),
@@ -90,14 +91,6 @@ struct Measurement {
     func: ScalarFn,
     /// Whether it depends, directly or through other measurements, on the state or time.
     varies: bool,
-}
-
-/// The argument list of a function attached to the system, kept so that removing a name
-/// it reads can be refused, and so that positions stay right when other names go.
-#[derive(Clone, Debug)]
-struct Binding {
-    label: String,
-    slots: Vec<Slot>,
 }
 
 /// The values of the time-varying quantities at one instant.
@@ -147,28 +140,27 @@ pub(crate) struct Measurer(Vec<Arguments>);
 
 /// The named quantities of a system, in insertion order within each group.
 ///
-/// This is the storage behind every [`System`](crate::System); students use it through the
-/// system's methods (`set_constant`, `add_measurement`, ...).
+/// The name store of a [`Model`](crate::Model), read through
+/// [`Model::parameters`](crate::Model::parameters); it changes only through the model (and
+/// the system's methods `add_constant`, `set_constant`, `add_measurement`, ...), which keeps
+/// every attached function's resolved slots right.
 #[derive(Clone, Default)]
 pub struct Parameters {
     constants: Vec<Named>,
     coordinates: Vec<Named>,
     speeds: Vec<Named>,
     measurements: Vec<Measurement>,
-    bindings: Vec<Binding>,
     max_coordinates: Option<usize>,
-    /// The configuration drawing function (issue 6), kept here so every system has one.
-    pub(crate) drawing: Option<crate::plot::Drawing>,
 }
 
 impl Parameters {
     /// Empty storage for a system with any number of coordinates.
-    pub fn new() -> Self {
+    pub(crate) fn new() -> Self {
         Self::default()
     }
 
     /// Empty storage for a system of at most `n` coordinates (1 for single-DoF systems).
-    pub fn with_max_coordinates(n: usize) -> Self {
+    pub(crate) fn with_max_coordinates(n: usize) -> Self {
         Self {
             max_coordinates: Some(n),
             ..Self::default()
@@ -206,20 +198,13 @@ impl Parameters {
             .map(|i| (Group::Measurement, i))
     }
 
-    fn set(&mut self, group: Group, name: &str, value: f64) -> Result<()> {
-        match self.find(name) {
-            Some((g, i)) if g == group => {
-                self.list_mut(group)[i].value =
-                    finite(|| format!("{} '{name}'", group.word()), value)?;
-                return Ok(());
-            }
-            Some((g, _)) => {
-                return Err(Error::NameTaken {
-                    name: name.to_string(),
-                    existing: g.word(),
-                })
-            }
-            None => {}
+    /// Adds `name` to `group` (a constant, coordinate or speed); an existing name is refused.
+    pub(crate) fn add(&mut self, group: Group, name: &str, value: f64) -> Result<()> {
+        if let Some((g, _)) = self.find(name) {
+            return Err(Error::NameTaken {
+                name: name.to_string(),
+                existing: g.word(),
+            });
         }
         names::check_name(name, group.word())?;
         finite(|| format!("{} '{name}'", group.word()), value)?;
@@ -242,23 +227,102 @@ impl Parameters {
         Ok(())
     }
 
-    /// Sets constant `name`, adding it if new.
-    pub fn set_constant(&mut self, name: &str, value: f64) -> Result<()> {
-        self.set(Group::Constant, name, value)
+    /// Whether one more coordinate (with its speed) may be added.
+    pub(crate) fn check_room(&self, name: &str) -> Result<()> {
+        if let (Some(max), Some(existing)) = (self.max_coordinates, self.coordinates.first()) {
+            if self.coordinates.len() >= max {
+                return Err(Error::SecondCoordinate {
+                    what: "coordinate",
+                    existing: existing.name.clone(),
+                    name: name.to_string(),
+                });
+            }
+        }
+        Ok(())
     }
 
-    /// Sets coordinate `name` (its initial value), adding it if new.
-    pub fn set_coordinate(&mut self, name: &str, value: f64) -> Result<()> {
-        self.set(Group::Coordinate, name, value)
+    /// Changes the value of the existing `name` of `group`; an unknown name is refused
+    /// with the group's names and the closest one.
+    pub(crate) fn change(&mut self, group: Group, name: &str, value: f64) -> Result<()> {
+        match self.find(name) {
+            Some((g, i)) if g == group => {
+                self.list_mut(group)[i].value =
+                    finite(|| format!("{} '{name}'", group.word()), value)?;
+                Ok(())
+            }
+            Some((g, _)) => Err(Error::SetterGroup {
+                name: name.to_string(),
+                group: g.word(),
+                wanted: group.word(),
+                setter: match g {
+                    Group::Constant => "set_constant",
+                    Group::Coordinate => "set_coordinate",
+                    Group::Speed => "set_speed",
+                    Group::Measurement => {
+                        "the constants, coordinates and speeds it reads (a measurement is computed)"
+                    }
+                },
+            }),
+            None => {
+                let available: Vec<String> = self.names(group).map(str::to_string).collect();
+                let suggestion =
+                    names::closest(name, available.iter().map(String::as_str)).map(str::to_string);
+                Err(Error::NothingToSet {
+                    name: name.to_string(),
+                    group: group.word(),
+                    suggestion,
+                    available,
+                    adder: if group == Group::Constant {
+                        "add_constant"
+                    } else {
+                        "add_coordinate_with_speed"
+                    },
+                })
+            }
+        }
     }
 
-    /// Sets speed `name` (its initial value), adding it if new.
-    pub fn set_speed(&mut self, name: &str, value: f64) -> Result<()> {
-        self.set(Group::Speed, name, value)
+    /// The value at a constant, coordinate or speed slot.
+    pub(crate) fn value_at(&self, slot: Slot) -> Result<f64> {
+        let (group, i) = slot.group().ok_or(Error::NotSettable { what: "time" })?;
+        if group == Group::Measurement {
+            let count = self.measurements.len();
+            return self.measure_now().get(i).copied().ok_or(Error::NoSuchSlot {
+                what: group.word(),
+                index: i,
+                count,
+            });
+        }
+        let list = self.list(group);
+        list.get(i).map(|n| n.value).ok_or(Error::NoSuchSlot {
+            what: group.word(),
+            index: i,
+            count: list.len(),
+        })
+    }
+
+    /// Sets the value at a constant, coordinate or speed slot (checked finite).
+    pub(crate) fn set_value_at(&mut self, slot: Slot, value: f64) -> Result<()> {
+        let (group, i) = slot.group().ok_or(Error::NotSettable { what: "time" })?;
+        if group == Group::Measurement {
+            return Err(Error::NotSettable {
+                what: "a measurement",
+            });
+        }
+        let count = self.list(group).len();
+        let Some(entry) = self.list_mut(group).get_mut(i) else {
+            return Err(Error::NoSuchSlot {
+                what: group.word(),
+                index: i,
+                count,
+            });
+        };
+        entry.value = finite(|| format!("{} '{}'", group.word(), entry.name), value)?;
+        Ok(())
     }
 
     /// Gives `name` a unit such as `"kg"` or `"rad"`, shown when printing and in trajectories.
-    pub fn set_unit(&mut self, name: &str, unit: &str) -> Result<()> {
+    pub(crate) fn set_unit(&mut self, name: &str, unit: &str) -> Result<()> {
         let unit = Some(unit.to_string());
         match self.find(name) {
             Some((Group::Measurement, i)) => self.measurements[i].unit = unit,
@@ -358,7 +422,7 @@ impl Parameters {
     }
 
     /// The states: every coordinate, then every speed, with their values.
-    pub fn states(&self) -> Vec<(&str, f64)> {
+    pub(crate) fn states(&self) -> Vec<(&str, f64)> {
         self.coordinates
             .iter()
             .chain(&self.speeds)
@@ -366,7 +430,7 @@ impl Parameters {
             .collect()
     }
 
-    fn all_names(&self) -> Vec<String> {
+    pub(crate) fn all_names(&self) -> Vec<String> {
         [
             Group::Constant,
             Group::Coordinate,
@@ -379,14 +443,7 @@ impl Parameters {
     }
 
     fn unknown(&self, name: &str, context: &str, available: Vec<String>) -> Error {
-        let suggestion =
-            names::closest(name, available.iter().map(String::as_str)).map(str::to_string);
-        Error::UnknownName {
-            name: name.to_string(),
-            context: context.to_string(),
-            suggestion,
-            available,
-        }
+        Error::unknown_name(name, context, available)
     }
 
     /// Resolves argument names to slots for the function called `context`.
@@ -437,48 +494,9 @@ impl Parameters {
         }
     }
 
-    /// Resolves the arguments of a function of constants only (canonical coefficients),
-    /// registers them under `label` and returns the slots.
-    pub fn bind_constants(&mut self, label: &str, arguments: &[&str]) -> Result<Vec<Slot>> {
-        let slots = self.resolve(&format!("the {label}"), arguments)?;
-        for (&name, &slot) in arguments.iter().zip(&slots) {
-            let group = match slot {
-                Slot::Coordinate(_) => Some("coordinate"),
-                Slot::Speed(_) => Some("speed"),
-                Slot::Time => Some("time"),
-                s if self.varies(s) => Some("measurement of the state"),
-                _ => None,
-            };
-            if let Some(group) = group {
-                return Err(Error::NotAConstant {
-                    name: name.to_string(),
-                    group,
-                });
-            }
-        }
-        self.bind(label, slots.clone());
-        Ok(slots)
-    }
-
-    /// Registers the slots of an attached function under `label`, replacing an older one.
-    pub fn bind(&mut self, label: &str, slots: Vec<Slot>) {
-        self.bindings.retain(|b| b.label != label);
-        self.bindings.push(Binding {
-            label: label.to_string(),
-            slots,
-        });
-    }
-
-    /// The slots registered under `label`, if any.
-    pub fn binding(&self, label: &str) -> Option<&[Slot]> {
-        self.bindings
-            .iter()
-            .find(|b| b.label == label)
-            .map(|b| b.slots.as_slice())
-    }
-
     /// Adds measurement `name`, a function of the named `arguments`.
-    pub fn add_measurement<const N: usize, F>(
+    #[cfg(test)]
+    pub(crate) fn add_measurement<const N: usize, F>(
         &mut self,
         name: &str,
         arguments: [&str; N],
@@ -497,7 +515,7 @@ impl Parameters {
 
     /// Adds measurement `name`, a function of the named `arguments` known only at run
     /// time (a measurement given as an expression).
-    pub fn add_measurement_function(
+    pub(crate) fn add_measurement_function(
         &mut self,
         name: &str,
         arguments: &[&str],
@@ -527,24 +545,22 @@ impl Parameters {
         Ok(())
     }
 
-    /// Removes `name` from whichever group holds it, unless a function reads it.
-    pub fn remove(&mut self, name: &str) -> Result<()> {
-        let Some((group, index)) = self.find(name) else {
-            return Err(self.unknown(name, "remove", self.all_names()));
-        };
-        let uses = |slots: &[Slot]| slots.iter().any(|s| s.group() == Some((group, index)));
-        if let Some(m) = self.measurements.iter().find(|m| uses(&m.slots)) {
-            return Err(Error::InUse {
-                name: name.to_string(),
-                user: format!("the measurement '{}'", m.name),
-            });
-        }
-        if let Some(b) = self.bindings.iter().find(|b| uses(&b.slots)) {
-            return Err(Error::InUse {
-                name: name.to_string(),
-                user: format!("the {}", b.label),
-            });
-        }
+    /// The measurement that reads `(group, index)`, if any.
+    pub(crate) fn measurement_reading(&self, group: Group, index: usize) -> Option<&str> {
+        self.measurements
+            .iter()
+            .find(|m| m.slots.iter().any(|s| s.group() == Some((group, index))))
+            .map(|m| m.name.as_str())
+    }
+
+    /// Removes entry `index` of `group` and moves every later slot of that group (in the
+    /// measurements and in `others`) one place down.
+    pub(crate) fn remove_at<'s>(
+        &mut self,
+        group: Group,
+        index: usize,
+        others: impl Iterator<Item = &'s mut Slot>,
+    ) {
         match group {
             Group::Measurement => {
                 self.measurements.remove(index);
@@ -564,11 +580,7 @@ impl Parameters {
             .iter_mut()
             .flat_map(|m| m.slots.iter_mut())
             .for_each(shift);
-        self.bindings
-            .iter_mut()
-            .flat_map(|b| b.slots.iter_mut())
-            .for_each(shift);
-        Ok(())
+        others.for_each(shift);
     }
 
     /// Copies the values of `slots` at `frame` into `out` (cleared first).
@@ -715,9 +727,9 @@ mod tests {
     #[test]
     fn prepared_arguments_match_gathering() -> Result<()> {
         let mut p = Parameters::new();
-        p.set_constant("k", 3.0)?;
-        p.set_coordinate("x", 0.5)?;
-        p.set_speed("v", -2.0)?;
+        p.add(Group::Constant, "k", 3.0)?;
+        p.add(Group::Coordinate, "x", 0.5)?;
+        p.add(Group::Speed, "v", -2.0)?;
         p.add_measurement("spring", ["k", "x"], |[k, x]| -k * x)?;
         p.add_measurement("power", ["spring", "v", "time"], |[f, v, t]| f * v + t)?;
         let slots = p.resolve("a test", &["v", "k", "time", "spring", "x", "k"])?;
@@ -739,7 +751,7 @@ mod tests {
             p.gather(&slots, &frame, &mut gathered);
             assert_eq!(args.at(&frame), gathered.as_slice());
         }
-        p.set_constant("k", 5.0)?;
+        p.change(Group::Constant, "k", 5.0)?;
         let frame = Frame {
             time: 0.0,
             coordinates: &[1.0],

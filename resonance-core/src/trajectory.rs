@@ -1,11 +1,9 @@
 //! Trajectories: sampled time histories with named, unit-carrying columns.
 
-use std::io::Write;
-use std::path::Path;
-
 use resonance_sym::names;
 
 use crate::error::{Error, Result};
+use crate::table::Table;
 
 /// One named column of a trajectory.
 #[derive(Clone, Debug, PartialEq)]
@@ -22,7 +20,7 @@ pub struct Column {
 /// `x1, x1_acc, x2, x2_acc, ..., v1, v2, ..., measurements..., forcing columns...`.
 ///
 /// ```
-/// use resonance_core::Trajectory;
+/// use resonance_core::{Table, Trajectory};
 /// let mut t = Trajectory::new(vec![0.0, 0.5, 1.0]);
 /// t.push_column("x", Some("m"), vec![1.0, 0.5, 0.25]).unwrap();
 /// assert_eq!(t.column("x").unwrap()[2], 0.25);
@@ -128,43 +126,25 @@ impl Trajectory {
                 .collect(),
         }
     }
+}
 
-    /// Writes CSV with a `time,<columns...>` header; floats in their shortest form that
-    /// reads back to the same number.
-    pub fn write_csv_to<W: Write>(&self, writer: W) -> Result<()> {
-        let mut w = csv::Writer::from_writer(writer);
-        let mut header = vec!["time"];
-        header.extend(self.columns.iter().map(|c| c.name.as_str()));
-        w.write_record(&header)?;
-        let mut row: Vec<String> = Vec::with_capacity(self.columns.len() + 1);
+/// CSV with a `time,<columns...>` header.
+impl Table for Trajectory {
+    fn header(&self) -> Vec<String> {
+        std::iter::once("time".to_string())
+            .chain(self.columns.iter().map(|c| c.name.clone()))
+            .collect()
+    }
+
+    fn for_each_row(&self, row: &mut dyn FnMut(&[f64]) -> Result<()>) -> Result<()> {
+        let mut values = Vec::with_capacity(self.columns.len() + 1);
         for (i, t) in self.time.iter().enumerate() {
-            row.clear();
-            row.push(t.to_string());
-            row.extend(self.columns.iter().map(|c| c.values[i].to_string()));
-            w.write_record(&row)?;
+            values.clear();
+            values.push(*t);
+            values.extend(self.columns.iter().map(|c| c.values[i]));
+            row(&values)?;
         }
-        w.flush().map_err(|source| Error::Io {
-            path: "the CSV output".to_string(),
-            source,
-        })?;
         Ok(())
-    }
-
-    /// The CSV text (see [`Trajectory::write_csv_to`]).
-    pub fn to_csv_string(&self) -> Result<String> {
-        let mut buffer = Vec::new();
-        self.write_csv_to(&mut buffer)?;
-        Ok(String::from_utf8(buffer).expect("CSV of numbers and identifiers is UTF-8"))
-    }
-
-    /// Writes the CSV to a file.
-    pub fn write_csv(&self, path: impl AsRef<Path>) -> Result<()> {
-        let path = path.as_ref();
-        let file = std::fs::File::create(path).map_err(|source| Error::Io {
-            path: path.display().to_string(),
-            source,
-        })?;
-        self.write_csv_to(std::io::BufWriter::new(file))
     }
 }
 

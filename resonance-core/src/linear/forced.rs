@@ -17,10 +17,10 @@
 //! exact undamped resonance, the `F t / c` creep without stiffness, and `F t^2 / 2m`
 //! for a free mass, with no cancellation nearby.
 //!
-//! Contents: [`Harmonic`] (one sinusoid), [`FourierCoefficients`] (a number or a list),
-//! [`ForcingOptions`] (sampling and column names), [`sdof_forced`] (the closed form over
-//! `(m, c, k)`), [`fourier_harmonics`] and [`base_forcing`], and the response methods of
-//! [`SingleDoFLinearSystem`].
+//! Contents: the inputs [`Cosine`], [`Sine`], [`Sinusoid`], [`Fourier`] and [`Harmonic`]
+//! (one sinusoid), [`ForcingOptions`] (sampling and column names), [`sdof_forced`] (the
+//! closed form over `(m, c, k)`), [`fourier_harmonics`] and [`base_forcing`], and the
+//! responses behind the forced-response methods of [`SingleDoFLinear`](super::SingleDoFLinear).
 
 use std::sync::Arc;
 
@@ -29,12 +29,11 @@ use resonance_sym::names;
 
 use super::divided::{dd1, dd2, Node};
 use super::exact::{sdof_free, sdof_state};
-use super::SingleDoFLinearSystem;
 use crate::error::{finite, Error, Result};
+use crate::model::Model;
 use crate::parameters::Group;
 use crate::response::{assemble, column_count, StateHistory};
 use crate::sampling::Sampling;
-use crate::system::System;
 use crate::trajectory::Trajectory;
 
 type C = Complex<f64>;
@@ -58,7 +57,7 @@ pub struct Harmonic {
 
 impl Harmonic {
     /// `cosine cos(frequency t) + sine sin(frequency t)`.
-    pub fn new(frequency: f64, cosine: f64, sine: f64) -> Self {
+    pub(crate) fn of(frequency: f64, cosine: f64, sine: f64) -> Self {
         Self {
             frequency,
             cosine,
@@ -68,14 +67,15 @@ impl Harmonic {
 
     /// The constant `value`.
     pub fn constant(value: f64) -> Self {
-        Self::new(0.0, value, 0.0)
+        Self::of(0.0, value, 0.0)
     }
 
     /// The value at time `t` (seconds).
     ///
     /// ```
     /// use resonance_core::linear::Harmonic;
-    /// assert_eq!(Harmonic::new(2.0, 3.0, 0.0).value(0.0), 3.0);
+    /// let h = Harmonic { frequency: 2.0, cosine: 3.0, sine: 0.0 };
+    /// assert_eq!(h.value(0.0), 3.0);
     /// assert_eq!(Harmonic::constant(1.5).value(7.0), 1.5);
     /// ```
     pub fn value(&self, t: f64) -> f64 {
@@ -97,67 +97,82 @@ impl Harmonic {
     }
 }
 
-/// Fourier coefficients `a1..aN` or `b1..bN`: a single number (N = 1) or a list.
+/// `amplitude cos(frequency t)`, frequency in rad/s: the original's sinusoidal forcing.
+///
+/// Named fields and no `Default`, so that neither can be left out or swapped; it converts
+/// into a [`Harmonic`] and a [`Forcing`](super::Forcing), for one and many degrees of
+/// freedom alike.
 ///
 /// ```
-/// use resonance_core::linear::FourierCoefficients;
-/// assert_eq!(FourierCoefficients::from(2.0).as_slice(), &[2.0]);
-/// assert_eq!(FourierCoefficients::from([1.0, 0.5]).as_slice(), &[1.0, 0.5]);
-/// assert_eq!(FourierCoefficients::from(&vec![0.1][..]).len(), 1);
+/// use resonance_core::prelude::*;
+/// let h = Harmonic::from(Cosine { amplitude: 23.0, frequency: 20.0 });
+/// assert_eq!((h.frequency, h.cosine, h.sine), (20.0, 23.0, 0.0));
 /// ```
-#[derive(Clone, Debug, Default, PartialEq)]
-pub struct FourierCoefficients(pub Vec<f64>);
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Cosine {
+    /// The amplitude, in the forcing's unit (N, N m or m).
+    pub amplitude: f64,
+    /// The angular frequency in rad/s.
+    pub frequency: f64,
+}
 
-impl FourierCoefficients {
-    /// The coefficients, first harmonic first.
-    pub fn as_slice(&self) -> &[f64] {
-        &self.0
-    }
+/// `amplitude sin(frequency t)`, frequency in rad/s (the original's base motion).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Sine {
+    /// The amplitude, in the forcing's unit (N, N m or m).
+    pub amplitude: f64,
+    /// The angular frequency in rad/s.
+    pub frequency: f64,
+}
 
-    /// How many harmonics.
-    pub fn len(&self) -> usize {
-        self.0.len()
-    }
+/// `amplitude cos(frequency t - lag)`: a cosine lagging by `lag` radians.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Sinusoid {
+    /// The amplitude, in the forcing's unit.
+    pub amplitude: f64,
+    /// The angular frequency in rad/s.
+    pub frequency: f64,
+    /// The lag behind `cos(frequency t)`, in radians.
+    pub lag: f64,
+}
 
-    /// Whether there are none.
-    pub fn is_empty(&self) -> bool {
-        self.0.is_empty()
+/// The Fourier series `a0 / 2 + sum_n (a[n-1] cos(n w t) + b[n-1] sin(n w t))`, n = 1..N,
+/// with fundamental `frequency` w in rad/s (the original's periodic forcing convention:
+/// `a0` is twice the mean). `a` and `b` have one entry per harmonic.
+///
+/// ```
+/// use resonance_core::prelude::*;
+/// let square = Fourier { a0: 0.0, a: vec![0.0; 3], b: vec![1.0, 0.0, 1.0 / 3.0], frequency: 2.0 };
+/// assert_eq!(square.b.len(), 3);
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub struct Fourier {
+    /// Twice the mean value.
+    pub a0: f64,
+    /// The cosine coefficients, first harmonic first.
+    pub a: Vec<f64>,
+    /// The sine coefficients, first harmonic first.
+    pub b: Vec<f64>,
+    /// The fundamental angular frequency in rad/s.
+    pub frequency: f64,
+}
+
+impl From<Cosine> for Harmonic {
+    fn from(c: Cosine) -> Self {
+        Harmonic::of(c.frequency, c.amplitude, 0.0)
     }
 }
 
-impl From<f64> for FourierCoefficients {
-    fn from(value: f64) -> Self {
-        Self(vec![value])
+impl From<Sine> for Harmonic {
+    fn from(s: Sine) -> Self {
+        Harmonic::of(s.frequency, 0.0, s.amplitude)
     }
 }
 
-impl From<Vec<f64>> for FourierCoefficients {
-    fn from(values: Vec<f64>) -> Self {
-        Self(values)
-    }
-}
-
-impl From<&Vec<f64>> for FourierCoefficients {
-    fn from(values: &Vec<f64>) -> Self {
-        Self(values.clone())
-    }
-}
-
-impl From<&[f64]> for FourierCoefficients {
-    fn from(values: &[f64]) -> Self {
-        Self(values.to_vec())
-    }
-}
-
-impl<const N: usize> From<[f64; N]> for FourierCoefficients {
-    fn from(values: [f64; N]) -> Self {
-        Self(values.to_vec())
-    }
-}
-
-impl<const N: usize> From<&[f64; N]> for FourierCoefficients {
-    fn from(values: &[f64; N]) -> Self {
-        Self(values.to_vec())
+impl From<Sinusoid> for Harmonic {
+    fn from(s: Sinusoid) -> Self {
+        let (sin, cos) = s.lag.sin_cos();
+        Harmonic::of(s.frequency, s.amplitude * cos, s.amplitude * sin)
     }
 }
 
@@ -169,10 +184,10 @@ impl<const N: usize> From<&[f64; N]> for FourierCoefficients {
 /// use resonance_core::linear::ForcingOptions;
 /// use resonance_core::prelude::*;
 /// let mut sys = resonance_core::systems::mass_spring_damper();
-/// let t = sys.sinusoidal_forcing_response(1.0, 5.0, 2.0)?;
+/// let t = sys.sinusoidal_forcing_response(Cosine { amplitude: 1.0, frequency: 5.0 }, 2.0)?;
 /// assert_eq!(t.column_names(), ["position", "position_acc", "velocity", "forcing_function"]);
 /// let options = ForcingOptions::new(Sampling::until(2.0).at_rate(50.0)).forcing_column("F");
-/// let t = sys.sinusoidal_forcing_response(1.0, 5.0, options)?;
+/// let t = sys.sinusoidal_forcing_response(Cosine { amplitude: 1.0, frequency: 5.0 }, options)?;
 /// assert_eq!((t.len(), t.column("F")?[0]), (101, 1.0));
 /// # Ok::<(), resonance_core::Error>(())
 /// ```
@@ -234,18 +249,29 @@ pub struct ForcedMotion {
     pub forces: Vec<f64>,
 }
 
-/// The Fourier series `a0 / 2 + sum_n (an[n] cos(n w t) + bn[n] sin(n w t))` as harmonics,
-/// checked: `frequency` (w, rad/s) positive and finite, coefficients finite and paired.
+/// A [`Fourier`] series as harmonics, checked: `frequency` (w, rad/s) positive and
+/// finite, coefficients finite and paired.
 ///
 /// ```
-/// use resonance_core::linear::{fourier_harmonics, Harmonic};
-/// let h = fourier_harmonics(2.0, &[1.0, 0.0], &[0.0, 3.0], 5.0)?;
-/// assert_eq!(h, [Harmonic::constant(1.0), Harmonic::new(5.0, 1.0, 0.0), Harmonic::new(10.0, 0.0, 3.0)]);
+/// use resonance_core::linear::{fourier_harmonics, Fourier, Harmonic};
+/// let h = fourier_harmonics(&Fourier { a0: 2.0, a: vec![1.0, 0.0], b: vec![0.0, 3.0], frequency: 5.0 })?;
+/// assert_eq!(h, [
+///     Harmonic::constant(1.0),
+///     Harmonic { frequency: 5.0, cosine: 1.0, sine: 0.0 },
+///     Harmonic { frequency: 10.0, cosine: 0.0, sine: 3.0 },
+/// ]);
 /// # Ok::<(), resonance_core::Error>(())
 /// ```
-pub fn fourier_harmonics(a0: f64, an: &[f64], bn: &[f64], frequency: f64) -> Result<Vec<Harmonic>> {
+pub fn fourier_harmonics(series: &Fourier) -> Result<Vec<Harmonic>> {
+    let Fourier {
+        a0,
+        a: an,
+        b: bn,
+        frequency,
+    } = series;
+    let (a0, frequency) = (*a0, *frequency);
     finite(|| "the argument `a0`".to_string(), a0)?;
-    for (name, list) in [("an", an), ("bn", bn)] {
+    for (name, list) in [("a", an), ("b", bn)] {
         for (i, &v) in list.iter().enumerate() {
             finite(|| format!("the argument `{name}` (element {i})"), v)?;
         }
@@ -262,7 +288,7 @@ pub fn fourier_harmonics(a0: f64, an: &[f64], bn: &[f64], frequency: f64) -> Res
         out.push(Harmonic::constant(a0 / 2.0));
     }
     for (n, (&a, &b)) in an.iter().zip(bn).enumerate() {
-        out.push(Harmonic::new((n + 1) as f64 * frequency, a, b));
+        out.push(Harmonic::of((n + 1) as f64 * frequency, a, b));
     }
     Ok(out)
 }
@@ -274,14 +300,14 @@ pub fn fourier_harmonics(a0: f64, an: &[f64], bn: &[f64], frequency: f64) -> Res
 /// ```
 /// use resonance_core::linear::{base_forcing, Harmonic};
 /// // y = 0.05 sin(3 t) through c = 10, k = 1000: F = 1.5 cos(3 t) + 50 sin(3 t).
-/// let f = base_forcing(10.0, 1000.0, &[Harmonic::new(3.0, 0.0, 0.05)]);
+/// let f = base_forcing(10.0, 1000.0, &[Harmonic { frequency: 3.0, cosine: 0.0, sine: 0.05 }]);
 /// assert!((f[0].cosine - 1.5).abs() < 1e-15 && (f[0].sine - 50.0).abs() < 1e-12);
 /// ```
 pub fn base_forcing(c: f64, k: f64, base: &[Harmonic]) -> Vec<Harmonic> {
     base.iter()
         .map(|h| {
             let cw = c * h.frequency;
-            Harmonic::new(
+            Harmonic::of(
                 h.frequency,
                 k * h.cosine + cw * h.sine,
                 k * h.sine - cw * h.cosine,
@@ -297,7 +323,7 @@ pub fn base_forcing(c: f64, k: f64, base: &[Harmonic]) -> Vec<Harmonic> {
 /// use resonance_core::linear::{sdof_forced, Harmonic};
 /// // Undamped resonance from rest: x = F0 / (2 m w) t sin(w t).
 /// let times: Vec<f64> = (0..=1000).map(|i| i as f64 * 0.01).collect();
-/// let f = sdof_forced(1.0, 0.0, 100.0, 0.0, 0.0, &[Harmonic::new(10.0, 2.0, 0.0)], &times)?;
+/// let f = sdof_forced(1.0, 0.0, 100.0, 0.0, 0.0, &[Harmonic { frequency: 10.0, cosine: 2.0, sine: 0.0 }], &times)?;
 /// let t = times[1000];
 /// assert!((f.positions[1000] - 0.1 * t * (10.0 * t).sin()).abs() < 1e-14);
 /// # Ok::<(), resonance_core::Error>(())
@@ -548,232 +574,103 @@ pub(crate) fn non_negative(
     Ok(value)
 }
 
-/// What a forced response adds to the standard columns.
-enum Extra<'a> {
+/// What a forced response adds besides the force column.
+pub(crate) enum Extra<'a> {
     Force,
+    /// The base motion, shown as the displacing column.
     Base(&'a [Harmonic]),
 }
 
-/// # Forced responses
-///
-/// Every method returns the standard columns (`x, x_acc, v`, the measurements) and a
-/// `forcing_function` column with F(t); the base-excitation methods also add
-/// `displacing_function` with the base motion y(t). The initial coordinate and speed hold
-/// at the initial time; the forcing is a function of the absolute time. Each works in every
-/// damping regime, at an undamped resonance too.
-impl SingleDoFLinearSystem {
-    /// The response to `F(t) = amplitude cos(frequency t)` (amplitude in N or N m,
-    /// frequency in rad/s; 0 rad/s is a constant force switched on at t = 0).
-    ///
-    /// ```
-    /// use resonance_core::prelude::*;
-    /// // Inman, Example 2.1.1: m = 10 kg, k = 1000 N/m, x0 = 0, v0 = 0.2 m/s, 23 N at 20 rad/s.
-    /// let mut sys = resonance_core::systems::mass_spring_damper();
-    /// sys.set_constant("mass", 10.0)?;
-    /// sys.set_constant("stiffness", 1000.0)?;
-    /// sys.set_speed("velocity", 0.2)?;
-    /// let t = sys.sinusoidal_forcing_response(23.0, 20.0, 5.0)?;
-    /// // x = 0.02 sin 10t + (2.3/300)(cos 10t - cos 20t)
-    /// let (time, x) = (t.time()[137], t.column("position")?[137]);
-    /// let book = 0.02 * (10.0 * time).sin() + 2.3 / 300.0 * ((10.0 * time).cos() - (20.0 * time).cos());
-    /// assert!((x - book).abs() < 1e-15);
-    /// # Ok::<(), resonance_core::Error>(())
-    /// ```
-    pub fn sinusoidal_forcing_response(
-        &mut self,
-        amplitude: f64,
-        frequency: f64,
-        options: impl Into<ForcingOptions>,
-    ) -> Result<Arc<Trajectory>> {
-        finite(|| "the argument `amplitude`".to_string(), amplitude)?;
-        non_negative_frequency("frequency", frequency)?;
-        self.forced(
-            &[Harmonic::new(frequency, amplitude, 0.0)],
-            Extra::Force,
-            options.into(),
-        )
+/// Checks a single sinusoid given by a student (its amplitude and frequency).
+pub(crate) fn check_sinusoid(h: &Harmonic, positive: bool) -> Result<()> {
+    finite(|| "the argument `amplitude`".to_string(), h.cosine)?;
+    finite(|| "the argument `amplitude`".to_string(), h.sine)?;
+    if positive {
+        positive_frequency("frequency", h.frequency)?;
+    } else {
+        non_negative_frequency("frequency", h.frequency)?;
     }
+    Ok(())
+}
 
-    /// The response to the Fourier series
-    /// `F(t) = a0 / 2 + sum_n (an[n] cos(n w t) + bn[n] sin(n w t))`, n = 1..N, with `a0`
-    /// twice the mean force, `an` and `bn` a number or a list of N coefficients, and the
-    /// fundamental `frequency` w in rad/s.
-    ///
-    /// ```
-    /// use resonance_core::prelude::*;
-    /// let mut sys = resonance_core::systems::mass_spring_damper();
-    /// sys.set_constant("damping", 2.0)?;
-    /// let periodic = sys.periodic_forcing_response(0.0, 5.0, 0.0, 3.0, 2.0)?;
-    /// let sinusoidal = sys.sinusoidal_forcing_response(5.0, 3.0, 2.0)?;
-    /// assert_eq!(periodic, sinusoidal);
-    /// // a0 = 2: a mean force of 1 N settles at 1/k = 0.01 m.
-    /// let t = sys.periodic_forcing_response(2.0, [0.0, 0.0], [0.0, 0.0], 3.0, 20.0)?;
-    /// assert!((t.column("position")?[2000] - 0.01).abs() < 1e-9);
-    /// # Ok::<(), resonance_core::Error>(())
-    /// ```
-    pub fn periodic_forcing_response(
-        &mut self,
-        a0: f64,
-        an: impl Into<FourierCoefficients>,
-        bn: impl Into<FourierCoefficients>,
-        frequency: f64,
-        options: impl Into<ForcingOptions>,
-    ) -> Result<Arc<Trajectory>> {
-        let harmonics = fourier_harmonics(a0, &an.into().0, &bn.into().0, frequency)?;
-        self.forced(&harmonics, Extra::Force, options.into())
-    }
+/// The rotating unbalance force `m0 e w^2 cos(w t)`, checked.
+pub(crate) fn unbalance(
+    unbalance_mass: f64,
+    eccentricity: f64,
+    frequency: f64,
+) -> Result<Harmonic> {
+    non_negative("unbalance_mass", unbalance_mass, "a mass in kg")?;
+    non_negative("eccentricity", eccentricity, "a distance in m")?;
+    non_negative_frequency("frequency", frequency)?;
+    let amplitude = unbalance_mass * eccentricity * frequency * frequency;
+    Ok(Harmonic::of(frequency, amplitude, 0.0))
+}
 
-    /// The response to any sum of sinusoids, at any frequencies (a constant is a
-    /// [`Harmonic`] at 0 rad/s).
-    ///
-    /// ```
-    /// use resonance_core::linear::Harmonic;
-    /// use resonance_core::prelude::*;
-    /// let mut sys = resonance_core::systems::mass_spring_damper();
-    /// let two_tones = [Harmonic::new(9.0, 1.0, 0.0), Harmonic::new(11.0, 1.0, 0.0)];
-    /// let t = sys.harmonic_forcing_response(&two_tones, 10.0)?;
-    /// assert_eq!(t.column("forcing_function")?[0], 2.0);
-    /// # Ok::<(), resonance_core::Error>(())
-    /// ```
-    pub fn harmonic_forcing_response(
-        &mut self,
-        harmonics: &[Harmonic],
-        options: impl Into<ForcingOptions>,
-    ) -> Result<Arc<Trajectory>> {
-        self.forced(harmonics, Extra::Force, options.into())
-    }
+/// The response of a one-DoF model to the base motion `base` through its spring and damper.
+pub(crate) fn base_response(
+    model: &mut Model,
+    base: &[Harmonic],
+    options: ForcingOptions,
+) -> Result<Arc<Trajectory>> {
+    let (_, c, k) = super::single::coefficients(model)?.as_tuple();
+    let force = base_forcing(c, k, base);
+    forced(model, &force, Extra::Base(base), options)
+}
 
-    /// The response to a rotating unbalance: a mass `unbalance_mass` (kg) at radius
-    /// `eccentricity` (m) spinning at `frequency` (rad/s) forces the system with
-    /// `m0 e w^2 cos(w t)`. The system's mass is the total mass, the unbalance included.
-    ///
-    /// ```
-    /// use resonance_core::prelude::*;
-    /// let mut sys = resonance_core::systems::mass_spring_damper();
-    /// sys.set_constant("damping", 4.0)?;
-    /// let t = sys.rotating_unbalance_response(0.01, 0.02, 30.0, 5.0)?;
-    /// assert!((t.column("forcing_function")?[0] - 0.01 * 0.02 * 900.0).abs() < 1e-15);
-    /// # Ok::<(), resonance_core::Error>(())
-    /// ```
-    pub fn rotating_unbalance_response(
-        &mut self,
-        unbalance_mass: f64,
-        eccentricity: f64,
-        frequency: f64,
-        options: impl Into<ForcingOptions>,
-    ) -> Result<Arc<Trajectory>> {
-        non_negative("unbalance_mass", unbalance_mass, "a mass in kg")?;
-        non_negative("eccentricity", eccentricity, "a distance in m")?;
-        non_negative_frequency("frequency", frequency)?;
-        let amplitude = unbalance_mass * eccentricity * frequency * frequency;
-        self.forced(
-            &[Harmonic::new(frequency, amplitude, 0.0)],
-            Extra::Force,
-            options.into(),
-        )
+/// The response of a one-DoF model to the sum of `force`, kept as its latest result.
+pub(crate) fn forced(
+    model: &mut Model,
+    force: &[Harmonic],
+    extra: Extra<'_>,
+    options: ForcingOptions,
+) -> Result<Arc<Trajectory>> {
+    let (m, c, k) = super::single::coefficients(model)?.as_tuple();
+    let p = model.parameters();
+    if p.count(Group::Coordinate) == 0 {
+        return Err(Error::NoCoordinates);
     }
-
-    /// The response to the base motion `y(t) = amplitude sin(frequency t)` (amplitude in
-    /// the coordinate's unit, frequency in rad/s) through the system's spring and damper:
-    /// `m x'' + c (x' - y') + k (x - y) = 0`, with x the absolute position of the mass.
-    ///
-    /// ```
-    /// use resonance_core::prelude::*;
-    /// let mut sys = resonance_core::systems::base_excitation();
-    /// sys.set_constant("damping", 2.0)?;
-    /// let t = sys.sinusoidal_base_displacing_response(0.01, 5.0, 3.0)?;
-    /// assert_eq!(
-    ///     t.column_names(),
-    ///     ["position", "position_acc", "velocity", "forcing_function", "displacing_function"]
-    /// );
-    /// let p = sys.periodic_base_displacing_response(0.0, 0.0, 0.01, 5.0, 3.0)?;
-    /// assert_eq!(t, p);
-    /// # Ok::<(), resonance_core::Error>(())
-    /// ```
-    pub fn sinusoidal_base_displacing_response(
-        &mut self,
-        amplitude: f64,
-        frequency: f64,
-        options: impl Into<ForcingOptions>,
-    ) -> Result<Arc<Trajectory>> {
-        finite(|| "the argument `amplitude`".to_string(), amplitude)?;
-        positive_frequency("frequency", frequency)?;
-        self.periodic_base_displacing_response(0.0, 0.0, amplitude, frequency, options)
+    let mut taken: Vec<String> = Vec::new();
+    for name in p.names(Group::Coordinate) {
+        taken.push(name.to_string());
+        taken.push(format!("{name}_acc"));
     }
-
-    /// The response to the base motion
-    /// `y(t) = a0 / 2 + sum_n (an[n] cos(n w t) + bn[n] sin(n w t))` (the coordinate's
-    /// unit) through the system's spring and damper; the forcing column holds the
-    /// equivalent force `c y' + k y`.
-    pub fn periodic_base_displacing_response(
-        &mut self,
-        a0: f64,
-        an: impl Into<FourierCoefficients>,
-        bn: impl Into<FourierCoefficients>,
-        frequency: f64,
-        options: impl Into<ForcingOptions>,
-    ) -> Result<Arc<Trajectory>> {
-        let base = fourier_harmonics(a0, &an.into().0, &bn.into().0, frequency)?;
-        let (_, c, k) = self.canonical_coefficients()?;
-        let force = base_forcing(c, k, &base);
-        self.forced(&force, Extra::Base(&base), options.into())
+    taken.extend(p.names(Group::Speed).map(str::to_string));
+    taken.extend(p.names(Group::Measurement).map(str::to_string));
+    check_column(&options.forcing_column, "forcing column", &taken)?;
+    let mut extra_columns = 1;
+    if let Extra::Base(_) = extra {
+        taken.push(options.forcing_column.clone());
+        check_column(&options.displacing_column, "displacing column", &taken)?;
+        extra_columns += 1;
     }
-
-    fn forced(
-        &mut self,
-        force: &[Harmonic],
-        extra: Extra<'_>,
-        options: ForcingOptions,
-    ) -> Result<Arc<Trajectory>> {
-        self.check_speeds()?;
-        let (m, c, k) = self.canonical_coefficients()?;
-        let p = self.parameters();
-        if p.count(Group::Coordinate) == 0 {
-            return Err(Error::NoCoordinates);
-        }
-        let mut taken: Vec<String> = Vec::new();
-        for name in p.names(Group::Coordinate) {
-            taken.push(name.to_string());
-            taken.push(format!("{name}_acc"));
-        }
-        taken.extend(p.names(Group::Speed).map(str::to_string));
-        taken.extend(p.names(Group::Measurement).map(str::to_string));
-        check_column(&options.forcing_column, "forcing column", &taken)?;
-        let mut extra_columns = 1;
-        if let Extra::Base(_) = extra {
-            taken.push(options.forcing_column.clone());
-            check_column(&options.displacing_column, "displacing column", &taken)?;
-            extra_columns += 1;
-        }
-        options
-            .sampling
-            .check_size(column_count(p) + extra_columns)?;
-        let times = options.sampling.times()?;
-        let (x0, v0) = p.state_values();
-        let motion = sdof_forced(m, c, k, x0[0], v0[0], force, &times)?;
-        let displacement = match extra {
-            Extra::Force => None,
-            Extra::Base(base) => Some(
-                times
-                    .iter()
-                    .map(|&t| base.iter().map(|h| h.value(t)).sum())
-                    .collect::<Vec<f64>>(),
-            ),
-        };
-        let unit = p.coordinate_unit(0);
-        let history = StateHistory {
-            times,
-            coordinates: vec![motion.positions],
-            speeds: vec![motion.speeds],
-            accelerations: vec![motion.accelerations],
-        };
-        let mut trajectory = assemble(p, history)?;
-        trajectory.push_column(&options.forcing_column, None, motion.forces)?;
-        if let Some(y) = displacement {
-            trajectory.push_column(&options.displacing_column, unit.as_deref(), y)?;
-        }
-        Ok(self.store_result(trajectory))
+    options
+        .sampling
+        .check_size(column_count(p) + extra_columns)?;
+    let times = options.sampling.times()?;
+    let (x0, v0) = p.state_values();
+    let motion = sdof_forced(m, c, k, x0[0], v0[0], force, &times)?;
+    let displacement = match extra {
+        Extra::Force => None,
+        Extra::Base(base) => Some(
+            times
+                .iter()
+                .map(|&t| base.iter().map(|h| h.value(t)).sum())
+                .collect::<Vec<f64>>(),
+        ),
+    };
+    let unit = p.coordinate_unit(0);
+    let history = StateHistory {
+        times,
+        coordinates: vec![motion.positions],
+        speeds: vec![motion.speeds],
+        accelerations: vec![motion.accelerations],
+    };
+    let mut trajectory = assemble(p, history)?;
+    trajectory.push_column(&options.forcing_column, None, motion.forces)?;
+    if let Some(y) = displacement {
+        trajectory.push_column(&options.displacing_column, unit.as_deref(), y)?;
     }
+    Ok(model.keep(trajectory))
 }
 
 /// A forcing or displacing column name: an identifier, not `time` nor a reserved suffix,
@@ -810,7 +707,7 @@ mod tests {
 
     #[test]
     fn harmonic_value_and_rate() {
-        let h = Harmonic::new(3.0, 0.7, -0.2);
+        let h = Harmonic::of(3.0, 0.7, -0.2);
         let (t, dt) = (1.3, 1e-6);
         let numeric = (h.value(t + dt) - h.value(t - dt)) / (2.0 * dt);
         assert!((h.rate(t) - numeric).abs() < 1e-8);
@@ -827,7 +724,7 @@ mod tests {
             100.0,
             0.0,
             0.0,
-            &[Harmonic::new(3.0, 0.0, 0.0)],
+            &[Harmonic::of(3.0, 0.0, 0.0)],
             &times,
         )
         .unwrap();
@@ -853,6 +750,15 @@ mod tests {
         }
     }
 
+    fn series(a: &[f64], b: &[f64], frequency: f64) -> Fourier {
+        Fourier {
+            a0: 0.0,
+            a: a.to_vec(),
+            b: b.to_vec(),
+            frequency,
+        }
+    }
+
     #[test]
     fn refusals() {
         let e = |r: Result<ForcedMotion>| r.unwrap_err().to_string();
@@ -862,22 +768,22 @@ mod tests {
             "the mass is 0, but it must be positive; check the mass constant and the canonical coefficients function"
         );
         assert_eq!(
-            e(sdof_forced(1.0, 0.0, 1.0, 0.0, 0.0, &[Harmonic::new(-1.0, 1.0, 0.0)], &t)),
+            e(sdof_forced(1.0, 0.0, 1.0, 0.0, 0.0, &[Harmonic::of(-1.0, 1.0, 0.0)], &t)),
             "the argument `harmonics[0].frequency` is -1 rad/s, but it must be zero or positive (an angular frequency; cos(-w t) = cos(w t), so drop the sign)"
         );
         assert_eq!(
-            fourier_harmonics(0.0, &[1.0], &[1.0, 2.0], 1.0).unwrap_err().to_string(),
-            "the Fourier coefficients do not pair up: `an` has 1 values and `bn` has 2; give one cosine and one sine coefficient per harmonic (pad the shorter one with zeros)"
+            fourier_harmonics(&series(&[1.0], &[1.0, 2.0], 1.0)).unwrap_err().to_string(),
+            "the Fourier coefficients do not pair up: `a` has 1 values and `b` has 2; give one cosine and one sine coefficient per harmonic (pad the shorter one with zeros)"
         );
         assert_eq!(
-            fourier_harmonics(0.0, &[1.0], &[1.0], 0.0).unwrap_err().to_string(),
+            fourier_harmonics(&series(&[1.0], &[1.0], 0.0)).unwrap_err().to_string(),
             "the argument `frequency` is 0 rad/s, but it must be positive: it is the fundamental angular frequency, whose period 2 pi / w the series repeats with"
         );
         assert_eq!(
-            fourier_harmonics(0.0, &[1.0, f64::NAN], &[1.0, 2.0], 1.0)
+            fourier_harmonics(&series(&[1.0, f64::NAN], &[1.0, 2.0], 1.0))
                 .unwrap_err()
                 .to_string(),
-            "the argument `an` (element 1) is NaN, but it must be a finite number; check for a division by zero or an overflow"
+            "the argument `a` (element 1) is NaN, but it must be a finite number; check for a division by zero or an overflow"
         );
     }
 }

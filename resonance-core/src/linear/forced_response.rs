@@ -16,12 +16,12 @@ use std::sync::Arc;
 use nalgebra::{DMatrix, DVector};
 
 use super::forcing::{interpolate, Forcing, Kind};
-use super::{CanonicalMatrices, LinearSystem, MultiDoFLinearSystem};
+use super::{CanonicalMatrices, LinearSystem};
 use crate::error::{Error, Result};
+use crate::model::{Attached, Model, Role};
 use crate::parameters::{Frame, Group, Parameters, ScalarFn, Slot};
 use crate::response::{assemble, column_count, StateHistory};
 use crate::sampling::{Sampling, MAX_CELLS};
-use crate::system::System;
 use crate::trajectory::Trajectory;
 
 /// Points per shortest period on the hold grid of closure forcings.
@@ -44,7 +44,7 @@ pub const HOLD_POINTS_PER_PERIOD: f64 = 20.0;
 ///     building.set_coordinate(&format!("x{i}"), 0.0)?;
 /// }
 /// // The ground shakes 1 cm at 1.1 rad/s, the building's second natural frequency.
-/// let quake = GroundMotion::new(Forcing::sine(0.01, 1.118));
+/// let quake = GroundMotion::new(Sine { amplitude: 0.01, frequency: 1.118 }.into());
 /// let t = building.ground_excitation_response(quake, 60.0)?;
 /// assert_eq!(t.column_names()[12..], ["forcing_function_x1", "displacing_function"]);
 /// # Ok::<(), resonance_core::Error>(())
@@ -124,7 +124,7 @@ pub fn forced_response<S: LinearSystem + ?Sized>(
         return Err(Error::NoForcing);
     }
     let list: Vec<(&str, &Forcing)> = forcing.iter().map(|(c, f)| (*c, f)).collect();
-    respond(sys, &list, None, sampling)
+    respond(sys.model(), &list, None, sampling)
 }
 
 /// The exact response of a linear system to ground motion (and to any `forcing` on its
@@ -137,96 +137,54 @@ pub fn ground_excitation_response<S: LinearSystem + ?Sized>(
     sampling: Sampling,
 ) -> Result<Trajectory> {
     let list: Vec<(&str, &Forcing)> = forcing.iter().map(|(c, f)| (*c, f)).collect();
-    respond(sys, &list, Some(ground), sampling)
+    respond(sys.model(), &list, Some(ground), sampling)
 }
 
-impl MultiDoFLinearSystem {
-    /// Attaches `forcing` to `coordinate` (adding to any forcing already there). The
-    /// numbers are checked and a closure's names resolved now; a closure may not read a
-    /// coordinate or a speed. Only `forced_response` and `ground_excitation_response`
-    /// apply it; `free_response` stays the unforced motion.
-    ///
-    /// ```
-    /// use resonance_core::prelude::*;
-    /// use resonance_core::linear::Forcing;
-    /// let mut building = resonance_core::systems::four_story_building();
-    /// building.set_constant("amplitude", 100.0)?;
-    /// building.add_forcing("x4", Forcing::function(["amplitude", "time"], |[a, t]| a * t.sin()))?;
-    /// let err = building.add_forcing("x3", Forcing::function(["x1"], |[x1]| -x1)).unwrap_err();
-    /// assert!(err.to_string().starts_with("the forcing on 'x3' reads the coordinate 'x1'"));
-    /// # Ok::<(), resonance_core::Error>(())
-    /// ```
-    pub fn add_forcing(&mut self, coordinate: &str, forcing: Forcing) -> Result<()> {
-        let p = self.parameters();
-        coordinate_index(p, coordinate, "add_forcing")?;
-        forcing.check(coordinate)?;
-        if let Kind::Function { arguments, .. } = &forcing.kind {
-            let slots = closure_slots(p, coordinate, arguments)?;
-            let label = format!(
-                "forcing function {} on '{coordinate}'",
-                self.forcing.len() + 1
-            );
-            self.parameters_mut().bind(&label, slots);
-        }
-        self.forcing.push((coordinate.to_string(), forcing));
-        Ok(())
-    }
+/// Attaches `forcing` to `coordinate` of a linear model (see [`LinearSystem::add_forcing`]).
+pub(crate) fn add_forcing(model: &mut Model, coordinate: &str, forcing: Forcing) -> Result<()> {
+    let p = model.parameters();
+    let i = coordinate_index(p, coordinate, "add_forcing")?;
+    forcing.check(coordinate)?;
+    let slots = match &forcing.kind {
+        Kind::Function { arguments, .. } => closure_slots(p, coordinate, arguments)?,
+        _ => Vec::new(),
+    };
+    let mut attached = Attached::new(Role::Forcing(forcing), slots);
+    attached.targets = vec![Slot::Coordinate(i)];
+    model.attach(attached, |_| false);
+    Ok(())
+}
 
-    /// The attached forcing, as (coordinate, input) pairs in the order added.
-    pub fn forcing(&self) -> &[(String, Forcing)] {
-        &self.forcing
-    }
-
-    /// Removes every attached forcing.
-    pub fn clear_forcing(&mut self) {
-        let forcing = std::mem::take(&mut self.forcing);
-        for (k, (coordinate, f)) in forcing.iter().enumerate() {
-            if matches!(f.kind, Kind::Function { .. }) {
-                let label = format!("forcing function {} on '{coordinate}'", k + 1);
-                self.parameters_mut().bind(&label, Vec::new());
+/// The forcing attached to a model, as (coordinate, input) pairs in the order added.
+pub(crate) fn attached_forcing(model: &Model) -> Vec<(String, Forcing)> {
+    let p = model.parameters();
+    model
+        .functions
+        .iter()
+        .filter_map(|f| match (&f.role, f.targets.first()) {
+            (Role::Forcing(forcing), Some(Slot::Coordinate(i))) => {
+                let name = p.names(Group::Coordinate).nth(*i).unwrap_or_default();
+                Some((name.to_string(), forcing.clone()))
             }
-        }
-    }
+            _ => None,
+        })
+        .collect()
+}
 
-    /// The exact forced response to the attached forcing, from the current coordinates
-    /// and speeds at the initial time; columns as [`free_response`](Self::free_response)
-    /// plus `forcing_function_<coordinate>` per forced coordinate. Without forcing it is
-    /// an error (not a silent free response).
-    ///
-    /// ```
-    /// use resonance_core::prelude::*;
-    /// use resonance_core::linear::Forcing;
-    /// let mut building = resonance_core::systems::four_story_building();
-    /// building.add_forcing("x4", Forcing::sine(100.0, 2.0))?;
-    /// let t = building.forced_response(100.0)?;
-    /// assert_eq!(t.column("forcing_function_x4")?.len(), 10001);
-    /// # Ok::<(), resonance_core::Error>(())
-    /// ```
-    pub fn forced_response(&mut self, sampling: impl Into<Sampling>) -> Result<Arc<Trajectory>> {
-        if self.forcing.is_empty() {
-            return Err(Error::NoForcing);
-        }
-        let list: Vec<(&str, &Forcing)> =
-            self.forcing.iter().map(|(c, f)| (c.as_str(), f)).collect();
-        let trajectory = Arc::new(respond(self, &list, None, sampling.into())?);
-        self.result = Some(Arc::clone(&trajectory));
-        Ok(trajectory)
+/// The response of a model to its attached forcing, and to `ground` if given; kept as
+/// its latest result.
+pub(crate) fn respond_attached(
+    model: &mut Model,
+    ground: Option<&GroundMotion>,
+    sampling: Sampling,
+) -> Result<Arc<Trajectory>> {
+    let attached = attached_forcing(model);
+    if attached.is_empty() && ground.is_none() {
+        return Err(Error::NoForcing);
     }
-
-    /// The exact response to ground motion plus the attached forcing (see
-    /// [`GroundMotion`]); adds `forcing_function_<coordinate>` for every coordinate the
-    /// ground or a forcing pushes, then `displacing_function` = y(t).
-    pub fn ground_excitation_response(
-        &mut self,
-        ground: GroundMotion,
-        sampling: impl Into<Sampling>,
-    ) -> Result<Arc<Trajectory>> {
-        let list: Vec<(&str, &Forcing)> =
-            self.forcing.iter().map(|(c, f)| (c.as_str(), f)).collect();
-        let trajectory = Arc::new(respond(self, &list, Some(&ground), sampling.into())?);
-        self.result = Some(Arc::clone(&trajectory));
-        Ok(trajectory)
-    }
+    let list: Vec<(&str, &Forcing)> = attached.iter().map(|(c, f)| (c.as_str(), f)).collect();
+    let trajectory = respond(model, &list, ground, sampling)?;
+    Ok(model.keep(trajectory))
 }
 
 fn coordinate_index(p: &Parameters, coordinate: &str, context: &str) -> Result<usize> {
@@ -596,19 +554,18 @@ fn apply(action: &Action, kicks: &[DVector<f64>], n: usize, w: &mut [f64]) {
     }
 }
 
-fn respond<S: LinearSystem + ?Sized>(
-    sys: &S,
+fn respond(
+    model: &Model,
     forcing: &[(&str, &Forcing)],
     ground: Option<&GroundMotion>,
     sampling: Sampling,
 ) -> Result<Trajectory> {
-    sys.check_speeds()?;
-    let p = sys.parameters();
+    let p = model.parameters();
     let n = p.count(Group::Coordinate);
     if n == 0 {
         return Err(Error::NoCoordinates);
     }
-    let matrices = sys.canonical_matrices()?;
+    let matrices = model.canonical_matrices()?;
     let times = sampling.times()?;
     let (t0, tf) = (sampling.initial_time, sampling.final_time);
     let samples = times.len();

@@ -19,7 +19,9 @@
 
 use std::sync::Arc;
 
+use super::forced::{Cosine, Fourier, Harmonic, Sine, Sinusoid};
 use crate::error::{Error, Result};
+use crate::model::ByName;
 use crate::parameters::ScalarFn;
 
 /// A force (or moment) as a function of time, to attach to one coordinate.
@@ -29,13 +31,13 @@ use crate::parameters::ScalarFn;
 /// attached or used.
 ///
 /// ```
-/// use resonance_core::linear::Forcing;
+/// use resonance_core::prelude::*;
 /// let gravity = Forcing::constant(-9.81 * 2.0);                // N, for a 2 kg mass
 /// let push = Forcing::step(10.0, 0.5);                         // 10 N from t = 0.5 s
 /// let hammer = Forcing::impulse(0.2, 1.0);                     // 0.2 N s at t = 1 s
-/// let shaker = Forcing::sine(100.0, 2.0);                      // 100 sin(2 t) N
+/// let shaker = Forcing::from(Sine { amplitude: 100.0, frequency: 2.0 }); // 100 sin(2 t) N
 /// let record = Forcing::sampled(vec![0.0, 1.0, 2.0], vec![0.0, 5.0, 0.0]);
-/// let gust = Forcing::function(["amplitude", "time"], |[a, t]| a * (-t).exp());
+/// let gust = Forcing::function(by_name(["amplitude", "time"], |[a, t]| a * (-t).exp()));
 /// # let _ = (gravity, push, hammer, shaker, record, gust);
 /// ```
 #[derive(Clone)]
@@ -107,42 +109,6 @@ impl Forcing {
         }
     }
 
-    /// `amplitude · cos(frequency · t)`, frequency in rad/s: the single-DoF convention
-    /// (the original's `sinusoidal_forcing_response` forces with a cosine).
-    pub fn cosine(amplitude: f64, frequency: f64) -> Self {
-        Self::fourier(0.0, vec![amplitude], vec![0.0], frequency)
-    }
-
-    /// `amplitude · sin(frequency · t)`, frequency in rad/s.
-    pub fn sine(amplitude: f64, frequency: f64) -> Self {
-        Self::fourier(0.0, vec![0.0], vec![amplitude], frequency)
-    }
-
-    /// `amplitude · cos(frequency · t - lag)`: a sinusoid lagging the cosine by `lag` rad.
-    pub fn sinusoid(amplitude: f64, frequency: f64, lag: f64) -> Self {
-        let (s, c) = lag.sin_cos();
-        Self::fourier(0.0, vec![amplitude * c], vec![amplitude * s], frequency)
-    }
-
-    /// The Fourier series `twice_avg / 2 + sum_n cos_coeffs[n-1] cos(n w t) +
-    /// sin_coeffs[n-1] sin(n w t)` with fundamental `frequency` w in rad/s (the original's
-    /// `periodic_forcing_response` convention). Both lists must have the same length.
-    pub fn fourier(
-        twice_avg: f64,
-        cos_coeffs: impl Into<Vec<f64>>,
-        sin_coeffs: impl Into<Vec<f64>>,
-        frequency: f64,
-    ) -> Self {
-        Self {
-            kind: Kind::Fourier {
-                twice_avg,
-                cos: cos_coeffs.into(),
-                sin: sin_coeffs.into(),
-                frequency,
-            },
-        }
-    }
-
     /// Measured data: `values[i]` at `times[i]` (strictly increasing), linearly
     /// interpolated, the first and last value held before and after the data.
     pub fn sampled(times: impl Into<Vec<f64>>, values: impl Into<Vec<f64>>) -> Self {
@@ -159,18 +125,15 @@ impl Forcing {
     /// depends on the motion is a damping or stiffness term (put it in C or K), or makes
     /// the system nonlinear. It is followed by a first-order hold (see the module notes
     /// for the error bound).
-    pub fn function<const N: usize, F>(arguments: [&str; N], f: F) -> Self
+    pub fn function<const N: usize, F>(f: ByName<N, F>) -> Self
     where
         F: Fn([f64; N]) -> f64 + Send + Sync + 'static,
     {
-        let func: ScalarFn = Arc::new(move |args: &[f64]| {
-            let mut a = [0.0; N];
-            a.copy_from_slice(args);
-            f(a)
-        });
+        let (arguments, f) = f.into_parts();
+        let func: ScalarFn = Arc::new(move |args: &[f64]| f(std::array::from_fn(|i| args[i])));
         Self {
             kind: Kind::Function {
-                arguments: arguments.iter().map(|s| s.to_string()).collect(),
+                arguments,
                 func,
                 shortest_period: None,
             },
@@ -363,6 +326,64 @@ impl Forcing {
 }
 
 /// Linear interpolation in strictly increasing `times`, holding the end values outside.
+impl Forcing {
+    fn series(twice_avg: f64, cos: Vec<f64>, sin: Vec<f64>, frequency: f64) -> Self {
+        Self {
+            kind: Kind::Fourier {
+                twice_avg,
+                cos,
+                sin,
+                frequency,
+            },
+        }
+    }
+}
+
+impl From<Harmonic> for Forcing {
+    /// `cosine cos(frequency t) + sine sin(frequency t)`; at 0 rad/s the constant `cosine`.
+    fn from(h: Harmonic) -> Self {
+        if h.frequency == 0.0 {
+            return Self::constant(h.cosine);
+        }
+        Self::series(0.0, vec![h.cosine], vec![h.sine], h.frequency)
+    }
+}
+
+impl From<Cosine> for Forcing {
+    /// `amplitude cos(frequency t)`.
+    fn from(c: Cosine) -> Self {
+        Self::series(0.0, vec![c.amplitude], vec![0.0], c.frequency)
+    }
+}
+
+impl From<Sine> for Forcing {
+    /// `amplitude sin(frequency t)`.
+    fn from(s: Sine) -> Self {
+        Self::series(0.0, vec![0.0], vec![s.amplitude], s.frequency)
+    }
+}
+
+impl From<Sinusoid> for Forcing {
+    /// `amplitude cos(frequency t - lag)`.
+    fn from(s: Sinusoid) -> Self {
+        let (sin, cos) = s.lag.sin_cos();
+        Self::series(
+            0.0,
+            vec![s.amplitude * cos],
+            vec![s.amplitude * sin],
+            s.frequency,
+        )
+    }
+}
+
+impl From<Fourier> for Forcing {
+    /// The series `a0 / 2 + sum a_n cos(n w t) + b_n sin(n w t)` (both lists the same length,
+    /// checked when attached).
+    fn from(f: Fourier) -> Self {
+        Self::series(f.a0, f.a, f.b, f.frequency)
+    }
+}
+
 pub(crate) fn interpolate(times: &[f64], values: &[f64], t: f64) -> f64 {
     let n = times.len();
     if t <= times[0] {
@@ -392,7 +413,7 @@ impl std::fmt::Debug for Forcing {
                 frequency,
             } => write!(
                 f,
-                "Forcing::fourier({twice_avg}, {cos:?}, {sin:?}, {frequency})"
+                "Forcing::from(Fourier {{ a0: {twice_avg}, a: {cos:?}, b: {sin:?}, frequency: {frequency} }})"
             ),
             Kind::Sampled { times, .. } => {
                 write!(f, "Forcing::sampled(<{} samples>)", times.len())
@@ -415,7 +436,13 @@ mod tests {
         assert_eq!(Forcing::step(2.0, 1.0).value(0.999), Some(0.0));
         assert_eq!(Forcing::step(2.0, 1.0).value(1.0), Some(2.0));
         assert_eq!(Forcing::ramp(2.0, 1.0).value(3.0), Some(4.0));
-        let s = Forcing::sinusoid(2.0, 3.0, 0.5).value(0.7).unwrap();
+        let s = Forcing::from(Sinusoid {
+            amplitude: 2.0,
+            frequency: 3.0,
+            lag: 0.5,
+        })
+        .value(0.7)
+        .unwrap();
         assert!((s - 2.0 * (3.0 * 0.7 - 0.5f64).cos()).abs() < 1e-15);
         assert_eq!(
             Forcing::sampled(vec![0.0, 2.0], vec![1.0, 3.0]).value(0.5),
@@ -425,7 +452,15 @@ mod tests {
             Forcing::sampled(vec![0.0, 2.0], vec![1.0, 3.0]).value(9.0),
             Some(3.0)
         );
-        assert_eq!(Forcing::sine(2.0, 1.0).scaled(-3.0).value(PI_2), Some(-6.0));
+        assert_eq!(
+            Forcing::from(Sine {
+                amplitude: 2.0,
+                frequency: 1.0
+            })
+            .scaled(-3.0)
+            .value(PI_2),
+            Some(-6.0)
+        );
     }
     const PI_2: f64 = std::f64::consts::FRAC_PI_2;
 
@@ -433,7 +468,7 @@ mod tests {
     fn refusals() {
         let e = |f: Forcing| f.check("x1").unwrap_err().to_string();
         assert_eq!(
-            e(Forcing::fourier(0.0, vec![1.0, 2.0], vec![1.0], 1.0)),
+            e(Forcing::from(Fourier { a0: 0.0, a: vec![1.0, 2.0], b: vec![1.0], frequency: 1.0 })),
             "the Fourier series forcing on 'x1' has 2 cosine coefficients and 1 sine coefficients; give the same number of each (pad the shorter list with zeros)"
         );
         assert_eq!(
@@ -449,7 +484,7 @@ mod tests {
             "the sampled forcing on 'x1' has the value NaN at position 1; give at least one (time, value) pair, the same number of times and values, strictly increasing times and finite numbers"
         );
         assert_eq!(
-            e(Forcing::function(["time"], |[t]| t).with_shortest_period(-1.0)),
+            e(Forcing::function(crate::model::by_name(["time"], |[t]| t)).with_shortest_period(-1.0)),
             "the shortest period declared for the forcing on 'x1' is -1 s, but it must be a positive number of seconds"
         );
         assert_eq!(

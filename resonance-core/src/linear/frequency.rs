@@ -18,8 +18,8 @@
 //! [`SingleDoFLinearSystem`].
 
 use super::forced::{check_coefficients, non_negative, non_negative_frequency};
-use super::SingleDoFLinearSystem;
 use crate::error::{finite, Error, Result};
+use crate::table::Table;
 
 /// Amplitudes and phase lags of the steady-state response, one per frequency.
 ///
@@ -43,6 +43,28 @@ pub struct FrequencyResponse {
     pub amplitudes: Vec<f64>,
     /// The lag of the output behind the input in radians, from 0 to pi.
     pub phases: Vec<f64>,
+}
+
+/// CSV with a `frequency,amplitude,phase` header (rad/s, the amplitude's unit, the lag
+/// in rad).
+///
+/// ```
+/// use resonance_core::prelude::*;
+/// let r = resonance_core::linear::frequency::sdof_frequency_response(1.0, 0.0, 4.0, &[0.0, 4.0], 2.0)?;
+/// assert_eq!(r.to_csv_string()?, "frequency,amplitude,phase\n0,0.5,0\n4,0.16666666666666666,3.141592653589793\n");
+/// # Ok::<(), resonance_core::Error>(())
+/// ```
+impl Table for FrequencyResponse {
+    fn header(&self) -> Vec<String> {
+        ["frequency", "amplitude", "phase"]
+            .map(String::from)
+            .to_vec()
+    }
+
+    fn for_each_row(&self, row: &mut dyn FnMut(&[f64]) -> Result<()>) -> Result<()> {
+        self.iter()
+            .try_for_each(|p| row(&[p.frequency, p.amplitude, p.phase]))
+    }
 }
 
 impl FrequencyResponse {
@@ -73,48 +95,6 @@ impl FrequencyResponse {
     /// Every frequency with its amplitude and phase, in order.
     pub fn iter(&self) -> impl Iterator<Item = FrequencyPoint> + '_ {
         (0..self.len()).filter_map(|i| self.get(i))
-    }
-
-    /// Writes CSV with a `frequency,amplitude,phase` header (rad/s, the amplitude's unit,
-    /// rad), floats in their shortest form that reads back to the same number.
-    pub fn write_csv_to<W: std::io::Write>(&self, writer: W) -> Result<()> {
-        let mut w = csv::Writer::from_writer(writer);
-        w.write_record(["frequency", "amplitude", "phase"])?;
-        for p in self.iter() {
-            w.write_record([
-                p.frequency.to_string(),
-                p.amplitude.to_string(),
-                p.phase.to_string(),
-            ])?;
-        }
-        w.flush().map_err(|source| Error::Io {
-            path: "the CSV output".to_string(),
-            source,
-        })?;
-        Ok(())
-    }
-
-    /// The CSV text (see [`FrequencyResponse::write_csv_to`]).
-    ///
-    /// ```
-    /// let r = resonance_core::linear::frequency::sdof_frequency_response(1.0, 0.0, 4.0, &[0.0, 4.0], 2.0)?;
-    /// assert_eq!(r.to_csv_string()?, "frequency,amplitude,phase\n0,0.5,0\n4,0.16666666666666666,3.141592653589793\n");
-    /// # Ok::<(), resonance_core::Error>(())
-    /// ```
-    pub fn to_csv_string(&self) -> Result<String> {
-        let mut buffer = Vec::new();
-        self.write_csv_to(&mut buffer)?;
-        Ok(String::from_utf8(buffer).expect("CSV of numbers is UTF-8"))
-    }
-
-    /// Writes the CSV to a file.
-    pub fn write_csv(&self, path: impl AsRef<std::path::Path>) -> Result<()> {
-        let path = path.as_ref();
-        let file = std::fs::File::create(path).map_err(|source| Error::Io {
-            path: path.display().to_string(),
-            source,
-        })?;
-        self.write_csv_to(std::io::BufWriter::new(file))
     }
 
     /// The point of largest amplitude (the first, if several tie), if any.
@@ -436,113 +416,6 @@ pub fn rotating_unbalance_ratio(
         amplitude: frequency_ratio * frequency_ratio / norm(re, im),
         phase: im.atan2(re),
     })
-}
-
-/// # Frequency response and transmissibility
-///
-/// Steady-state amplitudes and phase lags at given forcing frequencies (rad/s). They are
-/// defined whenever the damping and stiffness are non-negative; an unstable system, an
-/// undamped resonance and a constant force without stiffness are refused by name.
-impl SingleDoFLinearSystem {
-    /// The steady-state amplitude (the coordinate's unit) and phase lag (radians, 0 to pi)
-    /// of the response to `amplitude cos(w t)` at each frequency w in rad/s.
-    ///
-    /// ```
-    /// use resonance_core::prelude::*;
-    /// let sys = resonance_core::systems::mass_spring_damper(); // undamped, wn = 10
-    /// let error = sys.frequency_response(&[5.0, 10.0], 1.0).unwrap_err();
-    /// assert!(error.to_string().starts_with("the steady-state amplitude at 10 rad/s is unbounded"));
-    /// # Ok::<(), resonance_core::Error>(())
-    /// ```
-    pub fn frequency_response(
-        &self,
-        frequencies: impl AsRef<[f64]>,
-        amplitude: f64,
-    ) -> Result<FrequencyResponse> {
-        let (m, c, k) = self.canonical_coefficients()?;
-        sdof_frequency_response(m, c, k, frequencies.as_ref(), amplitude)
-    }
-
-    /// The displacement transmissibility `X / Y` of the system's base excitation and the
-    /// lag of the mass behind the base, at each frequency (rad/s).
-    ///
-    /// ```
-    /// use resonance_core::prelude::*;
-    /// use resonance_core::linear::frequency::displacement_transmissibility;
-    /// let mut sys = resonance_core::systems::base_excitation(); // m = 1, k = 100
-    /// sys.set_constant("damping", 4.0)?; // zeta = 0.2
-    /// let t = sys.displacement_transmissibility(&[15.0])?;
-    /// let by_ratio = displacement_transmissibility(1.5, 0.2)?;
-    /// assert!((t.amplitudes[0] - by_ratio.amplitude).abs() < 1e-15);
-    /// assert!((t.phases[0] - by_ratio.phase).abs() < 1e-15);
-    /// # Ok::<(), resonance_core::Error>(())
-    /// ```
-    pub fn displacement_transmissibility(
-        &self,
-        frequencies: impl AsRef<[f64]>,
-    ) -> Result<FrequencyResponse> {
-        let (m, c, k) = self.canonical_coefficients()?;
-        sdof_displacement_transmissibility(m, c, k, frequencies.as_ref())
-    }
-
-    /// The force transmissibility `F_T / (k Y)` of the system's base excitation and its lag
-    /// behind the base, at each frequency (rad/s).
-    pub fn force_transmissibility(
-        &self,
-        frequencies: impl AsRef<[f64]>,
-    ) -> Result<FrequencyResponse> {
-        let (m, c, k) = self.canonical_coefficients()?;
-        sdof_force_transmissibility(m, c, k, frequencies.as_ref())
-    }
-
-    /// The steady-state amplitude (the coordinate's unit) and lag of the response to a
-    /// rotating unbalance `unbalance_mass` (kg) at `eccentricity` (m), at each spin
-    /// frequency (rad/s). The system's mass is the total mass.
-    pub fn rotating_unbalance_frequency_response(
-        &self,
-        frequencies: impl AsRef<[f64]>,
-        unbalance_mass: f64,
-        eccentricity: f64,
-    ) -> Result<FrequencyResponse> {
-        let (m, c, k) = self.canonical_coefficients()?;
-        sdof_rotating_unbalance_response(
-            m,
-            c,
-            k,
-            frequencies.as_ref(),
-            unbalance_mass,
-            eccentricity,
-        )
-    }
-
-    /// The frequency of the largest steady-state displacement under a force of constant
-    /// amplitude, `wn sqrt(1 - 2 zeta^2)` in rad/s; it exists for `zeta < 1 / sqrt(2)`.
-    ///
-    /// ```
-    /// use resonance_core::prelude::*;
-    /// let mut sys = resonance_core::systems::mass_spring_damper();
-    /// sys.set_constant("damping", 2.0).unwrap(); // zeta = 0.1
-    /// assert!((sys.resonant_frequency().unwrap() - 10.0 * 0.98_f64.sqrt()).abs() < 1e-14);
-    /// ```
-    pub fn resonant_frequency(&self) -> Result<f64> {
-        let (m, c, k) = self.canonical_coefficients()?;
-        let why = if k <= 0.0 {
-            format!("without a positive stiffness (k = {k}) the amplitude has no peak")
-        } else if c < 0.0 {
-            format!("with negative damping (c = {c}) there is no steady state")
-        } else {
-            // wn^2 (1 - 2 zeta^2) = k/m - c^2 / (2 m^2)
-            let square = k / m - c * c / (2.0 * m * m);
-            if square > 0.0 {
-                return Ok(square.sqrt());
-            }
-            format!("the damping ratio is {} >= 1/sqrt(2), so the amplitude falls from its static value at 0 rad/s without a peak", c / (2.0 * (k * m).sqrt()))
-        };
-        Err(Error::Undefined {
-            what: "the resonant frequency",
-            why,
-        })
-    }
 }
 
 #[cfg(test)]

@@ -20,12 +20,13 @@
 
 use nalgebra::{Complex, DMatrix, DVector, Schur};
 
-use super::{CanonicalMatrices, LinearSystem, MultiDoFLinearSystem};
+use super::CanonicalMatrices;
 use crate::error::{Error, Result};
+use crate::model::Model;
 use crate::parameters::Group;
 use crate::response::{assemble, column_count, StateHistory};
 use crate::sampling::Sampling;
-use crate::system::System;
+use crate::table::Table;
 use crate::trajectory::Trajectory;
 
 type C64 = Complex<f64>;
@@ -41,7 +42,7 @@ const SYMMETRY_TOLERANCE: f64 = 1e-10;
 /// let modes = building.undamped_modes()?;
 /// assert!((modes.frequencies()[0] - 0.38828912943221683).abs() < 1e-12); // rad/s
 /// // Mass-normalized: u_j' M u_j = 1 with M = 4000 kg I, so |u_j| = 1/sqrt(4000).
-/// assert!((modes.shape(0).norm() - 1.0 / 4000f64.sqrt()).abs() < 1e-15);
+/// assert!((modes.shape(0).unwrap().norm() - 1.0 / 4000f64.sqrt()).abs() < 1e-15);
 /// # Ok::<(), resonance_core::Error>(())
 /// ```
 #[derive(Clone, Debug, PartialEq)]
@@ -134,9 +135,27 @@ impl UndampedModes {
         &self.shapes
     }
 
-    /// Mode shape j (0-based) with one entry per coordinate; panics if there is no mode j.
-    pub fn shape(&self, j: usize) -> DVector<f64> {
-        self.shapes.column(j).into_owned()
+    /// Mode shape j (0-based) with one entry per coordinate; `None` if there is no mode j.
+    pub fn shape(&self, j: usize) -> Option<DVector<f64>> {
+        (j < self.shapes.ncols()).then(|| self.shapes.column(j).into_owned())
+    }
+
+    /// The modes in order of frequency, as (natural frequency in rad/s, mass-normalized
+    /// shape).
+    ///
+    /// ```
+    /// use resonance_core::prelude::*;
+    /// let modes = resonance_core::systems::four_story_building().undamped_modes()?;
+    /// for (w, shape) in modes.iter() {
+    ///     assert!(w > 0.0 && shape.len() == 4);
+    /// }
+    /// # Ok::<(), resonance_core::Error>(())
+    /// ```
+    pub fn iter(&self) -> impl Iterator<Item = (f64, DVector<f64>)> + '_ {
+        self.frequencies
+            .iter()
+            .enumerate()
+            .map(|(j, &w)| (w, self.shapes.column(j).into_owned()))
     }
 
     /// The modal damping ratios `zeta_j = u_jᵀ C u_j / (2 w_j)` for the damping matrix
@@ -442,74 +461,62 @@ impl DampedModes {
     }
 }
 
-impl MultiDoFLinearSystem {
-    /// The undamped natural frequencies and mass-normalized mode shapes (C is ignored);
-    /// M and K must be symmetric, M positive definite.
-    pub fn undamped_modes(&self) -> Result<UndampedModes> {
-        if self.parameters().count(Group::Coordinate) == 0 {
-            return Err(Error::NoCoordinates);
-        }
-        let names = self
-            .parameters()
-            .names(Group::Coordinate)
-            .map(str::to_string);
-        UndampedModes::of(&self.canonical_matrices()?, names.collect())
+/// The undamped modes of a linear model (see [`LinearSystem::undamped_modes`](super::LinearSystem::undamped_modes)).
+pub(crate) fn undamped_modes(model: &Model) -> Result<UndampedModes> {
+    let p = model.parameters();
+    if p.count(Group::Coordinate) == 0 {
+        return Err(Error::NoCoordinates);
     }
+    let names = p.names(Group::Coordinate).map(str::to_string);
+    UndampedModes::of(&model.canonical_matrices()?, names.collect())
+}
 
-    /// All eigenvalues and eigenvectors of the state matrix, for any M, C and K.
-    pub fn damped_modes(&self) -> Result<DampedModes> {
-        if self.parameters().count(Group::Coordinate) == 0 {
-            return Err(Error::NoCoordinates);
-        }
-        let names = self
-            .parameters()
-            .names(Group::Coordinate)
-            .map(str::to_string);
-        DampedModes::of_state_matrix(&self.state_matrix()?, names.collect())
+/// The damped modes of a linear model (see [`LinearSystem::damped_modes`](super::LinearSystem::damped_modes)).
+pub(crate) fn damped_modes(model: &Model) -> Result<DampedModes> {
+    let p = model.parameters();
+    if p.count(Group::Coordinate) == 0 {
+        return Err(Error::NoCoordinates);
     }
+    let names = p.names(Group::Coordinate).map(str::to_string);
+    DampedModes::of_state_matrix(&model.canonical_matrices()?.state_matrix(), names.collect())
+}
 
-    /// The free response computed by superposing the damped modes instead of the matrix
-    /// exponential: the same trajectory (layout and values), as a check and to see the
-    /// modes at work. The current values hold at the initial time.
-    pub fn modal_free_response(
-        &mut self,
-        sampling: impl Into<Sampling>,
-    ) -> Result<std::sync::Arc<Trajectory>> {
-        let sampling = sampling.into();
-        self.check_speeds()?;
-        let p = self.parameters();
-        let n = p.count(Group::Coordinate);
-        if n == 0 {
-            return Err(Error::NoCoordinates);
-        }
-        sampling.check_size(column_count(p))?;
-        let modes = self.damped_modes()?;
-        let times = sampling.times()?;
-        let (x0, v0) = p.state_values();
-        let c = modes.modal_coordinates(&x0, &v0)?;
-        let mut coordinates = vec![Vec::with_capacity(times.len()); n];
-        let mut speeds = vec![Vec::with_capacity(times.len()); n];
-        let mut accelerations = vec![Vec::with_capacity(times.len()); n];
-        for &t in &times {
-            let (state, rate) = modes.superpose(&c, t - sampling.initial_time);
-            for i in 0..n {
-                coordinates[i].push(state[i]);
-                speeds[i].push(state[n + i]);
-                accelerations[i].push(rate[n + i]);
-            }
-        }
-        let trajectory = std::sync::Arc::new(assemble(
-            p,
-            StateHistory {
-                times,
-                coordinates,
-                speeds,
-                accelerations,
-            },
-        )?);
-        self.result = Some(std::sync::Arc::clone(&trajectory));
-        Ok(trajectory)
+/// The free response of a linear model by modal superposition, kept as its latest result.
+pub(crate) fn modal_free_response(
+    model: &mut Model,
+    sampling: Sampling,
+) -> Result<std::sync::Arc<Trajectory>> {
+    let p = model.parameters();
+    let n = p.count(Group::Coordinate);
+    if n == 0 {
+        return Err(Error::NoCoordinates);
     }
+    sampling.check_size(column_count(p))?;
+    let modes = damped_modes(model)?;
+    let times = sampling.times()?;
+    let (x0, v0) = p.state_values();
+    let c = modes.modal_coordinates(&x0, &v0)?;
+    let mut coordinates = vec![Vec::with_capacity(times.len()); n];
+    let mut speeds = vec![Vec::with_capacity(times.len()); n];
+    let mut accelerations = vec![Vec::with_capacity(times.len()); n];
+    for &t in &times {
+        let (state, rate) = modes.superpose(&c, t - sampling.initial_time);
+        for i in 0..n {
+            coordinates[i].push(state[i]);
+            speeds[i].push(state[n + i]);
+            accelerations[i].push(rate[n + i]);
+        }
+    }
+    let trajectory = assemble(
+        p,
+        StateHistory {
+            times,
+            coordinates,
+            speeds,
+            accelerations,
+        },
+    )?;
+    Ok(model.keep(trajectory))
 }
 
 /// Eigenvalues and eigenvectors of a real square matrix (see the module notes).
@@ -587,6 +594,58 @@ fn eigenpairs(a: &DMatrix<f64>) -> Result<(Vec<C64>, Vec<DVector<C64>>)> {
 }
 
 /// A table: one line per mode with w (rad/s), f (Hz) and the shape.
+/// CSV with `mode, frequency, frequency_hz`, then the mass-normalized shape entry of each
+/// coordinate.
+impl Table for UndampedModes {
+    fn header(&self) -> Vec<String> {
+        ["mode", "frequency", "frequency_hz"]
+            .map(String::from)
+            .into_iter()
+            .chain(self.coordinates.iter().cloned())
+            .collect()
+    }
+
+    fn for_each_row(&self, row: &mut dyn FnMut(&[f64]) -> Result<()>) -> Result<()> {
+        for (j, w) in self.frequencies.iter().enumerate() {
+            let mut values = vec![(j + 1) as f64, *w, w / (2.0 * std::f64::consts::PI)];
+            values.extend(self.shapes.column(j).iter());
+            row(&values)?;
+        }
+        Ok(())
+    }
+}
+
+/// CSV with `mode, real, imaginary` (the eigenvalue), `natural_frequency` (|λ|, rad/s),
+/// `damped_frequency` (|Im λ|) and `damping_ratio` (NaN where λ = 0).
+impl Table for DampedModes {
+    fn header(&self) -> Vec<String> {
+        [
+            "mode",
+            "real",
+            "imaginary",
+            "natural_frequency",
+            "damped_frequency",
+            "damping_ratio",
+        ]
+        .map(String::from)
+        .to_vec()
+    }
+
+    fn for_each_row(&self, row: &mut dyn FnMut(&[f64]) -> Result<()>) -> Result<()> {
+        for (j, m) in self.modes().iter().enumerate() {
+            row(&[
+                (j + 1) as f64,
+                m.eigenvalue.re,
+                m.eigenvalue.im,
+                m.natural_frequency(),
+                m.damped_frequency(),
+                m.damping_ratio().unwrap_or(f64::NAN),
+            ])?;
+        }
+        Ok(())
+    }
+}
+
 impl std::fmt::Display for UndampedModes {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         writeln!(

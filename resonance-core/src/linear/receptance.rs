@@ -3,9 +3,11 @@
 
 use nalgebra::{Complex, DMatrix};
 
-use super::{LinearSystem, MultiDoFLinearSystem};
+use super::LinearSystem;
 use crate::error::{finite, Error, Result};
+use crate::model::Model;
 use crate::parameters::Group;
+use crate::table::Table;
 
 /// The receptance matrices `H(w) = (K - w² M + i w C)⁻¹` on a list of angular
 /// frequencies w (rad/s): a force `F cos(w t)` on coordinate j moves coordinate i in
@@ -40,7 +42,11 @@ impl Receptance {
     /// The receptance of a linear system on `frequencies` (rad/s). A frequency where
     /// `K - w² M + i w C` is singular (an undamped resonance) is an error.
     pub fn of<S: LinearSystem + ?Sized>(sys: &S, frequencies: &[f64]) -> Result<Self> {
-        let m = sys.canonical_matrices()?;
+        Self::of_model(sys.model(), frequencies)
+    }
+
+    pub(crate) fn of_model(model: &Model, frequencies: &[f64]) -> Result<Self> {
+        let m = model.canonical_matrices()?;
         let n = m.dof();
         for (i, &w) in frequencies.iter().enumerate() {
             finite(|| format!("the frequency at position {i}"), w)?;
@@ -79,7 +85,7 @@ impl Receptance {
                 return Err(Error::SingularDynamicStiffness { frequency: w });
             }
         }
-        let p = sys.parameters();
+        let p = model.parameters();
         Ok(Self {
             coordinates: p.names(Group::Coordinate).map(str::to_string).collect(),
             units: (0..n).map(|i| p.coordinate_unit(i)).collect(),
@@ -178,11 +184,39 @@ impl Receptance {
     }
 }
 
-impl MultiDoFLinearSystem {
-    /// The receptance matrices on `frequencies` (rad/s); see [`Receptance`].
-    pub fn receptance(&self, frequencies: &[f64]) -> Result<Receptance> {
-        Receptance::of(self, frequencies)
+/// CSV with a `frequency` column, then `amplitude_<output>_<input>` and
+/// `phase_<output>_<input>` (the lag in rad) for every pair of coordinates.
+impl Table for Receptance {
+    fn header(&self) -> Vec<String> {
+        let mut header = vec!["frequency".to_string()];
+        for out in &self.coordinates {
+            for input in &self.coordinates {
+                header.push(format!("amplitude_{out}_{input}"));
+                header.push(format!("phase_{out}_{input}"));
+            }
+        }
+        header
     }
+
+    fn for_each_row(&self, row: &mut dyn FnMut(&[f64]) -> Result<()>) -> Result<()> {
+        let n = self.coordinates.len();
+        let mut values = Vec::with_capacity(1 + 2 * n * n);
+        for (k, &w) in self.frequencies.iter().enumerate() {
+            values.clear();
+            values.push(w);
+            for h in &self.values[k * n * n..(k + 1) * n * n] {
+                values.push(h.norm());
+                values.push(lag(*h));
+            }
+            row(&values)?;
+        }
+        Ok(())
+    }
+}
+
+/// The lag of an output `h` times the input behind the input, in (-pi, pi].
+fn lag(h: Complex<f64>) -> f64 {
+    (-h.im + 0.0).atan2(h.re)
 }
 
 /// The scalars `invert` works with: real (undamped) or complex.

@@ -1,20 +1,84 @@
-//! `SingleDoFLinearSystem`: `m v' + c v + k x = F(t)`.
+//! `SingleDoFLinearSystem`: `m v' + c v + k x = F(t)`, and the `SingleDoFLinear` trait of
+//! what only one degree of freedom has.
 
 use std::f64::consts::PI;
 use std::sync::Arc;
 
-use nalgebra::DMatrix;
-
-use super::{
-    constant_arguments, free_response, CanonicalMatrices, DampingRegime, LinearSystem, COEFFICIENTS,
+use super::forced::{
+    base_response, check_sinusoid, forced, fourier_harmonics, unbalance, Extra, ForcingOptions,
+    Fourier, Harmonic,
 };
+use super::frequency::{
+    sdof_displacement_transmissibility, sdof_force_transmissibility, sdof_frequency_response,
+    sdof_rotating_unbalance_response, FrequencyResponse,
+};
+use super::{is_coefficients, CoefficientsFn, DampingRegime, LinearSystem, COEFFICIENTS};
 use crate::error::{finite, Error, Result};
-use crate::parameters::Parameters;
-use crate::sampling::Sampling;
+use crate::model::{Attached, ByName, Model, Role};
+use crate::plot::axes;
+use crate::plot::FrequencyResponsePlot;
 use crate::system::System;
 use crate::trajectory::Trajectory;
 
-type CoefficientsFn = Arc<dyn Fn(&[f64]) -> (f64, f64, f64) + Send + Sync>;
+/// The coefficients `(m, c, k)` of `m v' + c v + k x = F(t)`.
+///
+/// A coefficients function may return this or a plain tuple `(m, c, k)`.
+///
+/// ```
+/// use resonance_core::prelude::*;
+/// let c = CanonicalCoefficients::from((1.0, 0.2, 40.0));
+/// assert_eq!((c.mass, c.damping, c.stiffness), (1.0, 0.2, 40.0));
+/// assert_eq!(c.as_tuple(), (1.0, 0.2, 40.0));
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CanonicalCoefficients {
+    /// The mass (or moment of inertia) m.
+    pub mass: f64,
+    /// The damping coefficient c.
+    pub damping: f64,
+    /// The stiffness k.
+    pub stiffness: f64,
+}
+
+impl CanonicalCoefficients {
+    /// `(m, c, k)`.
+    pub fn as_tuple(&self) -> (f64, f64, f64) {
+        (self.mass, self.damping, self.stiffness)
+    }
+
+    /// Finite, with a positive mass.
+    pub(crate) fn checked(self) -> Result<Self> {
+        let what = |name: &'static str| {
+            move || format!("the {name} computed by the canonical coefficients function")
+        };
+        finite(what("mass"), self.mass)?;
+        finite(what("damping"), self.damping)?;
+        finite(what("stiffness"), self.stiffness)?;
+        if self.mass <= 0.0 {
+            return Err(Error::NonPositiveMass {
+                value: self.mass,
+                row: None,
+            });
+        }
+        Ok(self)
+    }
+}
+
+impl From<(f64, f64, f64)> for CanonicalCoefficients {
+    fn from((mass, damping, stiffness): (f64, f64, f64)) -> Self {
+        Self {
+            mass,
+            damping,
+            stiffness,
+        }
+    }
+}
+
+impl From<CanonicalCoefficients> for (f64, f64, f64) {
+    fn from(c: CanonicalCoefficients) -> Self {
+        c.as_tuple()
+    }
+}
 
 /// A linear single degree of freedom system `m v' + c v + k x = F(t)`, with one
 /// coordinate `x` and its speed `v = x'`.
@@ -28,16 +92,18 @@ type CoefficientsFn = Arc<dyn Fn(&[f64]) -> (f64, f64, f64) + Send + Sync>;
 /// use std::f64::consts::PI;
 ///
 /// let mut sys = SingleDoFLinearSystem::new();
-/// sys.set_constant("m", 1.0)?;
-/// sys.set_constant("fn", 1.0)?;
-/// sys.set_constant("zeta", 0.1)?;
-/// sys.set_coordinate("x", 1.0)?;
-/// sys.set_speed("v", 0.0)?;
-/// sys.set_canonical_coefficients(["m", "fn", "zeta"], |[m, fn_, zeta]| {
+/// sys.add_constant("m", 1.0)?;
+/// sys.add_constant("fn", 1.0)?;
+/// sys.add_constant("zeta", 0.1)?;
+/// sys.add_coordinate_with_speed("x", 1.0, "v", 0.0)?;
+/// sys.set_canonical_coefficients(by_name(["m", "fn", "zeta"], |[m, fn_, zeta]| {
 ///     let wn = 2.0 * PI * fn_;
 ///     (m, zeta * 2.0 * wn * m, m * wn * wn)
-/// })?;
-/// assert_eq!(sys.canonical_coefficients()?, (1.0, 1.2566370614359172, 39.47841760435743));
+/// }))?;
+/// assert_eq!(
+///     sys.canonical_coefficients()?.as_tuple(),
+///     (1.0, 1.2566370614359172, 39.47841760435743)
+/// );
 /// assert!((sys.period()? - 1.005037815259212).abs() < 1e-15);
 /// let trajectory = sys.free_response(5.0)?;
 /// assert_eq!(trajectory.len(), 501);
@@ -45,10 +111,7 @@ type CoefficientsFn = Arc<dyn Fn(&[f64]) -> (f64, f64, f64) + Send + Sync>;
 /// ```
 #[derive(Clone)]
 pub struct SingleDoFLinearSystem {
-    type_name: String,
-    parameters: Parameters,
-    coefficients: Option<CoefficientsFn>,
-    result: Option<Arc<Trajectory>>,
+    model: Model,
 }
 
 impl Default for SingleDoFLinearSystem {
@@ -58,7 +121,7 @@ impl Default for SingleDoFLinearSystem {
 }
 
 impl SingleDoFLinearSystem {
-    /// An empty system: add constants, a coordinate, a speed and the coefficients.
+    /// An empty system: add constants, a coordinate with its speed, and the coefficients.
     pub fn new() -> Self {
         Self::named("SingleDoFLinearSystem")
     }
@@ -66,64 +129,66 @@ impl SingleDoFLinearSystem {
     /// An empty system printed under another type name (for built-in systems).
     pub fn named(type_name: &str) -> Self {
         Self {
-            type_name: type_name.to_string(),
-            parameters: Parameters::with_max_coordinates(1),
-            coefficients: None,
-            result: None,
+            model: Model::single_dof_linear(type_name),
         }
     }
+}
 
+impl System for SingleDoFLinearSystem {
+    fn model(&self) -> &Model {
+        &self.model
+    }
+    fn model_mut(&mut self) -> &mut Model {
+        &mut self.model
+    }
+}
+
+impl LinearSystem for SingleDoFLinearSystem {}
+impl SingleDoFLinear for SingleDoFLinearSystem {}
+
+crate::system::printed_as_system!(SingleDoFLinearSystem);
+
+/// What only a linear system of one degree of freedom has: its coefficients, natural and
+/// damped frequencies, damping ratio and period, forced responses in closed form and
+/// frequency responses (provided in `forced.rs`, `frequency.rs` and the plots).
+pub trait SingleDoFLinear: LinearSystem {
     /// Sets the function that computes `(m, c, k)` from the named constants (or
     /// measurements of constants). Names are checked now; a coordinate, speed or `time`
     /// is refused, since a coefficient that varies makes the system nonlinear.
-    pub fn set_canonical_coefficients<const N: usize, F>(
-        &mut self,
-        arguments: [&str; N],
-        f: F,
-    ) -> Result<()>
+    fn set_canonical_coefficients<const N: usize, F, R>(&mut self, f: ByName<N, F>) -> Result<()>
     where
-        F: Fn([f64; N]) -> (f64, f64, f64) + Send + Sync + 'static,
+        Self: Sized,
+        F: Fn([f64; N]) -> R + Send + Sync + 'static,
+        R: Into<CanonicalCoefficients>,
     {
-        self.parameters.bind_constants(COEFFICIENTS, &arguments)?;
-        self.coefficients = Some(Arc::new(move |args: &[f64]| {
-            let mut a = [0.0; N];
-            a.copy_from_slice(args);
-            f(a)
-        }));
+        let (names, f) = f.into_parts();
+        let model = self.model_mut();
+        let slots = model.resolve_constants(COEFFICIENTS, &names)?;
+        let f: CoefficientsFn =
+            Arc::new(move |args: &[f64]| f(std::array::from_fn(|i| args[i])).into());
+        model.attach(Attached::new(Role::Coefficients(f), slots), is_coefficients);
         Ok(())
     }
 
-    /// `(m, c, k)` at the current constants: finite, with a positive mass.
-    pub fn canonical_coefficients(&self) -> Result<(f64, f64, f64)> {
-        let f = self
-            .coefficients
-            .as_ref()
-            .ok_or(Error::MissingCoefficients)?;
-        let (m, c, k) = f(&constant_arguments(&self.parameters, COEFFICIENTS));
-        let what = |name: &'static str| {
-            move || format!("the {name} computed by the canonical coefficients function")
-        };
-        finite(what("mass"), m)?;
-        finite(what("damping"), c)?;
-        finite(what("stiffness"), k)?;
-        if m <= 0.0 {
-            return Err(Error::NonPositiveMass {
-                value: m,
-                row: None,
-            });
-        }
-        Ok((m, c, k))
+    /// `(m, c, k)` at the current constants: finite, with a positive mass (from the
+    /// coefficients function, or the 1 x 1 matrices function).
+    fn canonical_coefficients(&self) -> Result<CanonicalCoefficients> {
+        coefficients(self.model())
     }
 
     /// The damping regime at the current constants.
-    pub fn damping_regime(&self) -> Result<DampingRegime> {
-        let (m, c, k) = self.canonical_coefficients()?;
-        Ok(DampingRegime::classify(m, c, k))
+    fn damping_regime(&self) -> Result<DampingRegime> {
+        let c = self.canonical_coefficients()?;
+        Ok(DampingRegime::classify(c.mass, c.damping, c.stiffness))
     }
 
     /// The undamped natural frequency `wn = sqrt(k/m)` in rad/s.
-    pub fn natural_frequency(&self) -> Result<f64> {
-        let (m, _, k) = self.canonical_coefficients()?;
+    fn natural_frequency(&self) -> Result<f64> {
+        let CanonicalCoefficients {
+            mass: m,
+            stiffness: k,
+            ..
+        } = self.canonical_coefficients()?;
         if k < 0.0 {
             return Err(Error::Undefined {
                 what: "the natural frequency",
@@ -134,8 +199,8 @@ impl SingleDoFLinearSystem {
     }
 
     /// The damping ratio `zeta = c / (2 sqrt(k m))`.
-    pub fn damping_ratio(&self) -> Result<f64> {
-        let (m, c, k) = self.canonical_coefficients()?;
+    fn damping_ratio(&self) -> Result<f64> {
+        let (m, c, k) = self.canonical_coefficients()?.as_tuple();
         if k <= 0.0 {
             return Err(Error::Undefined {
                 what: "the damping ratio",
@@ -147,35 +212,350 @@ impl SingleDoFLinearSystem {
 
     /// The damped natural frequency `wd = sqrt(k/m - (c/2m)^2)` in rad/s, whenever the
     /// free response oscillates (also with negative damping).
-    pub fn damped_natural_frequency(&self) -> Result<f64> {
-        let (m, c, k) = self.canonical_coefficients()?;
+    fn damped_natural_frequency(&self) -> Result<f64> {
+        let (m, c, k) = self.canonical_coefficients()?.as_tuple();
         let d = k / m - (c / (2.0 * m)).powi(2);
-        if d > 0.0 && DampingRegime::classify(m, c, k) != DampingRegime::CriticallyDamped {
+        let regime = DampingRegime::classify(m, c, k);
+        if d > 0.0 && regime != DampingRegime::CriticallyDamped {
             return Ok(d.sqrt());
         }
-        let regime = DampingRegime::classify(m, c, k);
         Err(no_period(regime))
     }
 
     /// The period `2 pi / wd` of the free oscillation, in seconds.
-    pub fn period(&self) -> Result<f64> {
+    fn period(&self) -> Result<f64> {
         Ok(2.0 * PI / self.damped_natural_frequency()?)
     }
 
-    /// The exact free response from the current coordinate and speed, which hold at the
-    /// initial time. Columns: `x, x_acc, v`, then the measurements.
-    pub fn free_response(&mut self, sampling: impl Into<Sampling>) -> Result<Arc<Trajectory>> {
-        let trajectory = Arc::new(free_response(self, sampling.into())?);
-        self.result = Some(Arc::clone(&trajectory));
-        Ok(trajectory)
+    /// The response to one sinusoid, `Cosine { amplitude, frequency }` for the original's
+    /// `F(t) = amplitude cos(frequency t)` (amplitude in N or N m, frequency in rad/s; 0 rad/s
+    /// is a constant force switched on at t = 0), or a [`Sine`](super::Sine), a
+    /// [`Sinusoid`](super::Sinusoid) or a [`Harmonic`].
+    ///
+    /// ```
+    /// use resonance_core::prelude::*;
+    /// // Inman, Example 2.1.1: m = 10 kg, k = 1000 N/m, x0 = 0, v0 = 0.2 m/s, 23 N at 20 rad/s.
+    /// let mut sys = resonance_core::systems::mass_spring_damper();
+    /// sys.set_constant("mass", 10.0)?;
+    /// sys.set_constant("stiffness", 1000.0)?;
+    /// sys.set_speed("velocity", 0.2)?;
+    /// let t = sys.sinusoidal_forcing_response(Cosine { amplitude: 23.0, frequency: 20.0 }, 5.0)?;
+    /// // x = 0.02 sin 10t + (2.3/300)(cos 10t - cos 20t)
+    /// let (time, x) = (t.time()[137], t.column("position")?[137]);
+    /// let book = 0.02 * (10.0 * time).sin() + 2.3 / 300.0 * ((10.0 * time).cos() - (20.0 * time).cos());
+    /// assert!((x - book).abs() < 1e-15);
+    /// # Ok::<(), resonance_core::Error>(())
+    /// ```
+    fn sinusoidal_forcing_response(
+        &mut self,
+        input: impl Into<Harmonic>,
+        options: impl Into<ForcingOptions>,
+    ) -> Result<Arc<Trajectory>>
+    where
+        Self: Sized,
+    {
+        let h = input.into();
+        check_sinusoid(&h, false)?;
+        self.harmonic_forcing_response_on(&[h], options.into())
     }
 
-    /// Keeps `trajectory` as the latest result (issue 3: the forced responses).
-    pub(super) fn store_result(&mut self, trajectory: Trajectory) -> Arc<Trajectory> {
-        let trajectory = Arc::new(trajectory);
-        self.result = Some(Arc::clone(&trajectory));
-        trajectory
+    /// The response to the [`Fourier`] series
+    /// `F(t) = a0 / 2 + sum_n (a[n-1] cos(n w t) + b[n-1] sin(n w t))`, n = 1..N, with `a0`
+    /// twice the mean force and the fundamental `frequency` w in rad/s.
+    ///
+    /// ```
+    /// use resonance_core::prelude::*;
+    /// let mut sys = resonance_core::systems::mass_spring_damper();
+    /// sys.set_constant("damping", 2.0)?;
+    /// let periodic = sys.periodic_forcing_response(
+    ///     Fourier { a0: 0.0, a: vec![5.0], b: vec![0.0], frequency: 3.0 },
+    ///     2.0,
+    /// )?;
+    /// let sinusoidal = sys.sinusoidal_forcing_response(Cosine { amplitude: 5.0, frequency: 3.0 }, 2.0)?;
+    /// assert_eq!(periodic, sinusoidal);
+    /// // a0 = 2: a mean force of 1 N settles at 1/k = 0.01 m.
+    /// let t = sys.periodic_forcing_response(
+    ///     Fourier { a0: 2.0, a: vec![0.0, 0.0], b: vec![0.0, 0.0], frequency: 3.0 },
+    ///     20.0,
+    /// )?;
+    /// assert!((t.column("position")?[2000] - 0.01).abs() < 1e-9);
+    /// # Ok::<(), resonance_core::Error>(())
+    /// ```
+    fn periodic_forcing_response(
+        &mut self,
+        series: Fourier,
+        options: impl Into<ForcingOptions>,
+    ) -> Result<Arc<Trajectory>>
+    where
+        Self: Sized,
+    {
+        let harmonics = fourier_harmonics(&series)?;
+        self.harmonic_forcing_response_on(&harmonics, options.into())
     }
+
+    /// The response to any sum of sinusoids, at any frequencies (a constant is a
+    /// [`Harmonic`] at 0 rad/s).
+    ///
+    /// ```
+    /// use resonance_core::linear::Harmonic;
+    /// use resonance_core::prelude::*;
+    /// let mut sys = resonance_core::systems::mass_spring_damper();
+    /// let two_tones: [Harmonic; 2] = [Cosine { amplitude: 1.0, frequency: 9.0 }.into(), Cosine { amplitude: 1.0, frequency: 11.0 }.into()];
+    /// let t = sys.harmonic_forcing_response(&two_tones, 10.0)?;
+    /// assert_eq!(t.column("forcing_function")?[0], 2.0);
+    /// # Ok::<(), resonance_core::Error>(())
+    /// ```
+    fn harmonic_forcing_response(
+        &mut self,
+        harmonics: &[Harmonic],
+        options: impl Into<ForcingOptions>,
+    ) -> Result<Arc<Trajectory>>
+    where
+        Self: Sized,
+    {
+        self.harmonic_forcing_response_on(harmonics, options.into())
+    }
+
+    /// [`harmonic_forcing_response`](SingleDoFLinear::harmonic_forcing_response) with
+    /// [`ForcingOptions`], callable on a `dyn SingleDoFLinear`: every forced response of
+    /// one degree of freedom (sinusoidal, periodic, unbalance) is one of these.
+    fn harmonic_forcing_response_on(
+        &mut self,
+        harmonics: &[Harmonic],
+        options: ForcingOptions,
+    ) -> Result<Arc<Trajectory>> {
+        forced(self.model_mut(), harmonics, Extra::Force, options)
+    }
+
+    /// The response to a rotating unbalance: a mass `unbalance_mass` (kg) at radius
+    /// `eccentricity` (m) spinning at `frequency` (rad/s) forces the system with
+    /// `m0 e w^2 cos(w t)`. The system's mass is the total mass, the unbalance included.
+    ///
+    /// ```
+    /// use resonance_core::prelude::*;
+    /// let mut sys = resonance_core::systems::mass_spring_damper();
+    /// sys.set_constant("damping", 4.0)?;
+    /// let t = sys.rotating_unbalance_response(0.01, 0.02, 30.0, 5.0)?;
+    /// assert!((t.column("forcing_function")?[0] - 0.01 * 0.02 * 900.0).abs() < 1e-15);
+    /// # Ok::<(), resonance_core::Error>(())
+    /// ```
+    fn rotating_unbalance_response(
+        &mut self,
+        unbalance_mass: f64,
+        eccentricity: f64,
+        frequency: f64,
+        options: impl Into<ForcingOptions>,
+    ) -> Result<Arc<Trajectory>>
+    where
+        Self: Sized,
+    {
+        let h = unbalance(unbalance_mass, eccentricity, frequency)?;
+        self.harmonic_forcing_response_on(&[h], options.into())
+    }
+
+    /// The response to the base motion `Sine { amplitude, frequency }`, the original's
+    /// `y(t) = amplitude sin(frequency t)` (amplitude in the coordinate's unit, frequency in
+    /// rad/s; any one sinusoid is accepted), through the system's spring and damper:
+    /// `m x'' + c (x' - y') + k (x - y) = 0`, with x the absolute position of the mass.
+    ///
+    /// ```
+    /// use resonance_core::prelude::*;
+    /// let mut sys = resonance_core::systems::base_excitation();
+    /// sys.set_constant("damping", 2.0)?;
+    /// let t = sys.sinusoidal_base_displacing_response(Sine { amplitude: 0.01, frequency: 5.0 }, 3.0)?;
+    /// assert_eq!(
+    ///     t.column_names(),
+    ///     ["position", "position_acc", "velocity", "forcing_function", "displacing_function"]
+    /// );
+    /// let p = sys.periodic_base_displacing_response(
+    ///     Fourier { a0: 0.0, a: vec![0.0], b: vec![0.01], frequency: 5.0 },
+    ///     3.0,
+    /// )?;
+    /// assert_eq!(t, p);
+    /// # Ok::<(), resonance_core::Error>(())
+    /// ```
+    fn sinusoidal_base_displacing_response(
+        &mut self,
+        input: impl Into<Harmonic>,
+        options: impl Into<ForcingOptions>,
+    ) -> Result<Arc<Trajectory>>
+    where
+        Self: Sized,
+    {
+        let h = input.into();
+        check_sinusoid(&h, true)?;
+        self.base_displacing_response_on(&[h], options.into())
+    }
+
+    /// The response to the base motion given as a [`Fourier`] series
+    /// `y(t) = a0 / 2 + sum_n (a[n-1] cos(n w t) + b[n-1] sin(n w t))` (the coordinate's
+    /// unit) through the system's spring and damper; the forcing column holds the
+    /// equivalent force `c y' + k y`.
+    fn periodic_base_displacing_response(
+        &mut self,
+        series: Fourier,
+        options: impl Into<ForcingOptions>,
+    ) -> Result<Arc<Trajectory>>
+    where
+        Self: Sized,
+    {
+        let base = fourier_harmonics(&series)?;
+        self.base_displacing_response_on(&base, options.into())
+    }
+
+    /// The response to the base motion `base` (a sum of harmonics in the coordinate's
+    /// unit), callable on a `dyn SingleDoFLinear`.
+    fn base_displacing_response_on(
+        &mut self,
+        base: &[Harmonic],
+        options: ForcingOptions,
+    ) -> Result<Arc<Trajectory>> {
+        base_response(self.model_mut(), base, options)
+    }
+
+    /// The steady-state amplitude (the coordinate's unit) and phase lag (radians, 0 to pi)
+    /// of the response to `amplitude cos(w t)` at each frequency w in rad/s.
+    ///
+    /// ```
+    /// use resonance_core::prelude::*;
+    /// let sys = resonance_core::systems::mass_spring_damper(); // undamped, wn = 10
+    /// let error = sys.frequency_response(&[5.0, 10.0], 1.0).unwrap_err();
+    /// assert!(error.to_string().starts_with("the steady-state amplitude at 10 rad/s is unbounded"));
+    /// # Ok::<(), resonance_core::Error>(())
+    /// ```
+    fn frequency_response(&self, frequencies: &[f64], amplitude: f64) -> Result<FrequencyResponse> {
+        let (m, c, k) = self.canonical_coefficients()?.as_tuple();
+        sdof_frequency_response(m, c, k, frequencies, amplitude)
+    }
+
+    /// The displacement transmissibility `X / Y` of the system's base excitation and the
+    /// lag of the mass behind the base, at each frequency (rad/s).
+    ///
+    /// ```
+    /// use resonance_core::prelude::*;
+    /// use resonance_core::linear::frequency::displacement_transmissibility;
+    /// let mut sys = resonance_core::systems::base_excitation(); // m = 1, k = 100
+    /// sys.set_constant("damping", 4.0)?; // zeta = 0.2
+    /// let t = sys.displacement_transmissibility(&[15.0])?;
+    /// let by_ratio = displacement_transmissibility(1.5, 0.2)?;
+    /// assert!((t.amplitudes[0] - by_ratio.amplitude).abs() < 1e-15);
+    /// assert!((t.phases[0] - by_ratio.phase).abs() < 1e-15);
+    /// # Ok::<(), resonance_core::Error>(())
+    /// ```
+    fn displacement_transmissibility(&self, frequencies: &[f64]) -> Result<FrequencyResponse> {
+        let (m, c, k) = self.canonical_coefficients()?.as_tuple();
+        sdof_displacement_transmissibility(m, c, k, frequencies)
+    }
+
+    /// The force transmissibility `F_T / (k Y)` of the system's base excitation and its lag
+    /// behind the base, at each frequency (rad/s).
+    fn force_transmissibility(&self, frequencies: &[f64]) -> Result<FrequencyResponse> {
+        let (m, c, k) = self.canonical_coefficients()?.as_tuple();
+        sdof_force_transmissibility(m, c, k, frequencies)
+    }
+
+    /// The steady-state amplitude (the coordinate's unit) and lag of the response to a
+    /// rotating unbalance `unbalance_mass` (kg) at `eccentricity` (m), at each spin
+    /// frequency (rad/s). The system's mass is the total mass.
+    fn rotating_unbalance_frequency_response(
+        &self,
+        frequencies: &[f64],
+        unbalance_mass: f64,
+        eccentricity: f64,
+    ) -> Result<FrequencyResponse> {
+        let (m, c, k) = self.canonical_coefficients()?.as_tuple();
+        sdof_rotating_unbalance_response(m, c, k, frequencies, unbalance_mass, eccentricity)
+    }
+
+    /// The frequency of the largest steady-state displacement under a force of constant
+    /// amplitude, `wn sqrt(1 - 2 zeta^2)` in rad/s; it exists for `zeta < 1 / sqrt(2)`.
+    ///
+    /// ```
+    /// use resonance_core::prelude::*;
+    /// let mut sys = resonance_core::systems::mass_spring_damper();
+    /// sys.set_constant("damping", 2.0).unwrap(); // zeta = 0.1
+    /// assert!((sys.resonant_frequency().unwrap() - 10.0 * 0.98_f64.sqrt()).abs() < 1e-14);
+    /// ```
+    fn resonant_frequency(&self) -> Result<f64> {
+        let (m, c, k) = self.canonical_coefficients()?.as_tuple();
+        let why = if k <= 0.0 {
+            format!("without a positive stiffness (k = {k}) the amplitude has no peak")
+        } else if c < 0.0 {
+            format!("with negative damping (c = {c}) there is no steady state")
+        } else {
+            // wn^2 (1 - 2 zeta^2) = k/m - c^2 / (2 m^2)
+            let square = k / m - c * c / (2.0 * m * m);
+            if square > 0.0 {
+                return Ok(square.sqrt());
+            }
+            format!("the damping ratio is {} >= 1/sqrt(2), so the amplitude falls from its static value at 0 rad/s without a peak", c / (2.0 * (k * m).sqrt()))
+        };
+        Err(Error::Undefined {
+            what: "the resonant frequency",
+            why,
+        })
+    }
+
+    /// The original's `frequency_response_plot(amplitude)`: the response to a force of
+    /// amplitude `amplitude` (N, or the coordinate's force unit) on the default grid of 200
+    /// frequencies from 0 to 5 ωn, with a line at ωn. Style it, then save it:
+    ///
+    /// ```
+    /// use resonance_core::prelude::*;
+    /// let sys = resonance_core::systems::mass_spring_damper();
+    /// sys.frequency_response_plot(1.0)?
+    ///     .log(true)
+    ///     .save(std::env::temp_dir().join("resonance-doc-msd-frf.png"))?;
+    /// # Ok::<(), resonance_core::Error>(())
+    /// ```
+    ///
+    /// Without damping the amplitude is infinite at ωn itself; the default grid does not
+    /// hit ωn exactly, so the peak is tall but finite.
+    fn frequency_response_plot(&self, amplitude: f64) -> Result<FrequencyResponsePlot> {
+        crate::error::finite(|| "the forcing amplitude".to_string(), amplitude)?;
+        let wn = self.natural_frequency()?;
+        if wn == 0.0 {
+            return Err(Error::Undefined {
+                what: "the default frequency grid (0 to 5 ωn)",
+                why: "the stiffness is 0, so ωn = 0; give your own frequencies to FrequencyResponsePlot::new".to_string(),
+            });
+        }
+        let n = 200;
+        let w: Vec<f64> = (0..n)
+            .map(|i| 5.0 * wn * i as f64 / (n - 1) as f64)
+            .collect();
+        let response = self.frequency_response(&w, amplitude)?;
+        let p = self.model().parameters();
+        let coordinate = p.names(crate::parameters::Group::Coordinate).next();
+        let unit = coordinate.and_then(|c| p.unit(c).ok().flatten());
+        Ok(FrequencyResponsePlot::from_response(&response)?
+            .natural_frequencies(vec![wn])
+            .amplitude_label(axes::with_unit("Coordinate Amplitude", unit.as_deref())))
+    }
+}
+
+/// The coefficients of a one-DoF model (see [`SingleDoFLinear::canonical_coefficients`]).
+pub(crate) fn coefficients(model: &Model) -> Result<CanonicalCoefficients> {
+    let f = model
+        .find(is_coefficients)
+        .ok_or(Error::MissingCoefficients)?;
+    if let Role::Coefficients(c) = &f.role {
+        return c(&super::constant_arguments(model.parameters(), &f.slots)).checked();
+    }
+    let m = model.canonical_matrices()?;
+    if m.dof() != 1 {
+        return Err(Error::Shape {
+            matrix: "mass",
+            rows: m.dof(),
+            cols: m.dof(),
+            n: 1,
+        });
+    }
+    Ok(CanonicalCoefficients {
+        mass: m.mass[(0, 0)],
+        damping: m.damping[(0, 0)],
+        stiffness: m.stiffness[(0, 0)],
+    })
 }
 
 fn no_period(regime: DampingRegime) -> Error {
@@ -188,42 +568,3 @@ fn no_period(regime: DampingRegime) -> Error {
     };
     Error::NoPeriod { regime, hint }
 }
-
-impl System for SingleDoFLinearSystem {
-    fn type_name(&self) -> &str {
-        &self.type_name
-    }
-
-    fn parameters(&self) -> &Parameters {
-        &self.parameters
-    }
-
-    fn parameters_mut(&mut self) -> &mut Parameters {
-        &mut self.parameters
-    }
-
-    fn result(&self) -> Option<Arc<Trajectory>> {
-        self.result.clone()
-    }
-
-    fn defined_functions(&self) -> Vec<(&'static str, bool)> {
-        vec![
-            ("Canonical coefficients", self.coefficients.is_some()),
-            (
-                "Configuration plot",
-                self.parameters.has_configuration_drawing(),
-            ),
-            ("Configuration update", false),
-        ]
-    }
-}
-
-impl LinearSystem for SingleDoFLinearSystem {
-    fn canonical_matrices(&self) -> Result<CanonicalMatrices> {
-        let (m, c, k) = self.canonical_coefficients()?;
-        let one = |v| DMatrix::from_element(1, 1, v);
-        CanonicalMatrices::new(one(m), one(c), one(k), 1)
-    }
-}
-
-crate::system::printed_as_system!(SingleDoFLinearSystem);

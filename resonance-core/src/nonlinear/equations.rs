@@ -213,7 +213,7 @@ struct Scratch {
 }
 
 /// The equations bound to one run's parameters, evaluated in the current friction modes.
-pub(crate) struct Model<'a> {
+pub(crate) struct Rhs<'a> {
     pub params: RefCell<Parameters>,
     pub form: &'a Form,
     pub slots: Vec<Slot>,
@@ -228,7 +228,7 @@ pub(crate) struct Model<'a> {
     pub evaluations: std::cell::Cell<usize>,
 }
 
-impl<'a> Model<'a> {
+impl<'a> Rhs<'a> {
     pub(crate) fn new(
         params: Parameters,
         form: &'a Form,

@@ -4,8 +4,9 @@
 
 use std::sync::Arc;
 
-use super::equations::{Mode, Model};
+use super::equations::{Mode, Rhs};
 use super::ode::{Control, StepObserver};
+use crate::model::ByName;
 use crate::parameters::{Frame, Group, Slot};
 
 /// Which zero crossings of an event function count.
@@ -57,7 +58,7 @@ pub(crate) enum ActionKind {
 }
 
 /// What happens when an event occurs. Every event is logged (see
-/// `NonlinearSystem::events`), whatever its action.
+/// `NonLinearSystem::events`), whatever its action.
 #[derive(Clone)]
 pub struct EventAction(pub(crate) ActionKind);
 
@@ -91,21 +92,16 @@ impl EventAction {
 
     /// Jump the state: the coordinates or speeds `targets` get the values `f` computes
     /// from the named `arguments` just before the event.
-    pub fn jump<const K: usize, const N: usize, F>(
-        targets: [&str; K],
-        arguments: [&str; N],
-        f: F,
-    ) -> Self
+    pub fn jump<const K: usize, const N: usize, F>(targets: [&str; K], f: ByName<N, F>) -> Self
     where
         F: Fn([f64; N]) -> [f64; K] + Send + Sync + 'static,
     {
+        let (arguments, f) = f.into_parts();
         Self(ActionKind::Jump {
             targets: targets.iter().map(|s| s.to_string()).collect(),
-            arguments: arguments.iter().map(|s| s.to_string()).collect(),
+            arguments,
             f: Arc::new(move |args: &[f64], out: &mut [f64]| {
-                let mut a = [0.0; N];
-                a.copy_from_slice(args);
-                out.copy_from_slice(&f(a));
+                out.copy_from_slice(&f(std::array::from_fn(|i| args[i])));
             }),
         })
     }
@@ -160,7 +156,7 @@ pub const MAX_EVENTS: usize = 100_000;
 
 /// Collects the samples and handles events and friction switches during one run.
 pub(crate) struct Driver<'m, 'a> {
-    pub model: &'m Model<'a>,
+    pub model: &'m Rhs<'a>,
     pub events: Vec<EventRun>,
     pub times: &'m [f64],
     pub next: usize,
@@ -205,7 +201,7 @@ enum Source {
 
 impl<'m, 'a> Driver<'m, 'a> {
     pub(crate) fn new(
-        model: &'m Model<'a>,
+        model: &'m Rhs<'a>,
         events: Vec<EventRun>,
         times: &'m [f64],
         friction_names: Vec<String>,
@@ -556,14 +552,8 @@ impl StepObserver for Driver<'_, '_> {
                 }
                 ResolvedAction::Switch { constant, value } => {
                     let mut params = self.model.params.borrow_mut();
-                    let name = params
-                        .names(Group::Constant)
-                        .nth(constant)
-                        .map(str::to_string);
-                    if let Some(name) = name {
-                        // The value was checked finite when the event was added.
-                        let _ = params.set_constant(&name, value);
-                    }
+                    // The value was checked finite when the event was added.
+                    let _ = params.set_value_at(Slot::Constant(constant), value);
                     drop(params);
                     self.model.refresh();
                 }

@@ -9,13 +9,13 @@ use nalgebra::DMatrix;
 use num_dual::Dual64;
 
 use super::equations::Form;
-use super::system::NonlinearCore;
 use crate::error::{Error, Result};
-use crate::linear::{CanonicalMatrices, MultiDoFLinearSystem};
+use crate::linear::{CanonicalMatrices, LinearSystem, MultiDoFLinearSystem};
+use crate::model::{by_name, Model};
 use crate::parameters::{Frame, Group, Slot};
 use crate::system::System;
 
-/// The result of [`NonlinearSystem::linearize`](super::NonlinearSystem::linearize).
+/// The result of [`NonLinearSystem::linearize`](super::NonLinearSystem::linearize).
 #[derive(Clone, Debug)]
 pub struct Linearization {
     /// The checked M, C and K about the equilibrium.
@@ -35,7 +35,7 @@ pub struct Linearization {
 /// The generalized forces `r(q, v)` whose zeros at `v = 0` are the equilibria, with the
 /// mass matrix: `M(q) v' = r(q, v)` (M = I for explicit equations).
 struct Forces<'a> {
-    core: &'a NonlinearCore,
+    core: &'a Model,
     form: &'a Form,
     slots: Vec<Slot>,
     n: usize,
@@ -183,8 +183,8 @@ impl Forces<'_> {
     }
 }
 
-fn forces(core: &NonlinearCore) -> Result<Forces<'_>> {
-    let form = core.form()?;
+fn forces(core: &Model) -> Result<Forces<'_>> {
+    let (form, slots) = core.equations()?;
     let n = core.parameters.count(Group::Coordinate);
     if n == 0 {
         return Err(Error::NoCoordinates);
@@ -200,7 +200,7 @@ fn forces(core: &NonlinearCore) -> Result<Forces<'_>> {
     Ok(Forces {
         core,
         form,
-        slots: core.slots(),
+        slots: slots.to_vec(),
         n,
     })
 }
@@ -209,7 +209,7 @@ fn max_abs(values: &[f64]) -> f64 {
     values.iter().fold(0.0_f64, |m, v| m.max(v.abs()))
 }
 
-pub(crate) fn equilibrium(core: &NonlinearCore) -> Result<Vec<f64>> {
+pub(crate) fn equilibrium(core: &Model) -> Result<Vec<f64>> {
     let f = forces(core)?;
     let n = f.n;
     let (mut q, _) = core.parameters.state_values();
@@ -241,7 +241,7 @@ pub(crate) fn equilibrium(core: &NonlinearCore) -> Result<Vec<f64>> {
     })
 }
 
-pub(crate) fn linearize(core: &NonlinearCore, coordinates: &[f64]) -> Result<Linearization> {
+pub(crate) fn linearize(core: &Model, coordinates: &[f64]) -> Result<Linearization> {
     let f = forces(core)?;
     let n = f.n;
     if coordinates.len() != n {
@@ -267,26 +267,28 @@ pub(crate) fn linearize(core: &NonlinearCore, coordinates: &[f64]) -> Result<Lin
     let error_estimate = e_q.max(e_v);
     let mass = DMatrix::from_row_slice(n, n, &m);
     let matrices = CanonicalMatrices::new(mass, -dv, -dq, n)?;
-    let mut system = MultiDoFLinearSystem::named(&format!("Linearized{}", core.type_name));
+    let mut system = MultiDoFLinearSystem::named(&format!("Linearized{}", core.type_name()));
     let p = &core.parameters;
     let (q, u) = p.state_values();
     let names: Vec<String> = p.names(Group::Coordinate).map(str::to_string).collect();
     let speeds: Vec<String> = p.names(Group::Speed).map(str::to_string).collect();
     for i in 0..n {
-        system.set_coordinate(&names[i], q[i] - coordinates[i])?;
+        system.add_coordinate_with_speed(&names[i], q[i] - coordinates[i], &speeds[i], u[i])?;
         if let Some(unit) = p.unit(&names[i])? {
             system.set_unit(&names[i], &unit)?;
         }
-    }
-    for i in 0..n {
-        system.set_speed(&speeds[i], u[i])?;
+        if let Some(unit) = p.unit(&speeds[i])? {
+            system.set_unit(&speeds[i], &unit)?;
+        }
     }
     let (mm, cc, kk) = (
         matrices.mass.clone(),
         matrices.damping.clone(),
         matrices.stiffness.clone(),
     );
-    system.set_canonical_matrices([], move |[]: [f64; 0]| (mm.clone(), cc.clone(), kk.clone()))?;
+    system.set_canonical_matrices(by_name([], move |[]: [f64; 0]| {
+        (mm.clone(), cc.clone(), kk.clone())
+    }))?;
     Ok(Linearization {
         matrices,
         equilibrium: coordinates.to_vec(),

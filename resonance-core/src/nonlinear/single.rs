@@ -1,31 +1,27 @@
 //! `SingleDoFNonLinearSystem`: one coordinate and its speed, nonlinear equations.
 
-use std::sync::Arc;
-
-use super::system::{NonlinearCore, NonlinearSystem};
-use crate::parameters::Parameters;
+use super::system::NonLinearSystem;
+use crate::model::Model;
 use crate::system::System;
-use crate::trajectory::Trajectory;
 
 /// A nonlinear system of one degree of freedom, integrated numerically.
 ///
 /// ```
 /// use resonance_core::prelude::*;
 /// let mut sys = SingleDoFNonLinearSystem::new();
-/// sys.set_constant("g", 9.81)?;
-/// sys.set_constant("l", 1.0)?;
-/// sys.set_coordinate("theta", 170.0_f64.to_radians())?;
-/// sys.set_speed("omega", 0.0)?;
-/// sys.set_equations(["g", "l", "theta", "omega"], |[g, l, theta, omega]| {
+/// sys.add_constant("g", 9.81)?;
+/// sys.add_constant("l", 1.0)?;
+/// sys.add_coordinate_with_speed("theta", 170.0_f64.to_radians(), "omega", 0.0)?;
+/// sys.set_equations(by_name(["g", "l", "theta", "omega"], |[g, l, theta, omega]| {
 ///     [omega, -g / l * theta.sin()]
-/// })?;
+/// }))?;
 /// let t = sys.free_response(5.0)?;
 /// assert_eq!(t.len(), 501);
 /// # Ok::<(), resonance_core::Error>(())
 /// ```
 #[derive(Clone)]
 pub struct SingleDoFNonLinearSystem {
-    core: NonlinearCore,
+    model: Model,
 }
 
 impl Default for SingleDoFNonLinearSystem {
@@ -35,7 +31,7 @@ impl Default for SingleDoFNonLinearSystem {
 }
 
 impl SingleDoFNonLinearSystem {
-    /// An empty system: add constants, a coordinate, a speed and the equations.
+    /// An empty system: add constants, coordinates with their speeds, and the equations.
     pub fn new() -> Self {
         Self::named("SingleDoFNonLinearSystem")
     }
@@ -43,43 +39,20 @@ impl SingleDoFNonLinearSystem {
     /// An empty system printed under another type name (for built-in systems).
     pub fn named(type_name: &str) -> Self {
         Self {
-            core: NonlinearCore::new(type_name, Parameters::with_max_coordinates(1)),
+            model: Model::single_dof_nonlinear(type_name),
         }
     }
 }
 
-impl NonlinearSystem for SingleDoFNonLinearSystem {
-    fn core(&self) -> &NonlinearCore {
-        &self.core
+impl System for SingleDoFNonLinearSystem {
+    fn model(&self) -> &Model {
+        &self.model
     }
-    fn core_mut(&mut self) -> &mut NonlinearCore {
-        &mut self.core
+    fn model_mut(&mut self) -> &mut Model {
+        &mut self.model
     }
 }
 
-impl System for SingleDoFNonLinearSystem {
-    fn type_name(&self) -> &str {
-        &self.core.type_name
-    }
-    fn parameters(&self) -> &Parameters {
-        &self.core.parameters
-    }
-    fn parameters_mut(&mut self) -> &mut Parameters {
-        &mut self.core.parameters
-    }
-    fn result(&self) -> Option<Arc<Trajectory>> {
-        self.core.result()
-    }
-    fn defined_functions(&self) -> Vec<(&'static str, bool)> {
-        vec![
-            ("Differential equations", self.core.has_equations()),
-            (
-                "Configuration plot",
-                self.core.parameters.has_configuration_drawing(),
-            ),
-            ("Configuration update", false),
-        ]
-    }
-}
+impl NonLinearSystem for SingleDoFNonLinearSystem {}
 
 crate::system::printed_as_system!(SingleDoFNonLinearSystem);

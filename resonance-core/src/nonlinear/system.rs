@@ -5,7 +5,7 @@ use std::sync::Arc;
 
 use super::equations::{
     explicit_from_fn, explicit_generic, mass_from_fn, mass_generic, Equations, Fatal, Form,
-    FrictionRun, LevelsFn, MassMatrixEquations, Model, EQUATIONS,
+    FrictionRun, LevelsFn, MassMatrixEquations, Rhs, EQUATIONS,
 };
 use super::events::{
     ActionKind, Crossing, Driver, EventAction, EventFn, EventRecord, EventRun, ResolvedAction,
@@ -13,27 +13,12 @@ use super::events::{
 use super::linearize::{self, Linearization};
 use super::ode::{integrate, OdeProblem, Solver};
 use crate::error::{finite, Error, Result};
-use crate::parameters::{Group, Parameters, Slot};
+use crate::model::{Attached, ByName, Model, Role};
+use crate::parameters::{Group, Slot};
 use crate::response::{assemble, column_count, StateHistory};
 use crate::sampling::Sampling;
 use crate::system::System;
 use crate::trajectory::Trajectory;
-
-#[derive(Clone)]
-struct FrictionDef {
-    speed: String,
-    label: String,
-    levels: LevelsFn,
-}
-
-#[derive(Clone)]
-struct EventDef {
-    name: String,
-    label: String,
-    g: EventFn,
-    direction: Crossing,
-    action: ActionKind,
-}
 
 /// Counts of the latest run.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -49,49 +34,20 @@ pub struct RunStats {
     pub events: usize,
 }
 
-/// The state shared by [`SingleDoFNonLinearSystem`](super::SingleDoFNonLinearSystem) and
-/// [`MultiDoFNonLinearSystem`](super::MultiDoFNonLinearSystem).
-#[derive(Clone)]
-pub struct NonlinearCore {
-    pub(crate) type_name: String,
-    pub(crate) parameters: Parameters,
-    form: Option<Form>,
-    frictions: Vec<FrictionDef>,
-    events: Vec<EventDef>,
-    solver: Solver,
-    result: Option<Arc<Trajectory>>,
-    log: Vec<EventRecord>,
-    stats: Option<RunStats>,
-}
-
-impl NonlinearCore {
-    pub(crate) fn new(type_name: &str, parameters: Parameters) -> Self {
-        Self {
-            type_name: type_name.to_string(),
-            parameters,
-            form: None,
-            frictions: Vec::new(),
-            events: Vec::new(),
-            solver: Solver::default(),
-            result: None,
-            log: Vec::new(),
-            stats: None,
+impl Model {
+    /// The attached equations with their slots.
+    pub(crate) fn equations(&self) -> Result<(&Form, &[Slot])> {
+        match self.find(|r| matches!(r, Role::Equations(_))) {
+            Some(Attached {
+                role: Role::Equations(form),
+                slots,
+                ..
+            }) => Ok((form, slots)),
+            _ => Err(Error::MissingEquations),
         }
     }
 
-    pub(crate) fn result(&self) -> Option<Arc<Trajectory>> {
-        self.result.clone()
-    }
-
-    pub(crate) fn has_equations(&self) -> bool {
-        self.form.is_some()
-    }
-
-    pub(crate) fn form(&self) -> Result<&Form> {
-        self.form.as_ref().ok_or(Error::MissingEquations)
-    }
-
-    fn states(&self) -> usize {
+    fn state_count(&self) -> usize {
         2 * self.parameters.count(Group::Coordinate)
     }
 
@@ -114,7 +70,7 @@ impl NonlinearCore {
     }
 
     pub(crate) fn check_count(&self, form: &Form) -> Result<()> {
-        let expected = self.states();
+        let expected = self.state_count();
         if form.outputs() != expected {
             let names = self.state_names();
             return Err(match form {
@@ -138,13 +94,11 @@ impl NonlinearCore {
         Ok(())
     }
 
-    fn attach(&mut self, arguments: &[&str], form: Form) -> Result<()> {
-        let slots = self
-            .parameters
-            .resolve(&format!("the {EQUATIONS}"), arguments)?;
+    fn attach_equations(&mut self, arguments: &[String], form: Form) -> Result<()> {
+        let slots = self.resolve(&format!("the {EQUATIONS}"), arguments)?;
         self.check_count(&form)?;
-        self.parameters.bind(EQUATIONS, slots);
-        self.form = Some(form);
+        let equations = |r: &Role| matches!(r, Role::Equations(_));
+        self.attach(Attached::new(Role::Equations(form), slots), equations);
         Ok(())
     }
 
@@ -152,21 +106,12 @@ impl NonlinearCore {
     /// whose argument count is known only at run time).
     pub(crate) fn attach_mass_matrix(
         &mut self,
-        arguments: &[&str],
+        arguments: &[String],
         dof: usize,
         f: super::equations::MassFn<f64>,
         dual: Option<super::equations::MassFn<num_dual::Dual64>>,
     ) -> Result<()> {
-        self.attach(arguments, Form::MassMatrix { f, dual, dof })
-    }
-
-    /// The slots of the equations, resolved when they were attached (and kept right when
-    /// other names are removed).
-    pub(crate) fn slots(&self) -> Vec<Slot> {
-        self.parameters
-            .binding(EQUATIONS)
-            .map(<[Slot]>::to_vec)
-            .unwrap_or_default()
+        self.attach_equations(arguments, Form::MassMatrix { f, dual, dof })
     }
 
     fn speed_index(&self, name: &str, context: &str) -> Result<usize> {
@@ -183,14 +128,7 @@ impl NonlinearCore {
     }
 
     fn unknown(&self, name: &str, context: &str, group: Group) -> Error {
-        let available: Vec<String> = self.parameters.names(group).map(str::to_string).collect();
-        Error::UnknownName {
-            name: name.to_string(),
-            context: context.to_string(),
-            suggestion: resonance_sym::names::closest(name, available.iter().map(String::as_str))
-                .map(str::to_string),
-            available,
-        }
+        Error::unknown_name(name, context, self.parameters.names(group))
     }
 
     fn state_index(&self, name: &str, context: &str) -> Result<usize> {
@@ -206,40 +144,23 @@ impl NonlinearCore {
             }),
             None => {
                 let p = &self.parameters;
-                let available: Vec<String> = p
-                    .names(Group::Coordinate)
-                    .chain(p.names(Group::Speed))
-                    .map(str::to_string)
-                    .collect();
-                Err(Error::UnknownName {
-                    name: name.to_string(),
-                    context: context.to_string(),
-                    suggestion: resonance_sym::names::closest(
-                        name,
-                        available.iter().map(String::as_str),
-                    )
-                    .map(str::to_string),
-                    available,
-                })
+                let available = p.names(Group::Coordinate).chain(p.names(Group::Speed));
+                Err(Error::unknown_name(name, context, available))
             }
         }
     }
 
-    fn resolve_action(&self, event: &EventDef) -> Result<ResolvedAction> {
-        let context = format!("the event '{}'", event.name);
-        Ok(match &event.action {
-            ActionKind::Record => ResolvedAction::Record,
-            ActionKind::Stop => ResolvedAction::Stop,
-            ActionKind::Reflect { speed, restitution } => ResolvedAction::Reflect {
-                state: self.parameters.count(Group::Coordinate)
-                    + self.speed_index(speed, &context)?,
-                restitution: *restitution,
-            },
-            ActionKind::Switch { constant, value } => match self.parameters.find(constant) {
-                Some((Group::Constant, i)) => ResolvedAction::Switch {
-                    constant: i,
-                    value: *value,
-                },
+    /// Resolves the names an event's action acts on (`targets`) and reads (`extra`).
+    fn action_slots(&self, name: &str, action: &ActionKind) -> Result<(Vec<Slot>, Vec<Slot>)> {
+        let context = format!("the event '{name}'");
+        Ok(match action {
+            ActionKind::Record | ActionKind::Stop => (Vec::new(), Vec::new()),
+            ActionKind::Reflect { speed, .. } => (
+                vec![Slot::Speed(self.speed_index(speed, &context)?)],
+                Vec::new(),
+            ),
+            ActionKind::Switch { constant, .. } => match self.parameters.find(constant) {
+                Some((Group::Constant, i)) => (vec![Slot::Constant(i)], Vec::new()),
                 Some((group, _)) => {
                     return Err(Error::WrongGroup {
                         name: constant.clone(),
@@ -251,37 +172,34 @@ impl NonlinearCore {
                 None => return Err(self.unknown(constant, &context, Group::Constant)),
             },
             ActionKind::Jump {
-                targets,
-                arguments,
-                f,
+                targets, arguments, ..
             } => {
+                let n = self.parameters.count(Group::Coordinate);
                 let targets = targets
                     .iter()
-                    .map(|t| self.state_index(t, &context))
+                    .map(|t| {
+                        let i = self.state_index(t, &context)?;
+                        Ok(if i < n {
+                            Slot::Coordinate(i)
+                        } else {
+                            Slot::Speed(i - n)
+                        })
+                    })
                     .collect::<Result<Vec<_>>>()?;
-                let arguments: Vec<&str> = arguments.iter().map(String::as_str).collect();
-                ResolvedAction::Jump {
-                    targets,
-                    slots: self.parameters.resolve(&context, &arguments)?,
-                    f: Arc::clone(f),
-                }
+                (targets, self.resolve(&context, arguments)?)
             }
         })
     }
 
-    fn run(&mut self, sampling: Sampling) -> Result<Arc<Trajectory>> {
-        let form = self.form()?.clone();
+    /// Integrates the equations on `sampling`; the trajectory, event log and counts are
+    /// kept as the latest result.
+    pub(crate) fn run(&mut self, sampling: Sampling) -> Result<Arc<Trajectory>> {
+        let (form, slots) = self.equations()?;
+        let (form, slots) = (form.clone(), slots.to_vec());
         let p = &self.parameters;
         let n = p.count(Group::Coordinate);
         if n == 0 {
             return Err(Error::NoCoordinates);
-        }
-        let (coordinates, speeds) = (n, p.count(Group::Speed));
-        if coordinates != speeds {
-            return Err(Error::SpeedCountMismatch {
-                coordinates,
-                speeds,
-            });
         }
         self.check_count(&form)?;
         self.solver.check()?;
@@ -289,56 +207,50 @@ impl NonlinearCore {
         let times = sampling.times()?;
         // An element whose levels are constant zeros (a frictionless clock) is left out,
         // so that its speed's zero crossings do not restart the integration.
-        let zero_levels = |f: &FrictionDef| {
-            let slots = p.binding(&f.label).unwrap_or_default();
+        let zero_levels = |slots: &[Slot], levels: &LevelsFn| {
             if slots.iter().any(|&s| p.varies(s)) {
                 return false;
             }
-            let (q, u) = p.state_values();
-            let m = p.values(Group::Measurement);
-            let frame = crate::parameters::Frame {
-                time: 0.0,
-                coordinates: &q,
-                speeds: &u,
-                measurements: &m,
-            };
-            let mut args = Vec::new();
-            p.gather(slots, &frame, &mut args);
-            let (fk, fs) = (f.levels)(&args);
+            let args = crate::linear::constant_arguments(p, slots);
+            let (fk, fs) = levels(&args);
             fk == 0.0 && (fs == 0.0 || fs.is_nan())
         };
-        let kept: Vec<&FrictionDef> = self.frictions.iter().filter(|f| !zero_levels(f)).collect();
-        let frictions = kept
-            .iter()
-            .map(|f| {
-                Ok(FrictionRun {
-                    speed: self.speed_index(&f.speed, "a friction element")?,
-                    slots: p
-                        .binding(&f.label)
-                        .map(<[Slot]>::to_vec)
-                        .unwrap_or_default(),
-                    levels: Arc::clone(&f.levels),
-                })
-            })
-            .collect::<Result<Vec<_>>>()?;
-        let events = self
-            .events
-            .iter()
-            .map(|e| {
-                Ok(EventRun {
-                    name: e.name.clone(),
-                    slots: p
-                        .binding(&e.label)
-                        .map(<[Slot]>::to_vec)
-                        .unwrap_or_default(),
-                    g: Arc::clone(&e.g),
-                    direction: e.direction,
-                    action: self.resolve_action(e)?,
-                })
-            })
-            .collect::<Result<Vec<_>>>()?;
-        let friction_names = kept.iter().map(|f| f.speed.clone()).collect();
-        let model = Model::new(p.clone(), &form, self.slots(), frictions);
+        let mut frictions = Vec::new();
+        let mut friction_names = Vec::new();
+        let mut events = Vec::new();
+        for f in &self.functions {
+            match (&f.role, f.targets.first()) {
+                (Role::Friction(levels), Some(&Slot::Speed(speed))) => {
+                    if zero_levels(&f.slots, levels) {
+                        continue;
+                    }
+                    frictions.push(FrictionRun {
+                        speed,
+                        slots: f.slots.clone(),
+                        levels: Arc::clone(levels),
+                    });
+                    let name = p.names(Group::Speed).nth(speed).unwrap_or_default();
+                    friction_names.push(name.to_string());
+                }
+                (
+                    Role::Event {
+                        name,
+                        g,
+                        direction,
+                        action,
+                    },
+                    _,
+                ) => events.push(EventRun {
+                    name: name.clone(),
+                    slots: f.slots.clone(),
+                    g: Arc::clone(g),
+                    direction: *direction,
+                    action: resolved_action(action, &f.targets, &f.extra, n),
+                }),
+                _ => {}
+            }
+        }
+        let model = Rhs::new(p.clone(), &form, slots, frictions);
         let mut driver = Driver::new(&model, events, &times, friction_names);
         let (q0, u0) = p.state_values();
         let mut y0: Vec<f64> = q0.into_iter().chain(u0).collect();
@@ -381,7 +293,7 @@ impl NonlinearCore {
             speeds,
             accelerations,
         };
-        let trajectory = Arc::new(assemble(&self.parameters, history)?);
+        let trajectory = assemble(&self.parameters, history)?;
         let s = stats.unwrap_or_default();
         self.stats = Some(RunStats {
             evaluations: model.evaluations.get(),
@@ -390,8 +302,7 @@ impl NonlinearCore {
             events: log.len(),
         });
         self.log = log;
-        self.result = Some(Arc::clone(&trajectory));
-        Ok(trajectory)
+        Ok(self.keep(trajectory))
     }
 
     fn name_state(&self, e: Error) -> Error {
@@ -448,252 +359,54 @@ impl NonlinearCore {
     }
 }
 
-struct Problem<'m, 'a>(&'m Model<'a>);
-
-impl OdeProblem for Problem<'_, '_> {
-    fn dim(&self) -> usize {
-        2 * self.0.n
-    }
-    fn rhs(&self, t: f64, y: &[f64], dy: &mut [f64]) {
-        self.0.eval(t, y, dy);
-    }
-}
-
-/// A system whose equations of motion are nonlinear, integrated numerically.
-///
-/// Implemented by [`SingleDoFNonLinearSystem`](super::SingleDoFNonLinearSystem) and
-/// [`MultiDoFNonLinearSystem`](super::MultiDoFNonLinearSystem); the prelude brings it
-/// in scope.
-pub trait NonlinearSystem: System {
-    /// The shared state (equations, friction, events, solver).
-    fn core(&self) -> &NonlinearCore;
-
-    /// The shared state, for changing it.
-    fn core_mut(&mut self) -> &mut NonlinearCore;
-
-    /// Sets the equations as explicit state derivatives: `f` returns the derivative of
-    /// every state, in state order (coordinates, then speeds), from the named
-    /// `arguments` (constants, coordinates, speeds, measurements, `time`).
-    ///
-    /// ```
-    /// use resonance_core::prelude::*;
-    /// let mut sys = SingleDoFNonLinearSystem::new();
-    /// sys.set_constant("g", 9.81)?;
-    /// sys.set_constant("l", 1.0)?;
-    /// sys.set_coordinate("theta", 0.5)?;
-    /// sys.set_speed("omega", 0.0)?;
-    /// sys.set_equations(["g", "l", "theta", "omega"], |[g, l, theta, omega]| {
-    ///     [omega, -g / l * theta.sin()]
-    /// })?;
-    /// let t = sys.free_response(2.0)?;
-    /// assert_eq!(t.column_names(), ["theta", "theta_acc", "omega"]);
-    /// # Ok::<(), resonance_core::Error>(())
-    /// ```
-    fn set_equations<const N: usize, const S: usize, F>(
-        &mut self,
-        arguments: [&str; N],
-        f: F,
-    ) -> Result<()>
-    where
-        Self: Sized,
-        F: Fn([f64; N]) -> [f64; S] + Send + Sync + 'static,
-    {
-        let form = Form::Explicit {
-            f: explicit_from_fn(f),
-            dual: None,
-            outputs: S,
-        };
-        self.core_mut().attach(&arguments, form)
-    }
-
-    /// Sets explicit equations written generically ([`Equations`]), so that
-    /// [`linearize`](NonlinearSystem::linearize) differentiates them exactly.
-    fn set_differentiable_equations<const N: usize, const S: usize, E>(
-        &mut self,
-        arguments: [&str; N],
-        equations: E,
-    ) -> Result<()>
-    where
-        Self: Sized,
-        E: Equations<N, S>,
-    {
-        let (f, dual) = explicit_generic(equations);
-        let form = Form::Explicit {
-            f,
-            dual: Some(dual),
-            outputs: S,
-        };
-        self.core_mut().attach(&arguments, form)
-    }
-
-    /// Sets the equations in mass matrix form `M(q, t) v' = f(q, v, t)` (with `q' = v`):
-    /// `f` returns `(M, f)` for the `D` coordinates. M is solved for every evaluation,
-    /// so it may depend on the coordinates.
-    ///
-    /// ```
-    /// use resonance_core::prelude::*;
-    /// let mut sys = SingleDoFNonLinearSystem::new();
-    /// sys.set_constant("m", 2.0)?;
-    /// sys.set_constant("k", 8.0)?;
-    /// sys.set_coordinate("x", 1.0)?;
-    /// sys.set_speed("v", 0.0)?;
-    /// sys.set_mass_matrix_equations(["m", "k", "x"], |[m, k, x]| ([[m]], [-k * x]))?;
-    /// let t = sys.free_response(Sampling::until(1.0).at_rate(1.0))?;
-    /// assert!((t.column("x")?[1] - 2.0_f64.cos()).abs() < 1e-9); // wn = 2 rad/s
-    /// # Ok::<(), resonance_core::Error>(())
-    /// ```
-    fn set_mass_matrix_equations<const N: usize, const D: usize, F>(
-        &mut self,
-        arguments: [&str; N],
-        f: F,
-    ) -> Result<()>
-    where
-        Self: Sized,
-        F: Fn([f64; N]) -> ([[f64; D]; D], [f64; D]) + Send + Sync + 'static,
-    {
-        let form = Form::MassMatrix {
-            f: mass_from_fn(f),
-            dual: None,
-            dof: D,
-        };
-        self.core_mut().attach(&arguments, form)
-    }
-
-    /// Sets mass matrix equations written generically ([`MassMatrixEquations`]), so
-    /// that [`linearize`](NonlinearSystem::linearize) differentiates them exactly.
-    fn set_differentiable_mass_matrix_equations<const N: usize, const D: usize, E>(
-        &mut self,
-        arguments: [&str; N],
-        equations: E,
-    ) -> Result<()>
-    where
-        Self: Sized,
-        E: MassMatrixEquations<N, D>,
-    {
-        let (f, dual) = mass_generic(equations);
-        let form = Form::MassMatrix {
-            f,
-            dual: Some(dual),
-            dof: D,
-        };
-        self.core_mut().attach(&arguments, form)
-    }
-
-    /// Adds Coulomb friction on `speed` with one level (static = kinetic), computed by
-    /// `level` from the named `arguments`: a force of that size opposing the speed while
-    /// it slips, and whatever force holds it at rest while the other forces stay within
-    /// the level. In mass matrix form the level is a generalized force; in explicit form
-    /// it is the deceleration it causes (force over inertia).
-    ///
-    /// ```
-    /// use resonance_core::prelude::*;
-    /// let mut sys = SingleDoFNonLinearSystem::new();
-    /// for (name, value) in [("m", 1.0), ("k", 100.0), ("F", 3.0)] {
-    ///     sys.set_constant(name, value)?;
-    /// }
-    /// sys.set_coordinate("x", 0.1)?;
-    /// sys.set_speed("v", 0.0)?;
-    /// sys.set_mass_matrix_equations(["m", "k", "x"], |[m, k, x]| ([[m]], [-k * x]))?;
-    /// sys.add_coulomb_friction("v", ["F"], |[f]| f)?;
-    /// let t = sys.free_response(2.0)?;
-    /// // 0.1 -> -0.04 -> -0.02, and there |k x| = 2 N no longer beats the 3 N friction.
-    /// assert!((t.column("x")?[200] + 0.02).abs() < 1e-9);
-    /// # Ok::<(), resonance_core::Error>(())
-    /// ```
-    fn add_coulomb_friction<const N: usize, F>(
+impl Model {
+    /// Attaches Coulomb friction levels on `speed` (one element per speed).
+    pub(crate) fn attach_friction(
         &mut self,
         speed: &str,
-        arguments: [&str; N],
-        level: F,
-    ) -> Result<()>
-    where
-        Self: Sized,
-        F: Fn([f64; N]) -> f64 + Send + Sync + 'static,
-    {
-        self.add_stick_slip_friction(speed, arguments, move |a| {
-            let l = level(a);
-            (l, l)
-        })
-    }
-
-    /// Adds Coulomb friction on `speed` with separate `(kinetic, static)` levels: it
-    /// sticks while the other forces stay within the static level and slips against the
-    /// kinetic level otherwise.
-    fn add_stick_slip_friction<const N: usize, F>(
-        &mut self,
-        speed: &str,
-        arguments: [&str; N],
-        levels: F,
-    ) -> Result<()>
-    where
-        Self: Sized,
-        F: Fn([f64; N]) -> (f64, f64) + Send + Sync + 'static,
-    {
-        let core = self.core_mut();
-        let label = format!("friction on '{speed}'");
-        core.speed_index(speed, &label)?;
-        if core.frictions.iter().any(|f| f.speed == speed) {
+        names: &[String],
+        levels: LevelsFn,
+    ) -> Result<()> {
+        let context = format!("friction on '{speed}'");
+        let i = self.speed_index(speed, &context)?;
+        let taken = self
+            .functions
+            .iter()
+            .any(|f| matches!(f.role, Role::Friction(_)) && f.targets == [Slot::Speed(i)]);
+        if taken {
             return Err(Error::NameTaken {
                 name: speed.to_string(),
                 existing: "speed with friction",
             });
         }
-        let slots = core
-            .parameters
-            .resolve(&format!("the {label}"), &arguments)?;
-        core.parameters.bind(&label, slots);
-        core.frictions.push(FrictionDef {
-            speed: speed.to_string(),
-            label,
-            levels: Arc::new(move |args: &[f64]| {
-                let mut a = [0.0; N];
-                a.copy_from_slice(args);
-                levels(a)
-            }),
-        });
+        let slots = self.resolve(&format!("the {context}"), names)?;
+        let mut attached = Attached::new(Role::Friction(levels), slots);
+        attached.targets = vec![Slot::Speed(i)];
+        self.attach(attached, |_| false);
         Ok(())
     }
 
-    /// Adds event `name`: when `g` of the named `arguments` crosses zero in `direction`,
-    /// the run locates the time to machine precision and applies `action`.
-    ///
-    /// ```
-    /// use resonance_core::prelude::*;
-    /// let mut ball = SingleDoFNonLinearSystem::new();
-    /// ball.set_constant("g", 9.81)?;
-    /// ball.set_coordinate("y", 1.0)?;
-    /// ball.set_speed("v", 0.0)?;
-    /// ball.set_equations(["v", "g"], |[v, g]| [v, -g])?;
-    /// ball.add_event("bounce", ["y"], |[y]| y, Crossing::Falling, EventAction::reflect("v", 0.8))?;
-    /// ball.free_response(1.0)?;
-    /// let first = &ball.events()[0];
-    /// assert!((first.time - (2.0 / 9.81_f64).sqrt()).abs() < 1e-12);
-    /// # Ok::<(), resonance_core::Error>(())
-    /// ```
-    fn add_event<const N: usize, F>(
+    /// Attaches the event `name`.
+    pub(crate) fn attach_event(
         &mut self,
         name: &str,
-        arguments: [&str; N],
-        g: F,
+        names: &[String],
+        g: EventFn,
         direction: Crossing,
         action: EventAction,
-    ) -> Result<()>
-    where
-        Self: Sized,
-        F: Fn([f64; N]) -> f64 + Send + Sync + 'static,
-    {
-        let core = self.core_mut();
+    ) -> Result<()> {
         resonance_sym::names::check_name(name, "event")?;
-        if core.events.iter().any(|e| e.name == name) {
+        let taken = self
+            .functions
+            .iter()
+            .any(|f| matches!(&f.role, Role::Event { name: n, .. } if n == name));
+        if taken {
             return Err(Error::NameTaken {
                 name: name.to_string(),
                 existing: "event",
             });
         }
-        let label = format!("event '{name}'");
-        let slots = core
-            .parameters
-            .resolve(&format!("the {label}"), &arguments)?;
+        let slots = self.resolve(&format!("the event '{name}'"), names)?;
         match &action.0 {
             ActionKind::Reflect { restitution, .. } if !(0.0..=1.0).contains(restitution) => {
                 return Err(Error::BadRestitution {
@@ -708,44 +421,279 @@ pub trait NonlinearSystem: System {
             }
             _ => {}
         }
-        let def = EventDef {
+        let (targets, extra) = self.action_slots(name, &action.0)?;
+        let role = Role::Event {
             name: name.to_string(),
-            label: label.clone(),
-            g: Arc::new(move |args: &[f64]| {
-                let mut a = [0.0; N];
-                a.copy_from_slice(args);
-                g(a)
-            }),
+            g,
             direction,
             action: action.0,
         };
-        core.resolve_action(&def)?;
-        core.parameters.bind(&label, slots);
-        core.events.push(def);
+        self.attach(
+            Attached {
+                role,
+                slots,
+                extra,
+                targets,
+            },
+            |_| false,
+        );
         Ok(())
+    }
+}
+
+/// An event's action with its names resolved to state positions and slots.
+fn resolved_action(
+    action: &ActionKind,
+    targets: &[Slot],
+    extra: &[Slot],
+    n: usize,
+) -> ResolvedAction {
+    let state = |s: &Slot| match *s {
+        Slot::Coordinate(i) => i,
+        Slot::Speed(i) => n + i,
+        _ => 0,
+    };
+    match action {
+        ActionKind::Record => ResolvedAction::Record,
+        ActionKind::Stop => ResolvedAction::Stop,
+        ActionKind::Reflect { restitution, .. } => ResolvedAction::Reflect {
+            state: targets.first().map_or(n, state),
+            restitution: *restitution,
+        },
+        ActionKind::Switch { value, .. } => ResolvedAction::Switch {
+            constant: match targets.first() {
+                Some(Slot::Constant(i)) => *i,
+                _ => 0,
+            },
+            value: *value,
+        },
+        ActionKind::Jump { f, .. } => ResolvedAction::Jump {
+            targets: targets.iter().map(state).collect(),
+            slots: extra.to_vec(),
+            f: Arc::clone(f),
+        },
+    }
+}
+
+struct Problem<'m, 'a>(&'m Rhs<'a>);
+
+impl OdeProblem for Problem<'_, '_> {
+    fn dim(&self) -> usize {
+        2 * self.0.n
+    }
+    fn rhs(&self, t: f64, y: &[f64], dy: &mut [f64]) {
+        self.0.eval(t, y, dy);
+    }
+}
+
+/// A system whose equations of motion are nonlinear, integrated numerically.
+///
+/// Implemented by [`SingleDoFNonLinearSystem`](super::SingleDoFNonLinearSystem),
+/// [`MultiDoFNonLinearSystem`](super::MultiDoFNonLinearSystem) and any type holding a
+/// nonlinear [`Model`]; the prelude brings it in scope. The free response is
+/// [`System::free_response`].
+pub trait NonLinearSystem: System {
+    /// Sets the equations as explicit state derivatives: `f` returns the derivative of
+    /// every state, in state order (coordinates, then speeds), from the named
+    /// `arguments` (constants, coordinates, speeds, measurements, `time`).
+    ///
+    /// ```
+    /// use resonance_core::prelude::*;
+    /// let mut sys = SingleDoFNonLinearSystem::new();
+    /// sys.add_constant("g", 9.81)?;
+    /// sys.add_constant("l", 1.0)?;
+    /// sys.add_coordinate_with_speed("theta", 0.5, "omega", 0.0)?;
+    /// sys.set_equations(by_name(["g", "l", "theta", "omega"], |[g, l, theta, omega]| {
+    ///     [omega, -g / l * theta.sin()]
+    /// }))?;
+    /// let t = sys.free_response(2.0)?;
+    /// assert_eq!(t.column_names(), ["theta", "theta_acc", "omega"]);
+    /// # Ok::<(), resonance_core::Error>(())
+    /// ```
+    fn set_equations<const N: usize, const S: usize, F>(&mut self, f: ByName<N, F>) -> Result<()>
+    where
+        Self: Sized,
+        F: Fn([f64; N]) -> [f64; S] + Send + Sync + 'static,
+    {
+        let (arguments, f) = f.into_parts();
+        let form = Form::Explicit {
+            f: explicit_from_fn(f),
+            dual: None,
+            outputs: S,
+        };
+        self.model_mut().attach_equations(&arguments, form)
+    }
+
+    /// Sets explicit equations written generically ([`Equations`]), so that
+    /// [`linearize`](NonLinearSystem::linearize) differentiates them exactly.
+    fn set_differentiable_equations<const N: usize, const S: usize, E>(
+        &mut self,
+        equations: ByName<N, E>,
+    ) -> Result<()>
+    where
+        Self: Sized,
+        E: Equations<N, S>,
+    {
+        let (arguments, equations) = equations.into_parts();
+        let (f, dual) = explicit_generic(equations);
+        let form = Form::Explicit {
+            f,
+            dual: Some(dual),
+            outputs: S,
+        };
+        self.model_mut().attach_equations(&arguments, form)
+    }
+
+    /// Sets the equations in mass matrix form `M(q, t) v' = f(q, v, t)` (with `q' = v`):
+    /// `f` returns `(M, f)` for the `D` coordinates. M is solved for every evaluation,
+    /// so it may depend on the coordinates.
+    ///
+    /// ```
+    /// use resonance_core::prelude::*;
+    /// let mut sys = SingleDoFNonLinearSystem::new();
+    /// sys.add_constant("m", 2.0)?;
+    /// sys.add_constant("k", 8.0)?;
+    /// sys.add_coordinate_with_speed("x", 1.0, "v", 0.0)?;
+    /// sys.set_mass_matrix_equations(by_name(["m", "k", "x"], |[m, k, x]| ([[m]], [-k * x])))?;
+    /// let t = sys.free_response(Sampling::until(1.0).at_rate(1.0))?;
+    /// assert!((t.column("x")?[1] - 2.0_f64.cos()).abs() < 1e-9); // wn = 2 rad/s
+    /// # Ok::<(), resonance_core::Error>(())
+    /// ```
+    fn set_mass_matrix_equations<const N: usize, const D: usize, F>(
+        &mut self,
+        f: ByName<N, F>,
+    ) -> Result<()>
+    where
+        Self: Sized,
+        F: Fn([f64; N]) -> ([[f64; D]; D], [f64; D]) + Send + Sync + 'static,
+    {
+        let (arguments, f) = f.into_parts();
+        let form = Form::MassMatrix {
+            f: mass_from_fn(f),
+            dual: None,
+            dof: D,
+        };
+        self.model_mut().attach_equations(&arguments, form)
+    }
+
+    /// Sets mass matrix equations written generically ([`MassMatrixEquations`]), so
+    /// that [`linearize`](NonLinearSystem::linearize) differentiates them exactly.
+    fn set_differentiable_mass_matrix_equations<const N: usize, const D: usize, E>(
+        &mut self,
+        equations: ByName<N, E>,
+    ) -> Result<()>
+    where
+        Self: Sized,
+        E: MassMatrixEquations<N, D>,
+    {
+        let (arguments, equations) = equations.into_parts();
+        let (f, dual) = mass_generic(equations);
+        let form = Form::MassMatrix {
+            f,
+            dual: Some(dual),
+            dof: D,
+        };
+        self.model_mut().attach_equations(&arguments, form)
+    }
+
+    /// Adds Coulomb friction on `speed` with one level (static = kinetic), computed by
+    /// `level` from the named `arguments`: a force of that size opposing the speed while
+    /// it slips, and whatever force holds it at rest while the other forces stay within
+    /// the level. In mass matrix form the level is a generalized force; in explicit form
+    /// it is the deceleration it causes (force over inertia).
+    ///
+    /// ```
+    /// use resonance_core::prelude::*;
+    /// let mut sys = SingleDoFNonLinearSystem::new();
+    /// for (name, value) in [("m", 1.0), ("k", 100.0), ("F", 3.0)] {
+    ///     sys.add_constant(name, value)?;
+    /// }
+    /// sys.add_coordinate_with_speed("x", 0.1, "v", 0.0)?;
+    /// sys.set_mass_matrix_equations(by_name(["m", "k", "x"], |[m, k, x]| ([[m]], [-k * x])))?;
+    /// sys.add_coulomb_friction("v", by_name(["F"], |[f]| f))?;
+    /// let t = sys.free_response(2.0)?;
+    /// // 0.1 -> -0.04 -> -0.02, and there |k x| = 2 N no longer beats the 3 N friction.
+    /// assert!((t.column("x")?[200] + 0.02).abs() < 1e-9);
+    /// # Ok::<(), resonance_core::Error>(())
+    /// ```
+    fn add_coulomb_friction<const N: usize, F>(
+        &mut self,
+        speed: &str,
+        level: ByName<N, F>,
+    ) -> Result<()>
+    where
+        Self: Sized,
+        F: Fn([f64; N]) -> f64 + Send + Sync + 'static,
+    {
+        let (names, level) = level.into_parts();
+        let levels: LevelsFn = Arc::new(move |args: &[f64]| {
+            let l = level(std::array::from_fn(|i| args[i]));
+            (l, l)
+        });
+        self.model_mut().attach_friction(speed, &names, levels)
+    }
+
+    /// Adds Coulomb friction on `speed` with separate `(kinetic, static)` levels: it
+    /// sticks while the other forces stay within the static level and slips against the
+    /// kinetic level otherwise.
+    fn add_stick_slip_friction<const N: usize, F>(
+        &mut self,
+        speed: &str,
+        levels: ByName<N, F>,
+    ) -> Result<()>
+    where
+        Self: Sized,
+        F: Fn([f64; N]) -> (f64, f64) + Send + Sync + 'static,
+    {
+        let (names, levels) = levels.into_parts();
+        let levels: LevelsFn =
+            Arc::new(move |args: &[f64]| levels(std::array::from_fn(|i| args[i])));
+        self.model_mut().attach_friction(speed, &names, levels)
+    }
+
+    /// Adds event `name`: when `g` of the named `arguments` crosses zero in `direction`,
+    /// the run locates the time to machine precision and applies `action`.
+    ///
+    /// ```
+    /// use resonance_core::prelude::*;
+    /// let mut ball = SingleDoFNonLinearSystem::new();
+    /// ball.add_constant("g", 9.81)?;
+    /// ball.add_coordinate_with_speed("y", 1.0, "v", 0.0)?;
+    /// ball.set_equations(by_name(["v", "g"], |[v, g]| [v, -g]))?;
+    /// let floor = by_name(["y"], |[y]| y);
+    /// ball.add_event("bounce", floor, Crossing::Falling, EventAction::reflect("v", 0.8))?;
+    /// ball.free_response(1.0)?;
+    /// let first = &ball.events()[0];
+    /// assert!((first.time - (2.0 / 9.81_f64).sqrt()).abs() < 1e-12);
+    /// # Ok::<(), resonance_core::Error>(())
+    /// ```
+    fn add_event<const N: usize, F>(
+        &mut self,
+        name: &str,
+        g: ByName<N, F>,
+        direction: Crossing,
+        action: EventAction,
+    ) -> Result<()>
+    where
+        Self: Sized,
+        F: Fn([f64; N]) -> f64 + Send + Sync + 'static,
+    {
+        let (names, g) = g.into_parts();
+        let g: EventFn = Arc::new(move |args: &[f64]| g(std::array::from_fn(|i| args[i])));
+        self.model_mut()
+            .attach_event(name, &names, g, direction, action)
     }
 
     /// Sets the method, tolerances and step limits (see [`Solver`] for the defaults).
     fn set_solver(&mut self, solver: Solver) -> Result<()> {
         solver.check()?;
-        self.core_mut().solver = solver;
+        self.model_mut().solver = solver;
         Ok(())
     }
 
     /// The current solver settings.
     fn solver(&self) -> Solver {
-        self.core().solver
-    }
-
-    /// Integrates the equations from the current coordinates and speeds, which hold at
-    /// the initial time, sampling exactly at the grid times. Columns:
-    /// `x1, x1_acc, ..., v1, ..., measurements`. The system's values are left as they
-    /// were; the trajectory is also kept as [`System::result`].
-    fn free_response(&mut self, sampling: impl Into<Sampling>) -> Result<Arc<Trajectory>>
-    where
-        Self: Sized,
-    {
-        self.core_mut().run(sampling.into())
+        self.model().solver
     }
 
     /// The period of the free motion from the current state: the time between the first
@@ -756,35 +704,34 @@ pub trait NonlinearSystem: System {
     /// ```
     /// use resonance_core::prelude::*;
     /// let mut sys = SingleDoFNonLinearSystem::new();
-    /// sys.set_constant("g", 9.81)?;
-    /// sys.set_coordinate("theta", 0.01)?;
-    /// sys.set_speed("omega", 0.0)?;
-    /// sys.set_equations(["g", "theta", "omega"], |[g, theta, omega]| [omega, -g * theta.sin()])?;
+    /// sys.add_constant("g", 9.81)?;
+    /// sys.add_coordinate_with_speed("theta", 0.01, "omega", 0.0)?;
+    /// sys.set_equations(by_name(["g", "theta", "omega"], |[g, theta, omega]| {
+    ///     [omega, -g * theta.sin()]
+    /// }))?;
     /// // Small swings: nearly 2 pi / sqrt(g), longer by theta0^2 / 16.
     /// let small = 2.0 * PI / 9.81_f64.sqrt() * (1.0 + 0.01_f64.powi(2) / 16.0);
     /// assert!((sys.period(10.0)? - small).abs() < 1e-8);
     /// # Ok::<(), resonance_core::Error>(())
     /// ```
     fn period(&self, longest: f64) -> Result<f64> {
-        let mut core = self.core().clone();
-        let speed = core
+        let mut model = self.model().clone();
+        let speed = model
             .parameters
             .names(Group::Speed)
             .next()
             .map(str::to_string)
             .ok_or(Error::NoCoordinates)?;
-        let label = "the period's speed crossing".to_string();
-        let slots = core.parameters.resolve(&label, &[speed.as_str()])?;
-        core.parameters.bind(&label, slots);
-        core.events.push(EventDef {
+        let slots = model.resolve("the period's speed crossing", &[speed.clone()])?;
+        let turning = Role::Event {
             name: "turning point".to_string(),
-            label,
             g: Arc::new(|args: &[f64]| args[0]),
             direction: Crossing::Either,
             action: ActionKind::Record,
-        });
-        core.run(Sampling::until(longest).at_rate(1.0 / longest.abs().max(1e-300)))?;
-        let turns: Vec<f64> = core
+        };
+        model.attach(Attached::new(turning, slots), |_| false);
+        model.run(Sampling::until(longest).at_rate(1.0 / longest.abs().max(1e-300)))?;
+        let turns: Vec<f64> = model
             .log
             .iter()
             .filter(|e| e.name == "turning point")
@@ -803,26 +750,26 @@ pub trait NonlinearSystem: System {
 
     /// The events and friction switches of the latest run, in time order.
     fn events(&self) -> &[EventRecord] {
-        &self.core().log
+        &self.model().log
     }
 
     /// The counts of the latest run.
     fn run_stats(&self) -> Option<RunStats> {
-        self.core().stats
+        self.model().stats
     }
 
     /// The state derivatives at the current state and `time` (friction left out).
     fn derivatives(&self, time: f64) -> Result<Vec<f64>> {
-        let core = self.core();
-        let form = core.form()?;
-        core.check_count(form)?;
-        let (q, u) = core.parameters.state_values();
+        let model = self.model();
+        let (form, slots) = model.equations()?;
+        model.check_count(form)?;
+        let (q, u) = model.parameters.state_values();
         let y: Vec<f64> = q.into_iter().chain(u).collect();
-        let model = Model::new(core.parameters.clone(), form, core.slots(), Vec::new());
+        let rhs = Rhs::new(model.parameters.clone(), form, slots.to_vec(), Vec::new());
         let mut dy = vec![0.0; y.len()];
-        model.eval(time, &y, &mut dy);
-        if let Some(fatal) = model.fatal.borrow().clone() {
-            return Err(core.fatal_error(fatal));
+        rhs.eval(time, &y, &mut dy);
+        if let Some(fatal) = rhs.fatal.borrow().clone() {
+            return Err(model.fatal_error(fatal));
         }
         Ok(dy)
     }
@@ -830,7 +777,7 @@ pub trait NonlinearSystem: System {
     /// Finds an equilibrium (zero speeds, zero accelerations at `time = 0`) by Newton's
     /// method from the current coordinates; returns its coordinates.
     fn equilibrium(&self) -> Result<Vec<f64>> {
-        linearize::equilibrium(self.core())
+        linearize::equilibrium(self.model())
     }
 
     /// Linearizes about the equilibrium at `coordinates` (zero speeds, `time = 0`) into
@@ -838,6 +785,6 @@ pub trait NonlinearSystem: System {
     /// a `set_differentiable_*` method, else by checked finite differences. Friction
     /// elements are left out (Coulomb friction has no linearization).
     fn linearize(&self, coordinates: &[f64]) -> Result<Linearization> {
-        linearize::linearize(self.core(), coordinates)
+        linearize::linearize(self.model(), coordinates)
     }
 }

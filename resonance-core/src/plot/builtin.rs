@@ -1,6 +1,7 @@
 //! The configuration drawings of the built-in systems.
 
 use crate::error::Result;
+use crate::model::drawing_by_name;
 use crate::plot::canvas::Color;
 use crate::plot::config::ConfigurationDrawing;
 use crate::system::System;
@@ -10,7 +11,7 @@ use crate::system::System;
 /// at `position` sliding on hatched ground, labelled m, k and c, and the time.
 pub fn draw_mass_spring_damper<S: System>(sys: &mut S) -> Result<()> {
     let names = ["position", "position__hist", "position__futr", "time"];
-    sys.set_configuration_drawing(names, |[x, past, future, t], canvas| {
+    sys.set_configuration_drawing(drawing_by_name(names, |[x, past, future, t], canvas| {
         // The whole motion fixes the wall and the limits, so every frame of an animation
         // shares them; a still picture has only the current position.
         let all = past.values().iter().chain(future.values());
@@ -37,14 +38,14 @@ pub fn draw_mass_spring_damper<S: System>(sys: &mut S) -> Result<()> {
             .ylim(-1.0, 1.5)
             .xlabel("Position [m]")
             .title("Mass-spring-damper");
-    })
+    }))
 }
 
 /// Attaches the four-story building drawing (spec 1.11): the floors' lateral motion
 /// magnified 20 times, slabs 3 m wide and 0.5 m thick, blue walls, hatched ground and the
 /// time.
 pub fn draw_four_story_building<S: System>(sys: &mut S) -> Result<()> {
-    sys.set_configuration_drawing(
+    sys.set_configuration_drawing(drawing_by_name(
         ["x1", "x2", "x3", "x4", "time"],
         |[x1, x2, x3, x4, t], canvas| {
             let scale = 20.0;
@@ -67,5 +68,5 @@ pub fn draw_four_story_building<S: System>(sys: &mut S) -> Result<()> {
                 .ylabel("Height [m]")
                 .title("Lateral Motion Magnified by 20X");
         },
-    )
+    ))
 }

@@ -5,14 +5,14 @@ use std::path::Path;
 use std::sync::Arc;
 
 use crate::error::{Error, Result};
+use crate::model::{Attached, ByName, Model, Role};
 use crate::parameters::{Group, Parameters, Slot};
 use crate::plot::canvas::Canvas;
 use crate::system::System;
 use crate::trajectory::Trajectory;
 
-/// The label the drawing's arguments are registered under (shown when a name it reads is
-/// removed).
-pub(crate) const LABEL: &str = "configuration drawing function";
+/// How messages name the drawing function.
+pub(crate) const DRAWING: &str = "configuration drawing function";
 
 /// One argument of a drawing function: the current value of the name, and a series.
 ///
@@ -92,26 +92,20 @@ pub(crate) enum Kind {
 
 type DrawFn = Arc<dyn Fn(&[Arg<'_>], &mut Canvas) + Send + Sync>;
 
-/// A system's drawing function, its argument kinds (the slots live in the parameters'
-/// bindings, so they follow removals like every other function's).
+/// A system's drawing function and its argument kinds (its slots are kept beside it in
+/// the model, so they follow removals like every other function's).
 #[derive(Clone)]
 pub(crate) struct Drawing {
     kinds: Vec<Kind>,
     func: DrawFn,
 }
 
-impl Parameters {
-    /// Whether a configuration drawing function is attached.
-    pub fn has_configuration_drawing(&self) -> bool {
-        self.drawing.is_some()
-    }
-}
-
-fn resolve(p: &Parameters, arguments: &[&str]) -> Result<(Vec<Slot>, Vec<Kind>)> {
-    let context = format!("the {LABEL}");
+fn resolve(p: &Parameters, arguments: &[String]) -> Result<(Vec<Slot>, Vec<Kind>)> {
+    let context = format!("the {DRAWING}");
     let mut slots = Vec::with_capacity(arguments.len());
     let mut kinds = Vec::with_capacity(arguments.len());
-    for &name in arguments {
+    for name in arguments {
+        let name = name.as_str();
         let (base, kind, suffix) = if let Some(b) = name.strip_suffix("__hist") {
             (b, Kind::Hist, "__hist")
         } else if let Some(b) = name.strip_suffix("__futr") {
@@ -153,9 +147,16 @@ fn name_of(p: &Parameters, group: Group, i: usize) -> String {
     p.names(group).nth(i).unwrap_or_default().to_string()
 }
 
-fn draw(p: &Parameters, source: Source<'_>) -> Result<Canvas> {
-    let drawing = p.drawing.as_ref().ok_or(Error::NoConfigurationDrawing)?;
-    let slots = p.binding(LABEL).unwrap_or(&[]);
+fn draw(model: &Model, source: Source<'_>) -> Result<Canvas> {
+    let Some(Attached {
+        role: Role::Drawing(drawing),
+        slots,
+        ..
+    }) = model.find(|r| matches!(r, Role::Drawing(_)))
+    else {
+        return Err(Error::NoConfigurationDrawing);
+    };
+    let p = model.parameters();
     let constants = p.values(Group::Constant);
     let mut canvas = Canvas::new();
     match source {
@@ -250,13 +251,13 @@ fn sample_at(trajectory: &Trajectory, time: f64) -> Result<usize> {
 /// use resonance_core::plot::{Color, ConfigurationDrawing};
 ///
 /// let mut sys = resonance_core::systems::mass_spring_damper();
-/// sys.set_configuration_drawing(["position", "time"], |[x, t], canvas| {
+/// sys.set_configuration_drawing(drawing_by_name(["position", "time"], |[x, t], canvas| {
 ///     canvas.ground((-1.0, -0.5), (2.0, -0.5), 0.1);
 ///     canvas.spring((-1.0, 0.0), (x - 0.5, 0.0), 0.25, 10);
 ///     canvas.rectangle((*x, 0.0), 1.0, 1.0, 0.0).fill(Color::LIGHT_GRAY);
 ///     canvas.text((-1.0, 0.8), format!("t = {:.2} s", *t));
 ///     canvas.xlim(-1.2, 2.0).ylim(-0.7, 1.2);
-/// })?;
+/// }))?;
 /// assert!(format!("{sys}").contains("Configuration plot function defined: True"));
 /// let path = std::env::temp_dir().join("resonance-doc-configuration.png");
 /// sys.plot_configuration(&path)?;
@@ -267,25 +268,23 @@ pub trait ConfigurationDrawing: System {
     /// coordinates, speeds, measurements, `time`, and `X__hist` / `X__futr` series of any
     /// of those) and a fresh [`Canvas`]. Names are resolved now, once; an unknown name is
     /// refused with the closest one suggested. Replaces an earlier drawing.
-    fn set_configuration_drawing<const N: usize, F>(
-        &mut self,
-        arguments: [&str; N],
-        f: F,
-    ) -> Result<()>
+    fn set_configuration_drawing<const N: usize, F>(&mut self, f: ByName<N, F>) -> Result<()>
     where
         Self: Sized,
         F: for<'a> Fn([Arg<'a>; N], &mut Canvas) + Send + Sync + 'static,
     {
-        let p = self.parameters_mut();
-        let (slots, kinds) = resolve(p, &arguments)?;
-        p.bind(LABEL, slots);
-        p.drawing = Some(Drawing {
+        let (arguments, f) = f.into_parts();
+        let model = self.model_mut();
+        let (slots, kinds) = resolve(model.parameters(), &arguments)?;
+        let drawing = Drawing {
             kinds,
             func: Arc::new(move |args: &[Arg<'_>], canvas: &mut Canvas| {
                 let a: [Arg<'_>; N] = std::array::from_fn(|i| args[i]);
                 f(a, canvas)
             }),
-        });
+        };
+        let is_drawing = |r: &Role| matches!(r, Role::Drawing(_));
+        model.attach(Attached::new(Role::Drawing(drawing), slots), is_drawing);
         Ok(())
     }
 
@@ -293,7 +292,7 @@ pub trait ConfigurationDrawing: System {
     /// current (initial) values, the measurements computed from them, and `time = 0`; a
     /// `__hist` or `__futr` argument is the one current value.
     fn configuration_drawing(&self) -> Result<Canvas> {
-        draw(self.parameters(), Source::Now)
+        draw(self.model(), Source::Now)
     }
 
     /// The drawing at `time` of the latest response (the nearest sample), with `__hist`
@@ -301,7 +300,7 @@ pub trait ConfigurationDrawing: System {
     fn configuration_drawing_at(&self, time: f64) -> Result<Canvas> {
         let trajectory = self.result().ok_or(Error::NoTrajectory)?;
         let k = sample_at(&trajectory, time)?;
-        draw(self.parameters(), Source::Sample(&trajectory, k))
+        draw(self.model(), Source::Sample(&trajectory, k))
     }
 
     /// The drawing of sample `index` of `trajectory` (a response of this system).
@@ -315,7 +314,7 @@ pub trait ConfigurationDrawing: System {
                 ),
             });
         }
-        draw(self.parameters(), Source::Sample(trajectory, index))
+        draw(self.model(), Source::Sample(trajectory, index))
     }
 
     /// Renders [`configuration_drawing`](ConfigurationDrawing::configuration_drawing) to

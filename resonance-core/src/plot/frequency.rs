@@ -5,10 +5,10 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use crate::error::{Error, Result};
-use crate::linear::{FrequencyResponse, MultiDoFLinearSystem, Receptance, SingleDoFLinearSystem};
+use crate::linear::{FrequencyResponse, Receptance};
+use crate::model::Model;
 use crate::plot::axes::{self, title_font, AxisSpec, Curve, VLine, CURVE, CURVE2};
 use crate::plot::output::{fail, picture_methods, Draw, DEFAULT_SIZE};
-use crate::system::System;
 
 /// The original's frequency-response plot: the steady-state amplitude (linear or log
 /// scale) above the phase lag in degrees, against the forcing frequency in rad/s, with a
@@ -230,8 +230,10 @@ impl Draw for FrequencyResponsePlot {
 }
 
 /// A Bode plot of one frequency response function, for example one entry of a many-DoF
-/// receptance: the magnitude in dB (`20 log10 |H|`) above the phase in degrees (unwrapped,
-/// so it runs on past ±180°), on a log frequency axis with decade grids.
+/// receptance: the magnitude in dB (`20 log10 |H|`) above the phase angle `−lag` in degrees
+/// (unwrapped, so it runs on past ±180°; the axis says `−lag`), on a log frequency axis
+/// with decade grids. Its inputs, like every phase in this crate, give the lag of the
+/// output behind the input.
 ///
 /// ```
 /// use nalgebra::Complex;
@@ -282,17 +284,19 @@ impl BodePlot {
     /// must be positive and increase.
     pub fn new(frequencies: Vec<f64>, values: Vec<Complex<f64>>) -> Result<Self> {
         let magnitude: Vec<f64> = values.iter().map(|h| h.norm()).collect();
-        let phase: Vec<f64> = values.iter().map(|h| h.arg()).collect();
-        Self::from_magnitude_phase(frequencies, magnitude, phase)
+        let lag: Vec<f64> = values.iter().map(|h| -h.arg()).collect();
+        Self::from_magnitude_phase(frequencies, magnitude, lag)
     }
 
-    /// The Bode plot from the magnitude `|H|` (not in dB) and the phase angle of `H` in
-    /// radians at each frequency.
+    /// The Bode plot from the magnitude `|H|` (not in dB) and the lag of the output behind
+    /// the input in radians (as [`Receptance::phase`] and
+    /// [`FrequencyResponse`](crate::linear::FrequencyResponse) give it) at each frequency.
     pub fn from_magnitude_phase(
         frequencies: Vec<f64>,
         magnitude: Vec<f64>,
-        phase: Vec<f64>,
+        lag: Vec<f64>,
     ) -> Result<Self> {
+        let phase: Vec<f64> = lag.iter().map(|l| -l).collect();
         axes::check_lengths(
             BODE,
             &[
@@ -331,6 +335,7 @@ impl BodePlot {
     ///
     /// ```
     /// use resonance_core::plot::BodePlot;
+    /// use resonance_core::prelude::*;
     /// let building = resonance_core::systems::four_story_building();
     /// let w: Vec<f64> = (0..300).map(|i| 0.1 * 30f64.powf(i as f64 / 299.0)).collect();
     /// let modes = building.undamped_modes()?;
@@ -399,7 +404,10 @@ impl Draw for BodePlot {
             bitmap,
         )?;
         let ph = axes::extent(self.phase_degrees.iter().copied()).unwrap_or((0.0, 1.0));
-        let y = AxisSpec::degrees(axes::padded(ph, 0.05), Some("Phase [deg]".to_string()));
+        let y = AxisSpec::degrees(
+            axes::padded(ph, 0.05),
+            Some("Phase, −lag [deg]".to_string()),
+        );
         axes::panel(
             &bottom,
             &x,
@@ -430,88 +438,34 @@ impl FrequencyResponse {
     }
 }
 
-impl SingleDoFLinearSystem {
-    /// The original's `frequency_response_plot(amplitude)`: the response to a force of
-    /// amplitude `amplitude` (N, or the coordinate's force unit) on the default grid of 200
-    /// frequencies from 0 to 5 ωn, with a line at ωn. Style it, then save it:
-    ///
-    /// ```
-    /// let sys = resonance_core::systems::mass_spring_damper();
-    /// sys.frequency_response_plot(1.0)?
-    ///     .log(true)
-    ///     .save(std::env::temp_dir().join("resonance-doc-msd-frf.png"))?;
-    /// # Ok::<(), resonance_core::Error>(())
-    /// ```
-    ///
-    /// Without damping the amplitude is infinite at ωn itself; the default grid does not
-    /// hit ωn exactly, so the peak is tall but finite.
-    pub fn frequency_response_plot(&self, amplitude: f64) -> Result<FrequencyResponsePlot> {
-        crate::error::finite(|| "the forcing amplitude".to_string(), amplitude)?;
-        let wn = self.natural_frequency()?;
-        if wn == 0.0 {
-            return Err(Error::Undefined {
-                what: "the default frequency grid (0 to 5 ωn)",
-                why: "the stiffness is 0, so ωn = 0; give your own frequencies to FrequencyResponsePlot::new".to_string(),
-            });
-        }
-        let n = 200;
-        let w: Vec<f64> = (0..n)
-            .map(|i| 5.0 * wn * i as f64 / (n - 1) as f64)
-            .collect();
-        let response = self.frequency_response(&w, amplitude)?;
-        let p = self.parameters();
-        let coordinate = p.names(crate::parameters::Group::Coordinate).next();
-        let unit = coordinate.and_then(|c| p.unit(c).ok().flatten());
-        Ok(FrequencyResponsePlot::from_response(&response)?
-            .natural_frequencies(vec![wn])
-            .amplitude_label(axes::with_unit("Coordinate Amplitude", unit.as_deref())))
-    }
-}
-
-/// Points of [`MultiDoFLinearSystem::bode_plot`]'s default frequency grid.
+/// Points of [`LinearSystem::bode_plot`](crate::linear::LinearSystem::bode_plot)'s default frequency grid.
 const BODE_POINTS: usize = 600;
 
-impl MultiDoFLinearSystem {
-    /// The Bode plot of the receptance from a force on `input` to `output` (coordinate
-    /// names) on a default grid: 600 log-spaced frequencies from a quarter of the lowest
-    /// undamped natural frequency to twice the highest, with a line at each. M and K
-    /// must be symmetric (see [`undamped_modes`](Self::undamped_modes)); for other
-    /// systems or grids use [`BodePlot::from_receptance`].
-    ///
-    /// ```
-    /// let building = resonance_core::systems::four_story_building();
-    /// building
-    ///     .bode_plot("x1", "x4")?
-    ///     .save(std::env::temp_dir().join("resonance-doc-bode-default.png"))?;
-    /// # Ok::<(), resonance_core::Error>(())
-    /// ```
-    ///
-    /// Without damping the magnitude is infinite at each natural frequency; the grid
-    /// does not hit them exactly, so the peaks are tall but finite.
-    pub fn bode_plot(&self, output: &str, input: &str) -> Result<BodePlot> {
-        let modes = self.undamped_modes()?;
-        let natural = modes.frequencies();
-        let (lowest, highest) = (natural[0], natural[natural.len() - 1]);
-        if lowest <= 0.0 {
-            return Err(Error::Undefined {
-                what: "the default frequency grid (ω1/4 to 2 ωn)",
-                why: "the lowest natural frequency is 0 (a rigid-body mode), so a log grid has no lower end; give your own frequencies to receptance() and use BodePlot::from_receptance".to_string(),
-            });
-        }
-        let (a, b) = ((lowest / 4.0).ln(), (2.0 * highest).ln());
-        let w: Vec<f64> = (0..BODE_POINTS)
-            .map(|i| (a + (b - a) * i as f64 / (BODE_POINTS - 1) as f64).exp())
-            .collect();
-        Ok(
-            BodePlot::from_receptance(&self.receptance(&w)?, output, input)?
-                .natural_frequencies(natural.to_vec()),
-        )
+/// [`LinearSystem::bode_plot`] of a linear model.
+pub(crate) fn default_bode_plot(model: &Model, output: &str, input: &str) -> Result<BodePlot> {
+    let modes = crate::linear::modal_undamped(model)?;
+    let natural = modes.frequencies();
+    let (lowest, highest) = (natural[0], natural[natural.len() - 1]);
+    if lowest <= 0.0 {
+        return Err(Error::Undefined {
+            what: "the default frequency grid (ω1/4 to 2 ωn)",
+            why: "the lowest natural frequency is 0 (a rigid-body mode), so a log grid has no lower end; give your own frequencies to receptance() and use BodePlot::from_receptance".to_string(),
+        });
     }
+    let (a, b) = ((lowest / 4.0).ln(), (2.0 * highest).ln());
+    let w: Vec<f64> = (0..BODE_POINTS)
+        .map(|i| (a + (b - a) * i as f64 / (BODE_POINTS - 1) as f64).exp())
+        .collect();
+    Ok(
+        BodePlot::from_receptance(&Receptance::of_model(model, &w)?, output, input)?
+            .natural_frequencies(natural.to_vec()),
+    )
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::linear::LinearSystem;
     use crate::systems::four_story_building;
 
     fn grid() -> Vec<f64> {

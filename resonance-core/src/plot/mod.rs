@@ -15,19 +15,20 @@
 //! - [`ModeShapePlot`]: one panel per mode.
 //! - [`Canvas`] and [`ConfigurationDrawing`]: drawings of a system in model units.
 
-mod axes;
+pub(crate) mod axes;
 pub mod builtin;
 mod canvas;
 mod config;
-mod frequency;
+pub(crate) mod frequency;
 mod geometry;
 mod modes;
 mod output;
 mod time_history;
 
 pub use canvas::{Canvas, Color, ShapeRef};
-pub(crate) use config::Drawing;
+
 pub use config::{Arg, ConfigurationDrawing};
+pub(crate) use config::{Drawing, DRAWING};
 pub use frequency::{BodePlot, FrequencyResponsePlot};
 pub use geometry::{centered_rectangle, spring, CenteredRectangle};
 pub use modes::ModeShapePlot;

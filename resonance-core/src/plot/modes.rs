@@ -80,6 +80,7 @@ impl ModeShapePlot {
     ///
     /// ```
     /// use resonance_core::plot::ModeShapePlot;
+    /// use resonance_core::prelude::*;
     /// let building = resonance_core::systems::four_story_building();
     /// ModeShapePlot::from_modes(&building.undamped_modes()?)?
     ///     .grounded(true)
@@ -124,6 +125,7 @@ impl UndampedModes {
     /// [`ModeShapePlot::from_modes`] to ground the chain, add a title or resize.
     ///
     /// ```
+    /// use resonance_core::prelude::*;
     /// let building = resonance_core::systems::four_story_building();
     /// building
     ///     .undamped_modes()?
@@ -308,6 +310,7 @@ impl<F: Fn(f64) -> String> LabelledAxis<F> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::linear::LinearSystem;
 
     #[test]
     fn normalization_makes_the_largest_entry_one() {
@@ -319,7 +322,7 @@ mod tests {
         let building = crate::systems::four_story_building();
         let modes = building.undamped_modes().unwrap();
         let shapes = (0..4)
-            .map(|j| modes.shape(j).iter().copied().collect())
+            .map(|j| modes.shapes().column(j).iter().copied().collect())
             .collect();
         let plain = ModeShapePlot::new(shapes)
             .unwrap()

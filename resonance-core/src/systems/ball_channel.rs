@@ -1,7 +1,8 @@
 use num_dual::DualNum;
 
 use crate::error::Result;
-use crate::nonlinear::{MassMatrixEquations, MultiDoFNonLinearSystem, NonlinearSystem};
+use crate::model::{by_name, ByName};
+use crate::nonlinear::{MassMatrixEquations, MultiDoFNonLinearSystem, NonLinearSystem};
 use crate::system::System;
 
 /// The Lagrange equations of the ball in a channel on a pendulum (spec 1.10):
@@ -58,29 +59,36 @@ fn build() -> Result<MultiDoFNonLinearSystem> {
         ("l", 0.2, "m"),
         ("g", 9.81, "m/s^2"),
     ] {
-        sys.set_constant(name, value)?;
+        sys.add_constant(name, value)?;
         sys.set_unit(name, unit)?;
     }
-    sys.set_coordinate("theta", 10.0_f64.to_radians())?;
-    sys.set_coordinate("phi", -10.0_f64.to_radians())?;
+    sys.add_coordinate_with_speed("theta", 10.0_f64.to_radians(), "alpha", 0.0)?;
+    sys.add_coordinate_with_speed("phi", -10.0_f64.to_radians(), "beta", 0.0)?;
     sys.set_unit("theta", "rad")?;
     sys.set_unit("phi", "rad")?;
-    sys.set_speed("alpha", 0.0)?;
-    sys.set_speed("beta", 0.0)?;
-    sys.set_differentiable_mass_matrix_equations(
+    sys.set_differentiable_mass_matrix_equations(ByName::new(
         ["mp", "mb", "r", "l", "g", "theta", "phi", "beta"],
         BallChannelEquations,
+    ))?;
+    sys.add_measurement("pend_x", by_name(["l", "theta"], |[l, t]| l * t.sin()))?;
+    sys.add_measurement("pend_y", by_name(["l", "theta"], |[l, t]| l - l * t.cos()))?;
+    sys.add_measurement(
+        "ball_x",
+        by_name(["r", "theta", "phi"], |[r, t, p]| {
+            -r * t.sin() + r * (t + p).sin()
+        }),
     )?;
-    sys.add_measurement("pend_x", ["l", "theta"], |[l, t]| l * t.sin())?;
-    sys.add_measurement("pend_y", ["l", "theta"], |[l, t]| l - l * t.cos())?;
-    sys.add_measurement("ball_x", ["r", "theta", "phi"], |[r, t, p]| {
-        -r * t.sin() + r * (t + p).sin()
-    })?;
-    sys.add_measurement("ball_y", ["r", "l", "theta", "phi"], |[r, l, t, p]| {
-        l + r * t.cos() - r * (t + p).cos()
-    })?;
-    sys.add_measurement("trough_x", ["r", "theta"], |[r, t]| -r * t.sin())?;
-    sys.add_measurement("trough_y", ["r", "l", "theta"], |[r, l, t]| l + r * t.cos())?;
+    sys.add_measurement(
+        "ball_y",
+        by_name(["r", "l", "theta", "phi"], |[r, l, t, p]| {
+            l + r * t.cos() - r * (t + p).cos()
+        }),
+    )?;
+    sys.add_measurement("trough_x", by_name(["r", "theta"], |[r, t]| -r * t.sin()))?;
+    sys.add_measurement(
+        "trough_y",
+        by_name(["r", "l", "theta"], |[r, l, t]| l + r * t.cos()),
+    )?;
     for name in [
         "pend_x", "pend_y", "ball_x", "ball_y", "trough_x", "trough_y",
     ] {

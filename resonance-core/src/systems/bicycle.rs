@@ -1,7 +1,8 @@
 use nalgebra::{dmatrix, DMatrix};
 
 use crate::error::Result;
-use crate::linear::MultiDoFLinearSystem;
+use crate::linear::{LinearSystem, MultiDoFLinearSystem};
+use crate::model::by_name;
 use crate::system::System;
 
 /// The 25 geometry and mass parameters of the Whipple bicycle model in the notation of
@@ -217,30 +218,28 @@ pub fn bicycle() -> MultiDoFLinearSystem {
 
 fn build() -> Result<MultiDoFLinearSystem> {
     let mut sys = MultiDoFLinearSystem::named("BicycleSystem");
-    sys.set_constant("v", 4.6)?;
+    sys.add_constant("v", 4.6)?;
     sys.set_unit("v", "m/s")?;
-    sys.set_constant("g", 9.81)?;
+    sys.add_constant("g", 9.81)?;
     sys.set_unit("g", "m/s^2")?;
     let defaults = BenchmarkParameters::default().to_array();
     for ((name, value), unit) in NAMES.iter().zip(defaults).zip(UNITS) {
-        sys.set_constant(name, value)?;
+        sys.add_constant(name, value)?;
         sys.set_unit(name, unit)?;
     }
-    sys.set_coordinate("phi", 0.0)?;
+    sys.add_coordinate_with_speed("phi", 0.0, "phidot", 0.5)?;
     sys.set_unit("phi", "rad")?;
-    sys.set_coordinate("delta", 0.0)?;
+    sys.add_coordinate_with_speed("delta", 0.0, "deltadot", 0.0)?;
     sys.set_unit("delta", "rad")?;
-    sys.set_speed("phidot", 0.5)?;
-    sys.set_speed("deltadot", 0.0)?;
     let mut arguments = ["v"; 27];
     arguments[1] = "g";
     arguments[2..].copy_from_slice(&NAMES);
-    sys.set_canonical_matrices(arguments, |a: [f64; 27]| {
+    sys.set_canonical_matrices(by_name(arguments, |a: [f64; 27]| {
         let (v, g) = (a[0], a[1]);
         let mut p = [0.0; 25];
         p.copy_from_slice(&a[2..]);
         let b = benchmark_par_to_canonical(&BenchmarkParameters::from_array(&p));
         (b.m, b.c1 * v, b.k0 * g + b.k2 * (v * v))
-    })?;
+    }))?;
     Ok(sys)
 }

@@ -1,7 +1,8 @@
 use nalgebra::{DMatrix, Matrix4};
 
 use crate::error::Result;
-use crate::linear::MultiDoFLinearSystem;
+use crate::linear::{LinearSystem, MultiDoFLinearSystem};
+use crate::model::by_name;
 use crate::system::System;
 
 /// A four-story building as a shear-frame chain: floor masses `m1..m4` 4000 kg, story
@@ -22,21 +23,19 @@ pub fn four_story_building() -> MultiDoFLinearSystem {
 fn build() -> Result<MultiDoFLinearSystem> {
     let mut sys = MultiDoFLinearSystem::named("FourStoryBuildingSystem");
     for i in 1..=4 {
-        sys.set_constant(&format!("m{i}"), 4000.0)?;
+        sys.add_constant(&format!("m{i}"), 4000.0)?;
         sys.set_unit(&format!("m{i}"), "kg")?;
     }
     for i in 1..=4 {
-        sys.set_constant(&format!("k{i}"), 5000.0)?;
+        sys.add_constant(&format!("k{i}"), 5000.0)?;
         sys.set_unit(&format!("k{i}"), "N/m")?;
     }
     for (i, x0) in [0.001, 0.010, 0.020, 0.025].into_iter().enumerate() {
-        sys.set_coordinate(&format!("x{}", i + 1), x0)?;
-        sys.set_unit(&format!("x{}", i + 1), "m")?;
+        let (x, v) = (format!("x{}", i + 1), format!("v{}", i + 1));
+        sys.add_coordinate_with_speed(&x, x0, &v, 0.0)?;
+        sys.set_unit(&x, "m")?;
     }
-    for i in 1..=4 {
-        sys.set_speed(&format!("v{i}"), 0.0)?;
-    }
-    sys.set_canonical_matrices(
+    sys.set_canonical_matrices(by_name(
         ["m1", "m2", "m3", "m4", "k1", "k2", "k3", "k4"],
         |[m1, m2, m3, m4, k1, k2, k3, k4]| {
             let mass = DMatrix::from_diagonal(&nalgebra::dvector![m1, m2, m3, m4]);
@@ -64,7 +63,7 @@ fn build() -> Result<MultiDoFLinearSystem> {
                 DMatrix::from_iterator(4, 4, stiffness.iter().copied()),
             )
         },
-    )?;
+    ))?;
     crate::plot::builtin::draw_four_story_building(&mut sys)?;
     Ok(sys)
 }

@@ -1,7 +1,8 @@
 use num_dual::DualNum;
 
 use crate::error::Result;
-use crate::nonlinear::{MassMatrixEquations, NonlinearSystem, SingleDoFNonLinearSystem};
+use crate::model::{by_name, ByName};
+use crate::nonlinear::{MassMatrixEquations, NonLinearSystem, SingleDoFNonLinearSystem};
 use crate::system::System;
 
 /// The clock pendulum's equation `I angle'' = -g L (m_b + m_r/2) sin(angle)`, written
@@ -53,13 +54,12 @@ fn build() -> Result<SingleDoFNonLinearSystem> {
         ("joint_clamp_force", 1.0, "N"),
         ("acc_due_to_gravity", 9.81, "m/s^2"),
     ] {
-        sys.set_constant(name, value)?;
+        sys.add_constant(name, value)?;
         sys.set_unit(name, unit)?;
     }
-    sys.set_coordinate("angle", 0.0)?;
+    sys.add_coordinate_with_speed("angle", 0.0, "angle_vel", 0.0)?;
     sys.set_unit("angle", "rad")?;
-    sys.set_speed("angle_vel", 0.0)?;
-    sys.set_differentiable_mass_matrix_equations(
+    sys.set_differentiable_mass_matrix_equations(ByName::new(
         [
             "bob_mass",
             "bob_radius",
@@ -69,49 +69,56 @@ fn build() -> Result<SingleDoFNonLinearSystem> {
             "angle",
         ],
         ClockEquations,
-    )?;
+    ))?;
+    let names = [
+        "joint_friction_radius",
+        "coeff_of_friction",
+        "joint_clamp_force",
+    ];
     sys.add_coulomb_friction(
         "angle_vel",
-        [
-            "joint_friction_radius",
-            "coeff_of_friction",
-            "joint_clamp_force",
-        ],
-        |[r, mu, n]| 2.0 / 3.0 * r * mu * n,
+        by_name(names, |[r, mu, n]| 2.0 / 3.0 * r * mu * n),
     )?;
-    sys.add_measurement("bob_height", ["rod_length", "angle"], |[l, a]| -l * a.cos())?;
-    sys.add_measurement("bob_sway", ["rod_length", "angle"], |[l, a]| l * a.sin())?;
+    sys.add_measurement(
+        "bob_height",
+        by_name(["rod_length", "angle"], |[l, a]| -l * a.cos()),
+    )?;
+    sys.add_measurement(
+        "bob_sway",
+        by_name(["rod_length", "angle"], |[l, a]| l * a.sin()),
+    )?;
+    let names = [
+        "bob_mass",
+        "bob_radius",
+        "rod_mass",
+        "rod_length",
+        "angle_vel",
+    ];
     sys.add_measurement(
         "kinetic_energy",
-        [
-            "bob_mass",
-            "bob_radius",
-            "rod_mass",
-            "rod_length",
-            "angle_vel",
-        ],
-        |[mb, r, mr, l, w]| {
+        by_name(names, |[mb, r, mr, l, w]| {
             mr * (l * w / 2.0).powi(2) / 2.0
                 + (mr * l * l / 12.0) * w * w / 2.0
                 + mb * (l * w).powi(2) / 2.0
                 + (mb * r * r / 2.0) * w * w / 2.0
-        },
+        }),
     )?;
+    let names = [
+        "bob_mass",
+        "rod_mass",
+        "rod_length",
+        "acc_due_to_gravity",
+        "angle",
+    ];
     sys.add_measurement(
         "potential_energy",
-        [
-            "bob_mass",
-            "rod_mass",
-            "rod_length",
-            "acc_due_to_gravity",
-            "angle",
-        ],
-        |[mb, mr, l, g, a]| mb * g * (l - l * a.cos()) + mr * g * (l / 2.0 - l / 2.0 * a.cos()),
+        by_name(names, |[mb, mr, l, g, a]| {
+            mb * g * (l - l * a.cos()) + mr * g * (l / 2.0 - l / 2.0 * a.cos())
+        }),
     )?;
     sys.add_measurement(
         "total_energy",
-        ["kinetic_energy", "potential_energy"],
-        |[k, p]| k + p,
+        by_name(["kinetic_energy", "potential_energy"], |[k, p]| k + p),
     )?;
     for (name, unit) in [
         ("bob_height", "m"),

@@ -1,5 +1,6 @@
 use crate::error::Result;
-use crate::linear::SingleDoFLinearSystem;
+use crate::linear::{SingleDoFLinear, SingleDoFLinearSystem};
+use crate::model::by_name;
 use crate::system::System;
 
 /// A mass on a spring and a viscous damper: `mass` 1 kg, `damping` 0 kg/s, `stiffness`
@@ -7,6 +8,7 @@ use crate::system::System;
 /// `MassSpringDamperSystem`).
 ///
 /// ```
+/// use resonance_core::prelude::*;
 /// let sys = resonance_core::systems::mass_spring_damper();
 /// assert_eq!(sys.period().unwrap(), 0.6283185307179586);
 /// ```
@@ -29,12 +31,13 @@ pub(super) fn mass_on_spring_and_damper(type_name: &str) -> Result<SingleDoFLine
         ("damping", 0.0, "kg/s"),
         ("stiffness", 100.0, "N/m"),
     ] {
-        sys.set_constant(name, value)?;
+        sys.add_constant(name, value)?;
         sys.set_unit(name, unit)?;
     }
-    sys.set_coordinate("position", 0.0)?;
+    sys.add_coordinate_with_speed("position", 0.0, "velocity", 0.0)?;
     sys.set_unit("position", "m")?;
-    sys.set_speed("velocity", 0.0)?;
-    sys.set_canonical_coefficients(["mass", "damping", "stiffness"], |[m, c, k]| (m, c, k))?;
+    sys.set_canonical_coefficients(by_name(["mass", "damping", "stiffness"], |[m, c, k]| {
+        (m, c, k)
+    }))?;
     Ok(sys)
 }

@@ -1,0 +1,570 @@
+//! The one model every system holds: its names and values, each attached function with
+//! its role, resolved slots and closure together, and the latest result.
+//!
+//! A system type is a [`Model`] plus whatever it wants to add; [`System`](crate::System)
+//! asks only for access to the model, so every response, analysis and plot is written once,
+//! against the model, and works on systems built by hand, by the `#[system]` macro, from
+//! energies or in another crate alike.
+//!
+//! Functions are attached as a [`ByName`]: a closure together with the names of its
+//! arguments, made by [`by_name`] (or [`drawing_by_name`] for drawings). The names are
+//! resolved to [`Slot`]s once, when the function is attached, and the slots are kept with
+//! the closure, so an evaluation copies numbers from known positions and never looks a
+//! name up; removing a name that something reads is refused, and removing any other name
+//! moves the slots with it.
+
+use std::fmt;
+use std::ops::Deref;
+use std::sync::Arc;
+
+use crate::error::{Error, Result};
+use crate::linear::{CoefficientsFn, Forcing, MatricesFn};
+use crate::nonlinear::{ActionKind, Crossing, EventFn, EventRecord, Form, LevelsFn, RunStats};
+use crate::nonlinear::{Solver, EQUATIONS};
+use crate::parameters::{Group, Parameters, ScalarFn, Slot};
+use crate::plot::{Arg, Canvas, Drawing};
+use crate::sampling::Sampling;
+use crate::trajectory::Trajectory;
+
+/// A function together with the names of its arguments: the one argument of every method
+/// that attaches a function to a system.
+///
+/// The closure receives the values of `names` in the order written, so the names, not the
+/// positions, say what each argument is. Build one with [`by_name`] (closures of numbers),
+/// [`drawing_by_name`] (drawing closures) or [`ByName::new`] (any value, for example a type
+/// implementing [`Equations`](crate::nonlinear::Equations)).
+///
+/// ```
+/// use resonance_core::prelude::*;
+/// let kinetic = by_name(["m", "v"], |[m, v]| m * v * v / 2.0);
+/// assert_eq!(kinetic.names(), ["m", "v"]);
+/// ```
+#[derive(Clone)]
+pub struct ByName<const N: usize, F> {
+    names: Vec<String>,
+    f: F,
+}
+
+impl<const N: usize, F> ByName<N, F> {
+    /// `f` with the names of its `N` arguments; the attaching method says what `f` must be.
+    pub fn new(names: [&str; N], f: F) -> Self {
+        Self {
+            names: names.iter().map(|s| s.to_string()).collect(),
+            f,
+        }
+    }
+
+    /// The names of the arguments, in order.
+    pub fn names(&self) -> &[String] {
+        &self.names
+    }
+
+    /// The function.
+    pub fn function(&self) -> &F {
+        &self.f
+    }
+
+    pub(crate) fn into_parts(self) -> (Vec<String>, F) {
+        (self.names, self.f)
+    }
+}
+
+/// A closure of numbers with the names of its arguments (constants, coordinates, speeds,
+/// measurements, `time`), for coefficients, matrices, equations, measurements, forcing,
+/// events and friction.
+///
+/// ```
+/// use resonance_core::prelude::*;
+/// let mut sys = SingleDoFLinearSystem::new();
+/// sys.add_constant("mass", 2.0)?;
+/// sys.add_constant("stiffness", 8.0)?;
+/// sys.add_coordinate_with_speed("x", 1.0, "v", 0.0)?;
+/// // Any order: the names say which is which.
+/// sys.set_canonical_coefficients(by_name(["stiffness", "mass"], |[k, m]| (m, 0.0, k)))?;
+/// assert_eq!(sys.natural_frequency()?, 2.0);
+/// # Ok::<(), resonance_core::Error>(())
+/// ```
+pub fn by_name<const N: usize, R, F>(names: [&str; N], f: F) -> ByName<N, F>
+where
+    F: Fn([f64; N]) -> R,
+{
+    ByName::new(names, f)
+}
+
+/// A drawing closure with the names of its arguments (as for [`by_name`], plus `X__hist`
+/// and `X__futr` series); it draws on the [`Canvas`] it is given.
+///
+/// ```
+/// use resonance_core::prelude::*;
+/// let mut sys = resonance_core::systems::mass_spring_damper();
+/// sys.set_configuration_drawing(drawing_by_name(["position"], |[x], canvas| {
+///     canvas.rectangle((*x, 0.0), 1.0, 1.0, 0.0);
+/// }))?;
+/// assert!(sys.model().has_configuration_drawing());
+/// # Ok::<(), resonance_core::Error>(())
+/// ```
+pub fn drawing_by_name<const N: usize, F>(names: [&str; N], f: F) -> ByName<N, F>
+where
+    F: for<'a> Fn([Arg<'a>; N], &mut Canvas),
+{
+    ByName::new(names, f)
+}
+
+/// Whether a model's equations are linear (canonical coefficients) or nonlinear
+/// (a right-hand side integrated numerically).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Family {
+    /// `M v' + C v + K x = F(t)`, solved exactly.
+    Linear,
+    /// Explicit or mass-matrix equations, integrated by an ODE solver.
+    NonLinear,
+}
+
+/// What an attached function does, with what it needs besides its arguments.
+#[derive(Clone)]
+pub(crate) enum Role {
+    /// `(m, c, k)` of one degree of freedom, from constants.
+    Coefficients(CoefficientsFn),
+    /// `(M, C, K)`, from constants.
+    Matrices(MatricesFn),
+    /// The equations of motion of a nonlinear system.
+    Equations(Form),
+    /// Coulomb friction levels on the speed `targets[0]`.
+    Friction(LevelsFn),
+    /// An event: `g` crossing zero, and what to do then (its names in `targets`, a jump's
+    /// arguments in `extra`).
+    Event {
+        name: String,
+        g: EventFn,
+        direction: Crossing,
+        action: ActionKind,
+    },
+    /// A force on the coordinate `targets[0]` (a closure's arguments in `slots`).
+    Forcing(Forcing),
+    /// The configuration drawing.
+    Drawing(Drawing),
+}
+
+/// One attached function: its role, its resolved arguments and what it acts on.
+#[derive(Clone)]
+pub(crate) struct Attached {
+    pub role: Role,
+    /// The function's arguments.
+    pub slots: Vec<Slot>,
+    /// Further arguments (a jump action's).
+    pub extra: Vec<Slot>,
+    /// The names it acts on (a friction's speed, a forcing's coordinate, an event's targets).
+    pub targets: Vec<Slot>,
+}
+
+impl Attached {
+    pub(crate) fn new(role: Role, slots: Vec<Slot>) -> Self {
+        Self {
+            role,
+            slots,
+            extra: Vec::new(),
+            targets: Vec::new(),
+        }
+    }
+
+    fn all_slots(&self) -> impl Iterator<Item = &Slot> {
+        self.slots.iter().chain(&self.extra).chain(&self.targets)
+    }
+
+    fn all_slots_mut(&mut self) -> impl Iterator<Item = &mut Slot> {
+        self.slots
+            .iter_mut()
+            .chain(self.extra.iter_mut())
+            .chain(self.targets.iter_mut())
+    }
+
+    /// How messages name it ("the canonical coefficients function", ...).
+    fn label(&self, p: &Parameters) -> String {
+        let target = |kind: Group| {
+            self.targets
+                .first()
+                .and_then(|s| s.group())
+                .and_then(|(g, i)| p.names(g).nth(i).filter(|_| g == kind))
+                .unwrap_or("?")
+                .to_string()
+        };
+        match &self.role {
+            Role::Coefficients(_) | Role::Matrices(_) => {
+                format!("the {}", crate::linear::COEFFICIENTS)
+            }
+            Role::Equations(_) => format!("the {EQUATIONS}"),
+            Role::Friction(_) => format!("the friction on '{}'", target(Group::Speed)),
+            Role::Event { name, .. } => format!("the event '{name}'"),
+            Role::Forcing(_) => format!("the forcing on '{}'", target(Group::Coordinate)),
+            Role::Drawing(_) => format!("the {}", crate::plot::DRAWING),
+        }
+    }
+}
+
+/// The states of a system (coordinates, then speeds, with their current values), read
+/// only: change them with `set_coordinate` and `set_speed`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct States<'a>(Vec<(&'a str, f64)>);
+
+impl<'a> Deref for States<'a> {
+    type Target = [(&'a str, f64)];
+    fn deref(&self) -> &Self::Target {
+        &self.0
+    }
+}
+
+/// The definition behind every system: type name, named quantities, attached functions,
+/// solver settings and the latest result.
+///
+/// A system type holds one and implements [`System`](crate::System) by handing it out;
+/// code that knows the names in advance (a generated system) reads and writes values
+/// through [`Model::slot`], [`Model::value`] and [`Model::set_value`], by index.
+///
+/// ```
+/// use resonance_core::prelude::*;
+/// let mut model = Model::single_dof_linear("Spring");
+/// model.add_constant("k", 100.0)?;
+/// let k = model.slot("k")?;
+/// model.set_value(k, 250.0)?;
+/// assert_eq!(model.value(k)?, 250.0);
+/// assert_eq!(model.parameters().constant("k")?, 250.0);
+/// # Ok::<(), resonance_core::Error>(())
+/// ```
+#[derive(Clone)]
+pub struct Model {
+    type_name: String,
+    family: Family,
+    pub(crate) parameters: Parameters,
+    pub(crate) functions: Vec<Attached>,
+    result: Option<Arc<Trajectory>>,
+    pub(crate) solver: Solver,
+    pub(crate) log: Vec<EventRecord>,
+    pub(crate) stats: Option<RunStats>,
+}
+
+impl Model {
+    fn new(type_name: &str, family: Family, parameters: Parameters) -> Self {
+        Self {
+            type_name: type_name.to_string(),
+            family,
+            parameters,
+            functions: Vec::new(),
+            result: None,
+            solver: Solver::default(),
+            log: Vec::new(),
+            stats: None,
+        }
+    }
+
+    /// An empty linear model of one coordinate, printed as `type_name`.
+    pub fn single_dof_linear(type_name: &str) -> Self {
+        Self::new(
+            type_name,
+            Family::Linear,
+            Parameters::with_max_coordinates(1),
+        )
+    }
+
+    /// An empty linear model of any number of coordinates.
+    pub fn multi_dof_linear(type_name: &str) -> Self {
+        Self::new(type_name, Family::Linear, Parameters::new())
+    }
+
+    /// An empty nonlinear model of one coordinate.
+    pub fn single_dof_nonlinear(type_name: &str) -> Self {
+        Self::new(
+            type_name,
+            Family::NonLinear,
+            Parameters::with_max_coordinates(1),
+        )
+    }
+
+    /// An empty nonlinear model of any number of coordinates.
+    pub fn multi_dof_nonlinear(type_name: &str) -> Self {
+        Self::new(type_name, Family::NonLinear, Parameters::new())
+    }
+
+    /// The type name shown when printing.
+    pub fn type_name(&self) -> &str {
+        &self.type_name
+    }
+
+    /// Linear or nonlinear.
+    pub fn family(&self) -> Family {
+        self.family
+    }
+
+    /// The named quantities, to read.
+    pub fn parameters(&self) -> &Parameters {
+        &self.parameters
+    }
+
+    /// The latest trajectory a response computed, shared rather than copied.
+    pub fn result(&self) -> Option<Arc<Trajectory>> {
+        self.result.clone()
+    }
+
+    /// Keeps `trajectory` as the latest result and returns it shared.
+    pub(crate) fn keep(&mut self, trajectory: Trajectory) -> Arc<Trajectory> {
+        let trajectory = Arc::new(trajectory);
+        self.result = Some(Arc::clone(&trajectory));
+        trajectory
+    }
+
+    /// Adds the constant `name`; an existing name is refused.
+    pub fn add_constant(&mut self, name: &str, value: f64) -> Result<()> {
+        self.parameters.add(Group::Constant, name, value)
+    }
+
+    /// Adds the coordinate `coordinate` with initial value `x0` and its speed `speed`
+    /// (the time derivative) with initial value `v0`.
+    pub fn add_coordinate_with_speed(
+        &mut self,
+        coordinate: &str,
+        x0: f64,
+        speed: &str,
+        v0: f64,
+    ) -> Result<()> {
+        if coordinate == speed {
+            return Err(Error::NameTaken {
+                name: speed.to_string(),
+                existing: "coordinate",
+            });
+        }
+        self.parameters.check_room(coordinate)?;
+        // Check the speed before anything is added, so a refusal leaves the model as it was.
+        if let Some((g, _)) = self.parameters.find(speed) {
+            return Err(Error::NameTaken {
+                name: speed.to_string(),
+                existing: g.word(),
+            });
+        }
+        resonance_sym::names::check_name(speed, "speed")?;
+        crate::error::finite(|| format!("speed '{speed}'"), v0)?;
+        self.parameters.add(Group::Coordinate, coordinate, x0)?;
+        self.parameters.add(Group::Speed, speed, v0)
+    }
+
+    /// Changes the existing constant `name`.
+    pub fn set_constant(&mut self, name: &str, value: f64) -> Result<()> {
+        self.parameters.change(Group::Constant, name, value)
+    }
+
+    /// Changes the initial value of the existing coordinate `name`.
+    pub fn set_coordinate(&mut self, name: &str, value: f64) -> Result<()> {
+        self.parameters.change(Group::Coordinate, name, value)
+    }
+
+    /// Changes the initial value of the existing speed `name`.
+    pub fn set_speed(&mut self, name: &str, value: f64) -> Result<()> {
+        self.parameters.change(Group::Speed, name, value)
+    }
+
+    /// Gives `name` a unit.
+    pub fn set_unit(&mut self, name: &str, unit: &str) -> Result<()> {
+        self.parameters.set_unit(name, unit)
+    }
+
+    /// Adds measurement `name`, computed by `f` from the names it was given.
+    pub fn add_measurement<const N: usize, F>(&mut self, name: &str, f: ByName<N, F>) -> Result<()>
+    where
+        F: Fn([f64; N]) -> f64 + Send + Sync + 'static,
+    {
+        let (names, f) = f.into_parts();
+        let func: ScalarFn = Arc::new(move |args: &[f64]| f(std::array::from_fn(|i| args[i])));
+        self.add_measurement_function(name, &names, func)
+    }
+
+    /// Adds measurement `name`, a function of arguments known only at run time.
+    pub(crate) fn add_measurement_function<S: AsRef<str>>(
+        &mut self,
+        name: &str,
+        arguments: &[S],
+        func: ScalarFn,
+    ) -> Result<()> {
+        let arguments: Vec<&str> = arguments.iter().map(AsRef::as_ref).collect();
+        self.parameters
+            .add_measurement_function(name, &arguments, func)
+    }
+
+    /// Removes the constant, coordinate (with its speed) or measurement `name`, unless a
+    /// measurement or an attached function reads it.
+    pub fn remove(&mut self, name: &str) -> Result<()> {
+        let p = &self.parameters;
+        let Some((group, index)) = p.find(name) else {
+            return Err(Error::unknown_name(name, "remove", p.all_names()));
+        };
+        if group == Group::Speed {
+            return Err(Error::SpeedRemovedAlone {
+                speed: name.to_string(),
+                coordinate: p
+                    .names(Group::Coordinate)
+                    .nth(index)
+                    .unwrap_or("?")
+                    .to_string(),
+            });
+        }
+        let mut doomed = vec![(group, index, name.to_string())];
+        if group == Group::Coordinate {
+            if let Some(speed) = p.names(Group::Speed).nth(index) {
+                doomed.push((Group::Speed, index, speed.to_string()));
+            }
+        }
+        for (g, i, n) in &doomed {
+            if let Some(m) = p.measurement_reading(*g, *i) {
+                return Err(Error::InUse {
+                    name: n.clone(),
+                    user: format!("the measurement '{m}'"),
+                });
+            }
+            if let Some(f) = self
+                .functions
+                .iter()
+                .find(|f| f.all_slots().any(|s| s.group() == Some((*g, *i))))
+            {
+                return Err(Error::InUse {
+                    name: n.clone(),
+                    user: f.label(p),
+                });
+            }
+        }
+        // The speed first: its index is the coordinate's, unaffected by the removal below.
+        for (g, i, _) in doomed.into_iter().rev() {
+            let others = self.functions.iter_mut().flat_map(Attached::all_slots_mut);
+            self.parameters.remove_at(g, i, others);
+        }
+        Ok(())
+    }
+
+    /// The slot of `name` (a constant, coordinate, speed, measurement or `time`), for
+    /// reading and writing by index.
+    pub fn slot(&self, name: &str) -> Result<Slot> {
+        Ok(self.parameters.resolve("Model::slot", &[name])?[0])
+    }
+
+    /// The value at `slot`: a constant, a coordinate's or speed's initial value, or a
+    /// measurement computed at the current state and `time = 0`.
+    pub fn value(&self, slot: Slot) -> Result<f64> {
+        self.parameters.value_at(slot)
+    }
+
+    /// Sets the constant, coordinate or speed at `slot` (checked finite).
+    pub fn set_value(&mut self, slot: Slot, value: f64) -> Result<()> {
+        self.parameters.set_value_at(slot, value)
+    }
+
+    /// The states: every coordinate, then every speed, with their current values.
+    pub fn states(&self) -> States<'_> {
+        States(self.parameters.states())
+    }
+
+    /// Whether a configuration drawing function is attached.
+    pub fn has_configuration_drawing(&self) -> bool {
+        self.find(|r| matches!(r, Role::Drawing(_))).is_some()
+    }
+
+    /// The "... function defined: True|False" lines of the printed form, in order.
+    pub fn defined_functions(&self) -> Vec<(&'static str, bool)> {
+        let equations = match self.family {
+            Family::Linear => (
+                "Canonical coefficients",
+                self.find(|r| matches!(r, Role::Coefficients(_) | Role::Matrices(_)))
+                    .is_some(),
+            ),
+            Family::NonLinear => (
+                "Differential equations",
+                self.find(|r| matches!(r, Role::Equations(_))).is_some(),
+            ),
+        };
+        vec![
+            equations,
+            ("Configuration plot", self.has_configuration_drawing()),
+            ("Configuration update", false),
+        ]
+    }
+
+    /// The first attached function whose role matches.
+    pub(crate) fn find(&self, role: impl Fn(&Role) -> bool) -> Option<&Attached> {
+        self.functions.iter().find(|f| role(&f.role))
+    }
+
+    /// Attaches `function`, replacing every attached function whose role `replaces`.
+    pub(crate) fn attach(&mut self, function: Attached, replaces: impl Fn(&Role) -> bool) {
+        self.functions.retain(|f| !replaces(&f.role));
+        self.functions.push(function);
+    }
+
+    /// Resolves the names of a function of constants only (coefficients, matrices),
+    /// refusing the state and time.
+    pub(crate) fn resolve_constants(&self, label: &str, names: &[String]) -> Result<Vec<Slot>> {
+        let p = &self.parameters;
+        let names: Vec<&str> = names.iter().map(String::as_str).collect();
+        let slots = p.resolve(&format!("the {label}"), &names)?;
+        for (&name, &slot) in names.iter().zip(&slots) {
+            let group = match slot {
+                Slot::Coordinate(_) => Some("coordinate"),
+                Slot::Speed(_) => Some("speed"),
+                Slot::Time => Some("time"),
+                s if p.varies(s) => Some("measurement of the state"),
+                _ => None,
+            };
+            if let Some(group) = group {
+                return Err(Error::NotAConstant {
+                    name: name.to_string(),
+                    group,
+                });
+            }
+        }
+        Ok(slots)
+    }
+
+    /// Resolves the names of any function.
+    pub(crate) fn resolve(&self, context: &str, names: &[String]) -> Result<Vec<Slot>> {
+        let names: Vec<&str> = names.iter().map(String::as_str).collect();
+        self.parameters.resolve(context, &names)
+    }
+
+    /// The free response: exact for a linear model, integrated for a nonlinear one. Kept
+    /// as the latest result.
+    pub(crate) fn free_response(&mut self, sampling: Sampling) -> Result<Arc<Trajectory>> {
+        match self.family {
+            Family::Linear => {
+                let trajectory = crate::linear::free_response_of(self, sampling)?;
+                Ok(self.keep(trajectory))
+            }
+            Family::NonLinear => self.run(sampling),
+        }
+    }
+}
+
+impl fmt::Display for Model {
+    /// The printed form (the original's layout, units appended).
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let yes_no = |b: bool| if b { "True" } else { "False" };
+        writeln!(f, "System name: {}", self.type_name)?;
+        writeln!(f)?;
+        for (label, defined) in self.defined_functions() {
+            writeln!(f, "{label} function defined: {}", yes_no(defined))?;
+        }
+        for (title, group) in [
+            ("Constants", Group::Constant),
+            ("Coordinates", Group::Coordinate),
+            ("Speeds", Group::Speed),
+            ("Measurements", Group::Measurement),
+        ] {
+            writeln!(f)?;
+            writeln!(f, "{title}")?;
+            writeln!(f, "{}", "=".repeat(title.len()))?;
+            for line in self.parameters.display_lines(group) {
+                writeln!(f, "{line}")?;
+            }
+        }
+        Ok(())
+    }
+}
+
+impl fmt::Debug for Model {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        fmt::Display::fmt(self, f)
+    }
+}
