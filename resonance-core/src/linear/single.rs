@@ -539,7 +539,17 @@ pub(crate) fn coefficients(model: &Model) -> Result<CanonicalCoefficients> {
     let f = model
         .find(is_coefficients)
         .ok_or(Error::MissingCoefficients)?;
+    let n = model.parameters().count(crate::parameters::Group::Coordinate);
     if let Role::Coefficients(c) = &f.role {
+        if n > 1 {
+            // Coefficients describe one coordinate; a model with more needs matrices.
+            return Err(Error::Shape {
+                matrix: "mass",
+                rows: 1,
+                cols: 1,
+                n,
+            });
+        }
         return c(&super::constant_arguments(model.parameters(), &f.slots)).checked();
     }
     let m = model.canonical_matrices()?;

@@ -59,7 +59,14 @@ pub(crate) struct Shape {
     pub text_size: f64,
     /// Text anchored at its centre instead of its lower-left corner.
     pub centered: bool,
+    /// Why the shape cannot be drawn, found when it was made (reported when rendered).
+    pub refused: Option<String>,
 }
+
+/// The most zig-zags a spring is drawn with.
+pub const MAX_SPRING_ZIGZAGS: usize = 10_000;
+/// The largest text size in pixels.
+pub const MAX_TEXT_SIZE: f64 = 1000.0;
 
 /// The last shape added to a [`Canvas`], to style it: `canvas.circle((0.0, 0.0), 1.0).fill(Color::RED)`.
 pub struct ShapeRef<'a> {
@@ -85,7 +92,8 @@ impl ShapeRef<'_> {
         self
     }
 
-    /// The text size in pixels (default 18).
+    /// The text size in pixels (default 18; more than 0 and at most [`MAX_TEXT_SIZE`],
+    /// checked when the drawing is rendered).
     pub fn size(self, pixels: f64) -> Self {
         self.shape.text_size = pixels;
         self
@@ -177,6 +185,7 @@ impl Canvas {
             fill: None,
             text_size: 18.0,
             centered: false,
+            refused: None,
         });
         let shape = self.shapes.last_mut().expect("a shape was just pushed");
         ShapeRef { shape }
@@ -230,7 +239,15 @@ impl Canvas {
 
     /// The original's zig-zag spring from `a` to `b`, `width` wide, with `n` zig-zags
     /// (see [`spring`]).
+    /// At most [`MAX_SPRING_ZIGZAGS`]; more are refused when the drawing is rendered.
     pub fn spring(&mut self, a: P, b: P, width: f64, n: usize) -> ShapeRef<'_> {
+        if n > MAX_SPRING_ZIGZAGS {
+            let shape = self.lines("spring", vec![vec![a, b]], false);
+            shape.shape.refused = Some(format!(
+                "{n} zig-zags, but at most {MAX_SPRING_ZIGZAGS} can be drawn (a spring is usually drawn with 5 to 20)"
+            ));
+            return shape;
+        }
         let (x, y) = spring(a.0, b.0, a.1, b.1, width, n);
         self.lines("spring", vec![x.into_iter().zip(y).collect()], false)
     }
@@ -480,6 +497,25 @@ impl Draw for Canvas {
                 || format!("the line width of the {}", shape.kind),
                 shape.width,
             )?;
+            let refused = shape.refused.clone().or_else(|| {
+                let size = shape.text_size;
+                let text = matches!(shape.geometry, Geometry::Text { .. });
+                (text && !(size > 0.0 && size <= MAX_TEXT_SIZE)).then(|| {
+                    format!(
+                        "the text size {size} px, but it must be more than 0 and at most {MAX_TEXT_SIZE} px"
+                    )
+                })
+            });
+            if let Some(why) = refused {
+                return Err(Error::PlotData {
+                    what: "configuration drawing",
+                    why: format!(
+                        "the {} (shape {} of the drawing) has {why}",
+                        shape.kind,
+                        i + 1
+                    ),
+                });
+            }
         }
         let (x, y) = self.limits();
         check_limits("x", x)?;
@@ -733,6 +769,31 @@ mod tests {
 
     fn near(a: P, b: P) -> bool {
         (a.0 - b.0).abs() < 1e-12 && (a.1 - b.1).abs() < 1e-12
+    }
+
+    /// Sizes that cannot be drawn are refused when rendered, naming the shape and limit.
+    #[test]
+    fn drawing_sizes_are_refused_when_rendered() {
+        let path = std::env::temp_dir().join("resonance-test-refused.svg");
+        let mut c = Canvas::new();
+        c.line((0.0, 0.0), (1.0, 1.0));
+        c.spring((0.0, 0.0), (1.0, 0.0), 0.1, usize::MAX);
+        assert_eq!(
+            c.save(&path).unwrap_err().to_string(),
+            format!("cannot draw the configuration drawing: the spring (shape 2 of the drawing) has {} zig-zags, but at most 10000 can be drawn (a spring is usually drawn with 5 to 20)", usize::MAX)
+        );
+        for size in [f64::NAN, 0.0, -3.0, 1e9] {
+            let mut c = Canvas::new();
+            c.text((0.0, 0.0), "m").size(size);
+            assert_eq!(
+                c.save(&path).unwrap_err().to_string(),
+                format!("cannot draw the configuration drawing: the text (shape 1 of the drawing) has the text size {size} px, but it must be more than 0 and at most 1000 px")
+            );
+        }
+        let mut c = Canvas::new();
+        c.spring((0.0, 0.0), (1.0, 0.0), 0.1, MAX_SPRING_ZIGZAGS);
+        c.text((0.0, 0.5), "ok").size(MAX_TEXT_SIZE);
+        c.save(&path).unwrap();
     }
 
     #[test]

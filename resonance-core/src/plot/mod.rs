@@ -25,7 +25,7 @@ mod modes;
 mod output;
 mod time_history;
 
-pub use canvas::{Canvas, Color, ShapeRef};
+pub use canvas::{Canvas, Color, ShapeRef, MAX_SPRING_ZIGZAGS, MAX_TEXT_SIZE};
 
 pub use config::{Arg, ConfigurationDrawing};
 pub(crate) use config::{Drawing, DRAWING};
