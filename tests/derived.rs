@@ -31,13 +31,13 @@ fn derived_pendulum() -> Result<LagrangianSystem, Box<dyn std::error::Error>> {
 
 fn hand_written_pendulum(l: f64) -> Result<SingleDoFNonLinearSystem, Error> {
     let mut sys = SingleDoFNonLinearSystem::new();
-    sys.set_constant("g", 9.81)?;
-    sys.set_constant("l", l)?;
-    sys.set_coordinate("theta", 1.0)?;
-    sys.set_speed("omega", 0.0)?;
-    sys.set_equations(["g", "l", "theta", "omega"], |[g, l, theta, omega]| {
-        [omega, -g / l * theta.sin()]
-    })?;
+    sys.add_constant("g", 9.81)?;
+    sys.add_constant("l", l)?;
+    sys.add_coordinate_with_speed("theta", 1.0, "omega", 0.0)?;
+    sys.set_equations(by_name(
+        ["g", "l", "theta", "omega"],
+        |[g, l, theta, omega]| [omega, -g / l * theta.sin()],
+    ))?;
     Ok(sys)
 }
 
@@ -133,7 +133,7 @@ fn derived_ball_channel_pendulum_equals_the_built_in_one() -> R {
     assert!(bottom.iter().all(|q| q.abs() < 1e-12), "{bottom:?}");
     // The deviations start at the current coordinates (the operating point is 0).
     assert_eq!(
-        linear.parameters().coordinate("phi")?,
+        linear.model().parameters().coordinate("phi")?,
         -10.0_f64.to_radians()
     );
     Ok(())
@@ -325,13 +325,11 @@ fn forced_damped_cart_pendulum_equals_the_hand_written_one() -> R {
 
     let mut hand = MultiDoFNonLinearSystem::new();
     for (name, value) in values {
-        hand.set_constant(name, value)?;
+        hand.add_constant(name, value)?;
     }
-    hand.set_coordinate("x", 0.0)?;
-    hand.set_coordinate("theta", 0.9)?;
-    hand.set_speed("v", 0.0)?;
-    hand.set_speed("omega", 0.0)?;
-    hand.set_mass_matrix_equations(
+    hand.add_coordinate_with_speed("x", 0.0, "v", 0.0)?;
+    hand.add_coordinate_with_speed("theta", 0.9, "omega", 0.0)?;
+    hand.set_mass_matrix_equations(by_name(
         [
             "M", "m", "l", "g", "k", "c", "F", "w", "x", "theta", "v", "omega", "time",
         ],
@@ -344,7 +342,7 @@ fn forced_damped_cart_pendulum_equals_the_hand_written_one() -> R {
             ];
             (mass, forces)
         },
-    )?;
+    ))?;
     let a = derived.free_response(5.0)?;
     let b = hand.free_response(5.0)?;
     for column in ["x", "theta", "v", "omega", "x_acc"] {

@@ -130,20 +130,19 @@ fn sdof_ramp_polynomial_and_constant_match_closed_forms() {
 /// A 3-DoF chain with non-proportional damping, some initial motion.
 fn chain3() -> MultiDoFLinearSystem {
     let mut sys = MultiDoFLinearSystem::new();
-    sys.set_constant("m", 1.5).unwrap();
-    sys.set_constant("k", 40.0).unwrap();
-    sys.set_constant("c", 0.3).unwrap();
+    sys.add_constant("m", 1.5).unwrap();
+    sys.add_constant("k", 40.0).unwrap();
+    sys.add_constant("c", 0.3).unwrap();
     for (x, v, x0) in [("x1", "v1", 0.01), ("x2", "v2", 0.0), ("x3", "v3", -0.02)] {
-        sys.set_coordinate(x, x0).unwrap();
-        sys.set_speed(v, 0.05).unwrap();
+        sys.add_coordinate_with_speed(x, x0, v, 0.05).unwrap();
     }
-    sys.set_canonical_matrices(["m", "k", "c"], |[m, k, c]| {
+    sys.set_canonical_matrices(by_name(["m", "k", "c"], |[m, k, c]| {
         (
             dmatrix![m, 0.0, 0.0; 0.0, 2.0 * m, 0.0; 0.0, 0.0, m],
             dmatrix![3.0 * c, -c, 0.0; -c, c, 0.0; 0.0, 0.0, 0.0],
             dmatrix![2.0 * k, -k, 0.0; -k, 2.0 * k, -k; 0.0, -k, k],
         )
-    })
+    }))
     .unwrap();
     sys
 }
@@ -152,7 +151,13 @@ fn chain3() -> MultiDoFLinearSystem {
 fn forced_building_matches_fine_rk4() {
     let mut building = four_story_building();
     building
-        .add_forcing("x4", Forcing::sine(100.0, 2.0))
+        .add_forcing(
+            "x4",
+            Forcing::from(Sine {
+                amplitude: 100.0,
+                frequency: 2.0,
+            }),
+        )
         .unwrap();
     building
         .add_forcing("x2", Forcing::step(-50.0, 3.3))
@@ -199,10 +204,21 @@ fn forced_building_matches_fine_rk4() {
 
 #[test]
 fn responses_superpose() {
-    let forcing_a = ("x1", Forcing::cosine(3.0, 4.1));
+    let forcing_a = (
+        "x1",
+        Forcing::from(Cosine {
+            amplitude: 3.0,
+            frequency: 4.1,
+        }),
+    );
     let forcing_b = (
         "x3",
-        Forcing::fourier(1.0, vec![0.5, 0.0, -0.2], vec![0.0, 1.0, 0.3], 2.3),
+        Forcing::from(Fourier {
+            a0: 1.0,
+            a: vec![0.5, 0.0, -0.2],
+            b: vec![0.0, 1.0, 0.3],
+            frequency: 2.3,
+        }),
     );
     let forcing_c = (
         "x2",
@@ -269,8 +285,20 @@ fn sampled_data_is_exact_and_closures_meet_the_hold_bound() {
     // by 20 points per the shortest natural period. Its error must be within the
     // documented amplitude bound (w h)^2/12 of the response.
     let w = 7.0;
-    let exact = forced_response(&sys, &[("x1", Forcing::sine(1.0, w))], s.at_rate(2.0)).unwrap();
-    let closure = Forcing::function(["time"], move |[t]| (w * t).sin()).with_shortest_period(0.9);
+    let exact = forced_response(
+        &sys,
+        &[(
+            "x1",
+            Forcing::from(Sine {
+                amplitude: 1.0,
+                frequency: w,
+            }),
+        )],
+        s.at_rate(2.0),
+    )
+    .unwrap();
+    let closure =
+        Forcing::function(by_name(["time"], move |[t]| (w * t).sin())).with_shortest_period(0.9);
     let held = forced_response(&sys, &[("x1", closure)], s.at_rate(2.0)).unwrap();
     let peak = exact
         .column("x1")
@@ -296,21 +324,27 @@ fn sampled_data_is_exact_and_closures_meet_the_hold_bound() {
 #[test]
 fn closures_read_constants_and_time_only_measurements() {
     let mut building = four_story_building();
-    building.set_constant("amplitude", 100.0).unwrap();
-    building.set_constant("frequency", 2.0).unwrap();
+    building.add_constant("amplitude", 100.0).unwrap();
+    building.add_constant("frequency", 2.0).unwrap();
     building
-        .add_measurement("phase", ["frequency", "time"], |[w, t]| w * t)
+        .add_measurement("phase", by_name(["frequency", "time"], |[w, t]| w * t))
         .unwrap();
     building
         .add_forcing(
             "x4",
-            Forcing::function(["amplitude", "phase"], |[a, p]| a * p.sin()),
+            Forcing::function(by_name(["amplitude", "phase"], |[a, p]| a * p.sin())),
         )
         .unwrap();
     let held = building.forced_response(30.0).unwrap();
     building.clear_forcing();
     building
-        .add_forcing("x4", Forcing::sine(100.0, 2.0))
+        .add_forcing(
+            "x4",
+            Forcing::from(Sine {
+                amplitude: 100.0,
+                frequency: 2.0,
+            }),
+        )
         .unwrap();
     let exact = building.forced_response(30.0).unwrap();
     let (a, b) = (exact.column("x4").unwrap(), held.column("x4").unwrap());
@@ -337,13 +371,12 @@ fn ground_motion_of_a_damped_chain_matches_rk4_and_closed_forms() {
         ("c1", 0.8),
         ("c2", 0.2),
     ] {
-        sys.set_constant(name, value).unwrap();
+        sys.add_constant(name, value).unwrap();
     }
     for (x, v) in [("x1", "v1"), ("x2", "v2")] {
-        sys.set_coordinate(x, 0.0).unwrap();
-        sys.set_speed(v, 0.0).unwrap();
+        sys.add_coordinate_with_speed(x, 0.0, v, 0.0).unwrap();
     }
-    sys.set_canonical_matrices(
+    sys.set_canonical_matrices(by_name(
         ["m1", "m2", "k1", "k2", "c1", "c2"],
         |[m1, m2, k1, k2, c1, c2]| {
             (
@@ -352,11 +385,17 @@ fn ground_motion_of_a_damped_chain_matches_rk4_and_closed_forms() {
                 dmatrix![k1 + k2, -k2; -k2, k2],
             )
         },
-    )
+    ))
     .unwrap();
     let (y0, w) = (0.02, 3.0);
     let t = sys
-        .ground_excitation_response(GroundMotion::new(Forcing::sine(y0, w)), 10.0)
+        .ground_excitation_response(
+            GroundMotion::new(Forcing::from(Sine {
+                amplitude: y0,
+                frequency: w,
+            })),
+            10.0,
+        )
         .unwrap();
     assert_eq!(
         t.column_names(),
@@ -436,7 +475,14 @@ fn steady_state_matches_the_receptance() {
         sys.set_speed(&format!("v{}", i + 1), -w * amplitude[i] * (-lag[i]).sin())
             .unwrap();
     }
-    sys.add_forcing("x2", Forcing::cosine(2.0, w)).unwrap();
+    sys.add_forcing(
+        "x2",
+        Forcing::from(Cosine {
+            amplitude: 2.0,
+            frequency: w,
+        }),
+    )
+    .unwrap();
     let t = sys.forced_response(40.0).unwrap();
     for (i, name) in names.iter().enumerate() {
         let x = t.column(name).unwrap();
@@ -452,24 +498,27 @@ fn forcing_refusals_have_helpful_messages() {
     let mut building = four_story_building();
     assert_eq!(
         building.forced_response(10.0).unwrap_err().to_string(),
-        "forced_response needs a forcing, and none is attached; attach one with add_forcing (for example `sys.add_forcing(\"x1\", Forcing::sine(1.0, 2.0))`), or call free_response for the unforced motion"
+        "forced_response needs a forcing, and none is attached; attach one with add_forcing (for example `sys.add_forcing(\"x1\", Sine { amplitude: 1.0, frequency: 2.0 }.into())`), or call free_response for the unforced motion"
     );
     assert_eq!(
         building
-            .add_forcing("x3", Forcing::function(["v1", "time"], |[v, _]| -v))
+            .add_forcing("x3", Forcing::function(by_name(["v1", "time"], |[v, _]| -v)))
             .unwrap_err()
             .to_string(),
         "the forcing on 'x3' reads the speed 'v1', but a forcing may depend only on time, constants and measurements of time and constants; a force that depends on the motion belongs in the damping matrix C or the stiffness matrix K, or, if it is nonlinear, in a nonlinear system"
     );
     building
-        .add_measurement("drift", ["x4", "x3"], |[a, b]| a - b)
+        .add_measurement("drift", by_name(["x4", "x3"], |[a, b]| a - b))
         .unwrap();
     building
-        .add_measurement("double_drift", ["drift", "time"], |[d, t]| 2.0 * d * t)
+        .add_measurement(
+            "double_drift",
+            by_name(["drift", "time"], |[d, t]| 2.0 * d * t),
+        )
         .unwrap();
     assert_eq!(
         building
-            .add_forcing("x1", Forcing::function(["double_drift"], |[d]| d))
+            .add_forcing("x1", Forcing::function(by_name(["double_drift"], |[d]| d)))
             .unwrap_err()
             .to_string(),
         "the forcing on 'x1' reads the measurement of the state 'double_drift', but a forcing may depend only on time, constants and measurements of time and constants; a force that depends on the motion belongs in the damping matrix C or the stiffness matrix K, or, if it is nonlinear, in a nonlinear system"
@@ -480,7 +529,7 @@ fn forcing_refusals_have_helpful_messages() {
     );
     assert_eq!(
         building
-            .add_forcing("x1", Forcing::function(["amplitud"], |[a]| a))
+            .add_forcing("x1", Forcing::function(by_name(["amplitud"], |[a]| a)))
             .unwrap_err()
             .to_string(),
         "unknown name 'amplitud' in the forcing on 'x1'; the system has: m1, m2, m3, m4, k1, k2, k3, k4, x1, x2, x3, x4, v1, v2, v3, v4, drift, double_drift, time"
@@ -495,7 +544,7 @@ fn forcing_refusals_have_helpful_messages() {
     assert_eq!(
         building
             .ground_excitation_response(
-                GroundMotion::new(Forcing::sine(1.0, 1.0)).with_influence(vec![1.0, 1.0]),
+                GroundMotion::new(Forcing::from(Sine { amplitude: 1.0, frequency: 1.0 })).with_influence(vec![1.0, 1.0]),
                 1.0
             )
             .unwrap_err()
@@ -503,11 +552,11 @@ fn forcing_refusals_have_helpful_messages() {
         "the ground influence vector has 2 entries, but the system has 4 coordinates; give one entry per coordinate (1 for a coordinate that moves with the ground, 0 for one that does not)"
     );
     // A constant read by an attached closure cannot be removed.
-    building.set_constant("amplitude", 1.0).unwrap();
+    building.add_constant("amplitude", 1.0).unwrap();
     building
         .add_forcing(
             "x4",
-            Forcing::function(["amplitude", "time"], |[a, t]| a * t),
+            Forcing::function(by_name(["amplitude", "time"], |[a, t]| a * t)),
         )
         .unwrap();
     assert_eq!(
@@ -516,8 +565,11 @@ fn forcing_refusals_have_helpful_messages() {
     );
     // A closure that blows up names the time.
     let mut sys = four_story_building();
-    sys.add_forcing("x1", Forcing::function(["time"], |[t]| 1.0 / (t - 0.5)))
-        .unwrap();
+    sys.add_forcing(
+        "x1",
+        Forcing::function(by_name(["time"], |[t]| 1.0 / (t - 0.5))),
+    )
+    .unwrap();
     assert_eq!(
         sys.forced_response(1.0).unwrap_err().to_string(),
         "the forcing on 'x1' at t = 0.5 s is inf, but it must be a finite number; check for a division by zero or an overflow"
@@ -576,7 +628,13 @@ fn absolute_time_initial_time_and_edge_events() {
     // Forcing time is absolute: from t0 = 2 s at rest, cos(w t) starts at cos(2 w).
     let t = forced_response(
         &sys,
-        &[("position", Forcing::cosine(1.0, 3.0))],
+        &[(
+            "position",
+            Forcing::from(Cosine {
+                amplitude: 1.0,
+                frequency: 3.0,
+            }),
+        )],
         Sampling::until(2.5).starting_at(2.0),
     )
     .unwrap();
@@ -602,13 +660,24 @@ fn ground_acceleration_is_integrated_exactly() {
     let (y0, w) = (0.03, 2.5);
     let from_acc = ground_excitation_response(
         &sys,
-        &GroundMotion::from_acceleration(Forcing::sine(-y0 * w * w, w)),
+        &GroundMotion::from_acceleration(Forcing::from(Sine {
+            amplitude: -y0 * w * w,
+            frequency: w,
+        })),
         &[],
         s,
     )
     .unwrap();
-    let sine =
-        ground_excitation_response(&sys, &GroundMotion::new(Forcing::sine(y0, w)), &[], s).unwrap();
+    let sine = ground_excitation_response(
+        &sys,
+        &GroundMotion::new(Forcing::from(Sine {
+            amplitude: y0,
+            frequency: w,
+        })),
+        &[],
+        s,
+    )
+    .unwrap();
     let ramp = ground_excitation_response(
         &sys,
         &GroundMotion::new(Forcing::ramp(-y0 * w, 0.0)),

@@ -10,12 +10,11 @@ use resonance::systems::four_story_building;
 
 fn sdof(m: f64, c: f64, k: f64, x0: f64, v0: f64) -> SingleDoFLinearSystem {
     let mut sys = SingleDoFLinearSystem::new();
-    sys.set_constant("m", m).unwrap();
-    sys.set_constant("c", c).unwrap();
-    sys.set_constant("k", k).unwrap();
-    sys.set_coordinate("x", x0).unwrap();
-    sys.set_speed("v", v0).unwrap();
-    sys.set_canonical_coefficients(["m", "c", "k"], |[m, c, k]| (m, c, k))
+    sys.add_constant("m", m).unwrap();
+    sys.add_constant("c", c).unwrap();
+    sys.add_constant("k", k).unwrap();
+    sys.add_coordinate_with_speed("x", x0, "v", v0).unwrap();
+    sys.set_canonical_coefficients(by_name(["m", "c", "k"], |[m, c, k]| (m, c, k)))
         .unwrap();
     sys
 }
@@ -185,20 +184,27 @@ fn non_proportionally_damped_three_dof_against_fine_rk4() {
         ("k", 50.0),
         ("c", 0.8),
     ] {
-        sys.set_constant(name, value).unwrap();
+        sys.add_constant(name, value).unwrap();
     }
     for (i, x0) in [0.1, -0.05, 0.02].iter().enumerate() {
-        sys.set_coordinate(&format!("x{}", i + 1), *x0).unwrap();
-        sys.set_speed(&format!("v{}", i + 1), 0.3 * i as f64)
-            .unwrap();
+        sys.add_coordinate_with_speed(
+            &format!("x{}", i + 1),
+            *x0,
+            &format!("v{}", i + 1),
+            0.3 * i as f64,
+        )
+        .unwrap();
     }
     // Damping only on the first mass and between 2 and 3: C is not a combination of M and K.
-    sys.set_canonical_matrices(["m1", "m2", "m3", "k", "c"], |[m1, m2, m3, k, c]| {
-        let mass = DMatrix::from_diagonal(&nalgebra::dvector![m1, m2, m3]);
-        let damping = dmatrix![c, 0.0, 0.0; 0.0, 0.2 * c, -0.2 * c; 0.0, -0.2 * c, 0.2 * c];
-        let stiffness = dmatrix![2.0 * k, -k, 0.0; -k, 2.0 * k, -k; 0.0, -k, k];
-        (mass, damping, stiffness)
-    })
+    sys.set_canonical_matrices(by_name(
+        ["m1", "m2", "m3", "k", "c"],
+        |[m1, m2, m3, k, c]| {
+            let mass = DMatrix::from_diagonal(&nalgebra::dvector![m1, m2, m3]);
+            let damping = dmatrix![c, 0.0, 0.0; 0.0, 0.2 * c, -0.2 * c; 0.0, -0.2 * c, 0.2 * c];
+            let stiffness = dmatrix![2.0 * k, -k, 0.0; -k, 2.0 * k, -k; 0.0, -k, k];
+            (mass, damping, stiffness)
+        },
+    ))
     .unwrap();
     let t = sys
         .free_response(Sampling::until(20.0).at_rate(200.0))

@@ -13,16 +13,19 @@ use resonance::systems::{
 /// A fixed-free chain of `n` equal masses and springs, optionally with dampers.
 fn chain(n: usize, m: f64, k: f64, c: f64) -> MultiDoFLinearSystem {
     let mut sys = MultiDoFLinearSystem::new();
-    sys.set_constant("m", m).unwrap();
-    sys.set_constant("k", k).unwrap();
-    sys.set_constant("c", c).unwrap();
+    sys.add_constant("m", m).unwrap();
+    sys.add_constant("k", k).unwrap();
+    sys.add_constant("c", c).unwrap();
     for i in 1..=n {
-        sys.set_coordinate(&format!("x{i}"), 0.01 * i as f64)
-            .unwrap();
-        sys.set_speed(&format!("v{i}"), if i == 1 { 0.1 } else { 0.0 })
-            .unwrap();
+        sys.add_coordinate_with_speed(
+            &format!("x{i}"),
+            0.01 * i as f64,
+            &format!("v{i}"),
+            if i == 1 { 0.1 } else { 0.0 },
+        )
+        .unwrap();
     }
-    sys.set_canonical_matrices(["m", "k", "c"], move |[m, k, c]| {
+    sys.set_canonical_matrices(by_name(["m", "k", "c"], move |[m, k, c]| {
         let tri = |a: f64| {
             DMatrix::from_fn(n, n, |i, j| {
                 if i == j {
@@ -42,7 +45,7 @@ fn chain(n: usize, m: f64, k: f64, c: f64) -> MultiDoFLinearSystem {
         let mut damping = DMatrix::zeros(n, n);
         damping[(0, 0)] = c;
         (DMatrix::from_diagonal_element(n, n, m), damping, tri(k))
-    })
+    }))
     .unwrap();
     sys
 }
@@ -99,7 +102,7 @@ fn building_modes_match_the_spec_and_are_orthogonal() {
         let big = exact
             .iter()
             .fold(0.0f64, |a, &x| if x.abs() > a.abs() { x } else { a });
-        for (u, e) in modes.shape(j).iter().zip(&exact) {
+        for (u, e) in modes.shape(j).expect("mode j exists").iter().zip(&exact) {
             assert!((u - e * big.signum()).abs() < 1e-14, "mode {j}");
         }
     }
@@ -166,16 +169,15 @@ fn a_non_symmetric_system_matches_the_hand_computation() {
     // (lambda² + lambda + 2)(lambda² + 2 lambda + 3): lambda = (-1 ± i sqrt 7)/2, -1 ± i sqrt 2.
     let mut sys = MultiDoFLinearSystem::new();
     for (x, v) in [("q1", "u1"), ("q2", "u2")] {
-        sys.set_coordinate(x, 0.0).unwrap();
-        sys.set_speed(v, 0.0).unwrap();
+        sys.add_coordinate_with_speed(x, 0.0, v, 0.0).unwrap();
     }
-    sys.set_canonical_matrices([], |[]| {
+    sys.set_canonical_matrices(by_name([], |[]| {
         (
             DMatrix::identity(2, 2),
             dmatrix![1.0, 0.5; 0.0, 2.0],
             dmatrix![2.0, 1.0; 0.0, 3.0],
         )
-    })
+    }))
     .unwrap();
     let modes = sys.damped_modes().unwrap();
     let expected = [
@@ -243,7 +245,10 @@ fn bicycle_benchmark_matrices_and_eigenvalues() {
 
     // Spec 1.12: the canonical matrices at the default v = 4.6 m/s.
     let mut bike = bicycle();
-    assert_eq!(bike.parameters().count(resonance::Group::Constant), 27);
+    assert_eq!(
+        bike.model().parameters().count(resonance::Group::Constant),
+        27
+    );
     let m = bike.canonical_matrices().unwrap();
     close(
         &m.damping,
@@ -266,7 +271,7 @@ fn bicycle_benchmark_matrices_and_eigenvalues() {
         1e-10,
     );
     assert_eq!(
-        bike.parameters().count(resonance::Group::Constant),
+        bike.model().parameters().count(resonance::Group::Constant),
         27,
         "no IRzz, IFzz"
     );
@@ -319,16 +324,15 @@ fn undamped_and_rigid_modes_are_marginal() {
     // A free-free pair of masses: a rigid-body mode with lambda = 0 has no damping ratio.
     let mut sys = MultiDoFLinearSystem::new();
     for (x, v) in [("a", "va"), ("b", "vb")] {
-        sys.set_coordinate(x, 0.0).unwrap();
-        sys.set_speed(v, 0.0).unwrap();
+        sys.add_coordinate_with_speed(x, 0.0, v, 0.0).unwrap();
     }
-    sys.set_canonical_matrices([], |[]| {
+    sys.set_canonical_matrices(by_name([], |[]| {
         (
             DMatrix::identity(2, 2),
             DMatrix::zeros(2, 2),
             dmatrix![1.0, -1.0; -1.0, 1.0],
         )
-    })
+    }))
     .unwrap();
     let undamped = sys.undamped_modes().unwrap();
     assert!(undamped.frequencies()[0].abs() < 1e-7);
@@ -337,13 +341,13 @@ fn undamped_and_rigid_modes_are_marginal() {
     assert!(modes.modes()[0].eigenvalue.norm() < 1e-7);
     assert_eq!(modes.stability(), Stability::MarginallyStable);
     // An inverted-pendulum-like negative stiffness is refused by the undamped route.
-    sys.set_canonical_matrices([], |[]| {
+    sys.set_canonical_matrices(by_name([], |[]| {
         (
             DMatrix::identity(2, 2),
             DMatrix::zeros(2, 2),
             dmatrix![-1.0, 0.0; 0.0, 4.0],
         )
-    })
+    }))
     .unwrap();
     assert_eq!(
         sys.undamped_modes().unwrap_err().to_string(),
@@ -412,10 +416,11 @@ fn receptance_matches_a_direct_complex_solve_and_the_closed_form() {
 fn superposition_refuses_defective_modes() {
     // Critically damped: lambda = -1 twice with a single eigenvector.
     let mut sys = MultiDoFLinearSystem::new();
-    sys.set_coordinate("x", 1.0).unwrap();
-    sys.set_speed("v", 0.0).unwrap();
-    sys.set_canonical_matrices([], |[]| (dmatrix![1.0], dmatrix![2.0], dmatrix![1.0]))
-        .unwrap();
+    sys.add_coordinate_with_speed("x", 1.0, "v", 0.0).unwrap();
+    sys.set_canonical_matrices(by_name([], |[]| {
+        (dmatrix![1.0], dmatrix![2.0], dmatrix![1.0])
+    }))
+    .unwrap();
     assert_eq!(
         sys.modal_free_response(1.0).unwrap_err().to_string(),
         "the modes do not form a basis (a repeated eigenvalue without enough independent eigenvectors, e.g. critical damping), so modal superposition cannot represent every motion; use free_response, which handles every case exactly"
@@ -455,15 +460,16 @@ fn proportional_damping_ratios_agree_between_the_two_routes() {
     let base = four_story_building();
     let m = base.canonical_matrices().unwrap();
     for i in 1..=4 {
-        building.set_coordinate(&format!("x{i}"), 0.0).unwrap();
-        building.set_speed(&format!("v{i}"), 0.0).unwrap();
+        building
+            .add_coordinate_with_speed(&format!("x{i}"), 0.0, &format!("v{i}"), 0.0)
+            .unwrap();
     }
     let (mass, stiffness) = (m.mass.clone(), m.stiffness.clone());
     building
-        .set_canonical_matrices([], move |[]| {
+        .set_canonical_matrices(by_name([], move |[]| {
             let damping = &mass * 0.03 + &stiffness * 0.05;
             (mass.clone(), damping, stiffness.clone())
-        })
+        }))
         .unwrap();
     let undamped = building.undamped_modes().unwrap();
     let c = building.canonical_matrices().unwrap().damping;
@@ -503,6 +509,6 @@ fn superposition_checks_the_state_length() {
             .damped_modes()
             .unwrap_err()
             .to_string(),
-        "the system has no coordinates; add one with set_coordinate and its speed with set_speed"
+        "the system has no coordinates; add one, with its speed, using add_coordinate_with_speed"
     );
 }

@@ -22,14 +22,14 @@ fn elliptic_k(k: f64) -> f64 {
 
 fn pendulum(theta0: f64) -> Result<SingleDoFNonLinearSystem, Error> {
     let mut sys = SingleDoFNonLinearSystem::new();
-    sys.set_constant("m", 1.0)?;
-    sys.set_constant("g", 9.81)?;
-    sys.set_constant("l", 1.0)?;
-    sys.set_coordinate("theta", theta0)?;
-    sys.set_speed("omega", 0.0)?;
-    sys.set_equations(["g", "l", "theta", "omega"], |[g, l, theta, omega]| {
-        [omega, -g / l * theta.sin()]
-    })?;
+    sys.add_constant("m", 1.0)?;
+    sys.add_constant("g", 9.81)?;
+    sys.add_constant("l", 1.0)?;
+    sys.add_coordinate_with_speed("theta", theta0, "omega", 0.0)?;
+    sys.set_equations(by_name(
+        ["g", "l", "theta", "omega"],
+        |[g, l, theta, omega]| [omega, -g / l * theta.sin()],
+    ))?;
     Ok(sys)
 }
 
@@ -43,8 +43,7 @@ fn pendulum_period_matches_the_elliptic_integral() -> R {
         // omega returns to zero from above once per period (at the release side).
         sys.add_event(
             "back",
-            ["omega"],
-            |[w]| w,
+            by_name(["omega"], |[w]| w),
             Crossing::Falling,
             EventAction::record(),
         )?;
@@ -63,8 +62,12 @@ fn undamped_pendulum_conserves_energy_for_1000_s() -> R {
     let mut sys = pendulum(1.0)?;
     sys.add_measurement(
         "E",
-        ["m", "g", "l", "theta", "omega"],
-        |[m, g, l, theta, omega]| m * l * l * omega * omega / 2.0 + m * g * l * (1.0 - theta.cos()),
+        by_name(
+            ["m", "g", "l", "theta", "omega"],
+            |[m, g, l, theta, omega]| {
+                m * l * l * omega * omega / 2.0 + m * g * l * (1.0 - theta.cos())
+            },
+        ),
     )?;
     let t = sys.free_response(Sampling::until(1000.0).at_rate(1.0))?;
     let e = t.column("E")?;
@@ -80,13 +83,12 @@ fn undamped_pendulum_conserves_energy_for_1000_s() -> R {
 /// x'' = -(k x + F sign(v)) / m with m = 1, k = (2 pi)^2 (period 1 s), F = 1, x0 = 0.5.
 fn coulomb_oscillator() -> Result<SingleDoFNonLinearSystem, Error> {
     let mut sys = SingleDoFNonLinearSystem::new();
-    sys.set_constant("m", 1.0)?;
-    sys.set_constant("k", 4.0 * PI * PI)?;
-    sys.set_constant("F", 1.0)?;
-    sys.set_coordinate("x", 0.5)?;
-    sys.set_speed("v", 0.0)?;
-    sys.set_mass_matrix_equations(["m", "k", "x"], |[m, k, x]| ([[m]], [-k * x]))?;
-    sys.add_coulomb_friction("v", ["F"], |[f]| f)?;
+    sys.add_constant("m", 1.0)?;
+    sys.add_constant("k", 4.0 * PI * PI)?;
+    sys.add_constant("F", 1.0)?;
+    sys.add_coordinate_with_speed("x", 0.5, "v", 0.0)?;
+    sys.set_mass_matrix_equations(by_name(["m", "k", "x"], |[m, k, x]| ([[m]], [-k * x])))?;
+    sys.add_coulomb_friction("v", by_name(["F"], |[f]| f))?;
     Ok(sys)
 }
 
@@ -149,12 +151,11 @@ fn static_friction_holds_until_the_force_exceeds_it() -> R {
     // A block pulled by a force growing as a t, static level 2, kinetic level 1:
     // it breaks away at t = 2 / a and then accelerates with (a t - 1) / m.
     let mut sys = SingleDoFNonLinearSystem::new();
-    sys.set_constant("m", 2.0)?;
-    sys.set_constant("a", 4.0)?;
-    sys.set_coordinate("x", 0.0)?;
-    sys.set_speed("v", 0.0)?;
-    sys.set_mass_matrix_equations(["m", "a", "time"], |[m, a, t]| ([[m]], [a * t]))?;
-    sys.add_stick_slip_friction("v", [], |[]| (1.0, 2.0))?;
+    sys.add_constant("m", 2.0)?;
+    sys.add_constant("a", 4.0)?;
+    sys.add_coordinate_with_speed("x", 0.0, "v", 0.0)?;
+    sys.set_mass_matrix_equations(by_name(["m", "a", "time"], |[m, a, t]| ([[m]], [a * t])))?;
+    sys.add_stick_slip_friction("v", by_name([], |[]| (1.0, 2.0)))?;
     let t = sys.free_response(Sampling::until(1.0).at_rate(10.0))?;
     assert_eq!(sys.events()[0].name, "v slips");
     assert!((sys.events()[0].time - 0.5).abs() < 1e-12);
@@ -181,14 +182,12 @@ fn static_friction_holds_until_the_force_exceeds_it() -> R {
 fn bouncing_ball_matches_the_closed_form_impact_times() -> R {
     let (g, h, e) = (9.81, 1.0, 0.8);
     let mut ball = SingleDoFNonLinearSystem::new();
-    ball.set_constant("g", g)?;
-    ball.set_coordinate("y", h)?;
-    ball.set_speed("v", 0.0)?;
-    ball.set_equations(["v", "g"], |[v, g]| [v, -g])?;
+    ball.add_constant("g", g)?;
+    ball.add_coordinate_with_speed("y", h, "v", 0.0)?;
+    ball.set_equations(by_name(["v", "g"], |[v, g]| [v, -g]))?;
     ball.add_event(
         "bounce",
-        ["y"],
-        |[y]| y,
+        by_name(["y"], |[y]| y),
         Crossing::Falling,
         EventAction::reflect("v", e),
     )?;
@@ -216,15 +215,13 @@ fn bouncing_ball_matches_the_closed_form_impact_times() -> R {
 fn stop_and_jump_actions() -> R {
     // Falling from 1 m, stop on reaching 0.5 m: the trajectory ends before t = sqrt(1/g).
     let mut ball = SingleDoFNonLinearSystem::new();
-    ball.set_constant("g", 9.81)?;
-    ball.set_constant("floor", 0.5)?;
-    ball.set_coordinate("y", 1.0)?;
-    ball.set_speed("v", 0.0)?;
-    ball.set_equations(["v", "g"], |[v, g]| [v, -g])?;
+    ball.add_constant("g", 9.81)?;
+    ball.add_constant("floor", 0.5)?;
+    ball.add_coordinate_with_speed("y", 1.0, "v", 0.0)?;
+    ball.set_equations(by_name(["v", "g"], |[v, g]| [v, -g]))?;
     ball.add_event(
         "halfway",
-        ["y", "floor"],
-        |[y, f]| y - f,
+        by_name(["y", "floor"], |[y, f]| y - f),
         Crossing::Falling,
         EventAction::stop(),
     )?;
@@ -234,16 +231,14 @@ fn stop_and_jump_actions() -> R {
     assert_eq!(t.len(), (t_stop * 100.0).ceil() as usize);
     // A jump that resets the height: every time y reaches 0 it is put back to 1 at rest.
     let mut reset = SingleDoFNonLinearSystem::new();
-    reset.set_constant("g", 9.81)?;
-    reset.set_coordinate("y", 1.0)?;
-    reset.set_speed("v", 0.0)?;
-    reset.set_equations(["v", "g"], |[v, g]| [v, -g])?;
+    reset.add_constant("g", 9.81)?;
+    reset.add_coordinate_with_speed("y", 1.0, "v", 0.0)?;
+    reset.set_equations(by_name(["v", "g"], |[v, g]| [v, -g]))?;
     reset.add_event(
         "reset",
-        ["y"],
-        |[y]| y,
+        by_name(["y"], |[y]| y),
         Crossing::Falling,
-        EventAction::jump(["y", "v"], [], |[]| [1.0, 0.0]),
+        EventAction::jump(["y", "v"], by_name([], |[]| [1.0, 0.0])),
     )?;
     reset.free_response(2.0)?;
     let fall = (2.0 / 9.81_f64).sqrt();
@@ -254,14 +249,12 @@ fn stop_and_jump_actions() -> R {
     }
     // A switch of a constant for the rest of the run, leaving the system's own value.
     let mut switched = SingleDoFNonLinearSystem::new();
-    switched.set_constant("g", 9.81)?;
-    switched.set_coordinate("y", 0.0)?;
-    switched.set_speed("v", 0.0)?;
-    switched.set_equations(["v", "g"], |[v, g]| [v, -g])?;
+    switched.add_constant("g", 9.81)?;
+    switched.add_coordinate_with_speed("y", 0.0, "v", 0.0)?;
+    switched.set_equations(by_name(["v", "g"], |[v, g]| [v, -g]))?;
     switched.add_event(
         "weightless",
-        ["time"],
-        |[t]| t - 1.0,
+        by_name(["time"], |[t]| t - 1.0),
         Crossing::Rising,
         EventAction::switch("g", 0.0),
     )?;
@@ -276,9 +269,8 @@ fn stop_and_jump_actions() -> R {
 fn time_dependent_forcing_is_evaluated_at_the_right_time() -> R {
     for method in [Method::Rk4, Method::Dop853, Method::Dopri5, Method::Radau5] {
         let mut sys = SingleDoFNonLinearSystem::new();
-        sys.set_coordinate("x", 0.0)?;
-        sys.set_speed("v", 0.0)?;
-        sys.set_equations(["v", "time"], |[v, t]| [v, t])?;
+        sys.add_coordinate_with_speed("x", 0.0, "v", 0.0)?;
+        sys.set_equations(by_name(["v", "time"], |[v, t]| [v, t]))?;
         sys.set_solver(Solver::new(method))?;
         let t = sys.free_response(1.0)?;
         let (x, v) = (t.column("x")?[100], t.column("v")?[100]);
@@ -313,7 +305,7 @@ fn mass_matrix_form_equals_the_explicit_form() -> R {
     let mut explicit = nonlinear_ball_channel_pendulum();
     let mass = explicit.free_response(2.0)?;
     // The same equations solved for the accelerations by hand (Cramer's rule).
-    explicit.set_equations(
+    explicit.set_equations(by_name(
         ["mp", "mb", "r", "l", "g", "theta", "phi", "alpha", "beta"],
         |[mp, mb, r, l, g, th, ph, al, be]| {
             let (a, b, c, d) = (
@@ -330,7 +322,7 @@ fn mass_matrix_form_equals_the_explicit_form() -> R {
             let det = a * d - b * c;
             [al, be, (f1 * d - b * f2) / det, (a * f2 - c * f1) / det]
         },
-    )?;
+    ))?;
     let direct = explicit.free_response(2.0)?;
     for name in ["theta", "phi", "alpha", "beta", "ball_y"] {
         let (p, q) = (mass.column(name)?, direct.column(name)?);
@@ -364,7 +356,7 @@ fn linearized_pendulums_have_the_known_matrices() -> R {
     // Linearized about pi it is unstable: K = -g / l.
     let upside = plain.linearize(&[PI])?;
     assert!((upside.matrices.stiffness[(0, 0)] + 9.81).abs() < 1e-9);
-    plain.set_differentiable_equations(["g", "l", "theta"], DualPendulum)?;
+    plain.set_differentiable_equations(ByName::new(["g", "l", "theta"], DualPendulum))?;
     let exact = plain.linearize(&[0.0])?;
     assert!(exact.exact && exact.error_estimate == 0.0);
     assert_eq!(exact.matrices.stiffness[(0, 0)], 9.81);
@@ -450,10 +442,9 @@ fn a_run_leaves_the_system_alone_and_sees_changed_constants() -> R {
 #[test]
 fn initial_conditions_hold_at_the_initial_time() -> R {
     let mut sys = SingleDoFNonLinearSystem::new();
-    sys.set_coordinate("x", 1.0)?;
-    sys.set_speed("v", 0.0)?;
+    sys.add_coordinate_with_speed("x", 1.0, "v", 0.0)?;
     // x' = v, v' = time: from x(2) = 1 at rest, x(3) = 1 + (t^3/6 - 2t^2 + ...) ...
-    sys.set_equations(["v", "time"], |[v, t]| [v, t])?;
+    sys.set_equations(by_name(["v", "time"], |[v, t]| [v, t]))?;
     let t = sys.free_response(Sampling::until(3.0).starting_at(2.0))?;
     let exact = |t: f64| 1.0 + (t.powi(3) - 8.0) / 6.0 - 2.0 * (t - 2.0);
     assert_eq!(t.time()[0], 2.0);
@@ -466,23 +457,22 @@ fn initial_conditions_hold_at_the_initial_time() -> R {
 fn bad_input_gives_typed_errors_with_the_full_story() -> R {
     let message = |e: Error| e.to_string();
     let mut sys = SingleDoFNonLinearSystem::new();
-    sys.set_constant("g", 9.81)?;
-    sys.set_coordinate("theta", 1.0)?;
-    sys.set_speed("omega", 0.0)?;
+    sys.add_constant("g", 9.81)?;
+    sys.add_coordinate_with_speed("theta", 1.0, "omega", 0.0)?;
     assert_eq!(
         message(sys.free_response(1.0).unwrap_err()),
-        "no equations of motion are set; attach them with set_equations (for example `sys.set_equations([\"g\", \"l\", \"theta\", \"omega\"], |[g, l, theta, omega]| [omega, -g / l * theta.sin()])`) or with set_mass_matrix_equations"
+        "no equations of motion are set; attach them with set_equations (for example `sys.set_equations(by_name([\"g\", \"l\", \"theta\", \"omega\"], |[g, l, theta, omega]| [omega, -g / l * theta.sin()]))`) or with set_mass_matrix_equations"
     );
     assert_eq!(
-        message(sys.set_equations(["omega"], |[w]| [w]).unwrap_err()),
+        message(sys.set_equations(by_name(["omega"], |[w]| [w])).unwrap_err()),
         "the equations return 1 values, but the system has 2 states (theta, omega); return one derivative per state, in state order: the derivatives of the coordinates first, then those of the speeds"
     );
     assert_eq!(
-        message(sys.set_equations(["omgea"], |[w]| [w, w]).unwrap_err()),
+        message(sys.set_equations(by_name(["omgea"], |[w]| [w, w])).unwrap_err()),
         "unknown name 'omgea' in the equations of motion (did you mean 'omega'?); the system has: g, theta, omega, time"
     );
     // NaN at some time: the time, the state and what to check.
-    sys.set_equations(["omega", "time"], |[w, t]| [w, (0.5 - t).sqrt()])?;
+    sys.set_equations(by_name(["omega", "time"], |[w, t]| [w, (0.5 - t).sqrt()]))?;
     let e = message(sys.free_response(1.0).unwrap_err());
     assert!(
         e.starts_with("the equations gave NaN for the derivative of 'omega' at t = 0.5"),
@@ -492,9 +482,8 @@ fn bad_input_gives_typed_errors_with_the_full_story() -> R {
     assert!(e.ends_with("omega = 0.2357; check for a division by zero, a square root or logarithm of a negative number, or an overflow at that state") || e.contains("; check for a division by zero, a square root or logarithm of a negative number, or an overflow at that state"), "{e}");
     // A singular mass matrix at some state.
     let mut singular = SingleDoFNonLinearSystem::new();
-    singular.set_coordinate("x", 1.0)?;
-    singular.set_speed("v", -1.0)?;
-    singular.set_mass_matrix_equations(["x"], |[x]| ([[x.max(0.0)]], [0.0]))?;
+    singular.add_coordinate_with_speed("x", 1.0, "v", -1.0)?;
+    singular.set_mass_matrix_equations(by_name(["x"], |[x]| ([[x.max(0.0)]], [0.0])))?;
     let e = message(singular.free_response(2.0).unwrap_err());
     assert!(e.starts_with("the mass matrix is singular at t = 1"), "{e}");
     assert!(e.contains(" s (state: x = "), "{e}");
@@ -519,8 +508,7 @@ fn bad_input_gives_typed_errors_with_the_full_story() -> R {
             pendulum(1.0)?
                 .add_event(
                     "hit",
-                    ["theta"],
-                    |[x]| x,
+                    by_name(["theta"], |[x]| x),
                     Crossing::Falling,
                     EventAction::reflect("theta", 0.5)
                 )
@@ -531,22 +519,22 @@ fn bad_input_gives_typed_errors_with_the_full_story() -> R {
     assert_eq!(
         message(
             pendulum(1.0)?
-                .add_event("hit", ["theta"], |[x]| x, Crossing::Falling, EventAction::reflect("omega", 1.5))
+                .add_event("hit", by_name(["theta"], |[x]| x), Crossing::Falling, EventAction::reflect("omega", 1.5))
                 .unwrap_err()
         ),
         "the coefficient of restitution is 1.5, but it must be between 0 (a dead stop) and 1 (a perfectly elastic bounce)"
     );
     // A coordinate added after the equations: refused, not a panic.
     assert_eq!(
-        message(pendulum(1.0)?.set_coordinate("extra", 0.0).unwrap_err()),
+        message(pendulum(1.0)?
+                .add_coordinate_with_speed("extra", 0.0, "extra_speed", 0.0)
+                .unwrap_err()),
         "this single degree of freedom system already has the coordinate 'theta'; it can have only one, so remove 'theta' before adding 'extra', or use a multi-DoF system (MultiDoFLinearSystem or MultiDoFNonLinearSystem)"
     );
     let mut multi = MultiDoFNonLinearSystem::new();
-    multi.set_coordinate("x", 1.0)?;
-    multi.set_speed("v", 0.0)?;
-    multi.set_equations(["x", "v"], |[x, v]| [v, -x])?;
-    multi.set_coordinate("y", 0.0)?;
-    multi.set_speed("w", 0.0)?;
+    multi.add_coordinate_with_speed("x", 1.0, "v", 0.0)?;
+    multi.set_equations(by_name(["x", "v"], |[x, v]| [v, -x]))?;
+    multi.add_coordinate_with_speed("y", 0.0, "w", 0.0)?;
     let expected = "the equations return 2 values, but the system has 4 states (x, y, v, w); return one derivative per state, in state order: the derivatives of the coordinates first, then those of the speeds";
     assert_eq!(message(multi.linearize(&[0.0, 0.0]).unwrap_err()), expected);
     assert_eq!(message(multi.free_response(1.0).unwrap_err()), expected);
@@ -561,14 +549,12 @@ fn bad_input_gives_typed_errors_with_the_full_story() -> R {
 #[test]
 fn zeno_bouncing_is_refused_rather_than_looping() -> R {
     let mut ball = SingleDoFNonLinearSystem::new();
-    ball.set_constant("g", 9.81)?;
-    ball.set_coordinate("y", 1.0)?;
-    ball.set_speed("v", 0.0)?;
-    ball.set_equations(["v", "g"], |[v, g]| [v, -g])?;
+    ball.add_constant("g", 9.81)?;
+    ball.add_coordinate_with_speed("y", 1.0, "v", 0.0)?;
+    ball.set_equations(by_name(["v", "g"], |[v, g]| [v, -g]))?;
     ball.add_event(
         "bounce",
-        ["y"],
-        |[y]| y,
+        by_name(["y"], |[y]| y),
         Crossing::Falling,
         EventAction::reflect("v", 0.8),
     )?;
@@ -586,9 +572,8 @@ fn samples_between_steps_are_as_accurate_as_the_steps() -> R {
     // comes from the dense output (the crate's own DOP853 interpolant is off by 5e-7).
     for (method, tolerance) in [(Method::Dop853, 2e-10), (Method::Dopri5, 1e-8)] {
         let mut sys = SingleDoFNonLinearSystem::new();
-        sys.set_coordinate("x", 1.0)?;
-        sys.set_speed("v", 0.0)?;
-        sys.set_equations(["x", "v"], |[x, v]| [v, -x])?;
+        sys.add_coordinate_with_speed("x", 1.0, "v", 0.0)?;
+        sys.set_equations(by_name(["x", "v"], |[x, v]| [v, -x]))?;
         sys.set_solver(Solver::new(method))?;
         let t = sys.free_response(10.0)?;
         let stats = sys.run_stats().expect("it ran");
@@ -622,14 +607,12 @@ fn friction_with_a_coupled_mass_matrix_equals_the_diagonal_form() -> R {
     let mut relative = MultiDoFNonLinearSystem::new();
     for sys in [&mut absolute, &mut relative] {
         for (name, value) in constants {
-            sys.set_constant(name, value)?;
+            sys.add_constant(name, value)?;
         }
     }
-    absolute.set_coordinate("x1", 0.2)?;
-    absolute.set_coordinate("x2", -0.1)?;
-    absolute.set_speed("v1", 0.0)?;
-    absolute.set_speed("v2", 0.0)?;
-    absolute.set_mass_matrix_equations(
+    absolute.add_coordinate_with_speed("x1", 0.2, "v1", 0.0)?;
+    absolute.add_coordinate_with_speed("x2", -0.1, "v2", 0.0)?;
+    absolute.set_mass_matrix_equations(by_name(
         ["m1", "m2", "k1", "k2", "x1", "x2"],
         |[m1, m2, k1, k2, x1, x2]| {
             (
@@ -637,17 +620,15 @@ fn friction_with_a_coupled_mass_matrix_equals_the_diagonal_form() -> R {
                 [-k1 * x1 + k2 * (x2 - x1), -k2 * (x2 - x1)],
             )
         },
-    )?;
-    absolute.add_coulomb_friction("v1", ["F"], |[f]| f)?;
-    relative.set_coordinate("x1", 0.2)?;
-    relative.set_coordinate("r", -0.3)?;
-    relative.set_speed("v1", 0.0)?;
-    relative.set_speed("vr", 0.0)?;
-    relative.set_mass_matrix_equations(
+    ))?;
+    absolute.add_coulomb_friction("v1", by_name(["F"], |[f]| f))?;
+    relative.add_coordinate_with_speed("x1", 0.2, "v1", 0.0)?;
+    relative.add_coordinate_with_speed("r", -0.3, "vr", 0.0)?;
+    relative.set_mass_matrix_equations(by_name(
         ["m1", "m2", "k1", "k2", "x1", "r"],
         |[m1, m2, k1, k2, x1, r]| ([[m1 + m2, m2], [m2, m2]], [-k1 * x1, -k2 * r]),
-    )?;
-    relative.add_coulomb_friction("v1", ["F"], |[f]| f)?;
+    ))?;
+    relative.add_coulomb_friction("v1", by_name(["F"], |[f]| f))?;
     let a = absolute.free_response(5.0)?;
     let b = relative.free_response(5.0)?;
     let (x1a, x2a) = (a.column("x1")?, a.column("x2")?);
@@ -681,10 +662,11 @@ fn equations_may_read_measurements() -> R {
     // The original's test_measurements_in_diff_eq_func: the same motion either way.
     let direct = pendulum(0.5)?.free_response(3.0)?;
     let mut via = pendulum(0.5)?;
-    via.add_measurement("pull", ["g", "l", "theta"], |[g, l, theta]| {
-        -g / l * theta.sin()
-    })?;
-    via.set_equations(["omega", "pull"], |[omega, pull]| [omega, pull])?;
+    via.add_measurement(
+        "pull",
+        by_name(["g", "l", "theta"], |[g, l, theta]| -g / l * theta.sin()),
+    )?;
+    via.set_equations(by_name(["omega", "pull"], |[omega, pull]| [omega, pull]))?;
     let through = via.free_response(3.0)?;
     assert_eq!(
         through.column_names(),
@@ -728,21 +710,19 @@ fn stiff_problems_need_radau5() -> R {
     let (m, c, k) = (1.0, 1e4, 1.0);
     let mut exact = SingleDoFLinearSystem::new();
     let mut stiff = SingleDoFNonLinearSystem::new();
-    exact.set_constant("m", m)?;
-    exact.set_constant("c", c)?;
-    exact.set_constant("k", k)?;
-    exact.set_coordinate("x", 1.0)?;
-    exact.set_speed("v", 0.0)?;
-    exact.set_canonical_coefficients(["m", "c", "k"], |[m, c, k]| (m, c, k))?;
+    exact.add_constant("m", m)?;
+    exact.add_constant("c", c)?;
+    exact.add_constant("k", k)?;
+    exact.add_coordinate_with_speed("x", 1.0, "v", 0.0)?;
+    exact.set_canonical_coefficients(by_name(["m", "c", "k"], |[m, c, k]| (m, c, k)))?;
     let reference = exact.free_response(Sampling::until(10.0).at_rate(10.0))?;
     for (name, value) in [("m", m), ("c", c), ("k", k)] {
-        stiff.set_constant(name, value)?;
+        stiff.add_constant(name, value)?;
     }
-    stiff.set_coordinate("x", 1.0)?;
-    stiff.set_speed("v", 0.0)?;
-    stiff.set_mass_matrix_equations(["m", "c", "k", "x", "v"], |[m, c, k, x, v]| {
+    stiff.add_coordinate_with_speed("x", 1.0, "v", 0.0)?;
+    stiff.set_mass_matrix_equations(by_name(["m", "c", "k", "x", "v"], |[m, c, k, x, v]| {
         ([[m]], [-c * v - k * x])
-    })?;
+    }))?;
     stiff.set_solver(Solver::new(Method::Radau5))?;
     let t = stiff.free_response(Sampling::until(10.0).at_rate(10.0))?;
     let worst = t

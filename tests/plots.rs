@@ -345,10 +345,10 @@ type Seen = (f64, usize, usize, f64, f64);
 #[test]
 fn configuration_drawing_gets_values_histories_and_futures_by_name() {
     let mut sys = released_msd();
-    sys.set_constant("scale", 2.0).unwrap();
+    sys.add_constant("scale", 2.0).unwrap();
     let seen: Arc<Mutex<Vec<Seen>>> = Arc::default();
     let log = Arc::clone(&seen);
-    sys.set_configuration_drawing(
+    sys.set_configuration_drawing(drawing_by_name(
         [
             "position",
             "position__hist",
@@ -362,7 +362,7 @@ fn configuration_drawing_gets_values_histories_and_futures_by_name() {
                 .push((*x, hist.values().len(), futr.values().len(), m.value(), *t));
             canvas.rectangle((*x, 0.0), 1.0, 1.0, 0.0);
         },
-    )
+    ))
     .unwrap();
     assert!(format!("{sys}").contains("Configuration plot function defined: True"));
     // The current state: time 0, the initial position, one-value series.
@@ -399,33 +399,36 @@ fn configuration_drawing_gets_values_histories_and_futures_by_name() {
 #[test]
 fn configuration_drawing_refusals() {
     let mut sys = SingleDoFLinearSystem::new();
-    sys.set_constant("m", 1.0).unwrap();
-    sys.set_coordinate("theta", 0.0).unwrap();
-    sys.set_speed("omega", 0.0).unwrap();
+    sys.add_constant("m", 1.0).unwrap();
+    sys.add_coordinate_with_speed("theta", 0.0, "omega", 0.0)
+        .unwrap();
     assert!(format!("{sys}").contains("Configuration plot function defined: False"));
     let path = temp("nothing.png");
     assert_eq!(
         sys.plot_configuration(&path).unwrap_err().to_string(),
-        "no configuration drawing function is set; attach one with set_configuration_drawing (for example `sys.set_configuration_drawing([\"x\"], |[x], canvas| { canvas.rectangle((*x, 0.0), 1.0, 1.0, 0.0); })`)"
+        "no configuration drawing function is set; attach one with set_configuration_drawing (for example `sys.set_configuration_drawing(drawing_by_name([\"x\"], |[x], canvas| { canvas.rectangle((*x, 0.0), 1.0, 1.0, 0.0); }))`)"
     );
     let err = sys
-        .set_configuration_drawing(["thetta"], |[_x], _canvas| {})
+        .set_configuration_drawing(drawing_by_name(["thetta"], |[_x], _canvas| {}))
         .unwrap_err();
     assert_eq!(
         err.to_string(),
         "unknown name 'thetta' in the configuration drawing function (did you mean 'theta'?); the system has: m, theta, omega, time"
     );
     let err = sys
-        .set_configuration_drawing(["m", "omgea__futr"], |[_m, _w], _canvas| {})
+        .set_configuration_drawing(drawing_by_name(
+            ["m", "omgea__futr"],
+            |[_m, _w], _canvas| {},
+        ))
         .unwrap_err();
     assert_eq!(
         err.to_string(),
         "unknown name 'omgea__futr' in the configuration drawing function (did you mean 'omega__futr'?); the system has: m, theta, omega, time"
     );
-    assert!(!sys.parameters().has_configuration_drawing());
-    sys.set_configuration_drawing(["theta"], |[x], canvas| {
+    assert!(!sys.model().has_configuration_drawing());
+    sys.set_configuration_drawing(drawing_by_name(["theta"], |[x], canvas| {
         canvas.circle((*x, 0.0), 0.0 / *x);
-    })
+    }))
     .unwrap();
     assert_eq!(
         sys.configuration_drawing_at(0.0).unwrap_err().to_string(),
@@ -540,10 +543,9 @@ fn frequency_plot_refusals() {
         "cannot draw the frequency response plot: its amplitude axis is logarithmic, so every amplitude must be positive, and the one at 0 rad/s is 0; use a linear axis (log(false)) or drop that frequency"
     );
     let mut free = SingleDoFLinearSystem::new();
-    free.set_constant("m", 1.0).unwrap();
-    free.set_coordinate("x", 0.0).unwrap();
-    free.set_speed("v", 0.0).unwrap();
-    free.set_canonical_coefficients(["m"], |[m]| (m, 0.1, 0.0))
+    free.add_constant("m", 1.0).unwrap();
+    free.add_coordinate_with_speed("x", 0.0, "v", 0.0).unwrap();
+    free.set_canonical_coefficients(by_name(["m"], |[m]| (m, 0.1, 0.0)))
         .unwrap();
     assert_eq!(
         free.frequency_response_plot(1.0).unwrap_err().to_string(),
@@ -578,7 +580,7 @@ fn bode_plot_of_a_receptance_entry() {
     let texts = svg_texts(&plot.to_svg().unwrap());
     for label in [
         "|α| [dB re 1 m/N]",
-        "Phase [deg]",
+        "Phase, −lag [deg]",
         "Frequency, ω [rad/s]",
         "10⁰",
         "10¹",

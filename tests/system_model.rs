@@ -7,15 +7,14 @@ use resonance::systems::{four_story_building, mass_spring_damper};
 
 fn tutorial() -> SingleDoFLinearSystem {
     let mut sys = SingleDoFLinearSystem::new();
-    sys.set_constant("m", 1.0).unwrap();
-    sys.set_constant("fn", 1.0).unwrap();
-    sys.set_constant("zeta", 0.1).unwrap();
-    sys.set_coordinate("x", 1.0).unwrap();
-    sys.set_speed("v", 0.0).unwrap();
-    sys.set_canonical_coefficients(["m", "fn", "zeta"], |[m, fn_, zeta]| {
+    sys.add_constant("m", 1.0).unwrap();
+    sys.add_constant("fn", 1.0).unwrap();
+    sys.add_constant("zeta", 0.1).unwrap();
+    sys.add_coordinate_with_speed("x", 1.0, "v", 0.0).unwrap();
+    sys.set_canonical_coefficients(by_name(["m", "fn", "zeta"], |[m, fn_, zeta]| {
         let wn = 2.0 * PI * fn_;
         (m, zeta * 2.0 * wn * m, m * wn * wn)
-    })
+    }))
     .unwrap();
     sys
 }
@@ -28,11 +27,11 @@ fn err<T: std::fmt::Debug>(r: Result<T, Error>) -> String {
 fn tutorial_numbers() {
     let mut sys = tutorial();
     assert_eq!(
-        sys.canonical_coefficients().unwrap(),
+        sys.canonical_coefficients().unwrap().as_tuple(),
         (1.0, 1.2566370614359172, 39.47841760435743)
     );
     assert_eq!(sys.period().unwrap(), 1.005037815259212);
-    assert_eq!(sys.states(), vec![("x", 1.0), ("v", 0.0)]);
+    assert_eq!(*sys.states(), [("x", 1.0), ("v", 0.0)]);
     assert_eq!(sys.damping_regime().unwrap(), DampingRegime::Underdamped);
     assert!((sys.natural_frequency().unwrap() - 2.0 * PI).abs() < 1e-15);
     assert!((sys.damping_ratio().unwrap() - 0.1).abs() < 1e-15);
@@ -67,14 +66,13 @@ fn original_periods() {
 #[test]
 fn display_matches_the_original_layout() {
     let mut sys = SingleDoFLinearSystem::new();
-    sys.set_constant("m", 1.0).unwrap();
-    sys.set_constant("c", 2.0).unwrap();
-    sys.set_constant("k", 3.0).unwrap();
-    sys.set_coordinate("x", 1.0).unwrap();
-    sys.set_speed("v", 1.0).unwrap();
+    sys.add_constant("m", 1.0).unwrap();
+    sys.add_constant("c", 2.0).unwrap();
+    sys.add_constant("k", 3.0).unwrap();
+    sys.add_coordinate_with_speed("x", 1.0, "v", 1.0).unwrap();
     let before = sys.to_string();
     assert!(before.contains("Canonical coefficients function defined: False\n"));
-    sys.set_canonical_coefficients(["m", "c", "k"], |[m, c, k]| (m, c, k))
+    sys.set_canonical_coefficients(by_name(["m", "c", "k"], |[m, c, k]| (m, c, k)))
         .unwrap();
     assert_eq!(
         sys.to_string(),
@@ -103,7 +101,7 @@ fn display_matches_the_original_layout() {
     );
     sys.set_unit("m", "kg").unwrap();
     sys.set_unit("x", "m").unwrap();
-    sys.add_measurement("KE", ["m", "v"], |[m, v]| m * v * v / 2.0)
+    sys.add_measurement("KE", by_name(["m", "v"], |[m, v]| m * v * v / 2.0))
         .unwrap();
     sys.set_unit("KE", "J").unwrap();
     let text = sys.to_string();
@@ -131,16 +129,20 @@ fn multi_dof_display_pairs_speeds_by_position() {
 fn measurements_on_trajectories() {
     let mut sys = tutorial();
     sys.set_speed("v", 2.0).unwrap();
-    sys.add_measurement("KE", ["m", "v"], |[m, v]| m * v * v / 2.0)
+    sys.add_measurement("KE", by_name(["m", "v"], |[m, v]| m * v * v / 2.0))
         .unwrap();
-    sys.add_measurement("PE", ["m", "fn", "x"], |[m, f, x]| {
-        m * (2.0 * PI * f).powi(2) * x * x / 2.0
-    })
+    sys.add_measurement(
+        "PE",
+        by_name(["m", "fn", "x"], |[m, f, x]| {
+            m * (2.0 * PI * f).powi(2) * x * x / 2.0
+        }),
+    )
     .unwrap();
-    sys.add_measurement("E", ["KE", "PE"], |[a, b]| a + b)
+    sys.add_measurement("E", by_name(["KE", "PE"], |[a, b]| a + b))
         .unwrap();
-    sys.add_measurement("t2", ["time"], |[t]| t * t).unwrap();
-    sys.add_measurement("wn", ["fn"], |[f]| 2.0 * PI * f)
+    sys.add_measurement("t2", by_name(["time"], |[t]| t * t))
+        .unwrap();
+    sys.add_measurement("wn", by_name(["fn"], |[f]| 2.0 * PI * f))
         .unwrap();
     assert_eq!(sys.measurement("KE").unwrap(), 2.0);
     let t = sys
@@ -161,9 +163,9 @@ fn measurements_on_trajectories() {
     }
     assert_eq!(t.column("t2").unwrap()[200], 9.0);
     // A coefficient function may read a measurement of constants only.
-    sys.set_canonical_coefficients(["m", "wn", "zeta"], |[m, wn, zeta]| {
+    sys.set_canonical_coefficients(by_name(["m", "wn", "zeta"], |[m, wn, zeta]| {
         (m, 2.0 * zeta * wn * m, m * wn * wn)
-    })
+    }))
     .unwrap();
     assert_eq!(sys.period().unwrap(), 1.005037815259212);
 }
@@ -171,11 +173,17 @@ fn measurements_on_trajectories() {
 #[test]
 fn removal() {
     let mut sys = tutorial();
-    sys.set_constant("unused", 1.0).unwrap();
-    sys.add_measurement("KE", ["m", "v"], |[m, v]| m * v * v / 2.0)
+    sys.add_constant("unused", 1.0).unwrap();
+    sys.add_measurement("KE", by_name(["m", "v"], |[m, v]| m * v * v / 2.0))
         .unwrap();
+    // A speed goes with its coordinate: it cannot be removed alone, and removing the
+    // coordinate (which removes both) is refused while a measurement reads the speed.
     assert_eq!(
         err(sys.remove("v")),
+        "the speed 'v' belongs to the coordinate 'x' and cannot be removed alone; remove 'x', which removes both"
+    );
+    assert_eq!(
+        err(sys.remove("x")),
         "'v' cannot be removed: the measurement 'KE' reads it; remove or replace that first"
     );
     assert_eq!(
@@ -189,49 +197,70 @@ fn removal() {
     sys.set_constant("zeta", 0.3).unwrap();
     again.set_constant("zeta", 0.3).unwrap();
     assert_eq!(sys.period().unwrap(), again.period().unwrap());
-    sys.remove("v").unwrap();
+    // Removing the coordinate removes its speed too; a speed cannot be added alone
+    // (set_speed only changes an existing speed), so the pair comes back together.
+    sys.remove("x").unwrap();
     assert_eq!(
-        err(sys.free_response(1.0)),
-        "there are 1 coordinates and 0 speeds; there must be one speed for each coordinate (speed i is the time derivative of coordinate i), so add the missing ones"
+        err(sys.set_speed("u", 0.0)),
+        "there is no speed 'u' to set; the speeds are: none; to add a new one, use add_coordinate_with_speed"
     );
-    sys.set_speed("u", 0.0).unwrap();
+    sys.add_coordinate_with_speed("x", 1.0, "u", 0.0).unwrap();
     assert!(sys.free_response(1.0).is_ok());
 }
 
 #[test]
 fn naming_errors() {
     let mut sys = tutorial();
+    // A system with room for a coordinate (a full single-DoF system refuses any new
+    // coordinate before looking at its name).
+    let mut fresh = SingleDoFLinearSystem::new();
+    fresh.add_constant("m", 1.0).unwrap();
     assert_eq!(
-        err(sys.set_constant("ben stiller", 1.0)),
+        err(sys.add_constant("ben stiller", 1.0)),
         "'ben stiller' is not a valid constant name: use ASCII letters, digits and '_', starting with a letter or '_' (for example 'ben_stiller')"
     );
     assert_eq!(
-        err(sys.set_coordinate("Time", 1.0)),
+        err(fresh.add_coordinate_with_speed("Time", 1.0, "w", 0.0)),
         "'Time' cannot be a coordinate name: 'time' (in any case) is reserved for the simulation time; choose another name such as 't0' or 'duration'"
     );
     assert_eq!(
-        err(sys.set_constant("eeeeeee__futr", 1.0)),
+        err(sys.add_constant("eeeeeee__futr", 1.0)),
         "'eeeeeee__futr' cannot be a constant name: the suffix '__futr' is reserved (the library adds _acc, __hist and __futr to names itself); choose another name"
     );
     assert_eq!(
-        err(sys.add_measurement("forcing_function", ["m"], |[m]| m)),
+        err(sys.add_measurement("forcing_function", by_name(["m"], |[m]| m))),
         "'forcing_function' cannot be a measurement name: it is the name of a response column; choose another name"
     );
+    // Names are unique across the groups: a speed may not take a constant's name.
     assert_eq!(
-        err(sys.set_speed("m", 1.0)),
+        err(fresh.add_coordinate_with_speed("x", 0.0, "m", 1.0)),
         "'m' is already a constant: names must be unique across constants, coordinates, speeds and measurements; choose another name, or remove the constant first"
     );
     assert_eq!(
-        err(sys.add_measurement("x", ["m"], |[m]| m)),
+        err(sys.add_constant("m", 2.0)),
+        "'m' is already a constant: names must be unique across constants, coordinates, speeds and measurements; choose another name, or remove the constant first"
+    );
+    // set_speed changes an existing speed; it does not add one.
+    assert_eq!(
+        err(sys.set_speed("m", 1.0)),
+        "'m' is a constant, not a speed; change it with set_constant"
+    );
+    assert_eq!(
+        err(sys.add_measurement("x", by_name(["m"], |[m]| m))),
         "'x' is already a coordinate: names must be unique across constants, coordinates, speeds and measurements; choose another name, or remove the coordinate first"
     );
     assert_eq!(
-        err(sys.set_coordinate("y", 0.0)),
+        err(sys.add_coordinate_with_speed("y", 0.0, "w", 0.0)),
         "this single degree of freedom system already has the coordinate 'x'; it can have only one, so remove 'x' before adding 'y', or use a multi-DoF system (MultiDoFLinearSystem or MultiDoFNonLinearSystem)"
+    );
+    // set_coordinate and set_speed change existing names only.
+    assert_eq!(
+        err(sys.set_coordinate("y", 0.0)),
+        "there is no coordinate 'y' to set; the coordinates are: x; to add a new one, use add_coordinate_with_speed"
     );
     assert_eq!(
         err(sys.set_speed("w", 0.0)),
-        "this single degree of freedom system already has the speed 'v'; it can have only one, so remove 'v' before adding 'w', or use a multi-DoF system (MultiDoFLinearSystem or MultiDoFNonLinearSystem)"
+        "there is no speed 'w' to set; the speeds are: v; to add a new one, use add_coordinate_with_speed"
     );
     assert_eq!(
         err(sys.set_constant("m", f64::NAN)),
@@ -250,7 +279,7 @@ fn naming_errors() {
         "unknown name 'X' in set_unit (did you mean 'x'?); the system has: m, fn, zeta, x, v"
     );
     assert_eq!(
-        err(sys.add_measurement("loop", ["loop"], |[l]| l)),
+        err(sys.add_measurement("loop", by_name(["loop"], |[l]| l))),
         "the measurement 'loop' reads itself; a measurement may read only constants, coordinates, speeds, time and measurements added before it"
     );
 }
@@ -259,45 +288,44 @@ fn naming_errors() {
 fn coefficient_function_errors() {
     let mut sys = tutorial();
     assert_eq!(
-        err(sys.set_canonical_coefficients(["m", "booger"], |[m, _]| (m, 0.0, 1.0))),
+        err(sys.set_canonical_coefficients(by_name(["m", "booger"], |[m, _]| (m, 0.0, 1.0)))),
         "unknown name 'booger' in the canonical coefficients function; the system has: m, fn, zeta, x, v, time"
     );
     assert_eq!(
-        err(sys.set_canonical_coefficients(["m", "zeat"], |[m, _]| (m, 0.0, 1.0))),
+        err(sys.set_canonical_coefficients(by_name(["m", "zeat"], |[m, _]| (m, 0.0, 1.0)))),
         "unknown name 'zeat' in the canonical coefficients function (did you mean 'zeta'?); the system has: m, fn, zeta, x, v, time"
     );
     assert_eq!(
-        err(sys.set_canonical_coefficients(["m", "x"], |[m, _]| (m, 0.0, 1.0))),
+        err(sys.set_canonical_coefficients(by_name(["m", "x"], |[m, _]| (m, 0.0, 1.0)))),
         "the canonical coefficients function reads the coordinate 'x', but coefficients may depend only on constants and on measurements of constants; the state and time enter through the equation itself, so use a nonlinear system if a coefficient must vary"
     );
     assert!(
-        err(sys.set_canonical_coefficients(["v"], |[v]| (1.0, v, 1.0)))
+        err(sys.set_canonical_coefficients(by_name(["v"], |[v]| (1.0, v, 1.0))))
             .contains("reads the speed 'v'")
     );
     assert!(
-        err(sys.set_canonical_coefficients(["time"], |[t]| (1.0, t, 1.0)))
+        err(sys.set_canonical_coefficients(by_name(["time"], |[t]| (1.0, t, 1.0))))
             .contains("reads the time 'time'")
     );
-    sys.add_measurement("KE", ["m", "v"], |[m, v]| m * v * v / 2.0)
+    sys.add_measurement("KE", by_name(["m", "v"], |[m, v]| m * v * v / 2.0))
         .unwrap();
     assert!(
-        err(sys.set_canonical_coefficients(["KE"], |[e]| (1.0, e, 1.0)))
+        err(sys.set_canonical_coefficients(by_name(["KE"], |[e]| (1.0, e, 1.0))))
             .contains("reads the measurement of the state 'KE'")
     );
     // A failed attachment leaves the previous function in place.
     assert_eq!(sys.period().unwrap(), 1.005037815259212);
 
     let mut empty = SingleDoFLinearSystem::new();
-    empty.set_coordinate("x", 0.0).unwrap();
-    empty.set_speed("v", 0.0).unwrap();
+    empty.add_coordinate_with_speed("x", 0.0, "v", 0.0).unwrap();
     assert_eq!(
         err(empty.free_response(1.0)),
-        "no canonical coefficients function is set; attach one with set_canonical_coefficients (for example `sys.set_canonical_coefficients([\"m\", \"c\", \"k\"], |[m, c, k]| (m, c, k))`)"
+        "no canonical coefficients function is set; attach one with set_canonical_coefficients (for example `sys.set_canonical_coefficients(by_name([\"m\", \"c\", \"k\"], |[m, c, k]| (m, c, k)))`)"
     );
     let mut none = SingleDoFLinearSystem::new();
     assert_eq!(
         err(none.free_response(1.0)),
-        "the system has no coordinates; add one with set_coordinate and its speed with set_speed"
+        "the system has no coordinates; add one, with its speed, using add_coordinate_with_speed"
     );
 }
 
@@ -329,11 +357,12 @@ fn analysis_errors() {
     );
 
     let mut unstable = SingleDoFLinearSystem::new();
-    unstable.set_constant("k", -100.0).unwrap();
-    unstable.set_coordinate("x", 1.0).unwrap();
-    unstable.set_speed("v", 0.0).unwrap();
+    unstable.add_constant("k", -100.0).unwrap();
     unstable
-        .set_canonical_coefficients(["k"], |[k]| (1.0, 0.0, k))
+        .add_coordinate_with_speed("x", 1.0, "v", 0.0)
+        .unwrap();
+    unstable
+        .set_canonical_coefficients(by_name(["k"], |[k]| (1.0, 0.0, k)))
         .unwrap();
     assert_eq!(
         err(unstable.period()),
@@ -349,7 +378,7 @@ fn analysis_errors() {
     );
     assert!(unstable.free_response(10.0).is_ok());
     unstable
-        .set_canonical_coefficients(["k"], |[_]| (1.0, f64::NAN, 1.0))
+        .set_canonical_coefficients(by_name(["k"], |[_]| (1.0, f64::NAN, 1.0)))
         .unwrap();
     assert_eq!(
         err(unstable.free_response(1.0)),
@@ -361,7 +390,7 @@ fn analysis_errors() {
     );
     let mut nan_measure = tutorial();
     nan_measure
-        .add_measurement("ratio", ["x"], |[x]| 1.0 / (x - 1.0) * 0.0)
+        .add_measurement("ratio", by_name(["x"], |[x]| 1.0 / (x - 1.0) * 0.0))
         .unwrap();
     assert_eq!(
         err(nan_measure.free_response(1.0)),
@@ -374,12 +403,11 @@ fn matrix_errors() {
     let build = |mass: DMatrix<f64>, stiffness: DMatrix<f64>| {
         let mut sys = MultiDoFLinearSystem::new();
         for (x, v) in [("x1", "v1"), ("x2", "v2")] {
-            sys.set_coordinate(x, 0.1).unwrap();
-            sys.set_speed(v, 0.0).unwrap();
+            sys.add_coordinate_with_speed(x, 0.1, v, 0.0).unwrap();
         }
-        sys.set_canonical_matrices([], move |[]| {
+        sys.set_canonical_matrices(by_name([], move |[]| {
             (mass.clone(), DMatrix::zeros(2, 2), stiffness.clone())
-        })
+        }))
         .unwrap();
         sys
     };

@@ -568,7 +568,7 @@ pub enum Error {
 
     /// A system without coordinates was simulated.
     #[error(
-        "the system has no coordinates; add one with its speed with add_coordinate_with_speed"
+        "the system has no coordinates; add one, with its speed, using add_coordinate_with_speed"
     )]
     NoCoordinates,
 

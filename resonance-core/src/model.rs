@@ -178,8 +178,9 @@ impl Attached {
             .chain(self.targets.iter_mut())
     }
 
-    /// How messages name it ("the canonical coefficients function", ...).
-    fn label(&self, p: &Parameters) -> String {
+    /// How messages name it ("the canonical coefficients function", ...); `ordinal` is
+    /// its place among the functions of its kind, counted from 1.
+    fn label(&self, p: &Parameters, ordinal: usize) -> String {
         let target = |kind: Group| {
             self.targets
                 .first()
@@ -195,7 +196,10 @@ impl Attached {
             Role::Equations(_) => format!("the {EQUATIONS}"),
             Role::Friction(_) => format!("the friction on '{}'", target(Group::Speed)),
             Role::Event { name, .. } => format!("the event '{name}'"),
-            Role::Forcing(_) => format!("the forcing on '{}'", target(Group::Coordinate)),
+            Role::Forcing(_) => format!(
+                "the forcing function {ordinal} on '{}'",
+                target(Group::Coordinate)
+            ),
             Role::Drawing(_) => format!("the {}", crate::plot::DRAWING),
         }
     }
@@ -331,6 +335,7 @@ impl Model {
                 existing: "coordinate",
             });
         }
+        resonance_sym::names::check_name(coordinate, "coordinate")?;
         self.parameters.check_room(coordinate)?;
         // Check the speed before anything is added, so a refusal leaves the model as it was.
         if let Some((g, _)) = self.parameters.find(speed) {
@@ -417,14 +422,20 @@ impl Model {
                     user: format!("the measurement '{m}'"),
                 });
             }
-            if let Some(f) = self
-                .functions
-                .iter()
-                .find(|f| f.all_slots().any(|s| s.group() == Some((*g, *i))))
-            {
+            let reads = |f: &&Attached| f.all_slots().any(|s| s.group() == Some((*g, *i)));
+            if let Some(f) = self.functions.iter().find(reads) {
+                let same_kind = |o: &&Attached| {
+                    std::mem::discriminant(&o.role) == std::mem::discriminant(&f.role)
+                };
+                let ordinal = self
+                    .functions
+                    .iter()
+                    .filter(same_kind)
+                    .position(|o| std::ptr::eq(o, f))
+                    .map_or(1, |k| k + 1);
                 return Err(Error::InUse {
                     name: n.clone(),
-                    user: f.label(p),
+                    user: f.label(p, ordinal),
                 });
             }
         }
