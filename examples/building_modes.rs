@@ -13,8 +13,7 @@ fn main() -> Result<(), resonance::Error> {
 
     // Undamped modes: K u = w² M u, mass-normalized shapes.
     let modes = building.undamped_modes()?;
-    for (j, w) in modes.frequencies().iter().enumerate() {
-        let shape = modes.shape(j);
+    for (j, (w, shape)) in modes.iter().enumerate() {
         println!(
             "mode {}: w = {w:.4} rad/s ({:.4} Hz), shape = [{:+.4}, {:+.4}, {:+.4}, {:+.4}]",
             j + 1,
@@ -40,7 +39,13 @@ fn main() -> Result<(), resonance::Error> {
         building.set_coordinate(&format!("x{i}"), 0.0)?;
     }
     let w1 = modes.frequencies()[0];
-    building.add_forcing("x4", Forcing::sine(100.0, w1))?;
+    building.add_forcing(
+        "x4",
+        Forcing::from(Sine {
+            amplitude: 100.0,
+            frequency: w1,
+        }),
+    )?;
     let forced = building.forced_response(100.0)?;
     let x4 = forced.column("x4")?;
     println!(
@@ -50,7 +55,10 @@ fn main() -> Result<(), resonance::Error> {
 
     // The ground shakes instead (absolute floor coordinates, y = 1 cm sin(w2 t)).
     building.clear_forcing();
-    let quake = GroundMotion::new(Forcing::sine(0.01, modes.frequencies()[1]));
+    let quake = GroundMotion::new(Forcing::from(Sine {
+        amplitude: 0.01,
+        frequency: modes.frequencies()[1],
+    }));
     let shaken = building.ground_excitation_response(quake, 60.0)?;
     let drift = shaken
         .column("x4")?

@@ -28,9 +28,15 @@ fn main() -> Result<(), resonance::Error> {
         sys.natural_frequency()?,
         sys.damping_ratio()?
     );
-    let trajectory = sys.sinusoidal_forcing_response(23.0, 20.0, 10.0)?;
+    let trajectory = sys.sinusoidal_forcing_response(
+        Cosine {
+            amplitude: 23.0,
+            frequency: 20.0,
+        },
+        10.0,
+    )?;
     trajectory.write_csv(out.join("sinusoidal.csv"))?;
-    let steady = sys.frequency_response([20.0], 23.0)?;
+    let steady = sys.frequency_response(&[20.0], 23.0)?;
     println!(
         "steady state at 20 rad/s: {:.6} m, lagging the force by {:.4} rad; x(10 s) = {:.6} m",
         steady.amplitudes[0],
@@ -62,14 +68,20 @@ fn main() -> Result<(), resonance::Error> {
     // Undamped at resonance: no steady state, the response grows as X t sin(w t).
     sys.set_constant("damping", 0.0)?;
     sys.set_speed("velocity", 0.0)?;
-    let growing = sys.sinusoidal_forcing_response(23.0, 10.0, 10.0)?;
+    let growing = sys.sinusoidal_forcing_response(
+        Cosine {
+            amplitude: 23.0,
+            frequency: 10.0,
+        },
+        10.0,
+    )?;
     growing.write_csv(out.join("undamped_resonance.csv"))?;
     println!(
         "undamped resonance: x(10 s) = {:.6} m = (F0 / 2 m wn) t sin(wn t) = {:.6} m",
         growing.column("position")?[1000],
         23.0 / (2.0 * 10.0 * 10.0) * 10.0 * 100.0_f64.sin()
     );
-    match sys.frequency_response([10.0], 23.0) {
+    match sys.frequency_response(&[10.0], 23.0) {
         Err(e) => println!("frequency_response at 10 rad/s: {e}"),
         Ok(_) => unreachable!("an undamped resonance has no steady state"),
     }
@@ -84,7 +96,15 @@ fn main() -> Result<(), resonance::Error> {
             10.0 * (8.0 * (-1.0_f64).powf(n) - 8.0) / 2.0 / (std::f64::consts::PI * n).powi(2)
         })
         .collect();
-    let sawtooth = sys.periodic_forcing_response(0.0, &an, vec![0.0; n], 2.0 * PI * 3.0, 5.0)?;
+    let sawtooth = sys.periodic_forcing_response(
+        Fourier {
+            a0: 0.0,
+            a: an,
+            b: vec![0.0; n],
+            frequency: 2.0 * PI * 3.0,
+        },
+        5.0,
+    )?;
     sawtooth.write_csv(out.join("sawtooth_critically_damped.csv"))?;
     println!(
         "sawtooth, {}: {} samples",
@@ -99,12 +119,14 @@ fn main() -> Result<(), resonance::Error> {
     car.set_coordinate("position", 0.01)?;
     car.set_speed("velocity", 3.0)?;
     let road = car.sinusoidal_base_displacing_response(
-        0.05,
-        3.0,
+        Sine {
+            amplitude: 0.05,
+            frequency: 3.0,
+        },
         ForcingOptions::new(4.0).displacing_column("road_height"),
     )?;
     road.write_csv(out.join("base_excitation.csv"))?;
-    let t = car.displacement_transmissibility([3.0])?;
+    let t = car.displacement_transmissibility(&[3.0])?;
     println!(
         "base excitation at 3 rad/s: X / Y = {:.6}, lag {:.6} rad (r = {:.4}, formula {:.6})",
         t.amplitudes[0],

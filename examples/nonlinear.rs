@@ -9,19 +9,18 @@ use resonance::systems::nonlinear_clock_pendulum;
 fn main() -> Result<(), Error> {
     // A pendulum released from 90 degrees: theta'' = -(g / l) sin(theta).
     let mut pendulum = SingleDoFNonLinearSystem::new();
-    pendulum.set_constant("g", 9.81)?;
-    pendulum.set_constant("l", 1.0)?;
-    pendulum.set_coordinate("theta", 90.0_f64.to_radians())?;
+    pendulum.add_constant("g", 9.81)?;
+    pendulum.add_constant("l", 1.0)?;
+    pendulum.add_coordinate_with_speed("theta", 90.0_f64.to_radians(), "omega", 0.0)?;
     pendulum.set_unit("theta", "rad")?;
-    pendulum.set_speed("omega", 0.0)?;
-    pendulum.set_equations(["g", "l", "theta", "omega"], |[g, l, theta, omega]| {
-        [omega, -g / l * theta.sin()]
-    })?;
+    pendulum.set_equations(by_name(
+        ["g", "l", "theta", "omega"],
+        |[g, l, theta, omega]| [omega, -g / l * theta.sin()],
+    ))?;
     // Log each return to the release side: omega falls through zero once a period.
     pendulum.add_event(
         "back",
-        ["omega"],
-        |[w]| w,
+        by_name(["omega"], |[w]| w),
         Crossing::Falling,
         EventAction::record(),
     )?;

@@ -69,9 +69,9 @@ fn main() -> Result<(), resonance::Error> {
     let m = building.canonical_matrices()?;
     let damping = 0.02 / modes.frequencies()[0] * &m.stiffness;
     let mut damped = building.clone();
-    damped.set_canonical_matrices([], move |_: [f64; 0]| {
+    damped.set_canonical_matrices(by_name([], move |_: [f64; 0]| {
         (m.mass.clone(), damping.clone(), m.stiffness.clone())
-    })?;
+    }))?;
     let w: Vec<f64> = (0..600)
         .map(|i| 0.1 * 30f64.powf(i as f64 / 599.0))
         .collect();
@@ -83,13 +83,12 @@ fn main() -> Result<(), resonance::Error> {
     // 5. A drawing of your own: a pendulum with the trace of its bob, drawn from the
     // angle, its history and the length.
     let mut pendulum = SingleDoFLinearSystem::new();
-    pendulum.set_constant("l", 1.0)?;
-    pendulum.set_constant("g", 9.81)?;
-    pendulum.set_coordinate("theta", 0.4)?;
+    pendulum.add_constant("l", 1.0)?;
+    pendulum.add_constant("g", 9.81)?;
+    pendulum.add_coordinate_with_speed("theta", 0.4, "omega", 0.0)?;
     pendulum.set_unit("theta", "rad")?;
-    pendulum.set_speed("omega", 0.0)?;
-    pendulum.set_canonical_coefficients(["l", "g"], |[l, g]| (l * l, 0.1, g * l))?;
-    pendulum.set_configuration_drawing(
+    pendulum.set_canonical_coefficients(by_name(["l", "g"], |[l, g]| (l * l, 0.1, g * l)))?;
+    pendulum.set_configuration_drawing(drawing_by_name(
         ["theta", "theta__hist", "l", "time"],
         |[theta, history, l, t], canvas| {
             let bob = (l * theta.sin(), -l * theta.cos());
@@ -125,7 +124,7 @@ fn main() -> Result<(), resonance::Error> {
                 .xlabel("x [m]")
                 .ylabel("y [m]");
         },
-    )?;
+    ))?;
     pendulum.free_response(Sampling::until(2.0 * PI / 3.0).at_rate(200.0))?;
     pendulum
         .configuration_drawing_at(0.8)?

@@ -10,27 +10,26 @@ use resonance::prelude::*;
 
 fn main() -> Result<(), resonance::Error> {
     let mut sys = SingleDoFLinearSystem::new();
-    sys.set_constant("m", 1.0)?;
+    sys.add_constant("m", 1.0)?;
     sys.set_unit("m", "kg")?;
-    sys.set_constant("fn", 1.0)?;
+    sys.add_constant("fn", 1.0)?;
     sys.set_unit("fn", "Hz")?;
-    sys.set_constant("zeta", 0.1)?;
-    sys.set_coordinate("x", 1.0)?;
+    sys.add_constant("zeta", 0.1)?;
+    sys.add_coordinate_with_speed("x", 1.0, "v", 0.0)?;
     sys.set_unit("x", "m")?;
-    sys.set_speed("v", 0.0)?;
 
     // The coefficients of m v' + c v + k x = 0 from the constants, by name.
-    sys.set_canonical_coefficients(["m", "fn", "zeta"], |[m, fn_, zeta]| {
+    sys.set_canonical_coefficients(by_name(["m", "fn", "zeta"], |[m, fn_, zeta]| {
         let wn = 2.0 * PI * fn_;
         (m, zeta * 2.0 * wn * m, m * wn * wn)
-    })?;
-    sys.add_measurement("KE", ["m", "v"], |[m, v]| m * v * v / 2.0)?;
+    }))?;
+    sys.add_measurement("KE", by_name(["m", "v"], |[m, v]| m * v * v / 2.0))?;
     sys.set_unit("KE", "J")?;
 
     println!("{sys}");
     println!(
         "canonical coefficients (m, c, k) = {:?}",
-        sys.canonical_coefficients()?
+        sys.canonical_coefficients()?.as_tuple()
     );
     println!("period = {} s", sys.period()?);
 

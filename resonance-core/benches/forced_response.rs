@@ -4,6 +4,7 @@
 use criterion::{criterion_group, criterion_main, Criterion};
 use nalgebra::{DMatrix, DVector};
 use resonance_core::linear::Forcing;
+use resonance_core::prelude::*;
 use resonance_core::systems::four_story_building;
 
 /// Fixed-step RK4 of x' = A x + b sin(2 t) over `steps` steps of `h`, storing each state.
@@ -33,7 +34,13 @@ fn rk4(
 fn bench(c: &mut Criterion) {
     let mut building = four_story_building();
     building
-        .add_forcing("x4", Forcing::sine(100.0, 2.0))
+        .add_forcing(
+            "x4",
+            Forcing::from(Sine {
+                amplitude: 100.0,
+                frequency: 2.0,
+            }),
+        )
         .unwrap();
     let a = building.state_matrix().unwrap();
     let mut b = DVector::zeros(8);

@@ -67,7 +67,7 @@ fn bench(c: &mut Criterion) {
     // The course tutorial's system: m = 1 kg, k = 100 N/m, here with c = 0.2 kg/s.
     let mut sys = mass_spring_damper();
     sys.set_constant("damping", 0.2).unwrap();
-    let coefficients = sys.canonical_coefficients().unwrap();
+    let coefficients = sys.canonical_coefficients().unwrap().as_tuple();
     let wn = sys.natural_frequency().unwrap();
 
     let mut group = c.benchmark_group("frequency_response");
@@ -83,7 +83,15 @@ fn bench(c: &mut Criterion) {
     // 10 N at 3 Hz for 1000 s at 100 Hz (1e5 samples), from rest.
     let (f0, w) = (10.0, 2.0 * PI * 3.0);
     // What the baselines buy: their error on this grid, against the exact response.
-    let exact = sys.sinusoidal_forcing_response(f0, w, 1000.0).unwrap();
+    let exact = sys
+        .sinusoidal_forcing_response(
+            Cosine {
+                amplitude: f0,
+                frequency: w,
+            },
+            1000.0,
+        )
+        .unwrap();
     let reference = exact.column("position").unwrap();
     let scale = reference.iter().fold(0.0_f64, |s, v| s.max(v.abs()));
     for substeps in [1, EQUAL_ACCURACY_SUBSTEPS] {
@@ -102,15 +110,25 @@ fn bench(c: &mut Criterion) {
     group.sample_size(20);
     group.bench_function("resonance/trajectory", |b| {
         b.iter(|| {
-            sys.sinusoidal_forcing_response(f0, black_box(w), 1000.0)
-                .unwrap()
+            sys.sinusoidal_forcing_response(
+                Cosine {
+                    amplitude: f0,
+                    frequency: black_box(w),
+                },
+                1000.0,
+            )
+            .unwrap()
         })
     });
     let times = Sampling::until(1000.0).times().unwrap();
     let (m, c_, k) = coefficients;
     group.bench_function("resonance/sdof_forced", |b| {
         b.iter(|| {
-            let forcing = [Harmonic::new(black_box(w), f0, 0.0)];
+            let forcing = [Harmonic {
+                frequency: black_box(w),
+                cosine: f0,
+                sine: 0.0,
+            }];
             sdof_forced(m, c_, k, 0.0, 0.0, &forcing, &times).unwrap()
         })
     });
@@ -133,7 +151,13 @@ fn bench(c: &mut Criterion) {
     group.bench_function("resonance/undamped_resonance", |b| {
         b.iter(|| {
             undamped
-                .sinusoidal_forcing_response(f0, black_box(wn), 1000.0)
+                .sinusoidal_forcing_response(
+                    Cosine {
+                        amplitude: f0,
+                        frequency: black_box(wn),
+                    },
+                    1000.0,
+                )
                 .unwrap()
         })
     });

@@ -6,7 +6,7 @@
 //! `cargo bench -p resonance-core --bench nonlinear -- --warm-up-time 1 --measurement-time 3`
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use resonance_core::nonlinear::{Method, NonlinearSystem, SingleDoFNonLinearSystem, Solver};
+use resonance_core::nonlinear::{Method, NonLinearSystem, SingleDoFNonLinearSystem, Solver};
 use resonance_core::systems::nonlinear_clock_pendulum;
 use resonance_core::System;
 

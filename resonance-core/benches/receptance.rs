@@ -30,10 +30,10 @@ fn bench(c: &mut Criterion) {
     let mut damped = four_story_building();
     let (mass, stiffness) = (m.mass.clone(), m.stiffness.clone());
     damped
-        .set_canonical_matrices([], move |[]| {
+        .set_canonical_matrices(by_name([], move |[]| {
             let c = &mass * 0.01 + &stiffness * 0.02;
             (mass.clone(), c, stiffness.clone())
-        })
+        }))
         .unwrap();
     let md = damped.canonical_matrices().unwrap();
     let mut group = c.benchmark_group("receptance");

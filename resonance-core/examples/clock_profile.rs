@@ -7,7 +7,7 @@
 //! seconds (default 10) at 100 Hz with DOP853 at rtol 1e-8, REPS times (default 1); the
 //! count of one run is the difference between two REPS divided by their difference.
 
-use resonance_core::nonlinear::{NonlinearSystem, Solver};
+use resonance_core::nonlinear::{NonLinearSystem, Solver};
 use resonance_core::System;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {

@@ -14,8 +14,8 @@
 //! Frequencies are angular, in rad/s. Every phase is the lag of the output behind the
 //! input in radians, from 0 to pi. Contents: [`FrequencyResponse`] and [`AmplitudePhase`];
 //! the closed forms over `(m, c, k)` ([`sdof_frequency_response`] and friends) and over
-//! `(r, zeta)` ([`magnification_factor`] and friends); the methods of
-//! [`SingleDoFLinearSystem`].
+//! `(r, zeta)` ([`magnification_factor`] and friends), behind the frequency-response
+//! methods of [`SingleDoFLinear`](super::SingleDoFLinear).
 
 use super::forced::{check_coefficients, non_negative, non_negative_frequency};
 use crate::error::{finite, Error, Result};

@@ -722,7 +722,7 @@ pub trait NonLinearSystem: System {
             .next()
             .map(str::to_string)
             .ok_or(Error::NoCoordinates)?;
-        let slots = model.resolve("the period's speed crossing", &[speed.clone()])?;
+        let slots = model.resolve("the period's speed crossing", std::slice::from_ref(&speed))?;
         let turning = Role::Event {
             name: "turning point".to_string(),
             g: Arc::new(|args: &[f64]| args[0]),

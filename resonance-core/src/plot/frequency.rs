@@ -15,7 +15,7 @@ use crate::plot::output::{fail, picture_methods, Draw, DEFAULT_SIZE};
 /// vertical line at each natural frequency.
 ///
 /// It takes plain data, so it draws any frequency response: computed here for a single
-/// degree of freedom ([`SingleDoFLinearSystem::frequency_response_plot`]), or given.
+/// degree of freedom ([`SingleDoFLinear::frequency_response_plot`](crate::SingleDoFLinear::frequency_response_plot)), or given.
 ///
 /// ```
 /// use resonance_core::plot::FrequencyResponsePlot;

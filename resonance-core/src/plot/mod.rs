@@ -9,7 +9,7 @@
 //! - [`Trajectory::plot`](crate::Trajectory::plot) and
 //!   [`plot_columns`](crate::Trajectory::plot_columns): stacked time histories.
 //! - [`FrequencyResponsePlot`]: amplitude and phase against forcing frequency;
-//!   [`SingleDoFLinearSystem::frequency_response_plot`](crate::SingleDoFLinearSystem::frequency_response_plot)
+//!   [`SingleDoFLinear::frequency_response_plot`](crate::SingleDoFLinear::frequency_response_plot)
 //!   builds the original's default one.
 //! - [`BodePlot`]: magnitude in dB and phase of one receptance entry on a log frequency axis.
 //! - [`ModeShapePlot`]: one panel per mode.

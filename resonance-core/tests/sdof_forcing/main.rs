@@ -11,13 +11,12 @@ use resonance_core::prelude::*;
 /// A mass-spring-damper with constants `m`, `c`, `k`, coordinate `x` and speed `v`.
 pub fn msd(m: f64, c: f64, k: f64, x0: f64, v0: f64) -> SingleDoFLinearSystem {
     let mut sys = SingleDoFLinearSystem::new();
-    sys.set_constant("m", m).unwrap();
-    sys.set_constant("c", c).unwrap();
-    sys.set_constant("k", k).unwrap();
-    sys.set_coordinate("x", x0).unwrap();
+    sys.add_constant("m", m).unwrap();
+    sys.add_constant("c", c).unwrap();
+    sys.add_constant("k", k).unwrap();
+    sys.add_coordinate_with_speed("x", x0, "v", v0).unwrap();
     sys.set_unit("x", "m").unwrap();
-    sys.set_speed("v", v0).unwrap();
-    sys.set_canonical_coefficients(["m", "c", "k"], |[m, c, k]| (m, c, k))
+    sys.set_canonical_coefficients(by_name(["m", "c", "k"], |[m, c, k]| (m, c, k)))
         .unwrap();
     sys
 }

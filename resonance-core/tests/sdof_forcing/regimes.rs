@@ -80,7 +80,15 @@ fn periodic_forcing_in_every_regime() {
     for (label, m, c, k) in REGIMES {
         let mut sys = msd(m, c, k, X0, V0);
         let t = sys
-            .periodic_forcing_response(a0, an, bn, w, sampling())
+            .periodic_forcing_response(
+                Fourier {
+                    a0,
+                    a: an.to_vec(),
+                    b: bn.to_vec(),
+                    frequency: w,
+                },
+                sampling(),
+            )
             .unwrap();
         check(label, (m, c, k), &t, force);
     }
@@ -98,7 +106,15 @@ fn sinusoidal_forcing_at_and_near_resonance_in_every_regime() {
             0.0,
         ] {
             let mut sys = msd(m, c, k, X0, V0);
-            let t = sys.sinusoidal_forcing_response(1.5, w, sampling()).unwrap();
+            let t = sys
+                .sinusoidal_forcing_response(
+                    Cosine {
+                        amplitude: 1.5,
+                        frequency: w,
+                    },
+                    sampling(),
+                )
+                .unwrap();
             check(&format!("{label} at {w} rad/s"), (m, c, k), &t, |t| {
                 1.5 * (w * t).cos()
             });
@@ -112,7 +128,15 @@ fn base_excitation_in_every_regime() {
     for (label, m, c, k) in REGIMES {
         let mut sys = msd(m, c, k, X0, V0);
         let t = sys
-            .periodic_base_displacing_response(y0, 0.0, y1, w, sampling())
+            .periodic_base_displacing_response(
+                Fourier {
+                    a0: y0,
+                    a: vec![0.0],
+                    b: vec![y1],
+                    frequency: w,
+                },
+                sampling(),
+            )
             .unwrap();
         check(label, (m, c, k), &t, |t| {
             c * y1 * w * (w * t).cos() + k * (y0 / 2.0 + y1 * (w * t).sin())
@@ -137,8 +161,16 @@ fn rotating_unbalance_in_every_regime() {
 #[test]
 fn two_tones_beat_near_resonance() {
     let harmonics = [
-        Harmonic::new(9.9, 1.0, 0.0),
-        Harmonic::new(10.0, 0.0, 0.5),
+        Harmonic {
+            frequency: 9.9,
+            cosine: 1.0,
+            sine: 0.0,
+        },
+        Harmonic {
+            frequency: 10.0,
+            cosine: 0.0,
+            sine: 0.5,
+        },
         Harmonic::constant(0.3),
     ];
     for (label, m, c, k) in REGIMES {
@@ -160,7 +192,13 @@ fn long_undamped_near_resonance_has_no_cancellation() {
     let w = 10.0 * (1.0 + 1e-11);
     let mut sys = msd(m, 0.0, k, 0.0, 0.0);
     let t = sys
-        .sinusoidal_forcing_response(1.0, w, Sampling::until(1000.0).at_rate(20.0))
+        .sinusoidal_forcing_response(
+            Cosine {
+                amplitude: 1.0,
+                frequency: w,
+            },
+            Sampling::until(1000.0).at_rate(20.0),
+        )
         .unwrap();
     // Exact: x = (cos(wn t) - cos(w t)) / (w^2 - wn^2) = 2 sin((w+wn)t/2) sin((w-wn)t/2) / (w^2 - wn^2)
     let x = t.column("x").unwrap();

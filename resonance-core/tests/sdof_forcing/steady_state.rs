@@ -58,8 +58,10 @@ fn forced_steady_state_matches_frequency_response() {
             let f0 = 3.0;
             let t = sys
                 .sinusoidal_forcing_response(
-                    f0,
-                    w,
+                    Cosine {
+                        amplitude: f0,
+                        frequency: w,
+                    },
                     Sampling::until(settle_time(zeta, w)).at_rate(200.0),
                 )
                 .unwrap();
@@ -68,7 +70,7 @@ fn forced_steady_state_matches_frequency_response() {
                 residual < 1e-9,
                 "zeta {zeta}, r {r}: transient left {residual}"
             );
-            let response = sys.frequency_response([w], f0).unwrap();
+            let response = sys.frequency_response(&[w], f0).unwrap();
             assert_relative(amplitude, response.amplitudes[0], "amplitude");
             assert_relative(lag, response.phases[0], "phase");
             let magnification = magnification_factor(r, zeta).unwrap();
@@ -89,12 +91,16 @@ fn base_steady_state_matches_transmissibility() {
         let mut sys = system(zeta, 0.0, 0.0);
         let k = WN * WN;
         // The original's way of measuring the transmitted force: a measurement of time.
-        sys.set_constant("Y", y).unwrap();
-        sys.set_constant("w", 1.0).unwrap();
+        sys.add_constant("Y", y).unwrap();
+        sys.add_constant("w", 1.0).unwrap();
         sys.add_measurement(
             "transmitted_force",
-            ["c", "k", "x", "v", "Y", "w", "time"],
-            |[c, k, x, v, y, w, t]| c * (v - y * w * (w * t).cos()) + k * (x - y * (w * t).sin()),
+            by_name(
+                ["c", "k", "x", "v", "Y", "w", "time"],
+                |[c, k, x, v, y, w, t]| {
+                    c * (v - y * w * (w * t).cos()) + k * (x - y * (w * t).sin())
+                },
+            ),
         )
         .unwrap();
         for r in RATIOS {
@@ -102,8 +108,10 @@ fn base_steady_state_matches_transmissibility() {
             sys.set_constant("w", w).unwrap();
             let t = sys
                 .sinusoidal_base_displacing_response(
-                    y,
-                    w,
+                    Sine {
+                        amplitude: y,
+                        frequency: w,
+                    },
                     Sampling::until(settle_time(zeta, w)).at_rate(200.0),
                 )
                 .unwrap();
@@ -121,7 +129,7 @@ fn base_steady_state_matches_transmissibility() {
                 "displacement transmissibility",
             );
             assert_relative(lag, formula.phase, "displacement transmissibility phase");
-            let of_system = sys.displacement_transmissibility([w]).unwrap();
+            let of_system = sys.displacement_transmissibility(&[w]).unwrap();
             assert_relative(
                 of_system.amplitudes[0],
                 formula.amplitude,
@@ -139,7 +147,7 @@ fn base_steady_state_matches_transmissibility() {
             assert_relative(force / (k * y), formula.amplitude, "force transmissibility");
             let force_lag = force_lag.rem_euclid(2.0 * PI) - PI / 2.0;
             assert_relative(force_lag, formula.phase, "force transmissibility phase");
-            let of_system = sys.force_transmissibility([w]).unwrap();
+            let of_system = sys.force_transmissibility(&[w]).unwrap();
             assert_relative(
                 of_system.amplitudes[0],
                 formula.amplitude,
@@ -169,7 +177,7 @@ fn rotating_unbalance_steady_state_matches_the_normalized_response() {
             assert_relative(amplitude / (m0 * e), normalized.amplitude, "m X / (m0 e)");
             assert_relative(lag, normalized.phase, "unbalance phase");
             let of_system = sys
-                .rotating_unbalance_frequency_response([w], m0, e)
+                .rotating_unbalance_frequency_response(&[w], m0, e)
                 .unwrap();
             assert_relative(
                 of_system.amplitudes[0],
@@ -188,10 +196,18 @@ fn undamped_particular_solution_alone() {
         // Start on the particular solution X cos(w t): no transient at all.
         let x_p = f0 / (WN * WN - w * w);
         let mut sys = system(0.0, x_p, 0.0);
-        let t = sys.sinusoidal_forcing_response(f0, w, 20.0).unwrap();
+        let t = sys
+            .sinusoidal_forcing_response(
+                Cosine {
+                    amplitude: f0,
+                    frequency: w,
+                },
+                20.0,
+            )
+            .unwrap();
         let (amplitude, lag, residual) = fitted(&t, "x", w);
         assert!(residual < 1e-12, "r {r}: {residual}");
-        let response = sys.frequency_response([w], f0).unwrap();
+        let response = sys.frequency_response(&[w], f0).unwrap();
         assert_relative(amplitude, response.amplitudes[0], "undamped amplitude");
         assert!(
             (lag.abs() - response.phases[0]).abs() < 1e-9,
@@ -201,7 +217,15 @@ fn undamped_particular_solution_alone() {
         let y = 0.1;
         let ratio = WN * WN / (WN * WN - w * w);
         let mut sys = system(0.0, 0.0, ratio * y * w);
-        let t = sys.sinusoidal_base_displacing_response(y, w, 20.0).unwrap();
+        let t = sys
+            .sinusoidal_base_displacing_response(
+                Sine {
+                    amplitude: y,
+                    frequency: w,
+                },
+                20.0,
+            )
+            .unwrap();
         let (amplitude, _, residual) = fitted(&t, "x", w);
         assert!(residual < 1e-12);
         assert_relative(
@@ -218,7 +242,13 @@ fn undamped_resonance_grows_as_t_sin() {
     let wn = 20.0;
     let mut sys = msd(m, 0.0, k, 0.0, 0.0);
     let t = sys
-        .sinusoidal_forcing_response(f0, wn, Sampling::until(100.0).at_rate(500.0))
+        .sinusoidal_forcing_response(
+            Cosine {
+                amplitude: f0,
+                frequency: wn,
+            },
+            Sampling::until(100.0).at_rate(500.0),
+        )
         .unwrap();
     let x = t.column("x").unwrap();
     let v = t.column("v").unwrap();
@@ -235,14 +265,20 @@ fn undamped_resonance_grows_as_t_sin() {
         assert!((v[i] - rate).abs() < 1e-13 * scale * wn);
     }
     // The frequency response refuses exactly this frequency, by name.
-    let error = sys.frequency_response([wn], f0).unwrap_err();
+    let error = sys.frequency_response(&[wn], f0).unwrap_err();
     assert!(error
         .to_string()
         .starts_with("the steady-state amplitude at 20 rad/s is unbounded"));
     // sqrt(k/m) is the natural frequency to rounding: the same answer.
     let w = sys.natural_frequency().unwrap();
     let again = sys
-        .sinusoidal_forcing_response(f0, w, Sampling::until(100.0).at_rate(500.0))
+        .sinusoidal_forcing_response(
+            Cosine {
+                amplitude: f0,
+                frequency: w,
+            },
+            Sampling::until(100.0).at_rate(500.0),
+        )
         .unwrap();
     assert!(crate::relative_error(again.column("x").unwrap(), x) < 1e-12);
 }

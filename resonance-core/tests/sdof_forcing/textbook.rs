@@ -14,7 +14,15 @@ fn inman_2_1_1(c: f64) -> SingleDoFLinearSystem {
 #[test]
 fn inman_2_1_1_undamped_matches_the_book() {
     let mut sys = inman_2_1_1(0.0);
-    let t = sys.sinusoidal_forcing_response(23.0, 20.0, 5.0).unwrap();
+    let t = sys
+        .sinusoidal_forcing_response(
+            Cosine {
+                amplitude: 23.0,
+                frequency: 20.0,
+            },
+            5.0,
+        )
+        .unwrap();
     // x = (v0/wn) sin(wn t) + (x0 - f0/(wn^2 - w^2)) cos(wn t) + f0/(wn^2 - w^2) cos(w t)
     let (wn, w, f0, v0) = (10.0_f64, 20.0_f64, 2.3, 0.2);
     let x_ss = f0 / (wn * wn - w * w);
@@ -34,20 +42,53 @@ fn inman_2_1_1_undamped_matches_the_book() {
 #[test]
 fn inman_2_1_1_damped_sinusoidal_equals_periodic_with_one_cosine() {
     let mut sys = inman_2_1_1(10.0);
-    let sinusoidal = sys.sinusoidal_forcing_response(23.0, 20.0, 5.0).unwrap();
+    let sinusoidal = sys
+        .sinusoidal_forcing_response(
+            Cosine {
+                amplitude: 23.0,
+                frequency: 20.0,
+            },
+            5.0,
+        )
+        .unwrap();
     let periodic = sys
-        .periodic_forcing_response(0.0, 23.0, 0.0, 20.0, 5.0)
+        .periodic_forcing_response(
+            Fourier {
+                a0: 0.0,
+                a: vec![23.0],
+                b: vec![0.0],
+                frequency: 20.0,
+            },
+            5.0,
+        )
         .unwrap();
     assert_eq!(sinusoidal, periodic);
+    // Coefficients collected from a slice: the same series.
     let listed = sys
-        .periodic_forcing_response(0.0, [23.0], [0.0], 20.0, 5.0)
+        .periodic_forcing_response(
+            Fourier {
+                a0: 0.0,
+                a: [23.0][..].to_vec(),
+                b: [0.0][..].to_vec(),
+                frequency: 20.0,
+            },
+            5.0,
+        )
         .unwrap();
     assert_eq!(sinusoidal, listed);
     // N = 1 and N = 2 with a mean force (the original's a0 = 0.1, w = 4 pi).
     let w = 4.0 * PI;
     for (an, bn) in [(vec![0.1], vec![0.2]), (vec![0.1, 0.02], vec![0.2, 0.03])] {
         let t = sys
-            .periodic_forcing_response(0.1, &an, &bn, w, 5.0)
+            .periodic_forcing_response(
+                Fourier {
+                    a0: 0.1,
+                    a: an.clone(),
+                    b: bn.clone(),
+                    frequency: w,
+                },
+                5.0,
+            )
             .unwrap();
         let forcing = t.column("forcing_function").unwrap();
         for (i, &time) in t.time().iter().enumerate() {
@@ -71,9 +112,25 @@ fn inman_3_3_2_base_excitation() {
     sys.set_coordinate("position", 0.01).unwrap();
     sys.set_speed("velocity", 3.0).unwrap();
     let (y, wb) = (0.05, 3.0);
-    let sinusoidal = sys.sinusoidal_base_displacing_response(y, wb, 4.0).unwrap();
+    let sinusoidal = sys
+        .sinusoidal_base_displacing_response(
+            Sine {
+                amplitude: y,
+                frequency: wb,
+            },
+            4.0,
+        )
+        .unwrap();
     let periodic = sys
-        .periodic_base_displacing_response(0.0, 0.0, y, wb, 4.0)
+        .periodic_base_displacing_response(
+            Fourier {
+                a0: 0.0,
+                a: vec![0.0],
+                b: vec![y],
+                frequency: wb,
+            },
+            4.0,
+        )
         .unwrap();
     assert_eq!(sinusoidal, periodic);
 
@@ -95,7 +152,7 @@ fn inman_3_3_2_base_excitation() {
     let theta2 = wn.atan2(2.0 * zeta * wb);
     assert!((theta1 - 0.03026320970951567).abs() < 1e-16);
     assert!((theta2 - 1.5408053219380187).abs() < 1e-15);
-    let transmissibility = sys.displacement_transmissibility([wb]).unwrap();
+    let transmissibility = sys.displacement_transmissibility(&[wb]).unwrap();
     assert!((transmissibility.amplitudes[0] * y - x_amp).abs() < 1e-15);
     // x = X cos(w t - theta) = X sin(w t - (theta - pi/2)): the lag behind y = Y sin(w t).
     assert!((transmissibility.phases[0] - (theta1 + theta2 - PI / 2.0)).abs() < 1e-15);
@@ -140,19 +197,45 @@ fn original_base_excitation_sinusoidal_equals_periodic() {
     sys.set_constant("mass", 100.0).unwrap();
     sys.set_constant("damping", 30.0).unwrap();
     let sinusoidal = sys
-        .sinusoidal_base_displacing_response(0.03, 6.0, 10.0)
+        .sinusoidal_base_displacing_response(
+            Sine {
+                amplitude: 0.03,
+                frequency: 6.0,
+            },
+            10.0,
+        )
         .unwrap();
     let periodic = sys
-        .periodic_base_displacing_response(0.0, [0.0], [0.03], 6.0, 10.0)
+        .periodic_base_displacing_response(
+            Fourier {
+                a0: 0.0,
+                a: vec![0.0],
+                b: vec![0.03],
+                frequency: 6.0,
+            },
+            10.0,
+        )
         .unwrap();
     assert_eq!(sinusoidal, periodic);
     // The default base excitation system is undamped; the original refuses it (spec 1.7).
     let mut undamped = base_excitation();
     assert!(undamped
-        .sinusoidal_base_displacing_response(0.03, 6.0, 10.0)
+        .sinusoidal_base_displacing_response(
+            Sine {
+                amplitude: 0.03,
+                frequency: 6.0
+            },
+            10.0
+        )
         .is_ok());
     assert!(undamped
-        .sinusoidal_base_displacing_response(0.03, 10.0, 10.0)
+        .sinusoidal_base_displacing_response(
+            Sine {
+                amplitude: 0.03,
+                frequency: 10.0
+            },
+            10.0
+        )
         .is_ok());
 }
 
@@ -161,13 +244,25 @@ fn tutorial_forced_response_and_result() {
     // The course tutorial (chapter 2.6): 10 N at 3 Hz on the default mass-spring-damper.
     let mut sys = mass_spring_damper();
     let t = sys
-        .sinusoidal_forcing_response(10.0, 2.0 * PI * 3.0, 5.0)
+        .sinusoidal_forcing_response(
+            Cosine {
+                amplitude: 10.0,
+                frequency: 2.0 * PI * 3.0,
+            },
+            5.0,
+        )
         .unwrap();
     assert_eq!(t.len(), 501);
     assert!(std::sync::Arc::ptr_eq(&t, &sys.result().unwrap()));
     // A custom column name, as the original's col_name.
     let named = sys
-        .sinusoidal_forcing_response(10.0, 6.0, ForcingOptions::new(5.0).forcing_column("F"))
+        .sinusoidal_forcing_response(
+            Cosine {
+                amplitude: 10.0,
+                frequency: 6.0,
+            },
+            ForcingOptions::new(5.0).forcing_column("F"),
+        )
         .unwrap();
     assert_eq!(
         named.column_names(),
