@@ -525,7 +525,7 @@ fn forcing_refusals_have_helpful_messages() {
     );
     assert_eq!(
         building.add_forcing("x5", Forcing::constant(1.0)).unwrap_err().to_string(),
-        "unknown name 'x5' in add_forcing (forcing acts on a coordinate) (did you mean 'x1'?); the system has: x1, x2, x3, x4"
+        "unknown name 'x5' in the coordinates add_forcing can push (did you mean 'x1'?); the system has: x1, x2, x3, x4"
     );
     assert_eq!(
         building

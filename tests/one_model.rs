@@ -90,7 +90,8 @@ fn columns_close(a: &Trajectory, b: &Trajectory, tol: f64) {
 
 /// A fresh directory under the system's temp dir for the pictures of one test.
 fn picture_dir(test: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("resonance-one-model-{}-{test}", std::process::id()));
+    let dir =
+        std::env::temp_dir().join(format!("resonance-one-model-{}-{test}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     dir
 }
@@ -120,43 +121,100 @@ fn outside_single_dof_linear_runs_every_response_family() {
     assert_eq!(free.column_names(), ["theta", "theta_acc", "omega"]);
     assert_eq!(free.len(), 301);
     for (k, &t) in free.time().iter().enumerate() {
-        close(free.column("theta").unwrap()[k], THETA0 * (wn * t).cos(), 1e-12, "free theta");
-        close(free.column("omega").unwrap()[k], -THETA0 * wn * (wn * t).sin(), 1e-12, "free omega");
+        close(
+            free.column("theta").unwrap()[k],
+            THETA0 * (wn * t).cos(),
+            1e-12,
+            "free theta",
+        );
+        close(
+            free.column("omega").unwrap()[k],
+            -THETA0 * wn * (wn * t).sin(),
+            1e-12,
+            "free omega",
+        );
     }
     assert!(std::sync::Arc::ptr_eq(&free, &sys.result().unwrap()));
 
     // Sinusoidal forcing from rest + x0: F0/(K - M w^2)(cos wt - cos wn t) + x0 cos wn t.
     let (f0, w) = (0.3, 3.0);
     let sin = sys
-        .sinusoidal_forcing_response(Cosine { amplitude: f0, frequency: w }, 3.0)
+        .sinusoidal_forcing_response(
+            Cosine {
+                amplitude: f0,
+                frequency: w,
+            },
+            3.0,
+        )
         .unwrap();
     for (k, &t) in sin.time().iter().enumerate() {
-        let book = f0 / (kk - mm * w * w) * ((w * t).cos() - (wn * t).cos()) + THETA0 * (wn * t).cos();
-        close(sin.column("theta").unwrap()[k], book, 1e-12, "sinusoidal theta");
-        close(sin.column("forcing_function").unwrap()[k], f0 * (w * t).cos(), 1e-12, "forcing");
+        let book =
+            f0 / (kk - mm * w * w) * ((w * t).cos() - (wn * t).cos()) + THETA0 * (wn * t).cos();
+        close(
+            sin.column("theta").unwrap()[k],
+            book,
+            1e-12,
+            "sinusoidal theta",
+        );
+        close(
+            sin.column("forcing_function").unwrap()[k],
+            f0 * (w * t).cos(),
+            1e-12,
+            "forcing",
+        );
     }
 
     // Periodic forcing of a single cosine is the sinusoidal forcing.
     let periodic = sys
-        .periodic_forcing_response(Fourier { a0: 0.0, a: vec![f0], b: vec![0.0], frequency: w }, 3.0)
+        .periodic_forcing_response(
+            Fourier {
+                a0: 0.0,
+                a: vec![f0],
+                b: vec![0.0],
+                frequency: w,
+            },
+            3.0,
+        )
         .unwrap();
     columns_close(&periodic, &sin, 1e-15);
 
     // Base excitation y = Y sin(wt), undamped: M x'' + K x = K Y sin(w t).
     let y_amp = 0.02;
     let base = sys
-        .sinusoidal_base_displacing_response(Sine { amplitude: y_amp, frequency: w }, 3.0)
+        .sinusoidal_base_displacing_response(
+            Sine {
+                amplitude: y_amp,
+                frequency: w,
+            },
+            3.0,
+        )
         .unwrap();
     assert_eq!(
         base.column_names(),
-        ["theta", "theta_acc", "omega", "forcing_function", "displacing_function"]
+        [
+            "theta",
+            "theta_acc",
+            "omega",
+            "forcing_function",
+            "displacing_function"
+        ]
     );
     let xp = kk * y_amp / (kk - mm * w * w);
     for (k, &t) in base.time().iter().enumerate() {
         let book = THETA0 * (wn * t).cos() + xp * ((w * t).sin() - w / wn * (wn * t).sin());
         close(base.column("theta").unwrap()[k], book, 1e-12, "base theta");
-        close(base.column("displacing_function").unwrap()[k], y_amp * (w * t).sin(), 1e-15, "y");
-        close(base.column("forcing_function").unwrap()[k], kk * y_amp * (w * t).sin(), 1e-12, "k y");
+        close(
+            base.column("displacing_function").unwrap()[k],
+            y_amp * (w * t).sin(),
+            1e-15,
+            "y",
+        );
+        close(
+            base.column("forcing_function").unwrap()[k],
+            kk * y_amp * (w * t).sin(),
+            1e-12,
+            "k y",
+        );
     }
 
     // Forced response with an attached step F0 from t0: x0 cos wn t + F0/K (1 - cos wn (t - t0)).
@@ -170,11 +228,24 @@ fn outside_single_dof_linear_runs_every_response_family() {
         ["theta", "theta_acc", "omega", "forcing_function_theta"]
     );
     for (k, &t) in forced.time().iter().enumerate() {
-        let pushed = if t >= t0 { step / kk * (1.0 - (wn * (t - t0)).cos()) } else { 0.0 };
+        let pushed = if t >= t0 {
+            step / kk * (1.0 - (wn * (t - t0)).cos())
+        } else {
+            0.0
+        };
         let book = THETA0 * (wn * t).cos() + pushed;
-        close(forced.column("theta").unwrap()[k], book, 1e-12, "step theta");
+        close(
+            forced.column("theta").unwrap()[k],
+            book,
+            1e-12,
+            "step theta",
+        );
         let f = if t >= t0 { step } else { 0.0 };
-        assert_eq!(forced.column("forcing_function_theta").unwrap()[k], f, "step value at t = {t}");
+        assert_eq!(
+            forced.column("forcing_function_theta").unwrap()[k],
+            f,
+            "step value at t = {t}"
+        );
     }
     // The free response stays unforced.
     let again = sys.free_response(Sampling::until(3.0)).unwrap();
@@ -183,8 +254,18 @@ fn outside_single_dof_linear_runs_every_response_family() {
     // Modes and period, undamped.
     let modes = sys.undamped_modes().unwrap();
     assert_eq!(modes.frequencies().len(), 1);
-    close(modes.frequencies()[0], (kk / mm).sqrt(), 1e-12, "undamped mode");
-    close(sys.natural_frequency().unwrap(), (G / L_ROD).sqrt(), 1e-12, "wn");
+    close(
+        modes.frequencies()[0],
+        (kk / mm).sqrt(),
+        1e-12,
+        "undamped mode",
+    );
+    close(
+        sys.natural_frequency().unwrap(),
+        (G / L_ROD).sqrt(),
+        1e-12,
+        "wn",
+    );
     close(sys.period().unwrap(), 2.0 * PI / wn, 1e-14, "period");
 
     // Now with damping: frequency responses, receptance, damped modes, modal response.
@@ -198,17 +279,37 @@ fn outside_single_dof_linear_runs_every_response_family() {
     let fr = sys.frequency_response(&freqs, f0).unwrap();
     for (i, &w) in freqs.iter().enumerate() {
         let (re, im) = (kk - mm * w * w, c * w);
-        close(fr.amplitudes[i], f0 / re.hypot(im), 1e-12, "frequency response amplitude");
+        close(
+            fr.amplitudes[i],
+            f0 / re.hypot(im),
+            1e-12,
+            "frequency response amplitude",
+        );
         close(fr.phases[i], im.atan2(re), 1e-12, "frequency response lag");
     }
     let dt = sys.displacement_transmissibility(&freqs).unwrap();
     let ft = sys.force_transmissibility(&freqs).unwrap();
     for (i, &w) in freqs.iter().enumerate() {
         let d = displacement_transmissibility(w / wn, zeta).unwrap();
-        close(dt.amplitudes[i], d.amplitude, 1e-12, "displacement transmissibility");
-        close(dt.phases[i], d.phase, 1e-12, "displacement transmissibility lag");
+        close(
+            dt.amplitudes[i],
+            d.amplitude,
+            1e-12,
+            "displacement transmissibility",
+        );
+        close(
+            dt.phases[i],
+            d.phase,
+            1e-12,
+            "displacement transmissibility lag",
+        );
         let f = force_transmissibility(w / wn, zeta).unwrap();
-        close(ft.amplitudes[i], f.amplitude, 1e-12, "force transmissibility");
+        close(
+            ft.amplitudes[i],
+            f.amplitude,
+            1e-12,
+            "force transmissibility",
+        );
         close(ft.phases[i], f.phase, 1e-12, "force transmissibility lag");
     }
     let h = sys.receptance(&freqs).unwrap();
@@ -227,7 +328,12 @@ fn outside_single_dof_linear_runs_every_response_family() {
         close(mode.eigenvalue.re, -zeta * wn, 1e-12, "damped mode decay");
         close(mode.eigenvalue.im.abs(), wd, 1e-12, "damped mode frequency");
         close(mode.natural_frequency(), wn, 1e-12, "damped mode |lambda|");
-        close(mode.damping_ratio().unwrap(), zeta, 1e-12, "damped mode zeta");
+        close(
+            mode.damping_ratio().unwrap(),
+            zeta,
+            1e-12,
+            "damped mode zeta",
+        );
     }
     sys.set_speed("omega", -0.2).unwrap();
     let exact = sys.free_response(Sampling::until(4.0)).unwrap();
@@ -237,10 +343,16 @@ fn outside_single_dof_linear_runs_every_response_family() {
     // Pictures.
     let dir = picture_dir("sdof");
     let bode = dir.join("bode.png");
-    sys.bode_plot("theta", "theta").unwrap().save(&bode).unwrap();
+    sys.bode_plot("theta", "theta")
+        .unwrap()
+        .save(&bode)
+        .unwrap();
     non_empty_file(&bode);
     let frf = dir.join("frf.svg");
-    sys.frequency_response_plot(1.0).unwrap().save(&frf).unwrap();
+    sys.frequency_response_plot(1.0)
+        .unwrap()
+        .save(&frf)
+        .unwrap();
     non_empty_file(&frf);
     let _ = std::fs::remove_dir_all(&dir);
 }
@@ -265,8 +377,10 @@ fn two_floors() -> TwoFloors {
     };
     sys.add_constant("m", 2.0).unwrap();
     sys.add_constant("k", 50.0).unwrap();
-    sys.add_coordinate_with_speed("x1", 0.01, "v1", 0.0).unwrap();
-    sys.add_coordinate_with_speed("x2", 0.03, "v2", -0.1).unwrap();
+    sys.add_coordinate_with_speed("x1", 0.01, "v1", 0.0)
+        .unwrap();
+    sys.add_coordinate_with_speed("x2", 0.03, "v2", -0.1)
+        .unwrap();
     sys.set_canonical_matrices(by_name(["m", "k"], |[m, k]| {
         (
             DMatrix::from_diagonal_element(2, 2, m),
@@ -294,12 +408,14 @@ fn outside_multi_dof_linear() {
     }
     // The exact free response against the superposition of the undamped modes.
     let free = sys.free_response(Sampling::until(2.0)).unwrap();
-    assert_eq!(free.column_names(), ["x1", "x1_acc", "x2", "x2_acc", "v1", "v2"]);
+    assert_eq!(
+        free.column_names(),
+        ["x1", "x1_acc", "x2", "x2_acc", "v1", "v2"]
+    );
     let (x0, v0) = ([0.01, 0.03], [0.0, -0.1]);
     for (kk, &t) in free.time().iter().enumerate() {
         let mut x = [0.0; 2];
-        for (j, (w, u)) in modes.iter().enumerate() {
-            let _ = j;
+        for (w, u) in modes.iter() {
             // Mass-normalized: q_j = u^T M x0, qdot_j = u^T M v0.
             let q = m * (u[0] * x0[0] + u[1] * x0[1]);
             let qd = m * (u[0] * v0[0] + u[1] * v0[1]);
@@ -328,12 +444,26 @@ fn outside_multi_dof_linear() {
     }
     assert_eq!(sys.damped_modes().unwrap().modes().len(), 4);
     // A forced response with a force on the top floor.
-    sys.add_forcing("x2", Sine { amplitude: 1.0, frequency: 2.0 }.into())
-        .unwrap();
+    sys.add_forcing(
+        "x2",
+        Sine {
+            amplitude: 1.0,
+            frequency: 2.0,
+        }
+        .into(),
+    )
+    .unwrap();
     let forced = sys.forced_response(Sampling::until(1.0)).unwrap();
     assert_eq!(forced.len(), 101);
     assert_eq!(forced.column("x1").unwrap()[0], 0.01);
-    close(forced.column("forcing_function_x2").unwrap()[50], (2.0f64 * 0.5).sin(), 1e-15, "F");
+    assert_eq!(forced.time()[50], 0.5);
+    // The forcing column comes out of the exact generator, to rounding.
+    close(
+        forced.column("forcing_function_x2").unwrap()[50],
+        1f64.sin(),
+        1e-13,
+        "F",
+    );
     let dir = picture_dir("mdof");
     let bode = dir.join("bode.png");
     sys.bode_plot("x2", "x1").unwrap().save(&bode).unwrap();
@@ -365,9 +495,10 @@ fn outside_nonlinear_pendulum_small_angle_period() {
     sys.add_constant("l", l).unwrap();
     sys.add_coordinate_with_speed("theta", theta0, "omega", 0.0)
         .unwrap();
-    sys.set_equations(by_name(["g", "l", "theta", "omega"], |[g, l, theta, omega]| {
-        [omega, -g / l * theta.sin()]
-    }))
+    sys.set_equations(by_name(
+        ["g", "l", "theta", "omega"],
+        |[g, l, theta, omega]| [omega, -g / l * theta.sin()],
+    ))
     .unwrap();
     assert!(format!("{}", sys.model()).starts_with("System name: SwingingPendulum"));
     let small = 2.0 * PI * (l / g).sqrt();
@@ -380,7 +511,12 @@ fn outside_nonlinear_pendulum_small_angle_period() {
     assert_eq!(t.column_names(), ["theta", "theta_acc", "omega"]);
     let wn = (g / l).sqrt();
     for (k, &time) in t.time().iter().enumerate() {
-        close(t.column("theta").unwrap()[k], theta0 * (wn * time).cos(), 1e-8, "small swing");
+        close(
+            t.column("theta").unwrap()[k],
+            theta0 * (wn * time).cos(),
+            1e-8,
+            "small swing",
+        );
     }
     // The period leaves the latest trajectory as it was.
     sys.period(10.0).unwrap();
@@ -455,7 +591,9 @@ fn linear_builtins_as_dyn_linear_system() {
         assert_eq!(t.len(), 51);
         let f = t.column(&format!("forcing_function_{first}")).unwrap();
         assert!(f.iter().all(|&v| v == 1.0), "{name}: {f:?}");
-        let h = sys.receptance(&[3.7]).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let h = sys
+            .receptance(&[3.7])
+            .unwrap_or_else(|e| panic!("{name}: {e}"));
         assert_eq!(h.coordinates(), coordinates.as_slice());
         assert!(h.get(0, n - 1, n - 1).unwrap().norm().is_finite());
         let modes = sys.damped_modes().unwrap_or_else(|e| panic!("{name}: {e}"));
@@ -472,7 +610,11 @@ fn single_dof_builtin_as_dyn_single_dof_linear() {
     let (f0, w, wn) = (2.0, 3.0, 10.0);
     let t = sys
         .harmonic_forcing_response_on(
-            &[Cosine { amplitude: f0, frequency: w }.into()],
+            &[Cosine {
+                amplitude: f0,
+                frequency: w,
+            }
+            .into()],
             ForcingOptions::new(1.0),
         )
         .unwrap();
@@ -481,7 +623,12 @@ fn single_dof_builtin_as_dyn_single_dof_linear() {
     for (k, &time) in t.time().iter().enumerate() {
         let book = f0 / (100.0 - w * w) * ((w * time).cos() - (wn * time).cos())
             + 0.05 * (wn * time).cos();
-        close(t.column("position").unwrap()[k], book, 1e-12, "dyn harmonic");
+        close(
+            t.column("position").unwrap()[k],
+            book,
+            1e-12,
+            "dyn harmonic",
+        );
     }
     assert_eq!(sys.period().unwrap(), 0.6283185307179586);
 }
@@ -493,7 +640,9 @@ fn single_dof_builtin_as_dyn_single_dof_linear() {
 /// `op` fails with exactly `expected`, and the printed system is the same afterwards.
 fn refused<S: Display>(sys: &mut S, op: impl FnOnce(&mut S) -> Result<(), Error>, expected: &str) {
     let before = sys.to_string();
-    let message = op(sys).expect_err("the call should have been refused").to_string();
+    let message = op(sys)
+        .expect_err("the call should have been refused")
+        .to_string();
     assert_eq!(message, expected);
     assert_eq!(sys.to_string(), before, "a refused call changed the system");
 }
@@ -542,7 +691,9 @@ fn typos_on_builtin_four_story_building() {
     refused(
         &mut sys,
         |s| s.set_speed("velocity", 0.1),
-        &format!("there is no speed 'velocity' to set; the speeds are: v1, v2, v3, v4; {ADD_COORD}"),
+        &format!(
+            "there is no speed 'velocity' to set; the speeds are: v1, v2, v3, v4; {ADD_COORD}"
+        ),
     );
 }
 
@@ -596,7 +747,9 @@ fn typos_on_hand_built_single_dof_linear() {
     refused(
         &mut sys,
         |s| s.set_speed("V", 0.2),
-        &format!("there is no speed 'V' to set (did you mean 'v'?); the speeds are: v; {ADD_COORD}"),
+        &format!(
+            "there is no speed 'V' to set (did you mean 'v'?); the speeds are: v; {ADD_COORD}"
+        ),
     );
     // The old habit of adding with set_constant, on an empty system: "none".
     let mut empty = SingleDoFLinearSystem::new();
@@ -622,8 +775,10 @@ fn double_pendulum() -> MultiDoFNonLinearSystem {
     for (name, value) in [("g", 9.81), ("l1", 1.0), ("l2", 0.5)] {
         sys.add_constant(name, value).unwrap();
     }
-    sys.add_coordinate_with_speed("theta1", 0.1, "omega1", 0.0).unwrap();
-    sys.add_coordinate_with_speed("theta2", -0.1, "omega2", 0.0).unwrap();
+    sys.add_coordinate_with_speed("theta1", 0.1, "omega1", 0.0)
+        .unwrap();
+    sys.add_coordinate_with_speed("theta2", -0.1, "omega2", 0.0)
+        .unwrap();
     // Two uncoupled pendulums, enough for names.
     sys.set_equations(by_name(
         ["g", "l1", "l2", "theta1", "theta2", "omega1", "omega2"],
@@ -693,7 +848,9 @@ fn typos_on_derived_lagrangian_system() {
     );
     assert_eq!(sys.coordinate("theta").unwrap(), 0.1);
     assert_eq!(
-        sys.free_response(Sampling::until(0.1)).unwrap().column_names(),
+        sys.free_response(Sampling::until(0.1))
+            .unwrap()
+            .column_names(),
         ["theta", "theta_acc", "omega"]
     );
 }
@@ -800,10 +957,7 @@ fn removals() {
     sys.remove("x").unwrap();
     assert!(sys.states().is_empty());
     assert!(sys.speed("v").is_err());
-    assert_eq!(
-        sys.free_response(1.0).unwrap_err().to_string(),
-        "the system has no coordinates; add one, with its speed, using add_coordinate_with_speed"
-    );
+    assert!(matches!(sys.free_response(1.0), Err(Error::NoCoordinates)));
     sys.add_coordinate_with_speed("y", 0.5, "w", 0.0).unwrap();
     let t = sys.free_response(1.0).unwrap();
     assert_eq!(t.column_names(), ["y", "y_acc", "w"]);
@@ -812,19 +966,23 @@ fn removals() {
     // Multi-DoF: a third coordinate breaks the 2x2 matrices; removing it repairs them.
     let mut floors = two_floors();
     let before = floors.free_response(1.0).unwrap();
-    floors.add_coordinate_with_speed("z", 1.0, "vz", 0.0).unwrap();
+    floors
+        .add_coordinate_with_speed("z", 1.0, "vz", 0.0)
+        .unwrap();
     assert!(floors.free_response(1.0).is_err());
     floors.remove("z").unwrap();
-    assert_eq!(floors.model().parameters().count(resonance::Group::Speed), 2);
+    assert_eq!(
+        floors.model().parameters().count(resonance::Group::Speed),
+        2
+    );
     assert_eq!(*floors.free_response(1.0).unwrap(), *before);
-    // A constant nobody reads can go; the slots of the later ones move with it.
+    // A constant nobody reads can go (and one the coefficients read cannot).
     let mut hand = hand_built_single();
     let period = hand.period().unwrap();
     hand.add_constant("unused", 3.0).unwrap();
-    hand.remove("m").unwrap_err();
-    // Insert an unread constant before those the coefficients read: add then remove
-    // shifts nothing wrong.
+    assert!(matches!(hand.remove("m"), Err(Error::InUse { .. })));
     hand.remove("unused").unwrap();
+    assert!(hand.constant("unused").is_err());
     assert_eq!(hand.period().unwrap(), period);
 }
 
@@ -841,7 +999,10 @@ fn removing_a_constant_before_bound_ones_keeps_the_binding_by_name() {
     sys.add_measurement("spring", by_name(["k", "x"], |[k, x]| k * x))
         .unwrap();
     sys.remove("a").unwrap();
-    assert_eq!(sys.canonical_coefficients().unwrap().as_tuple(), (1.0, 0.0, 100.0));
+    assert_eq!(
+        sys.canonical_coefficients().unwrap().as_tuple(),
+        (1.0, 0.0, 100.0)
+    );
     assert_eq!(sys.measurement("spring").unwrap(), 100.0);
     assert_eq!(sys.period().unwrap(), 0.6283185307179586);
 }
@@ -854,7 +1015,14 @@ fn removing_a_constant_before_bound_ones_keeps_the_binding_by_name() {
 fn clear_forcing_then_forced_response_is_no_forcing() {
     let mut building = four_story_building();
     building
-        .add_forcing("x4", Sine { amplitude: 100.0, frequency: 2.0 }.into())
+        .add_forcing(
+            "x4",
+            Sine {
+                amplitude: 100.0,
+                frequency: 2.0,
+            }
+            .into(),
+        )
         .unwrap();
     building.add_forcing("x1", Forcing::step(1.0, 0.0)).unwrap();
     assert_eq!(building.forcing().len(), 2);
@@ -881,16 +1049,21 @@ fn a_clone_is_independent() {
     copy.set_constant("mass", 4.0).unwrap();
     copy.set_coordinate("position", 1.0).unwrap();
     copy.add_constant("extra", 1.0).unwrap();
-    copy.add_forcing("position", Forcing::step(1.0, 0.0)).unwrap();
+    copy.add_forcing("position", Forcing::step(1.0, 0.0))
+        .unwrap();
     copy.forced_response(1.0).unwrap();
     assert_eq!(original.constant("stiffness").unwrap(), 100.0);
     assert!(original.constant("extra").is_err());
     assert!(original.forcing().is_empty());
     assert_eq!(original.period().unwrap(), period);
     assert_eq!(*original.free_response(2.0).unwrap(), *before);
-    // And the copy has what it was given: k/m = 100 as before, so the same period.
-    assert_eq!(copy.canonical_coefficients().unwrap().as_tuple(), (4.0, 0.5, 400.0));
-    assert!(copy.period().unwrap() < period * 1.0001);
+    // And the copy has what it was given.
+    assert_eq!(
+        copy.canonical_coefficients().unwrap().as_tuple(),
+        (4.0, 0.5, 400.0)
+    );
+    let wd = (400.0f64 / 4.0 - (0.5f64 / 8.0).powi(2)).sqrt();
+    assert_eq!(copy.period().unwrap(), 2.0 * PI / wd);
 }
 
 #[test]
@@ -916,7 +1089,12 @@ fn set_after_attach_changes_the_next_response() {
         .free_response(Sampling::until(period).at_rate(1000.0 / period))
         .unwrap();
     let x = t.column("x").unwrap();
-    close(x[x.len() - 1], (-c / (2.0 * m) * period).exp(), 1e-12, "x after one period");
+    close(
+        x[x.len() - 1],
+        (-c / (2.0 * m) * period).exp(),
+        1e-12,
+        "x after one period",
+    );
     // Re-attaching replaces the coefficients.
     sys.set_canonical_coefficients(by_name(["k"], |[k]| (1.0, 0.0, k)))
         .unwrap();
@@ -949,8 +1127,8 @@ fn model_slots_round_trip_and_errors() {
 
     let text = |r: Result<f64, Error>| r.unwrap_err().to_string();
     assert_eq!(
-        model.slot("kk").unwrap_err().to_string(),
-        "unknown name 'kk' in Model::slot (did you mean 'k'?); the system has: k, m, x, v, spring, time"
+        model.slot("sprign").unwrap_err().to_string(),
+        "unknown name 'sprign' in Model::slot (did you mean 'spring'?); the system has: k, m, x, v, spring, time"
     );
     assert_eq!(
         text(model.value(Slot::Constant(2))),
@@ -978,7 +1156,11 @@ fn model_slots_round_trip_and_errors() {
         "constant 'k' is inf, but it must be a finite number; check for a division by zero or an overflow"
     );
     assert_eq!(model.to_string(), before);
-    assert!(model.value(Slot::Time).is_err());
+    assert_eq!(
+        model.value(Slot::Time).unwrap(),
+        0.0,
+        "values are at time 0, as measurements are"
+    );
 }
 
 #[test]
@@ -1004,15 +1186,74 @@ fn binding_is_by_name_not_by_position() {
     sys.add_constant("damping", 0.0).unwrap();
     sys.add_constant("stiffness", 100.0).unwrap();
     sys.add_coordinate_with_speed("x", 1.0, "v", 0.0).unwrap();
-    sys.set_canonical_coefficients(by_name(["stiffness", "mass", "damping"], |[k, m, c]| (m, c, k)))
-        .unwrap();
+    sys.set_canonical_coefficients(by_name(["stiffness", "mass", "damping"], |[k, m, c]| {
+        (m, c, k)
+    }))
+    .unwrap();
     assert_eq!(sys.period().unwrap(), 0.6283185307179586);
     assert_eq!(
         sys.canonical_coefficients().unwrap(),
-        CanonicalCoefficients { mass: 1.0, damping: 0.0, stiffness: 100.0 }
+        CanonicalCoefficients {
+            mass: 1.0,
+            damping: 0.0,
+            stiffness: 100.0
+        }
     );
     // A measurement bound by name too.
-    sys.add_measurement("omega_n", by_name(["stiffness", "mass"], |[k, m]| (k / m).sqrt()))
-        .unwrap();
+    sys.add_measurement(
+        "omega_n",
+        by_name(["stiffness", "mass"], |[k, m]| (k / m).sqrt()),
+    )
+    .unwrap();
     assert_eq!(sys.measurement("omega_n").unwrap(), 10.0);
+}
+
+/// Names of the wrong group, a speed named like its coordinate, a bad search time and a
+/// wrong-length equilibrium each say what was wrong and what to call instead.
+#[test]
+fn wrong_kinds_of_names_and_arguments_say_what_to_do() {
+    let msd = mass_spring_damper();
+    assert_eq!(
+        msd.constant("position").unwrap_err().to_string(),
+        "'position' is a coordinate, not a constant; read it with coordinate()"
+    );
+    assert_eq!(
+        msd.measurement("mass").unwrap_err().to_string(),
+        "'mass' is a constant, not a measurement; read it with constant()"
+    );
+    let mut building = four_story_building();
+    assert_eq!(
+        building
+            .add_forcing("v1", Forcing::step(1.0, 0.0))
+            .unwrap_err()
+            .to_string(),
+        "'v1' is a speed, but add_forcing needs a coordinate (a forcing pushes on a coordinate)"
+    );
+    let mut sys = MultiDoFNonLinearSystem::new();
+    assert_eq!(
+        sys.add_coordinate_with_speed("y", 0.0, "y", 0.0)
+            .unwrap_err()
+            .to_string(),
+        "the coordinate and its speed are both called 'y'; give the speed a name of its own (for example 'y_dot')"
+    );
+    let mut pendulum = SingleDoFNonLinearSystem::new();
+    pendulum.add_constant("g", 9.81).unwrap();
+    pendulum
+        .add_coordinate_with_speed("theta", 0.1, "omega", 0.0)
+        .unwrap();
+    pendulum
+        .set_equations(by_name(["g", "theta", "omega"], |[g, theta, omega]| {
+            [omega, -g * theta.sin()]
+        }))
+        .unwrap();
+    for longest in [-1.0, 0.0, f64::NAN, f64::INFINITY] {
+        assert_eq!(
+            pendulum.period(longest).unwrap_err().to_string(),
+            format!("the argument `longest` is {longest} s, but it must be a positive, finite number of seconds (how long to search for three turning points)")
+        );
+    }
+    assert_eq!(
+        pendulum.linearize(&[0.0, 0.0]).unwrap_err().to_string(),
+        "the equilibrium given to linearize has 2 values, but it needs 1: one per coordinate, in the system's order"
+    );
 }

@@ -58,6 +58,38 @@ pub enum Error {
         setter: &'static str,
     },
 
+    /// A reader (`constant`, `coordinate`, `speed`, `measurement`) was given a name of
+    /// another group.
+    #[error("'{name}' is a {group}, not a {wanted}; read it with {reader}")]
+    ReaderGroup {
+        /// The name.
+        name: String,
+        /// What it is.
+        group: &'static str,
+        /// What the reader reads.
+        wanted: &'static str,
+        /// The reader for what it is.
+        reader: &'static str,
+    },
+
+    /// A coordinate and its speed were given the same name.
+    #[error("the coordinate and its speed are both called '{name}'; give the speed a name of its own (for example '{name}_dot')")]
+    SpeedNamedLikeCoordinate {
+        /// The name.
+        name: String,
+    },
+
+    /// A positive number of seconds was needed.
+    #[error("the argument `{argument}` is {value} s, but it must be a positive, finite number of seconds ({meaning})")]
+    BadDuration {
+        /// The argument.
+        argument: &'static str,
+        /// The value.
+        value: f64,
+        /// What it is for.
+        meaning: &'static str,
+    },
+
     /// A speed was to be removed on its own.
     #[error("the speed '{speed}' belongs to the coordinate '{coordinate}' and cannot be removed alone; remove '{coordinate}', which removes both")]
     SpeedRemovedAlone {
@@ -65,6 +97,19 @@ pub enum Error {
         speed: String,
         /// Its coordinate.
         coordinate: String,
+    },
+
+    /// A list of values has the wrong length.
+    #[error("{what} has {got} values, but it needs {expected}: one per {per_one}, in the system's order")]
+    WrongLength {
+        /// What was given ("the equilibrium coordinates").
+        what: &'static str,
+        /// How many were given.
+        got: usize,
+        /// How many are needed.
+        expected: usize,
+        /// What each is for ("coordinate").
+        per_one: &'static str,
     },
 
     /// A value was read or written through a slot that does not exist in the model.

@@ -330,9 +330,8 @@ impl Model {
         v0: f64,
     ) -> Result<()> {
         if coordinate == speed {
-            return Err(Error::NameTaken {
+            return Err(Error::SpeedNamedLikeCoordinate {
                 name: speed.to_string(),
-                existing: "coordinate",
             });
         }
         resonance_sym::names::check_name(coordinate, "coordinate")?;
@@ -454,7 +453,7 @@ impl Model {
     }
 
     /// The value at `slot`: a constant, a coordinate's or speed's initial value, or a
-    /// measurement computed at the current state and `time = 0`.
+    /// measurement computed at the current state and `time = 0` (so `time` reads 0).
     pub fn value(&self, slot: Slot) -> Result<f64> {
         self.parameters.value_at(slot)
     }

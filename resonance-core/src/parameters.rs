@@ -93,6 +93,16 @@ struct Measurement {
     varies: bool,
 }
 
+/// The reader of a group's values, for messages.
+fn reader(group: Group) -> &'static str {
+    match group {
+        Group::Constant => "constant()",
+        Group::Coordinate => "coordinate()",
+        Group::Speed => "speed()",
+        Group::Measurement => "measurement()",
+    }
+}
+
 /// The values of the time-varying quantities at one instant.
 #[derive(Clone, Copy, Debug)]
 pub struct Frame<'a> {
@@ -284,7 +294,10 @@ impl Parameters {
 
     /// The value at a constant, coordinate or speed slot.
     pub(crate) fn value_at(&self, slot: Slot) -> Result<f64> {
-        let (group, i) = slot.group().ok_or(Error::NotSettable { what: "time" })?;
+        // Values are those of the current state, at time 0 (as measurements are).
+        let Some((group, i)) = slot.group() else {
+            return Ok(0.0);
+        };
         if group == Group::Measurement {
             let count = self.measurements.len();
             return self.measure_now().get(i).copied().ok_or(Error::NoSuchSlot {
@@ -362,7 +375,13 @@ impl Parameters {
     fn get(&self, group: Group, name: &str) -> Result<f64> {
         match self.find(name) {
             Some((g, i)) if g == group => Ok(self.list(g)[i].value),
-            _ => Err(self.unknown(
+            Some((g, _)) => Err(Error::ReaderGroup {
+                name: name.to_string(),
+                group: g.word(),
+                wanted: group.word(),
+                reader: reader(g),
+            }),
+            None => Err(self.unknown(
                 name,
                 &format!("the {}s", group.word()),
                 self.names(group).map(str::to_string).collect(),
@@ -389,7 +408,13 @@ impl Parameters {
     pub fn measurement(&self, name: &str) -> Result<f64> {
         match self.find(name) {
             Some((Group::Measurement, i)) => Ok(self.measure_now()[i]),
-            _ => Err(self.unknown(
+            Some((g, _)) => Err(Error::ReaderGroup {
+                name: name.to_string(),
+                group: g.word(),
+                wanted: "measurement",
+                reader: reader(g),
+            }),
+            None => Err(self.unknown(
                 name,
                 "the measurements",
                 self.names(Group::Measurement).map(str::to_string).collect(),

@@ -190,18 +190,17 @@ pub(crate) fn respond_attached(
 fn coordinate_index(p: &Parameters, coordinate: &str, context: &str) -> Result<usize> {
     match p.find(coordinate) {
         Some((Group::Coordinate, i)) => Ok(i),
-        _ => {
-            let available: Vec<String> = p.names(Group::Coordinate).map(str::to_string).collect();
-            let suggestion =
-                resonance_sym::names::closest(coordinate, available.iter().map(String::as_str))
-                    .map(str::to_string);
-            Err(Error::UnknownName {
-                name: coordinate.to_string(),
-                context: format!("{context} (forcing acts on a coordinate)"),
-                suggestion,
-                available,
-            })
-        }
+        Some((group, _)) => Err(Error::WrongGroup {
+            name: coordinate.to_string(),
+            group: group.word(),
+            context: context.to_string(),
+            needed: "coordinate (a forcing pushes on a coordinate)",
+        }),
+        None => Err(Error::unknown_name(
+            coordinate,
+            format!("the coordinates {context} can push"),
+            p.names(Group::Coordinate),
+        )),
     }
 }
 

@@ -539,7 +539,9 @@ pub(crate) fn coefficients(model: &Model) -> Result<CanonicalCoefficients> {
     let f = model
         .find(is_coefficients)
         .ok_or(Error::MissingCoefficients)?;
-    let n = model.parameters().count(crate::parameters::Group::Coordinate);
+    let n = model
+        .parameters()
+        .count(crate::parameters::Group::Coordinate);
     if let Role::Coefficients(c) = &f.role {
         if n > 1 {
             // Coefficients describe one coordinate; a model with more needs matrices.

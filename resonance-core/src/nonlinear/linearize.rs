@@ -245,11 +245,11 @@ pub(crate) fn linearize(core: &Model, coordinates: &[f64]) -> Result<Linearizati
     let f = forces(core)?;
     let n = f.n;
     if coordinates.len() != n {
-        return Err(Error::Shape {
-            matrix: "equilibrium",
-            rows: coordinates.len(),
-            cols: 1,
-            n,
+        return Err(Error::WrongLength {
+            what: "the equilibrium given to linearize",
+            got: coordinates.len(),
+            expected: n,
+            per_one: "coordinate",
         });
     }
     let zero = vec![0.0; n];

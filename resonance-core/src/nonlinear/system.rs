@@ -715,6 +715,13 @@ pub trait NonLinearSystem: System {
     /// # Ok::<(), resonance_core::Error>(())
     /// ```
     fn period(&self, longest: f64) -> Result<f64> {
+        if !(longest.is_finite() && longest > 0.0) {
+            return Err(Error::BadDuration {
+                argument: "longest",
+                value: longest,
+                meaning: "how long to search for three turning points",
+            });
+        }
         let mut model = self.model().clone();
         let speed = model
             .parameters
