@@ -207,6 +207,20 @@ impl Attached {
 
 /// The states of a system (coordinates, then speeds, with their current values), read
 /// only: change them with `set_coordinate` and `set_speed`.
+///
+/// ```
+/// use resonance_core::prelude::*;
+/// let sys = resonance_core::systems::mass_spring_damper();
+/// assert_eq!(*sys.states(), [("position", 0.0), ("velocity", 0.0)]);
+/// ```
+///
+/// Writing through it does not compile:
+///
+/// ```compile_fail
+/// use resonance_core::prelude::*;
+/// let mut sys = resonance_core::systems::mass_spring_damper();
+/// sys.states()[0].1 = 1.0;
+/// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct States<'a>(Vec<(&'a str, f64)>);
 
