@@ -1,0 +1,94 @@
+//! The public building API on [`Expr`]: sums, products, powers and the functions, each
+//! put in canonical form as it is built.
+
+use super::functions::function;
+use super::powers::pow;
+use super::products::mul;
+use super::sums::add;
+use crate::expr::{Expr, Func};
+use crate::number::Number;
+
+impl Expr {
+    /// The sum of the terms (0 for none).
+    ///
+    /// ```
+    /// use resonance_sym::Expr;
+    /// let x = Expr::constant("x")?;
+    /// assert_eq!(Expr::sum([x.clone(), Expr::int(1), x.clone()]).to_string(), "1 + 2*x");
+    /// # Ok::<(), resonance_sym::Error>(())
+    /// ```
+    pub fn sum<I: IntoIterator<Item = Expr>>(terms: I) -> Expr {
+        add(terms.into_iter().collect())
+    }
+
+    /// The product of the factors (1 for none).
+    pub fn product<I: IntoIterator<Item = Expr>>(factors: I) -> Expr {
+        mul(factors.into_iter().collect())
+    }
+
+    /// `self ^ exp`; `exp` may be any expression or an `i64`.
+    ///
+    /// ```
+    /// use resonance_sym::Expr;
+    /// let x = Expr::constant("x")?;
+    /// assert_eq!(x.pow(2).pow(3).to_string(), "x^6");
+    /// assert_eq!(Expr::int(8).pow(Expr::rational(2, 3)?).to_string(), "4");
+    /// # Ok::<(), resonance_sym::Error>(())
+    /// ```
+    pub fn pow<E: Into<Expr>>(&self, exp: E) -> Expr {
+        pow(self, &exp.into())
+    }
+
+    /// The square root, `self ^ (1/2)`.
+    pub fn sqrt(&self) -> Expr {
+        pow(self, &Expr::number(Number::Rational(1, 2)))
+    }
+
+    /// `f(x)` for any of the functions (the named methods below are shorthands).
+    pub fn function(f: Func, x: &Expr) -> Expr {
+        function(f, x)
+    }
+
+    /// Sine.
+    ///
+    /// ```
+    /// use resonance_sym::Expr;
+    /// let x = Expr::constant("x")?;
+    /// assert_eq!((-&x).sin().to_string(), "-sin(x)");
+    /// assert_eq!((x.sin().pow(2) + x.cos().pow(2)).to_string(), "1");
+    /// # Ok::<(), resonance_sym::Error>(())
+    /// ```
+    pub fn sin(&self) -> Expr {
+        function(Func::Sin, self)
+    }
+
+    /// Cosine.
+    pub fn cos(&self) -> Expr {
+        function(Func::Cos, self)
+    }
+
+    /// Tangent.
+    pub fn tan(&self) -> Expr {
+        function(Func::Tan, self)
+    }
+
+    /// Exponential.
+    pub fn exp(&self) -> Expr {
+        function(Func::Exp, self)
+    }
+
+    /// Natural logarithm.
+    pub fn ln(&self) -> Expr {
+        function(Func::Ln, self)
+    }
+
+    /// Absolute value.
+    pub fn abs(&self) -> Expr {
+        function(Func::Abs, self)
+    }
+
+    /// Sign (-1, 0 or 1).
+    pub fn sign(&self) -> Expr {
+        function(Func::Sign, self)
+    }
+}
