@@ -1,13 +1,44 @@
 //! resonance: learn and do mechanical vibrations.
 //!
-//! This facade re-exports the workspace crates; most users only need the [`prelude`].
+//! Build a system from named constants, coordinates and speeds, give it its equations, and
+//! get exact responses, periods and trajectories you can print, slice and save. A
+//! mass-spring-damper released from 10 cm, its free response and its period:
+//!
+//! ```
+//! use resonance::prelude::*;
+//!
+//! let mut sys = resonance::systems::mass_spring_damper(); // 1 kg, 100 N/m
+//! sys.set_constant("damping", 2.0)?; // kg/s, so zeta = 0.1
+//! sys.set_coordinate("position", 0.1)?; // m
+//! let trajectory = sys.free_response(5.0)?; // 0..5 s at 100 Hz, exact
+//! assert_eq!(trajectory.column("position")?[0], 0.1);
+//! assert!((sys.period()? - 2.0 * PI / (10.0 * 0.99_f64.sqrt())).abs() < 1e-12);
+//! # Ok::<(), resonance::Error>(())
+//! ```
+//!
+//! `use resonance::prelude::*` brings in what a typical program needs: the system types
+//! and their traits, [`by_name`], the named inputs, sampling, trajectories and their
+//! tables, the plot types, the symbolic entry points ([`Scope`], [`Lagrange`], [`Expr`])
+//! and the systems derived from them ([`LagrangianSystem`](derived::LagrangianSystem)).
+//!
+//! This crate is the facade of the workspace: everything of `resonance-core` is here at
+//! the top level and in its modules ([`linear`], [`nonlinear`], [`derived`], [`plot`],
+//! [`systems`], ...), and the symbolic engine `resonance-sym` is [`sym`], with its entry
+//! points also at the top level. The guide (`docs/guide/` in the repository) walks through
+//! every part with examples that run as tests.
 
 pub use resonance_core as core;
+#[doc(inline)]
 pub use resonance_sym as sym;
 
 pub use resonance_core::*;
 
-/// The names a typical program needs.
+#[doc(inline)]
+pub use resonance_sym::{EquationsOfMotion, Expr, Lagrange, Program, Scope, Term};
+
+/// The names a typical program needs: everything of `resonance_core::prelude` (systems,
+/// traits, `by_name`, named inputs, sampling, trajectories, tables, plots, derived
+/// systems), the symbolic entry points, nalgebra's matrices and `PI`.
 pub mod prelude {
     pub use resonance_core::prelude::*;
 }
@@ -16,3 +47,34 @@ pub mod prelude {
 #[doc = include_str!("../README.md")]
 #[cfg(doctest)]
 pub struct ReadmeDoctests;
+
+#[cfg(doctest)]
+pub mod guide {
+    //! The guide's chapters (`docs/guide/`), compiled and run as doc tests like the README:
+    //! one item per file, so that each chapter's tests are named after it.
+
+    #[doc = include_str!("../docs/guide/01-systems.md")]
+    pub struct Guide01;
+    #[doc = include_str!("../docs/guide/02-free-response.md")]
+    pub struct Guide02;
+    #[doc = include_str!("../docs/guide/03-trajectories.md")]
+    pub struct Guide03;
+    #[doc = include_str!("../docs/guide/04-forced-one-dof.md")]
+    pub struct Guide04;
+    #[doc = include_str!("../docs/guide/05-many-dof-forcing.md")]
+    pub struct Guide05;
+    #[doc = include_str!("../docs/guide/06-modes.md")]
+    pub struct Guide06;
+    #[doc = include_str!("../docs/guide/07-nonlinear.md")]
+    pub struct Guide07;
+    #[doc = include_str!("../docs/guide/08-symbolic.md")]
+    pub struct Guide08;
+    #[doc = include_str!("../docs/guide/09-lagrange.md")]
+    pub struct Guide09;
+    #[doc = include_str!("../docs/guide/10-pictures.md")]
+    pub struct Guide10;
+    #[doc = include_str!("../docs/guide/11-errors.md")]
+    pub struct Guide11;
+    #[doc = include_str!("../docs/guide/12-benchmarks.md")]
+    pub struct Guide12;
+}

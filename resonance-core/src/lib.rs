@@ -1,11 +1,30 @@
 //! `resonance-core`: systems, responses, solvers and pictures.
 //!
+//! A mass-spring-damper released from 10 cm, its exact free response and its period:
+//!
+//! ```
+//! # extern crate resonance_core as resonance;
+//! use resonance::prelude::*;
+//!
+//! let mut sys = resonance::systems::mass_spring_damper(); // 1 kg, 100 N/m
+//! sys.set_constant("damping", 2.0)?; // kg/s, so zeta = 0.1
+//! sys.set_coordinate("position", 0.1)?; // m
+//! let trajectory = sys.free_response(5.0)?; // 0..5 s at 100 Hz
+//! assert_eq!(trajectory.column("position")?[0], 0.1);
+//! assert!((sys.period()? - 2.0 * PI / (10.0 * 0.99_f64.sqrt())).abs() < 1e-12);
+//! # Ok::<(), resonance::Error>(())
+//! ```
+//!
 //! A system holds named constants, coordinates, speeds and measurements
 //! ([`Parameters`]) behind the [`System`] trait. Linear systems ([`SingleDoFLinearSystem`],
 //! [`MultiDoFLinearSystem`]) add canonical coefficients and exact responses, nonlinear
 //! systems ([`nonlinear`]) a right-hand side and an ODE solver, [`derived`] systems come
 //! from energies; every response is a [`Trajectory`] on a [`Sampling`] grid, and [`plot`]
 //! draws it.
+//!
+//! Programs depend on the `resonance` facade, which re-exports this crate at its top level
+//! (`resonance::prelude`, `resonance::systems`, ...) together with the symbolic engine; the
+//! example above is written with the paths a program using the facade writes.
 
 pub mod derived;
 pub mod error;
@@ -39,14 +58,24 @@ pub use table::Table;
 pub use trajectory::{Column, Trajectory};
 
 /// The names a typical program needs: the system types and their traits, `by_name`, the
-/// named inputs, sampling, trajectories and their tables, and nalgebra's matrices.
+/// named inputs and forcing, sampling, trajectories and their tables, the plot types, the
+/// symbolic entry points and the systems derived from them, nalgebra's matrices and `PI`.
+///
+/// A name that two modules use for different things is left out, so that a glob import
+/// never makes a name ambiguous: import the symbolic `resonance_sym::Linearization` or the
+/// numeric `nonlinear::Linearization` by its module. `Error` is this crate's; the symbolic
+/// engine's converts into it with `?`.
 pub mod prelude {
+    pub use crate::derived::{ExpressionMeasurements, LagrangianSystem};
     pub use crate::linear::{Forcing, GroundMotion, Receptance, Stability};
     pub use crate::nonlinear::{
         Crossing, EventAction, Method, MultiDoFNonLinearSystem, NonLinearSystem,
         SingleDoFNonLinearSystem, Solver,
     };
-    pub use crate::plot::{Canvas, Color, ConfigurationDrawing};
+    pub use crate::plot::{
+        BodePlot, Canvas, Color, ConfigurationDrawing, FrequencyResponsePlot, ModeShapePlot,
+        TimeHistoryPlot,
+    };
     pub use crate::Error;
     pub use crate::{by_name, drawing_by_name, ByName, Model, Table};
     pub use crate::{
@@ -55,5 +84,6 @@ pub mod prelude {
     };
     pub use crate::{Cosine, ForcingOptions, Fourier, FrequencyResponse, Harmonic, Sine, Sinusoid};
     pub use nalgebra::{dmatrix, dvector, DMatrix, DVector};
+    pub use resonance_sym::{Expr, Lagrange, Scope};
     pub use std::f64::consts::PI;
 }

@@ -22,8 +22,14 @@
 //! user compiles it. Everything is deterministic: equal expressions are one node, and the
 //! canonical order is structural, so output does not depend on construction order.
 //!
+//! Programs reach this crate through the `resonance` facade as `resonance::sym`, with
+//! [`Scope`], [`Lagrange`] and [`Expr`] also in `resonance::prelude`; the example is written
+//! with those paths.
+//!
 //! ```
-//! use resonance_sym::Scope;
+//! # mod resonance { pub mod sym { pub use resonance_sym::*; } }
+//! use resonance::sym::Scope;
+//!
 //! let mut s = Scope::new();
 //! s.constants(["m", "g", "l"])?;
 //! let theta = s.coordinate_with_speed("theta", "omega")?;
@@ -32,7 +38,7 @@
 //! let eom = p.dt()? - lagrangian.diff(&theta)?;        // d/dt ∂L/∂θ̇ − ∂L/∂θ
 //! assert_eq!(eom.to_string(), "l^2*m*omega' + g*l*m*sin(theta)");
 //! assert_eq!(eom.to_latex(), r"l^{2} m \dot{\omega} + g l m \sin\left(\theta\right)");
-//! # Ok::<(), resonance_sym::Error>(())
+//! # Ok::<(), resonance::sym::Error>(())
 //! ```
 
 #![warn(missing_docs)]
