@@ -21,6 +21,7 @@ pub use forced_response::{
 };
 pub use forcing::Forcing;
 pub use frequency::{AmplitudePhase, FrequencyPoint, FrequencyResponse};
+#[cfg(feature = "plot")]
 pub(crate) use modal::undamped_modes as modal_undamped;
 pub use modal::{DampedMode, DampedModes, Stability, UndampedModes};
 pub use multi::MultiDoFLinearSystem;
@@ -35,6 +36,7 @@ use nalgebra::{DMatrix, DVector};
 use crate::error::{finite, Error, Result};
 use crate::model::{Attached, ByName, Model, Role};
 use crate::parameters::{Frame, Group, Parameters, Slot};
+#[cfg(feature = "plot")]
 use crate::plot::BodePlot;
 use crate::response::{assemble, column_count, StateHistory};
 use crate::sampling::Sampling;
@@ -314,6 +316,7 @@ pub trait LinearSystem: System {
     ///
     /// Without damping the magnitude is infinite at each natural frequency; the grid
     /// does not hit them exactly, so the peaks are tall but finite.
+    #[cfg(feature = "plot")]
     fn bode_plot(&self, output: &str, input: &str) -> Result<BodePlot> {
         crate::plot::frequency::default_bode_plot(self.model(), output, input)
     }

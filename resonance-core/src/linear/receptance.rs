@@ -124,6 +124,7 @@ impl Receptance {
 
     /// The unit of `H_output,input` (`m/N`, `rad/(N·m)`, ...) when both coordinates
     /// have a length or angle unit the force unit follows from.
+    #[cfg(feature = "plot")]
     pub(crate) fn unit(&self, output: &str, input: &str) -> Result<Option<String>> {
         let (i, j) = (self.index(output, "output")?, self.index(input, "input")?);
         let force = match self.units[j].as_deref() {

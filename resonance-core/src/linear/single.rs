@@ -15,7 +15,9 @@ use super::frequency::{
 use super::{is_coefficients, CoefficientsFn, DampingRegime, LinearSystem, COEFFICIENTS};
 use crate::error::{finite, Error, Result};
 use crate::model::{Attached, ByName, Model, Role};
+#[cfg(feature = "plot")]
 use crate::plot::axes;
+#[cfg(feature = "plot")]
 use crate::plot::FrequencyResponsePlot;
 use crate::system::System;
 use crate::trajectory::Trajectory;
@@ -511,6 +513,7 @@ pub trait SingleDoFLinear: LinearSystem {
     ///
     /// Without damping the amplitude is infinite at ωn itself; the default grid does not
     /// hit ωn exactly, so the peak is tall but finite.
+    #[cfg(feature = "plot")]
     fn frequency_response_plot(&self, amplitude: f64) -> Result<FrequencyResponsePlot> {
         crate::error::finite(|| "the forcing amplitude".to_string(), amplitude)?;
         let wn = self.natural_frequency()?;

@@ -14,13 +14,20 @@
 //!   with an [`EventAction`] (stop, reflect, switch a constant, jump the state).
 //! - [`NonLinearSystem::linearize`]: M, C, K about an equilibrium, exact with dual
 //!   numbers ([`Equations`], [`MassMatrixEquations`]).
+//!
+//! Files: `system` (the trait), `attach` (equations, friction and events attached to the
+//! model), `run` (one integration and its results), `equations` (the right-hand side and
+//! friction modes), `events` (locating and applying events), `ode` and `rk4` (the solvers),
+//! `linearize`, and `single` and `multi` (the two system types).
 
+mod attach;
 mod equations;
 mod events;
 mod linearize;
 mod multi;
 mod ode;
 mod rk4;
+mod run;
 mod single;
 mod system;
 
@@ -33,5 +40,6 @@ pub use multi::MultiDoFNonLinearSystem;
 /// The number trait generic equations are written over (from `num-dual`).
 pub use num_dual::DualNum;
 pub use ode::{integrate, Control, IntegrationStats, Method, OdeProblem, Solver, StepObserver};
+pub use run::RunStats;
 pub use single::SingleDoFNonLinearSystem;
-pub use system::{NonLinearSystem, RunStats};
+pub use system::NonLinearSystem;

@@ -3,10 +3,10 @@
 use crate::error::Result;
 use crate::model::drawing_by_name;
 use crate::plot::canvas::Color;
-use crate::plot::config::ConfigurationDrawing;
+use crate::plot::drawing::ConfigurationDrawing;
 use crate::system::System;
 
-/// Attaches the mass-spring-damper drawing (spec 1.6, repaired): a wall on the left, a
+/// Attaches the mass-spring-damper drawing (the original's, repaired): a wall on the left, a
 /// spring (10 zig-zags, 0.25 m wide, as the original) above a damper, both to a 1 m block
 /// at `position` sliding on hatched ground, labelled m, k and c, and the time.
 pub fn draw_mass_spring_damper<S: System>(sys: &mut S) -> Result<()> {
@@ -41,7 +41,7 @@ pub fn draw_mass_spring_damper<S: System>(sys: &mut S) -> Result<()> {
     }))
 }
 
-/// Attaches the four-story building drawing (spec 1.11): the floors' lateral motion
+/// Attaches the four-story building drawing (the original's): the floors' lateral motion
 /// magnified 20 times, slabs 3 m wide and 0.5 m thick, blue walls, hatched ground and the
 /// time.
 pub fn draw_four_story_building<S: System>(sys: &mut S) -> Result<()> {

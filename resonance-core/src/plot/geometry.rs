@@ -1,5 +1,5 @@
-//! The original's drawing helpers, `centered_rectangle` and `spring` (spec 3.1, 3.2), with
-//! the same geometry, so course drawings carry over number for number.
+//! The original's drawing helpers, `centered_rectangle` and `spring`, with the same
+//! geometry, so course drawings carry over number for number.
 
 /// A rectangle given by its lower-left corner (before rotation), size and rotation about
 /// that corner, as matplotlib's `Rectangle` takes it.

@@ -1,12 +1,16 @@
-//! Configuration drawings: one function per system draws it from named values.
+//! The drawing role: one function per system draws it from named values, for the current
+//! state or any sample of a response. It fills a [`Canvas`] (the display list) and needs no
+//! rendering; only `plot_configuration` and `plot_configuration_at` render, with the `plot`
+//! feature.
 
-use std::ops::{Add, Deref, Div, Mul, Neg, Sub};
+#[cfg(feature = "plot")]
 use std::path::Path;
 use std::sync::Arc;
 
 use crate::error::{Error, Result};
 use crate::model::{Attached, ByName, Model, Role};
 use crate::parameters::{Group, Parameters, Slot};
+use crate::plot::arg::Arg;
 use crate::plot::canvas::Canvas;
 use crate::system::System;
 use crate::trajectory::Trajectory;
@@ -14,75 +18,8 @@ use crate::trajectory::Trajectory;
 /// How messages name the drawing function.
 pub(crate) const DRAWING: &str = "configuration drawing function";
 
-/// One argument of a drawing function: the current value of the name, and a series.
-///
-/// A plain name (`"x"`, `"l"`, `"time"`) gives its value now, with a one-value series.
-/// `"x__hist"` gives the values of `x` from the start of the trajectory up to and including
-/// now, and `"x__futr"` those from now to the end; their value is the current one (the
-/// last of the history, the first of the future). One type for both keeps the argument
-/// list a plain array, as in every other function attached to a system, and lets the same
-/// function draw a still picture (where a history is just the current value) and every
-/// frame of an animation.
-///
-/// An `Arg` reads as a number: `*x`, `x.value()`, `x.sin()` (through `Deref`), and
-/// `x + 1.0`, `2.0 * x`, `x - l` give `f64`.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Arg<'a> {
-    value: f64,
-    values: &'a [f64],
-}
-
-impl<'a> Arg<'a> {
-    /// The current value.
-    pub fn value(&self) -> f64 {
-        self.value
-    }
-
-    /// The series: the history up to now (`__hist`), the future from now (`__futr`), or
-    /// just the current value.
-    pub fn values(&self) -> &'a [f64] {
-        self.values
-    }
-}
-
-impl Deref for Arg<'_> {
-    type Target = f64;
-    fn deref(&self) -> &f64 {
-        &self.value
-    }
-}
-
-impl From<Arg<'_>> for f64 {
-    fn from(a: Arg<'_>) -> f64 {
-        a.value
-    }
-}
-
-macro_rules! arithmetic {
-    ($($trait:ident $method:ident),*) => {$(
-        impl $trait<f64> for Arg<'_> {
-            type Output = f64;
-            fn $method(self, rhs: f64) -> f64 { self.value.$method(rhs) }
-        }
-        impl $trait<Arg<'_>> for f64 {
-            type Output = f64;
-            fn $method(self, rhs: Arg<'_>) -> f64 { self.$method(rhs.value) }
-        }
-        impl $trait<Arg<'_>> for Arg<'_> {
-            type Output = f64;
-            fn $method(self, rhs: Arg<'_>) -> f64 { self.value.$method(rhs.value) }
-        }
-    )*};
-}
-arithmetic!(Add add, Sub sub, Mul mul, Div div);
-
-impl Neg for Arg<'_> {
-    type Output = f64;
-    fn neg(self) -> f64 {
-        -self.value
-    }
-}
-
+/// Which part of a name's series an argument reads: its value now, its history or its
+/// future.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub(crate) enum Kind {
     Now,
@@ -260,6 +197,7 @@ fn sample_at(trajectory: &Trajectory, time: f64) -> Result<usize> {
 /// }))?;
 /// assert!(format!("{sys}").contains("Configuration plot function defined: True"));
 /// let path = std::env::temp_dir().join("resonance-doc-configuration.png");
+/// # #[cfg(feature = "plot")] // rendering; the drawing itself needs no feature
 /// sys.plot_configuration(&path)?;
 /// # Ok::<(), resonance_core::Error>(())
 /// ```
@@ -319,6 +257,7 @@ pub trait ConfigurationDrawing: System {
 
     /// Renders [`configuration_drawing`](ConfigurationDrawing::configuration_drawing) to
     /// `path` (`.png` or `.svg`).
+    #[cfg(feature = "plot")]
     fn plot_configuration(&self, path: impl AsRef<Path>) -> Result<()>
     where
         Self: Sized,
@@ -327,6 +266,7 @@ pub trait ConfigurationDrawing: System {
     }
 
     /// Renders the drawing at `time` of the latest response to `path`.
+    #[cfg(feature = "plot")]
     fn plot_configuration_at(&self, path: impl AsRef<Path>, time: f64) -> Result<()>
     where
         Self: Sized,
@@ -353,23 +293,5 @@ mod tests {
             "the time 0.5 s is outside the trajectory, which runs from 0 s to 0.3 s; pick a time in that span"
         );
         assert!(sample_at(&t, f64::NAN).is_err());
-    }
-
-    #[test]
-    fn arguments_read_as_numbers() {
-        let v = [1.0, 2.0, 3.0];
-        let a = Arg {
-            value: 3.0,
-            values: &v,
-        };
-        assert_eq!(
-            (a + 1.0, 2.0 * a, a - a, -a, a / 2.0),
-            (4.0, 6.0, 0.0, -3.0, 1.5)
-        );
-        assert_eq!(
-            (*a, a.value(), a.values(), f64::from(a)),
-            (3.0, 3.0, &v[..], 3.0)
-        );
-        assert!((a.sin() - 3f64.sin()).abs() == 0.0);
     }
 }
