@@ -541,7 +541,7 @@ fn bad_input_gives_typed_errors_with_the_full_story() -> R {
     assert_eq!(message(multi.derivatives(0.0).unwrap_err()), expected);
     assert_eq!(
         message(pendulum(1.0)?.linearize(&[0.5]).unwrap_err()),
-        format!("theta = 0.5, omega = 0 is not an equilibrium (a generalized force of {:e} remains at rest there); linearize about an equilibrium, for example the one `equilibrium()` finds", 9.81 * 0.5_f64.sin())
+        format!("the operating point theta = 0.5, omega = 0 is not an equilibrium for the current constants: the generalized forces there do not vanish (on theta: {}); linearize about an equilibrium, for example the one `equilibrium()` finds", -9.81 * 0.5_f64.sin())
     );
     Ok(())
 }

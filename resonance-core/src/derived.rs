@@ -257,23 +257,16 @@ impl LagrangianSystem {
             .filter_map(|e| e.eval(self.equations.constants(), &constants).ok())
             .fold(0.0_f64, |m, x| m.max(x.abs()));
         if residual.iter().any(|r| r.abs() > 1e-12 * scale.max(1.0)) {
-            let forces: Vec<String> = self
-                .equations
-                .coordinates()
-                .iter()
-                .zip(&residual)
-                .filter(|(_, r)| **r != 0.0)
-                .map(|(q, r)| format!("on {q}: {r}"))
-                .collect();
             let point: Vec<String> = lin
                 .operating_point()
                 .iter()
                 .map(|(v, x)| format!("{v} = {x}"))
                 .collect();
-            return Err(Error::NotAnOperatingEquilibrium {
-                point: point.join(", "),
-                residual: forces.join(", "),
-            });
+            return Err(Error::not_an_equilibrium(
+                point.join(", "),
+                self.equations.coordinates().iter().zip(residual),
+                "choose an equilibrium, or call linear_system_anyway to linearize about it all the same",
+            ));
         }
         self.build_linear(&lin, &constants)
     }

@@ -2,8 +2,12 @@
 //!
 //! Every variant carries the offending name or value, and every message says how to fix
 //! the mistake, because the people reading them are students in the middle of a homework.
+//! The variants are grouped by the part of the crate that raises them, one `// ---`
+//! section each, so a new variant goes to its section.
 
 use thiserror::Error;
+
+use crate::regime::DampingRegime;
 
 /// The result type of this crate.
 pub type Result<T, E = Error> = std::result::Result<T, E>;
@@ -12,6 +16,7 @@ pub type Result<T, E = Error> = std::result::Result<T, E>;
 #[derive(Debug, Error)]
 #[non_exhaustive]
 pub enum Error {
+    // --- Names and values ---
     /// A name broke the naming rules (see [`resonance_sym::names::check_name`]).
     #[error(transparent)]
     Name(#[from] resonance_sym::Error),
@@ -72,22 +77,24 @@ pub enum Error {
         reader: &'static str,
     },
 
+    /// A name of the wrong kind where a particular kind is needed.
+    #[error("'{name}' is a {group}, but {context} needs a {needed}")]
+    WrongGroup {
+        /// The name.
+        name: String,
+        /// What it is.
+        group: &'static str,
+        /// Who asked ("the event 'bounce'", ...).
+        context: String,
+        /// What was needed.
+        needed: &'static str,
+    },
+
     /// A coordinate and its speed were given the same name.
     #[error("the coordinate and its speed are both called '{name}'; give the speed a name of its own (for example '{name}_dot')")]
     SpeedNamedLikeCoordinate {
         /// The name.
         name: String,
-    },
-
-    /// A positive number of seconds was needed.
-    #[error("the argument `{argument}` is {value} s, but it must be a positive, finite number of seconds ({meaning})")]
-    BadDuration {
-        /// The argument.
-        argument: &'static str,
-        /// The value.
-        value: f64,
-        /// What it is for.
-        meaning: &'static str,
     },
 
     /// A speed was to be removed on its own.
@@ -99,17 +106,49 @@ pub enum Error {
         coordinate: String,
     },
 
-    /// A list of values has the wrong length.
-    #[error("{what} has {got} values, but it needs {expected}: one per {per_one}, in the system's order")]
-    WrongLength {
-        /// What was given ("the equilibrium coordinates").
+    /// A single-DoF system was given a second coordinate or speed.
+    #[error("this single degree of freedom system already has the {what} '{existing}'; it can have only one, so remove '{existing}' before adding '{name}', or use a multi-DoF system (MultiDoFLinearSystem or MultiDoFNonLinearSystem)")]
+    SecondCoordinate {
+        /// "coordinate" or "speed".
         what: &'static str,
-        /// How many were given.
-        got: usize,
-        /// How many are needed.
-        expected: usize,
-        /// What each is for ("coordinate").
-        per_one: &'static str,
+        /// The one it already has.
+        existing: String,
+        /// The one that was refused.
+        name: String,
+    },
+
+    /// The coordinates and speeds are not paired one to one.
+    #[error("there are {coordinates} coordinates and {speeds} speeds; there must be one speed for each coordinate (speed i is the time derivative of coordinate i), so add the missing ones")]
+    SpeedCountMismatch {
+        /// How many coordinates.
+        coordinates: usize,
+        /// How many speeds.
+        speeds: usize,
+    },
+
+    /// A name is already used by another constant, coordinate, speed or measurement.
+    #[error("'{name}' is already a {existing}: names must be unique across constants, coordinates, speeds and measurements; choose another name, or remove the {existing} first")]
+    NameTaken {
+        /// The name that clashed.
+        name: String,
+        /// What the name already is ("constant", ...).
+        existing: &'static str,
+    },
+
+    /// A name cannot be removed while a function reads it.
+    #[error("'{name}' cannot be removed: {user} reads it; remove or replace that first")]
+    InUse {
+        /// The name that was to be removed.
+        name: String,
+        /// Who reads it, for example "the measurement 'KE'".
+        user: String,
+    },
+
+    /// A measurement that reads itself.
+    #[error("the measurement '{name}' reads itself; a measurement may read only constants, coordinates, speeds, time and measurements added before it")]
+    MeasurementCycle {
+        /// The measurement.
+        name: String,
     },
 
     /// A value was read or written through a slot that does not exist in the model.
@@ -130,87 +169,6 @@ pub enum Error {
         what: &'static str,
     },
 
-    /// A name is already used by another constant, coordinate, speed or measurement.
-    #[error("'{name}' is already a {existing}: names must be unique across constants, coordinates, speeds and measurements; choose another name, or remove the {existing} first")]
-    NameTaken {
-        /// The name that clashed.
-        name: String,
-        /// What the name already is ("constant", ...).
-        existing: &'static str,
-    },
-
-    /// A frequency (or frequency ratio) argument is negative, or zero where a period is
-    /// needed.
-    #[error("the argument `{argument}` is {value}{unit}, but it must be {requirement}")]
-    BadFrequency {
-        /// The argument, for example `frequency` or `frequencies[3]`.
-        argument: String,
-        /// The value.
-        value: f64,
-        /// " rad/s", or "" for a frequency ratio.
-        unit: &'static str,
-        /// What it must be, for example "positive (the fundamental of the Fourier series)".
-        requirement: &'static str,
-    },
-
-    /// A physical argument (mass, eccentricity, damping ratio) is negative.
-    #[error("the argument `{argument}` is {value}, but it must be zero or positive ({meaning})")]
-    NegativeArgument {
-        /// The argument.
-        argument: &'static str,
-        /// The value.
-        value: f64,
-        /// What it is, for example "a mass in kg".
-        meaning: &'static str,
-    },
-
-    /// The cosine and sine Fourier coefficients are not paired.
-    #[error("the Fourier coefficients do not pair up: `a` has {cosine} values and `b` has {sine}; give one cosine and one sine coefficient per harmonic (pad the shorter one with zeros)")]
-    CoefficientLengths {
-        /// How many cosine coefficients `a`.
-        cosine: usize,
-        /// How many sine coefficients `b`.
-        sine: usize,
-    },
-
-    /// An undamped system forced at its natural frequency has no steady-state amplitude.
-    #[error("the steady-state {quantity} at {} is unbounded: the system is undamped and this is its natural frequency, where the response grows as t sin(w t) without limit; add damping, or leave this frequency out (sinusoidal_forcing_response shows the growth)", resonance_text(.frequency, .frequency_ratio))]
-    UndampedResonance {
-        /// "amplitude", "displacement transmissibility", ...
-        quantity: &'static str,
-        /// The forcing frequency in rad/s, when known.
-        frequency: Option<f64>,
-        /// The frequency ratio w / wn, when that is what was given.
-        frequency_ratio: Option<f64>,
-    },
-
-    /// A constant force on a system without stiffness has no steady-state amplitude.
-    #[error("the steady-state {quantity} at 0 rad/s is unbounded: without stiffness a constant force keeps moving the mass; give the system a stiffness, or leave 0 rad/s out")]
-    UnboundedStatic {
-        /// "amplitude", ...
-        quantity: &'static str,
-    },
-
-    /// An unstable system never settles to a steady state.
-    #[error("the system is unstable (c = {damping}, k = {stiffness}), so its response to a sinusoid grows without bound instead of settling to a steady-state amplitude and phase; a frequency response needs non-negative damping and stiffness (the forced time responses still work)")]
-    NoSteadyState {
-        /// The damping coefficient c.
-        damping: f64,
-        /// The stiffness k.
-        stiffness: f64,
-    },
-
-    /// A single-DoF system was given a second coordinate or speed.
-    #[error("this single degree of freedom system already has the {what} '{existing}'; it can have only one, so remove '{existing}' before adding '{name}', or use a multi-DoF system (MultiDoFLinearSystem or MultiDoFNonLinearSystem)")]
-    SecondCoordinate {
-        /// "coordinate" or "speed".
-        what: &'static str,
-        /// The one it already has.
-        existing: String,
-        /// The one that was refused.
-        name: String,
-    },
-
     /// A value given or computed is NaN or infinite.
     #[error("{what} is {value}, but it must be a finite number; check for a division by zero or an overflow")]
     NonFinite {
@@ -220,339 +178,28 @@ pub enum Error {
         value: f64,
     },
 
-    /// A canonical coefficients function read a name that changes with time.
-    #[error("the canonical coefficients function reads the {group} '{name}', but coefficients may depend only on constants and on measurements of constants; the state and time enter through the equation itself, so use a nonlinear system if a coefficient must vary")]
-    NotAConstant {
-        /// The name that was refused.
-        name: String,
-        /// What it is: "coordinate", "speed", "time" or "measurement of the state".
-        group: &'static str,
-    },
-
-    /// A name cannot be removed while a function reads it.
-    #[error("'{name}' cannot be removed: {user} reads it; remove or replace that first")]
-    InUse {
-        /// The name that was to be removed.
-        name: String,
-        /// Who reads it, for example "the measurement 'KE'".
-        user: String,
-    },
-
-    /// A measurement that reads itself.
-    #[error("the measurement '{name}' reads itself; a measurement may read only constants, coordinates, speeds, time and measurements added before it")]
-    MeasurementCycle {
-        /// The measurement.
-        name: String,
-    },
-
-    /// A linear system was simulated before its equations were given.
-    #[error("no canonical coefficients function is set; attach one with set_canonical_coefficients (for example `sys.set_canonical_coefficients(by_name([\"m\", \"c\", \"k\"], |[m, c, k]| (m, c, k)))`)")]
-    MissingCoefficients,
-
-    /// A forced response was asked of a system with no forcing attached.
-    #[error("forced_response needs a forcing, and none is attached; attach one with add_forcing (for example `sys.add_forcing(\"x1\", Sine {{ amplitude: 1.0, frequency: 2.0 }}.into())`), or call free_response for the unforced motion")]
-    NoForcing,
-
-    /// A forcing closure reads a coordinate, a speed or a measurement of them.
-    #[error("the forcing on '{coordinate}' reads the {group} '{name}', but a forcing may depend only on time, constants and measurements of time and constants; a force that depends on the motion belongs in the damping matrix C or the stiffness matrix K, or, if it is nonlinear, in a nonlinear system")]
-    ForcingReadsState {
-        /// The coordinate the forcing pushes.
-        coordinate: String,
-        /// The argument that was refused.
-        name: String,
-        /// "coordinate", "speed" or "measurement of the state".
-        group: &'static str,
-    },
-
-    /// A Fourier series forcing with cosine and sine lists of different lengths.
-    #[error("the Fourier series forcing on '{coordinate}' has {cos} cosine coefficients and {sin} sine coefficients; give the same number of each (pad the shorter list with zeros)")]
-    FourierLengths {
-        /// The coordinate the forcing pushes.
-        coordinate: String,
-        /// Number of cosine coefficients.
-        cos: usize,
-        /// Number of sine coefficients.
-        sin: usize,
-    },
-
-    /// Sampled forcing data that cannot be interpolated.
-    #[error("the sampled forcing on '{coordinate}' {why}; give at least one (time, value) pair, the same number of times and values, strictly increasing times and finite numbers")]
-    BadForcingData {
-        /// The coordinate the forcing pushes.
-        coordinate: String,
-        /// What is wrong.
-        why: String,
-    },
-
-    /// A closure forcing declared a shortest period that is not a positive number.
-    #[error("the shortest period declared for the forcing on '{coordinate}' is {value} s, but it must be a positive number of seconds")]
-    BadPeriod {
-        /// The coordinate the forcing pushes.
-        coordinate: String,
-        /// The value.
-        value: f64,
-    },
-
-    /// An impulse was given as the ground motion.
-    #[error("an impulse cannot describe the ground motion (the ground would have to move infinitely fast); give the ground displacement or acceleration as a step, ramp, sinusoid, Fourier series, polynomial, samples or closure, or apply an impulse force to a coordinate with add_forcing")]
-    GroundImpulse,
-
-    /// The ground influence vector has the wrong length.
-    #[error("the ground influence vector has {got} entries, but the system has {n} coordinates; give one entry per coordinate (1 for a coordinate that moves with the ground, 0 for one that does not)")]
-    InfluenceLength {
-        /// Its length.
-        got: usize,
-        /// The number of coordinates.
-        n: usize,
-    },
-
-    /// The undamped modes need symmetric M and K.
-    #[error("the {matrix} matrix is not symmetric (entry ({row}, {col}) is {value} but entry ({col}, {row}) is {mirror}), so the undamped modes of the symmetric eigenproblem K u = w^2 M u do not exist; use damped_modes(), which handles any M, C and K")]
-    NonSymmetric {
-        /// "mass" or "stiffness".
-        matrix: &'static str,
-        /// Row of the entry.
-        row: usize,
-        /// Column of the entry.
-        col: usize,
-        /// Entry (row, col).
-        value: f64,
-        /// Entry (col, row).
-        mirror: f64,
-    },
-
-    /// The mass matrix is symmetric but not positive definite.
-    #[error("the mass matrix is not positive definite (its Cholesky factorization fails), so it does not describe a kinetic energy; check its entries, or use damped_modes(), which needs only an invertible M")]
-    MassNotPositiveDefinite,
-
-    /// The dynamic stiffness matrix is singular at a frequency.
-    #[error("at w = {frequency} rad/s the dynamic stiffness K - w^2 M + i w C is singular, so the receptance is infinite there (w is an undamped natural frequency, or 0 for a system that can drift away); add damping or leave that frequency out")]
-    SingularDynamicStiffness {
-        /// The frequency in rad/s.
-        frequency: f64,
-    },
-
-    /// An eigenvalue computation did not converge.
-    #[error("the eigenvalues of the {what} did not converge; check the matrices for huge or tiny entries (rescale the units) and try again")]
-    NoConvergence {
-        /// Which matrix.
+    /// A list of values has the wrong length.
+    #[error("{what} has {got} values, but it needs {expected}: one per {per_one}, in the system's order")]
+    WrongLength {
+        /// What was given ("the equilibrium coordinates").
         what: &'static str,
-    },
-
-    /// An initial state handed to modal superposition has the wrong length.
-    #[error("the initial state has {coordinates} coordinates and {speeds} speeds, but the modes belong to a system of {n} coordinates; give {n} of each, in the system's order")]
-    StateLength {
-        /// Coordinates given.
-        coordinates: usize,
-        /// Speeds given.
-        speeds: usize,
-        /// Coordinates of the system.
-        n: usize,
-    },
-
-    /// Modal superposition needs a full set of independent modes.
-    #[error("the modes do not form a basis (a repeated eigenvalue without enough independent eigenvectors, e.g. critical damping), so modal superposition cannot represent every motion; use free_response, which handles every case exactly")]
-    DefectiveModes,
-
-    /// The coordinates and speeds are not paired one to one.
-    #[error("there are {coordinates} coordinates and {speeds} speeds; there must be one speed for each coordinate (speed i is the time derivative of coordinate i), so add the missing ones")]
-    SpeedCountMismatch {
-        /// How many coordinates.
-        coordinates: usize,
-        /// How many speeds.
-        speeds: usize,
-    },
-
-    /// A mass (or a diagonal entry of the mass matrix) is zero or negative.
-    #[error("the mass{} is {value}, but it must be positive; check the mass constant and the canonical coefficients function", row_text(.row))]
-    NonPositiveMass {
-        /// The value.
-        value: f64,
-        /// The row of the mass matrix, for many degrees of freedom.
-        row: Option<usize>,
-    },
-
-    /// The mass matrix cannot be inverted reliably.
-    #[error("the mass matrix is singular or ill-conditioned (reciprocal condition number {rcond:e}, below 1e-12): every coordinate needs inertia; check for a zero row, a missing mass or two coordinates that describe the same motion")]
-    SingularMass {
-        /// The reciprocal condition number (smallest over largest singular value).
-        rcond: f64,
-    },
-
-    /// A matrix has the wrong shape.
-    #[error("the {matrix} matrix is {rows}x{cols}, but it must be {n}x{n} (a row and a column for each of the {n} coordinates)")]
-    Shape {
-        /// "mass", "damping" or "stiffness".
-        matrix: &'static str,
-        /// Its rows.
-        rows: usize,
-        /// Its columns.
-        cols: usize,
-        /// The number of coordinates.
-        n: usize,
-    },
-
-    /// A period was asked of a motion that does not oscillate.
-    #[error("the free response does not oscillate ({regime}), so it has no period{hint}")]
-    NoPeriod {
-        /// The damping regime.
-        regime: crate::DampingRegime,
-        /// What to do about it.
-        hint: &'static str,
-    },
-
-    /// A nonlinear system was simulated before its equations were given.
-    #[error("no equations of motion are set; attach them with set_equations (for example `sys.set_equations(by_name([\"g\", \"l\", \"theta\", \"omega\"], |[g, l, theta, omega]| [omega, -g / l * theta.sin()]))`) or with set_mass_matrix_equations")]
-    MissingEquations,
-
-    /// Explicit equations return the wrong number of derivatives.
-    #[error("the equations return {got} values, but the system has {expected} states ({states}); return one derivative per state, in state order: the derivatives of the coordinates first, then those of the speeds")]
-    DerivativeCount {
-        /// How many values the equations return.
+        /// How many were given.
         got: usize,
-        /// How many states there are.
+        /// How many are needed.
         expected: usize,
-        /// The state names.
-        states: String,
+        /// What each is for ("coordinate").
+        per_one: &'static str,
     },
 
-    /// Mass matrix equations for the wrong number of coordinates.
-    #[error("the mass matrix equations are for {got} coordinates, but the system has {expected} ({coordinates}); return a {expected}x{expected} mass matrix and {expected} forces")]
-    MassMatrixSize {
-        /// The size the equations give.
-        got: usize,
-        /// The number of coordinates.
-        expected: usize,
-        /// The coordinate names.
-        coordinates: String,
-    },
-
-    /// The equations gave NaN or infinity.
-    #[error("the equations gave {value} for the derivative of '{of}' at t = {time} s (state: {state}); check for a division by zero, a square root or logarithm of a negative number, or an overflow at that state")]
-    NonFiniteDerivative {
-        /// The state whose derivative was not finite.
-        of: String,
+    /// A positive number of seconds was needed.
+    #[error("the argument `{argument}` is {value} s, but it must be a positive, finite number of seconds ({meaning})")]
+    BadDuration {
+        /// The argument.
+        argument: &'static str,
         /// The value.
         value: f64,
-        /// When.
-        time: f64,
-        /// The state, `name = value, ...`.
-        state: String,
-    },
-
-    /// The mass matrix could not be solved at some state.
-    #[error("the mass matrix is singular at t = {time} s (state: {state}; smallest to largest pivot {ratio:e}, below 1e-12): every coordinate needs inertia at every state, so check the mass matrix for a zero row or a configuration where two coordinates describe the same motion")]
-    SingularMassAt {
-        /// Smallest over largest pivot magnitude.
-        ratio: f64,
-        /// When.
-        time: f64,
-        /// The state.
-        state: String,
-    },
-
-    /// A friction level that is negative or not finite.
-    #[error("the friction level is {value} at t = {time} s (state: {state}), but it must be a finite number at or above zero; check the friction function")]
-    BadFrictionLevel {
-        /// The level.
-        value: f64,
-        /// When.
-        time: f64,
-        /// The state.
-        state: String,
-    },
-
-    /// The integrator gave up.
-    #[error("the {method} solver failed at t = {time} s (state: {state}): {reason}; {hint}")]
-    IntegrationFailed {
-        /// The method's name.
-        method: &'static str,
-        /// Where it stopped.
-        time: f64,
-        /// The state there.
-        state: String,
-        /// What happened.
-        reason: String,
-        /// What to try.
-        hint: &'static str,
-    },
-
-    /// A method name that does not exist.
-    #[error("unknown integration method '{name}'{}; the methods are: {}", did_you_mean(.suggestion), resonance_sym::names::list(.available))]
-    UnknownMethod {
-        /// The name given.
-        name: String,
-        /// The closest method name, if one is close.
-        suggestion: Option<String>,
-        /// Every method name.
-        available: Vec<String>,
-    },
-
-    /// A solver setting out of range.
-    #[error("the {what} is {value}, but it must be a positive number (the defaults: rtol 1e-10, atol 1e-12, no maximum step, 1e7 steps, 1 RK4 step per sample)")]
-    BadSolverSetting {
-        /// Which setting.
-        what: &'static str,
-        /// The value.
-        value: f64,
-    },
-
-    /// A method that cannot handle a system this large.
-    #[error("the {method} method handles at most {limit} states here, but the system has {states}; use Method::Dop853, Method::Dopri5 or Method::Rk4, which handle any number")]
-    MethodTooSmall {
-        /// The method's name.
-        method: &'static str,
-        /// The largest number of states it handles.
-        limit: usize,
-        /// The system's number of states.
-        states: usize,
-    },
-
-    /// A name of the wrong kind where a particular kind is needed.
-    #[error("'{name}' is a {group}, but {context} needs a {needed}")]
-    WrongGroup {
-        /// The name.
-        name: String,
-        /// What it is.
-        group: &'static str,
-        /// Who asked ("the event 'bounce'", ...).
-        context: String,
-        /// What was needed.
-        needed: &'static str,
-    },
-
-    /// A coefficient of restitution outside [0, 1].
-    #[error("the coefficient of restitution is {value}, but it must be between 0 (a dead stop) and 1 (a perfectly elastic bounce)")]
-    BadRestitution {
-        /// The value.
-        value: f64,
-    },
-
-    /// Events came without end (impacts accumulating in finite time, say).
-    #[error("the run had {count} events by t = {time} s and was stopped: events that come ever faster (a ball bouncing with restitution below 1 makes infinitely many impacts in a finite time) never let it finish; end the run earlier, or add an event with EventAction::stop()")]
-    TooManyEvents {
-        /// How many events there were.
-        count: usize,
-        /// When the run was stopped.
-        time: f64,
-    },
-
-    /// Newton's method found no equilibrium.
-    #[error("no equilibrium was found near the current coordinates (the forces stay at {residual:e} at {state}); start from coordinates closer to one, or give the equilibrium to linearize directly")]
-    NoEquilibrium {
-        /// The largest remaining force.
-        residual: f64,
-        /// Where Newton's method ended.
-        state: String,
-    },
-
-    /// Linearization about a state that is not an equilibrium.
-    #[error("{state} is not an equilibrium (a generalized force of {residual:e} remains at rest there); linearize about an equilibrium, for example the one `equilibrium()` finds")]
-    NotAnEquilibrium {
-        /// The largest force.
-        residual: f64,
-        /// The state.
-        state: String,
+        /// What it is for.
+        meaning: &'static str,
     },
 
     /// A frequency or ratio was asked of a system that does not have one.
@@ -564,6 +211,7 @@ pub enum Error {
         why: String,
     },
 
+    // --- Sampling and trajectories ---
     /// The final time is before the initial time.
     #[error("the final time {final_time} s is before the initial time {initial_time} s; give a final time at or after the initial time")]
     FinalBeforeInitial {
@@ -628,6 +276,407 @@ pub enum Error {
         available: Vec<String>,
     },
 
+    /// A trajectory column of that name exists already.
+    #[error("the trajectory already has a column '{name}'; give the new column another name")]
+    ColumnTaken {
+        /// The name.
+        name: String,
+    },
+
+    /// A column's length does not match the time index.
+    #[error(
+        "the column '{name}' has {got} values, but the trajectory has {expected} sample times"
+    )]
+    ColumnLength {
+        /// The name.
+        name: String,
+        /// Its length.
+        got: usize,
+        /// The number of samples.
+        expected: usize,
+    },
+
+    // --- Linear responses ---
+    /// A linear system was simulated before its equations were given.
+    #[error("no canonical coefficients function is set; attach one with set_canonical_coefficients (for example `sys.set_canonical_coefficients(by_name([\"m\", \"c\", \"k\"], |[m, c, k]| (m, c, k)))`)")]
+    MissingCoefficients,
+
+    /// A canonical coefficients function read a name that changes with time.
+    #[error("the canonical coefficients function reads the {group} '{name}', but coefficients may depend only on constants and on measurements of constants; the state and time enter through the equation itself, so use a nonlinear system if a coefficient must vary")]
+    NotAConstant {
+        /// The name that was refused.
+        name: String,
+        /// What it is: "coordinate", "speed", "time" or "measurement of the state".
+        group: &'static str,
+    },
+
+    /// A matrix has the wrong shape.
+    #[error("the {matrix} matrix is {rows}x{cols}, but it must be {n}x{n} (a row and a column for each of the {n} coordinates)")]
+    Shape {
+        /// "mass", "damping" or "stiffness".
+        matrix: &'static str,
+        /// Its rows.
+        rows: usize,
+        /// Its columns.
+        cols: usize,
+        /// The number of coordinates.
+        n: usize,
+    },
+
+    /// A mass (or a diagonal entry of the mass matrix) is zero or negative.
+    #[error("the mass{} is {value}, but it must be positive; check the mass constant and the canonical coefficients function", row_text(.row))]
+    NonPositiveMass {
+        /// The value.
+        value: f64,
+        /// The row of the mass matrix, for many degrees of freedom.
+        row: Option<usize>,
+    },
+
+    /// The mass matrix cannot be inverted reliably.
+    #[error("the mass matrix is singular or ill-conditioned (reciprocal condition number {rcond:e}, below 1e-12): every coordinate needs inertia; check for a zero row, a missing mass or two coordinates that describe the same motion")]
+    SingularMass {
+        /// The reciprocal condition number (smallest over largest singular value).
+        rcond: f64,
+    },
+
+    /// A physical argument (mass, eccentricity, damping ratio) is negative.
+    #[error("the argument `{argument}` is {value}, but it must be zero or positive ({meaning})")]
+    NegativeArgument {
+        /// The argument.
+        argument: &'static str,
+        /// The value.
+        value: f64,
+        /// What it is, for example "a mass in kg".
+        meaning: &'static str,
+    },
+
+    /// A period was asked of a motion that does not oscillate.
+    #[error("the free response does not oscillate ({regime}), so it has no period{hint}")]
+    NoPeriod {
+        /// The damping regime.
+        regime: DampingRegime,
+        /// What to do about it.
+        hint: &'static str,
+    },
+
+    // --- Frequency domain ---
+    /// A frequency (or frequency ratio) argument is negative, or zero where a period is
+    /// needed.
+    #[error("the argument `{argument}` is {value}{unit}, but it must be {requirement}")]
+    BadFrequency {
+        /// The argument, for example `frequency` or `frequencies[3]`.
+        argument: String,
+        /// The value.
+        value: f64,
+        /// " rad/s", or "" for a frequency ratio.
+        unit: &'static str,
+        /// What it must be, for example "positive (the fundamental of the Fourier series)".
+        requirement: &'static str,
+    },
+
+    /// An undamped system forced at its natural frequency has no steady-state amplitude.
+    #[error("the steady-state {quantity} at {} is unbounded: the system is undamped and this is its natural frequency, where the response grows as t sin(w t) without limit; add damping, or leave this frequency out (sinusoidal_forcing_response shows the growth)", resonance_text(.frequency, .frequency_ratio))]
+    UndampedResonance {
+        /// "amplitude", "displacement transmissibility", ...
+        quantity: &'static str,
+        /// The forcing frequency in rad/s, when known.
+        frequency: Option<f64>,
+        /// The frequency ratio w / wn, when that is what was given.
+        frequency_ratio: Option<f64>,
+    },
+
+    /// A constant force on a system without stiffness has no steady-state amplitude.
+    #[error("the steady-state {quantity} at 0 rad/s is unbounded: without stiffness a constant force keeps moving the mass; give the system a stiffness, or leave 0 rad/s out")]
+    UnboundedStatic {
+        /// "amplitude", ...
+        quantity: &'static str,
+    },
+
+    /// An unstable system never settles to a steady state.
+    #[error("the system is unstable (c = {damping}, k = {stiffness}), so its response to a sinusoid grows without bound instead of settling to a steady-state amplitude and phase; a frequency response needs non-negative damping and stiffness (the forced time responses still work)")]
+    NoSteadyState {
+        /// The damping coefficient c.
+        damping: f64,
+        /// The stiffness k.
+        stiffness: f64,
+    },
+
+    /// The dynamic stiffness matrix is singular at a frequency.
+    #[error("at w = {frequency} rad/s the dynamic stiffness K - w^2 M + i w C is singular, so the receptance is infinite there (w is an undamped natural frequency, or 0 for a system that can drift away); add damping or leave that frequency out")]
+    SingularDynamicStiffness {
+        /// The frequency in rad/s.
+        frequency: f64,
+    },
+
+    // --- Modal analysis ---
+    /// The undamped modes need symmetric M and K.
+    #[error("the {matrix} matrix is not symmetric (entry ({row}, {col}) is {value} but entry ({col}, {row}) is {mirror}), so the undamped modes of the symmetric eigenproblem K u = w^2 M u do not exist; use damped_modes(), which handles any M, C and K")]
+    NonSymmetric {
+        /// "mass" or "stiffness".
+        matrix: &'static str,
+        /// Row of the entry.
+        row: usize,
+        /// Column of the entry.
+        col: usize,
+        /// Entry (row, col).
+        value: f64,
+        /// Entry (col, row).
+        mirror: f64,
+    },
+
+    /// The mass matrix is symmetric but not positive definite.
+    #[error("the mass matrix is not positive definite (its Cholesky factorization fails), so it does not describe a kinetic energy; check its entries, or use damped_modes(), which needs only an invertible M")]
+    MassNotPositiveDefinite,
+
+    /// An eigenvalue computation did not converge.
+    #[error("the eigenvalues of the {what} did not converge; check the matrices for huge or tiny entries (rescale the units) and try again")]
+    NoConvergence {
+        /// Which matrix.
+        what: &'static str,
+    },
+
+    /// An initial state handed to modal superposition has the wrong length.
+    #[error("the initial state has {coordinates} coordinates and {speeds} speeds, but the modes belong to a system of {n} coordinates; give {n} of each, in the system's order")]
+    StateLength {
+        /// Coordinates given.
+        coordinates: usize,
+        /// Speeds given.
+        speeds: usize,
+        /// Coordinates of the system.
+        n: usize,
+    },
+
+    /// Modal superposition needs a full set of independent modes.
+    #[error("the modes do not form a basis (a repeated eigenvalue without enough independent eigenvectors, e.g. critical damping), so modal superposition cannot represent every motion; use free_response, which handles every case exactly")]
+    DefectiveModes,
+
+    // --- Forcing ---
+    /// A forced response was asked of a system with no forcing attached.
+    #[error("forced_response needs a forcing, and none is attached; attach one with add_forcing (for example `sys.add_forcing(\"x1\", Sine {{ amplitude: 1.0, frequency: 2.0 }}.into())`), or call free_response for the unforced motion")]
+    NoForcing,
+
+    /// A forcing closure reads a coordinate, a speed or a measurement of them.
+    #[error("the forcing on '{coordinate}' reads the {group} '{name}', but a forcing may depend only on time, constants and measurements of time and constants; a force that depends on the motion belongs in the damping matrix C or the stiffness matrix K, or, if it is nonlinear, in a nonlinear system")]
+    ForcingReadsState {
+        /// The coordinate the forcing pushes.
+        coordinate: String,
+        /// The argument that was refused.
+        name: String,
+        /// "coordinate", "speed" or "measurement of the state".
+        group: &'static str,
+    },
+
+    /// Fourier coefficients that do not pair up: a cosine and a sine list of different
+    /// lengths, given to a one-DoF response or to a forcing on a coordinate.
+    #[error("the Fourier series{} has {cosine} cosine coefficients (`a`) but {sine} sine coefficients (`b`); give one of each per harmonic, padding the shorter list with zeros", forcing_text(.on))]
+    FourierLengths {
+        /// The coordinate the forcing pushes, when the series is a forcing.
+        on: Option<String>,
+        /// How many cosine coefficients `a`.
+        cosine: usize,
+        /// How many sine coefficients `b`.
+        sine: usize,
+    },
+
+    /// Sampled forcing data that cannot be interpolated.
+    #[error("the sampled forcing on '{coordinate}' {why}; give at least one (time, value) pair, the same number of times and values, strictly increasing times and finite numbers")]
+    BadForcingData {
+        /// The coordinate the forcing pushes.
+        coordinate: String,
+        /// What is wrong.
+        why: String,
+    },
+
+    /// A closure forcing declared a shortest period that is not a positive number.
+    #[error("the shortest period declared for the forcing on '{coordinate}' is {value} s, but it must be a positive number of seconds")]
+    BadPeriod {
+        /// The coordinate the forcing pushes.
+        coordinate: String,
+        /// The value.
+        value: f64,
+    },
+
+    /// An impulse was given as the ground motion.
+    #[error("an impulse cannot describe the ground motion (the ground would have to move infinitely fast); give the ground displacement or acceleration as a step, ramp, sinusoid, Fourier series, polynomial, samples or closure, or apply an impulse force to a coordinate with add_forcing")]
+    GroundImpulse,
+
+    /// The ground influence vector has the wrong length.
+    #[error("the ground influence vector has {got} entries, but the system has {n} coordinates; give one entry per coordinate (1 for a coordinate that moves with the ground, 0 for one that does not)")]
+    InfluenceLength {
+        /// Its length.
+        got: usize,
+        /// The number of coordinates.
+        n: usize,
+    },
+
+    // --- Nonlinear systems and the ODE solvers ---
+    /// A nonlinear system was simulated before its equations were given.
+    #[error("no equations of motion are set; attach them with set_equations (for example `sys.set_equations(by_name([\"g\", \"l\", \"theta\", \"omega\"], |[g, l, theta, omega]| [omega, -g / l * theta.sin()]))`) or with set_mass_matrix_equations")]
+    MissingEquations,
+
+    /// Explicit equations return the wrong number of derivatives.
+    #[error("the equations return {got} values, but the system has {expected} states ({states}); return one derivative per state, in state order: the derivatives of the coordinates first, then those of the speeds")]
+    DerivativeCount {
+        /// How many values the equations return.
+        got: usize,
+        /// How many states there are.
+        expected: usize,
+        /// The state names.
+        states: String,
+    },
+
+    /// Mass matrix equations for the wrong number of coordinates.
+    #[error("the mass matrix equations are for {got} coordinates, but the system has {expected} ({coordinates}); return a {expected}x{expected} mass matrix and {expected} forces")]
+    MassMatrixSize {
+        /// The size the equations give.
+        got: usize,
+        /// The number of coordinates.
+        expected: usize,
+        /// The coordinate names.
+        coordinates: String,
+    },
+
+    /// The equations gave NaN or infinity.
+    #[error("the equations gave {value} for the derivative of '{of}' at t = {time} s (state: {state}); check for a division by zero, a square root or logarithm of a negative number, or an overflow at that state")]
+    NonFiniteDerivative {
+        /// The state whose derivative was not finite.
+        of: String,
+        /// The value.
+        value: f64,
+        /// When.
+        time: f64,
+        /// The state, `name = value, ...`.
+        state: String,
+    },
+
+    /// The mass matrix could not be solved at some state.
+    #[error("the mass matrix is singular at t = {time} s (state: {state}; smallest to largest pivot {ratio:e}, below 1e-12): every coordinate needs inertia at every state, so check the mass matrix for a zero row or a configuration where two coordinates describe the same motion")]
+    SingularMassAt {
+        /// Smallest over largest pivot magnitude.
+        ratio: f64,
+        /// When.
+        time: f64,
+        /// The state.
+        state: String,
+    },
+
+    /// The integrator gave up.
+    #[error("the {method} solver failed at t = {time} s (state: {state}): {reason}; {hint}")]
+    IntegrationFailed {
+        /// The method's name.
+        method: &'static str,
+        /// Where it stopped.
+        time: f64,
+        /// The state there.
+        state: String,
+        /// What happened.
+        reason: String,
+        /// What to try.
+        hint: &'static str,
+    },
+
+    /// A method name that does not exist.
+    #[error("unknown integration method '{name}'{}; the methods are: {}", did_you_mean(.suggestion), resonance_sym::names::list(.available))]
+    UnknownMethod {
+        /// The name given.
+        name: String,
+        /// The closest method name, if one is close.
+        suggestion: Option<String>,
+        /// Every method name.
+        available: Vec<String>,
+    },
+
+    /// A solver setting out of range.
+    #[error("the {what} is {value}, but it must be a positive number (the defaults: rtol 1e-10, atol 1e-12, no maximum step, 1e7 steps, 1 RK4 step per sample)")]
+    BadSolverSetting {
+        /// Which setting.
+        what: &'static str,
+        /// The value.
+        value: f64,
+    },
+
+    /// A method that cannot handle a system this large.
+    #[error("the {method} method handles at most {limit} states here, but the system has {states}; use Method::Dop853, Method::Dopri5 or Method::Rk4, which handle any number")]
+    MethodTooSmall {
+        /// The method's name.
+        method: &'static str,
+        /// The largest number of states it handles.
+        limit: usize,
+        /// The system's number of states.
+        states: usize,
+    },
+
+    /// Newton's method found no equilibrium.
+    #[error("no equilibrium was found near the current coordinates (the forces stay at {residual:e} at {state}); start from coordinates closer to one, or give the equilibrium to linearize directly")]
+    NoEquilibrium {
+        /// The largest remaining force.
+        residual: f64,
+        /// Where Newton's method ended.
+        state: String,
+    },
+
+    /// An operating point that is not an equilibrium, given to linearize (or to a derived
+    /// system's `linear_system`); built with `Error::not_an_equilibrium`.
+    #[error("the operating point {point} is not an equilibrium for the current constants: the generalized forces there do not vanish ({residual}); {hint}")]
+    NotAnEquilibrium {
+        /// The operating point, `q = value, ...` (speeds included).
+        point: String,
+        /// The remaining forces, `on q: force, ...`.
+        residual: String,
+        /// What to do instead.
+        hint: &'static str,
+    },
+
+    // --- Events and friction ---
+    /// A friction level that is negative or not finite.
+    #[error("the friction level is {value} at t = {time} s (state: {state}), but it must be a finite number at or above zero; check the friction function")]
+    BadFrictionLevel {
+        /// The level.
+        value: f64,
+        /// When.
+        time: f64,
+        /// The state.
+        state: String,
+    },
+
+    /// A coefficient of restitution outside [0, 1].
+    #[error("the coefficient of restitution is {value}, but it must be between 0 (a dead stop) and 1 (a perfectly elastic bounce)")]
+    BadRestitution {
+        /// The value.
+        value: f64,
+    },
+
+    /// Events came without end (impacts accumulating in finite time, say).
+    #[error("the run had {count} events by t = {time} s and was stopped: events that come ever faster (a ball bouncing with restitution below 1 makes infinitely many impacts in a finite time) never let it finish; end the run earlier, or add an event with EventAction::stop()")]
+    TooManyEvents {
+        /// How many events there were.
+        count: usize,
+        /// When the run was stopped.
+        time: f64,
+    },
+
+    // --- Symbolic and derived systems ---
+    /// Derived equations whose constants were not all given values.
+    #[error("no value was given for the constants {}; the equations of motion use them, so give each a value (for example `(\"{}\", 1.0)`)", resonance_sym::names::list(.names), .names.first().map(String::as_str).unwrap_or(""))]
+    MissingConstants {
+        /// The constants without a value, in declaration order.
+        names: Vec<String>,
+    },
+
+    /// A linearization whose matrices depend on time.
+    #[error("entry ({row}, {col}) of the linearized {matrix} matrix depends on time ({entry}), so the linear system would have time-varying coefficients, which a MultiDoFLinearSystem cannot hold; simulate the nonlinear system, or keep the time dependence in generalized forces that do not depend on the coordinates")]
+    TimeVaryingLinearization {
+        /// Which matrix: "mass", "damping" or "stiffness".
+        matrix: &'static str,
+        /// 0-based row.
+        row: usize,
+        /// 0-based column.
+        col: usize,
+        /// The entry, as text.
+        entry: String,
+    },
+
+    // --- Plots ---
     /// A plot was asked to draw no columns.
     #[error("no columns were given to plot; name at least one, for example `trajectory.plot_columns(\"x.png\", &[\"x\"])`, or call `trajectory.plot(\"all.png\")` to draw every column")]
     NoColumnsToPlot,
@@ -682,26 +731,8 @@ pub enum Error {
         /// The last sample time.
         end: f64,
     },
-    /// A trajectory column of that name exists already.
-    #[error("the trajectory already has a column '{name}'; give the new column another name")]
-    ColumnTaken {
-        /// The name.
-        name: String,
-    },
 
-    /// A column's length does not match the time index.
-    #[error(
-        "the column '{name}' has {got} values, but the trajectory has {expected} sample times"
-    )]
-    ColumnLength {
-        /// The name.
-        name: String,
-        /// Its length.
-        got: usize,
-        /// The number of samples.
-        expected: usize,
-    },
-
+    // --- I/O ---
     /// Writing a file failed.
     #[error("could not write {path}: {source}")]
     Io {
@@ -715,35 +746,6 @@ pub enum Error {
     /// Writing CSV failed.
     #[error("could not write CSV: {0}")]
     Csv(#[from] csv::Error),
-
-    /// Derived equations whose constants were not all given values.
-    #[error("no value was given for the constants {}; the equations of motion use them, so give each a value (for example `(\"{}\", 1.0)`)", resonance_sym::names::list(.names), .names.first().map(String::as_str).unwrap_or(""))]
-    MissingConstants {
-        /// The constants without a value, in declaration order.
-        names: Vec<String>,
-    },
-
-    /// A linearization whose matrices depend on time.
-    #[error("entry ({row}, {col}) of the linearized {matrix} matrix depends on time ({entry}), so the linear system would have time-varying coefficients, which a MultiDoFLinearSystem cannot hold; simulate the nonlinear system, or keep the time dependence in generalized forces that do not depend on the coordinates")]
-    TimeVaryingLinearization {
-        /// Which matrix: "mass", "damping" or "stiffness".
-        matrix: &'static str,
-        /// 0-based row.
-        row: usize,
-        /// 0-based column.
-        col: usize,
-        /// The entry, as text.
-        entry: String,
-    },
-
-    /// An operating point of a derived system that is not an equilibrium.
-    #[error("the operating point {point} is not an equilibrium for the current constants: the generalized forces there do not vanish ({residual}); choose an equilibrium, or call linear_system_anyway to linearize about it all the same")]
-    NotAnOperatingEquilibrium {
-        /// The operating point, `q = value, ...`.
-        point: String,
-        /// The remaining forces, `on q: force, ...`.
-        residual: String,
-    },
 }
 
 impl Error {
@@ -767,6 +769,26 @@ impl Error {
             available,
         }
     }
+
+    /// The one constructor of [`Error::NotAnEquilibrium`]: `point` is described as
+    /// `q = value, ...`, `forces` are the generalized forces left on each coordinate (the
+    /// zero ones are left out), `hint` says what to do instead.
+    pub(crate) fn not_an_equilibrium<S: std::fmt::Display>(
+        point: String,
+        forces: impl IntoIterator<Item = (S, f64)>,
+        hint: &'static str,
+    ) -> Self {
+        let residual: Vec<String> = forces
+            .into_iter()
+            .filter(|(_, force)| *force != 0.0)
+            .map(|(q, force)| format!("on {q}: {force}"))
+            .collect();
+        Error::NotAnEquilibrium {
+            point,
+            residual: residual.join(", "),
+            hint,
+        }
+    }
 }
 
 fn list_or_none(names: &[String]) -> String {
@@ -780,6 +802,13 @@ fn list_or_none(names: &[String]) -> String {
 fn did_you_mean(suggestion: &Option<String>) -> String {
     match suggestion {
         Some(s) => format!(" (did you mean '{s}'?)"),
+        None => String::new(),
+    }
+}
+
+fn forcing_text(on: &Option<String>) -> String {
+    match on {
+        Some(coordinate) => format!(" forcing on '{coordinate}'"),
         None => String::new(),
     }
 }

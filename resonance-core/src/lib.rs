@@ -14,6 +14,7 @@ pub mod model;
 pub mod nonlinear;
 pub mod parameters;
 pub mod plot;
+mod regime;
 mod response;
 pub mod sampling;
 pub mod system;

@@ -17,7 +17,7 @@
 //! `(r, zeta)` ([`magnification_factor`] and friends), behind the frequency-response
 //! methods of [`SingleDoFLinear`](super::SingleDoFLinear).
 
-use super::forced::{check_coefficients, non_negative, non_negative_frequency};
+use super::harmonic::{check_coefficients, non_negative, non_negative_frequency};
 use crate::error::{finite, Error, Result};
 use crate::table::Table;
 

@@ -20,7 +20,7 @@
 
 use nalgebra::{Complex, DMatrix, DVector, Schur};
 
-use super::CanonicalMatrices;
+use super::canonical::CanonicalMatrices;
 use crate::error::{Error, Result};
 use crate::model::Model;
 use crate::parameters::Group;

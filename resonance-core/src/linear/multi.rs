@@ -1,6 +1,6 @@
 //! `MultiDoFLinearSystem`: `M v' + C v + K x = F(t)` with matrices.
 
-use super::LinearSystem;
+use super::system::LinearSystem;
 use crate::model::Model;
 use crate::system::System;
 

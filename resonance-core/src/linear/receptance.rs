@@ -3,7 +3,7 @@
 
 use nalgebra::{Complex, DMatrix};
 
-use super::LinearSystem;
+use super::system::LinearSystem;
 use crate::error::{finite, Error, Result};
 use crate::model::Model;
 use crate::parameters::Group;

@@ -4,19 +4,20 @@
 use std::f64::consts::PI;
 use std::sync::Arc;
 
-use super::forced::{
-    base_response, check_sinusoid, forced, fourier_harmonics, unbalance, Extra, ForcingOptions,
-    Fourier, Harmonic,
-};
 use super::frequency::{
     sdof_displacement_transmissibility, sdof_force_transmissibility, sdof_frequency_response,
     sdof_rotating_unbalance_response, FrequencyResponse,
 };
-use super::{is_coefficients, CoefficientsFn, DampingRegime, LinearSystem, COEFFICIENTS};
+use super::harmonic::{
+    base_response, check_sinusoid, forced, fourier_harmonics, unbalance, Extra, ForcingOptions,
+    Fourier, Harmonic,
+};
+use super::system::{is_coefficients, CoefficientsFn, LinearSystem, COEFFICIENTS};
 use crate::error::{finite, Error, Result};
 use crate::model::{Attached, ByName, Model, Role};
 use crate::plot::axes;
 use crate::plot::FrequencyResponsePlot;
+use crate::regime::DampingRegime;
 use crate::system::System;
 use crate::trajectory::Trajectory;
 
@@ -552,7 +553,11 @@ pub(crate) fn coefficients(model: &Model) -> Result<CanonicalCoefficients> {
                 n,
             });
         }
-        return c(&super::constant_arguments(model.parameters(), &f.slots)).checked();
+        return c(&super::free::constant_arguments(
+            model.parameters(),
+            &f.slots,
+        ))
+        .checked();
     }
     let m = model.canonical_matrices()?;
     if m.dof() != 1 {

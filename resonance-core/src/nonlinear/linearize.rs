@@ -259,10 +259,11 @@ pub(crate) fn linearize(core: &Model, coordinates: &[f64]) -> Result<Linearizati
     let size = max_abs(dq.as_slice()).max(max_abs(&m)).max(1.0);
     if max_abs(&r) > 1e-8 * size {
         let state: Vec<f64> = coordinates.iter().copied().chain(zero).collect();
-        return Err(Error::NotAnEquilibrium {
-            residual: max_abs(&r),
-            state: core.describe(&state),
-        });
+        return Err(Error::not_an_equilibrium(
+            core.describe(&state),
+            core.parameters.names(Group::Coordinate).zip(r),
+            "linearize about an equilibrium, for example the one `equilibrium()` finds",
+        ));
     }
     let error_estimate = e_q.max(e_v);
     let mass = DMatrix::from_row_slice(n, n, &m);

@@ -22,7 +22,7 @@ fn mismatched_fourier_coefficients() {
             },
             1.0
         )),
-        "the Fourier coefficients do not pair up: `a` has 2 values and `b` has 1; give one cosine and one sine coefficient per harmonic (pad the shorter one with zeros)"
+        "the Fourier series has 2 cosine coefficients (`a`) but 1 sine coefficients (`b`); give one of each per harmonic, padding the shorter list with zeros"
     );
     assert!(matches!(
         sys.periodic_base_displacing_response(
@@ -34,7 +34,11 @@ fn mismatched_fourier_coefficients() {
             },
             1.0
         ),
-        Err(Error::CoefficientLengths { cosine: 0, sine: 1 })
+        Err(Error::FourierLengths {
+            on: None,
+            cosine: 0,
+            sine: 1
+        })
     ));
     // No harmonics at all is a constant (or zero) force.
     assert!(sys

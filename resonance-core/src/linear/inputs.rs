@@ -1,7 +1,7 @@
 //! Forcing inputs: the time functions that push on a coordinate of a linear system.
 //!
 //! Every input is realised inside the response as a small linear *generator* (a system
-//! `z' = S z` whose output is the force), so the forced response is the free response of
+//! `z' = S z` whose output is the force, built in `generator`), so the forced response is the free response of
 //! the augmented state `(x, v, z)` and one matrix exponential per step length gives it:
 //!
 //! - exact (to rounding): constants, polynomials, steps, ramps, impulses, sinusoids and
@@ -19,10 +19,10 @@
 
 use std::sync::Arc;
 
-use super::forced::{Cosine, Fourier, Harmonic, Sine, Sinusoid};
+use super::harmonic::{Cosine, Fourier, Harmonic, Sine, Sinusoid};
 use crate::error::{Error, Result};
 use crate::model::ByName;
-use crate::parameters::ScalarFn;
+use crate::parameters::{Parameters, ScalarFn, Slot};
 
 /// A force (or moment) as a function of time, to attach to one coordinate.
 ///
@@ -267,9 +267,9 @@ impl Forcing {
             } => {
                 if cos.len() != sin.len() {
                     return Err(Error::FourierLengths {
-                        coordinate: on.to_string(),
-                        cos: cos.len(),
-                        sin: sin.len(),
+                        on: Some(on.to_string()),
+                        cosine: cos.len(),
+                        sine: sin.len(),
                     });
                 }
                 finite("average", *twice_avg)?;
@@ -325,8 +325,8 @@ impl Forcing {
     }
 }
 
-/// Linear interpolation in strictly increasing `times`, holding the end values outside.
 impl Forcing {
+    /// The series `twice_avg / 2 + sum cos_n cos(n w t) + sin_n sin(n w t)`.
     fn series(twice_avg: f64, cos: Vec<f64>, sin: Vec<f64>, frequency: f64) -> Self {
         Self {
             kind: Kind::Fourier {
@@ -384,6 +384,7 @@ impl From<Fourier> for Forcing {
     }
 }
 
+/// Linear interpolation in strictly increasing `times`, holding the end values outside.
 pub(crate) fn interpolate(times: &[f64], values: &[f64], t: f64) -> f64 {
     let n = times.len();
     if t <= times[0] {
@@ -395,6 +396,33 @@ pub(crate) fn interpolate(times: &[f64], values: &[f64], t: f64) -> f64 {
     let i = times.partition_point(|&x| x <= t) - 1;
     let (t0, t1) = (times[i], times[i + 1]);
     values[i] + (values[i + 1] - values[i]) * (t - t0) / (t1 - t0)
+}
+
+/// Resolves the arguments of a closure forcing on `coordinate`, refusing the state: a
+/// forcing is a function of time, so the response can treat it as an input.
+pub(super) fn closure_slots(
+    p: &Parameters,
+    coordinate: &str,
+    arguments: &[String],
+) -> Result<Vec<Slot>> {
+    let names: Vec<&str> = arguments.iter().map(String::as_str).collect();
+    let slots = p.resolve(&format!("the forcing on '{coordinate}'"), &names)?;
+    for (name, &slot) in names.iter().zip(&slots) {
+        let group = match slot {
+            Slot::Coordinate(_) => Some("coordinate"),
+            Slot::Speed(_) => Some("speed"),
+            s if p.reads_state(s) => Some("measurement of the state"),
+            _ => None,
+        };
+        if let Some(group) = group {
+            return Err(Error::ForcingReadsState {
+                coordinate: coordinate.to_string(),
+                name: name.to_string(),
+                group,
+            });
+        }
+    }
+    Ok(slots)
 }
 
 impl std::fmt::Debug for Forcing {
@@ -469,7 +497,7 @@ mod tests {
         let e = |f: Forcing| f.check("x1").unwrap_err().to_string();
         assert_eq!(
             e(Forcing::from(Fourier { a0: 0.0, a: vec![1.0, 2.0], b: vec![1.0], frequency: 1.0 })),
-            "the Fourier series forcing on 'x1' has 2 cosine coefficients and 1 sine coefficients; give the same number of each (pad the shorter list with zeros)"
+            "the Fourier series forcing on 'x1' has 2 cosine coefficients (`a`) but 1 sine coefficients (`b`); give one of each per harmonic, padding the shorter list with zeros"
         );
         assert_eq!(
             e(Forcing::sampled(vec![0.0, 1.0, 1.0], vec![0.0; 3])),

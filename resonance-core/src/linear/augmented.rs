@@ -15,11 +15,14 @@ use std::sync::Arc;
 
 use nalgebra::{DMatrix, DVector};
 
-use super::forcing::{interpolate, Forcing, Kind};
-use super::{CanonicalMatrices, LinearSystem};
-use crate::error::{Error, Result};
+use super::canonical::CanonicalMatrices;
+use super::exact::Blocked;
+use super::generator::{integrate_twice, realize, Generator, Hold};
+use super::inputs::{closure_slots, interpolate, Forcing, Kind};
+use super::system::LinearSystem;
+use crate::error::{finite, Error, Result};
 use crate::model::{Attached, Model, Role};
-use crate::parameters::{Frame, Group, Parameters, ScalarFn, Slot};
+use crate::parameters::{Frame, Group, Parameters, Slot};
 use crate::response::{assemble, column_count, StateHistory};
 use crate::sampling::{Sampling, MAX_CELLS};
 use crate::trajectory::Trajectory;
@@ -204,28 +207,6 @@ fn coordinate_index(p: &Parameters, coordinate: &str, context: &str) -> Result<u
     }
 }
 
-/// Resolves a closure's arguments, refusing the state.
-fn closure_slots(p: &Parameters, coordinate: &str, arguments: &[String]) -> Result<Vec<Slot>> {
-    let names: Vec<&str> = arguments.iter().map(String::as_str).collect();
-    let slots = p.resolve(&format!("the forcing on '{coordinate}'"), &names)?;
-    for (name, &slot) in names.iter().zip(&slots) {
-        let group = match slot {
-            Slot::Coordinate(_) => Some("coordinate"),
-            Slot::Speed(_) => Some("speed"),
-            s if p.reads_state(s) => Some("measurement of the state"),
-            _ => None,
-        };
-        if let Some(group) = group {
-            return Err(Error::ForcingReadsState {
-                coordinate: coordinate.to_string(),
-                name: name.to_string(),
-                group,
-            });
-        }
-    }
-    Ok(slots)
-}
-
 /// Where a generator's output pushes.
 enum Target {
     Coordinate(usize),
@@ -234,197 +215,6 @@ enum Target {
         stiffness: DVector<f64>,
         damping: DVector<f64>,
     },
-}
-
-/// A closure or samples followed by a first-order hold.
-enum Hold<'a> {
-    Samples(&'a [f64], &'a [f64]),
-    Closure {
-        func: &'a ScalarFn,
-        slots: Vec<Slot>,
-        coordinate: &'a str,
-    },
-}
-
-/// The generator of one input: `z' = s z`, output `c . z`, state `z0` at the initial time
-/// (steps and ramps begun before it already on), plus its discontinuities.
-struct Generator<'a> {
-    s: DMatrix<f64>,
-    c: Vec<f64>,
-    z0: Vec<f64>,
-    /// (time, new generator state) at step and ramp starts.
-    sets: Vec<(f64, Vec<f64>)>,
-    /// (time, jump of the output) at steps.
-    jumps: Vec<(f64, f64)>,
-    /// (time, Dirac magnitude) of impulses.
-    impulses: Vec<(f64, f64)>,
-    hold: Option<Hold<'a>>,
-    /// Offset of the hold's (value, slope) pair inside the generator state.
-    hold_offset: usize,
-}
-
-/// The generator of the double integral y of the generator `g` (y'' = output of g), from
-/// y = y' = 0: states (y, y', z). Jumps of g are no Dirac in y'.
-fn integrate_twice(g: Generator<'_>) -> Generator<'_> {
-    let d = g.c.len();
-    let mut s = DMatrix::zeros(d + 2, d + 2);
-    s[(0, 1)] = 1.0;
-    for (j, &cj) in g.c.iter().enumerate() {
-        s[(1, 2 + j)] = cj;
-    }
-    s.view_mut((2, 2), (d, d)).copy_from(&g.s);
-    let mut z0 = vec![0.0, 0.0];
-    z0.extend(&g.z0);
-    Generator {
-        s,
-        c: unit(d + 2, 0),
-        z0,
-        sets: g
-            .sets
-            .into_iter()
-            .map(|(t, z)| {
-                let mut full = vec![f64::NAN, f64::NAN];
-                full.extend(z);
-                (t, full)
-            })
-            .collect(),
-        jumps: Vec::new(),
-        impulses: g.impulses,
-        hold: g.hold,
-        hold_offset: g.hold_offset + 2,
-    }
-}
-
-fn realize<'a>(
-    forcing: &'a Forcing,
-    coordinate: &'a str,
-    p: &Parameters,
-    t0: f64,
-    tol: f64,
-) -> Result<Generator<'a>> {
-    let mut g = Generator {
-        s: DMatrix::zeros(0, 0),
-        c: Vec::new(),
-        z0: Vec::new(),
-        sets: Vec::new(),
-        jumps: Vec::new(),
-        impulses: Vec::new(),
-        hold: None,
-        hold_offset: 0,
-    };
-    let before = |time: f64| time < t0 - tol;
-    match &forcing.kind {
-        Kind::Polynomial(coefficients) => {
-            let mut c: Vec<f64> = coefficients.clone();
-            while c.len() > 1 && c[c.len() - 1] == 0.0 {
-                c.pop();
-            }
-            if c.is_empty() {
-                c.push(0.0);
-            }
-            let d = c.len();
-            g.s = DMatrix::zeros(d, d);
-            for j in 0..d - 1 {
-                g.s[(j, j + 1)] = 1.0;
-            }
-            // z_j = p^(j)(t0) by repeated differentiation of the coefficients.
-            let mut poly = c;
-            for _ in 0..d {
-                g.z0.push(poly.iter().rev().fold(0.0, |acc, &cj| acc * t0 + cj));
-                poly = poly
-                    .iter()
-                    .enumerate()
-                    .skip(1)
-                    .map(|(k, &ck)| k as f64 * ck)
-                    .collect();
-            }
-            g.c = unit(d, 0);
-        }
-        Kind::Step { magnitude, time } => {
-            g.s = DMatrix::zeros(1, 1);
-            g.c = vec![1.0];
-            if before(*time) {
-                g.z0 = vec![*magnitude];
-            } else {
-                g.z0 = vec![0.0];
-                g.sets.push((*time, vec![*magnitude]));
-                g.jumps.push((*time, *magnitude));
-            }
-        }
-        Kind::Ramp { slope, time } => {
-            g.s = DMatrix::from_row_slice(2, 2, &[0.0, 1.0, 0.0, 0.0]);
-            g.c = vec![1.0, 0.0];
-            if before(*time) {
-                g.z0 = vec![slope * (t0 - time), *slope];
-            } else {
-                g.z0 = vec![0.0, 0.0];
-                g.sets.push((*time, vec![0.0, *slope]));
-            }
-        }
-        Kind::Impulse { magnitude, time } => {
-            g.s = DMatrix::zeros(0, 0);
-            if !before(*time) {
-                g.impulses.push((*time, *magnitude));
-            }
-        }
-        Kind::Fourier {
-            twice_avg,
-            cos,
-            sin,
-            frequency,
-        } => {
-            let harmonics: Vec<(f64, f64, f64)> = cos
-                .iter()
-                .zip(sin)
-                .enumerate()
-                .filter(|(_, (a, b))| **a != 0.0 || **b != 0.0)
-                .map(|(j, (&a, &b))| ((j + 1) as f64 * frequency, a, b))
-                .collect();
-            let d = usize::from(*twice_avg != 0.0) + 2 * harmonics.len();
-            g.s = DMatrix::zeros(d, d);
-            let mut o = 0;
-            if *twice_avg != 0.0 {
-                g.c.push(1.0);
-                g.z0.push(twice_avg / 2.0);
-                o = 1;
-            }
-            for (w, a, b) in harmonics {
-                // z = (a cos wt + b sin wt, a sin wt - b cos wt): a rotation at w.
-                let (s, c) = (w * t0).sin_cos();
-                g.z0.push(a * c + b * s);
-                g.z0.push(a * s - b * c);
-                g.c.extend([1.0, 0.0]);
-                g.s[(o, o + 1)] = -w;
-                g.s[(o + 1, o)] = w;
-                o += 2;
-            }
-        }
-        Kind::Sampled { times, values } => {
-            g.s = DMatrix::from_row_slice(2, 2, &[0.0, 1.0, 0.0, 0.0]);
-            g.c = vec![1.0, 0.0];
-            g.z0 = vec![0.0, 0.0];
-            g.hold = Some(Hold::Samples(times, values));
-        }
-        Kind::Function {
-            arguments, func, ..
-        } => {
-            g.s = DMatrix::from_row_slice(2, 2, &[0.0, 1.0, 0.0, 0.0]);
-            g.c = vec![1.0, 0.0];
-            g.z0 = vec![0.0, 0.0];
-            g.hold = Some(Hold::Closure {
-                func,
-                slots: closure_slots(p, coordinate, arguments)?,
-                coordinate,
-            });
-        }
-    }
-    Ok(g)
-}
-
-fn unit(d: usize, i: usize) -> Vec<f64> {
-    let mut v = vec![0.0; d];
-    v[i] = 1.0;
-    v
 }
 
 /// What happens at an event time.
@@ -553,6 +343,74 @@ fn apply(action: &Action, kicks: &[DVector<f64>], n: usize, w: &mut [f64]) {
     }
 }
 
+/// The sample times of a response and the tolerances their spacing sets.
+struct Span {
+    times: Vec<f64>,
+    t0: f64,
+    tf: f64,
+    /// The sample step (0 for a single sample).
+    h_out: f64,
+    /// Times closer than this are one time.
+    tol: f64,
+}
+
+impl Span {
+    fn new(sampling: &Sampling) -> Result<Self> {
+        let times = sampling.times()?;
+        let (t0, tf) = (sampling.initial_time, sampling.final_time);
+        let samples = times.len();
+        let h_out = if samples > 1 {
+            (tf - t0) / (samples - 1) as f64
+        } else {
+            0.0
+        };
+        Ok(Span {
+            times,
+            t0,
+            tf,
+            h_out,
+            tol: 1e-9 * h_out,
+        })
+    }
+}
+
+/// The system and every input's generator as one autonomous system `w' = A_aug w` with
+/// `w = (x, v, z)`, what is read out of it, and what happens at the events.
+struct Augmented<'a> {
+    /// The number of coordinates.
+    n: usize,
+    a_aug: DMatrix<f64>,
+    /// Row i: the force on coordinate i as a readout of `w`.
+    force_rows: DMatrix<f64>,
+    /// The forced coordinates, in order: one `forcing_function_` column each.
+    forced: Vec<usize>,
+    /// Whether the ground moves, read out of `w` by `displacing`.
+    ground: bool,
+    displacing: Vec<f64>,
+    /// The speed jumps `M⁻¹ e_i` (impulses) and `M⁻¹ C r` (ground steps).
+    kicks: Vec<DVector<f64>>,
+    /// Sorted by time; none after the final time.
+    events: Vec<(f64, Action)>,
+    /// The offset in `w` of each hold's (value, slope) pair, and the hold.
+    holds: Vec<(usize, &'a Hold<'a>)>,
+}
+
+/// The sampled columns of a response.
+struct Outputs {
+    coordinates: Vec<Vec<f64>>,
+    speeds: Vec<Vec<f64>>,
+    accelerations: Vec<Vec<f64>>,
+    /// One per forced coordinate.
+    forces: Vec<Vec<f64>>,
+    /// The ground displacement y, empty without ground motion.
+    ground: Vec<f64>,
+}
+
+/// The exact response of `model` to `forcing` (and `ground`), from its current state.
+///
+/// Every step is exact for the augmented system; the two paths differ only in speed:
+/// without holds and with every event on a sample, the samples are blocked readouts,
+/// otherwise the grid is stepped one transition at a time.
 fn respond(
     model: &Model,
     forcing: &[(&str, &Forcing)],
@@ -565,16 +423,44 @@ fn respond(
         return Err(Error::NoCoordinates);
     }
     let matrices = model.canonical_matrices()?;
-    let times = sampling.times()?;
-    let (t0, tf) = (sampling.initial_time, sampling.final_time);
-    let samples = times.len();
-    let h_out = if samples > 1 {
-        (tf - t0) / (samples - 1) as f64
-    } else {
-        0.0
-    };
-    let tol = 1e-9 * h_out;
+    let span = Span::new(&sampling)?;
+    let targets = gather_targets(p, &matrices, forcing, ground)?;
+    let forced = forced_coordinates(n, &targets);
+    let extra_columns = forced.len() + usize::from(ground.is_some());
+    sampling.check_size(column_count(p) + extra_columns)?;
 
+    let twice = ground.is_some_and(|g| g.acceleration);
+    let generators: Vec<Generator<'_>> = targets
+        .iter()
+        .map(|(target, coordinate, f)| {
+            let g = realize(f, coordinate, p, span.t0, span.tol)?;
+            Ok(match target {
+                Target::Ground { .. } if twice => integrate_twice(g),
+                _ => g,
+            })
+        })
+        .collect::<Result<_>>()?;
+    let a = matrices.state_matrix();
+    let aug = Augmented::new(&matrices, &a, &targets, &generators, forced, &span);
+    let w = initial_state(p, &generators, aug.a_aug.ncols());
+    let subdivisions = hold_subdivisions(&targets, &a, &span)?;
+    let grid = step_grid(&span, subdivisions, &aug);
+    let outputs = if aug.holds.is_empty() && grid.len() == span.times.len() {
+        blocked_readout(&aug, w, &span)
+    } else {
+        step_by_step(&aug, w, &span, &grid, subdivisions, p)?
+    };
+    assemble_columns(p, span.times, outputs, &aug.forced, aug.ground)
+}
+
+/// Where each input pushes, checked: the forces on coordinates, then the ground.
+fn gather_targets<'f>(
+    p: &Parameters,
+    matrices: &CanonicalMatrices,
+    forcing: &[(&'f str, &'f Forcing)],
+    ground: Option<&'f GroundMotion>,
+) -> Result<Vec<(Target, &'f str, &'f Forcing)>> {
+    let n = matrices.dof();
     let mut targets: Vec<(Target, &str, &Forcing)> = Vec::new();
     for &(coordinate, f) in forcing {
         let i = coordinate_index(p, coordinate, "the forcing")?;
@@ -590,7 +476,7 @@ fn respond(
             Some(r) if r.len() != n => return Err(Error::InfluenceLength { got: r.len(), n }),
             Some(r) => {
                 for (i, &v) in r.iter().enumerate() {
-                    crate::error::finite(|| format!("entry {i} of the influence vector"), v)?;
+                    finite(|| format!("entry {i} of the influence vector"), v)?;
                 }
                 DVector::from_column_slice(r)
             }
@@ -605,51 +491,75 @@ fn respond(
             &g.displacement,
         ));
     }
-    let forced: Vec<bool> = (0..n)
-        .map(|i| {
+    Ok(targets)
+}
+
+/// The coordinates some input pushes, in order: a force on them, or a spring or damper
+/// to the moving ground.
+fn forced_coordinates(n: usize, targets: &[(Target, &str, &Forcing)]) -> Vec<usize> {
+    (0..n)
+        .filter(|&i| {
             targets.iter().any(|(t, _, _)| match t {
                 Target::Coordinate(j) => *j == i,
                 Target::Ground { stiffness, damping } => stiffness[i] != 0.0 || damping[i] != 0.0,
             })
         })
-        .collect();
-    let extra_columns = forced.iter().filter(|&&f| f).count() + usize::from(ground.is_some());
-    sampling.check_size(column_count(p) + extra_columns)?;
+        .collect()
+}
 
-    let twice = ground.is_some_and(|g| g.acceleration);
-    let generators: Vec<Generator<'_>> = targets
-        .iter()
-        .map(|(target, coordinate, f)| {
-            let g = realize(f, coordinate, p, t0, tol)?;
-            Ok(match target {
-                Target::Ground { .. } if twice => integrate_twice(g),
-                _ => g,
-            })
-        })
-        .collect::<Result<_>>()?;
-    let size = 2 * n + generators.iter().map(|g| g.c.len()).sum::<usize>();
-
-    // The augmented matrix, the force readout and the speed jumps.
-    let a = matrices.state_matrix();
-    let minv = minv(&matrices);
-    let mut a_aug = DMatrix::zeros(size, size);
-    a_aug.view_mut((0, 0), (2 * n, 2 * n)).copy_from(&a);
-    let mut force_rows = DMatrix::zeros(n, size);
-    let mut displacing = vec![0.0; size];
-    let mut kicks: Vec<DVector<f64>> = Vec::new();
-    let mut events: Vec<(f64, Action)> = Vec::new();
-    let mut holds: Vec<(usize, &Hold<'_>)> = Vec::new();
-    let mut w = vec![0.0; size];
-    let (x0, v0) = p.state_values();
-    w[..n].copy_from_slice(&x0);
-    w[n..2 * n].copy_from_slice(&v0);
-    let mut offset = 2 * n;
-    for ((target, _, _), g) in targets.iter().zip(&generators) {
-        let d = g.c.len();
-        a_aug.view_mut((offset, offset), (d, d)).copy_from(&g.s);
-        for (j, &z) in g.z0.iter().enumerate() {
-            w[offset + j] = z;
+impl<'a> Augmented<'a> {
+    /// Stacks the generators below the system's state matrix `a`, each pushing on its
+    /// target through M⁻¹.
+    fn new(
+        matrices: &CanonicalMatrices,
+        a: &DMatrix<f64>,
+        targets: &[(Target, &str, &Forcing)],
+        generators: &'a [Generator<'a>],
+        forced: Vec<usize>,
+        span: &Span,
+    ) -> Self {
+        let n = matrices.dof();
+        let size = 2 * n + generators.iter().map(|g| g.c.len()).sum::<usize>();
+        let mut a_aug = DMatrix::zeros(size, size);
+        a_aug.view_mut((0, 0), (2 * n, 2 * n)).copy_from(a);
+        let mut aug = Augmented {
+            n,
+            a_aug,
+            force_rows: DMatrix::zeros(n, size),
+            forced,
+            ground: targets
+                .iter()
+                .any(|(t, _, _)| matches!(t, Target::Ground { .. })),
+            displacing: vec![0.0; size],
+            kicks: Vec::new(),
+            events: Vec::new(),
+            holds: Vec::new(),
+        };
+        let minv = matrices.mass_inverse();
+        let mut offset = 2 * n;
+        for ((target, _, _), g) in targets.iter().zip(generators) {
+            aug.add_input(target, g, offset, &minv);
+            offset += g.c.len();
         }
+        aug.events.retain(|(t, _)| *t <= span.tf + span.tol);
+        aug.events.sort_by(|x, y| x.0.total_cmp(&y.0));
+        aug
+    }
+
+    /// Places generator `g` at `offset`: its dynamics, how its output (and, for the
+    /// ground, the output's derivative) accelerates the coordinates, its force readout,
+    /// its events and its hold.
+    fn add_input(
+        &mut self,
+        target: &Target,
+        g: &'a Generator<'a>,
+        offset: usize,
+        minv: &DMatrix<f64>,
+    ) {
+        let (n, d) = (self.n, g.c.len());
+        self.a_aug
+            .view_mut((offset, offset), (d, d))
+            .copy_from(&g.s);
         // c S: the output's derivative (the ground speed).
         let cs: Vec<f64> = (0..d)
             .map(|j| (0..d).map(|l| g.c[l] * g.s[(l, j)]).sum())
@@ -662,41 +572,65 @@ fn respond(
             }
             Target::Ground { stiffness, damping } => (stiffness.clone(), damping.clone()),
         };
-        let (acc_y, acc_dy) = (&minv * &force_y, &minv * &force_dy);
-        for j in 0..d {
+        let is_ground = matches!(target, Target::Ground { .. });
+        let (acc_y, acc_dy) = (minv * &force_y, minv * &force_dy);
+        for (j, (&c, &cs)) in g.c.iter().zip(&cs).enumerate() {
             for r in 0..n {
-                a_aug[(n + r, offset + j)] += acc_y[r] * g.c[j] + acc_dy[r] * cs[j];
-                force_rows[(r, offset + j)] += force_y[r] * g.c[j] + force_dy[r] * cs[j];
+                self.a_aug[(n + r, offset + j)] += acc_y[r] * c + acc_dy[r] * cs;
+                self.force_rows[(r, offset + j)] += force_y[r] * c + force_dy[r] * cs;
             }
-            if matches!(target, Target::Ground { .. }) {
-                displacing[offset + j] += g.c[j];
+            if is_ground {
+                self.displacing[offset + j] += c;
             }
         }
         for (time, z) in &g.sets {
-            events.push((*time, Action::Set(offset, z.clone())));
+            self.events.push((*time, Action::Set(offset, z.clone())));
         }
         // A force impulse kicks through M^-1 e_i; a ground step through M^-1 C r.
         if !g.impulses.is_empty() {
-            kicks.push(acc_y.clone());
+            self.kicks.push(acc_y);
             for &(time, j) in &g.impulses {
-                events.push((time, Action::Kick(kicks.len() - 1, j)));
+                self.events
+                    .push((time, Action::Kick(self.kicks.len() - 1, j)));
             }
         }
-        if matches!(target, Target::Ground { .. }) && !g.jumps.is_empty() {
-            kicks.push(acc_dy.clone());
+        if is_ground && !g.jumps.is_empty() {
+            self.kicks.push(acc_dy);
             for &(time, jump) in &g.jumps {
-                events.push((time, Action::Kick(kicks.len() - 1, jump)));
+                self.events
+                    .push((time, Action::Kick(self.kicks.len() - 1, jump)));
             }
         }
         if let Some(hold) = &g.hold {
-            holds.push((offset + g.hold_offset, hold));
+            self.holds.push((offset + g.hold_offset, hold));
         }
-        offset += d;
     }
-    events.retain(|(t, _)| *t <= tf + tol);
-    events.sort_by(|x, y| x.0.total_cmp(&y.0));
+}
 
-    // The step boundaries: samples, events, data times and the hold grid of closures.
+/// The augmented state at the initial time: the current coordinates and speeds, then
+/// each generator's state.
+fn initial_state(p: &Parameters, generators: &[Generator<'_>], size: usize) -> Vec<f64> {
+    let n = p.count(Group::Coordinate);
+    let (x0, v0) = p.state_values();
+    let mut w = vec![0.0; size];
+    w[..n].copy_from_slice(&x0);
+    w[n..2 * n].copy_from_slice(&v0);
+    let mut offset = 2 * n;
+    for g in generators {
+        w[offset..offset + g.z0.len()].copy_from_slice(&g.z0);
+        offset += g.c.len();
+    }
+    w
+}
+
+/// How many steps each sample step is cut into for the holds of closures: at least
+/// [`HOLD_POINTS_PER_PERIOD`] per shortest period (declared, or the system's fastest).
+fn hold_subdivisions(
+    targets: &[(Target, &str, &Forcing)],
+    a: &DMatrix<f64>,
+    span: &Span,
+) -> Result<usize> {
+    let samples = span.times.len();
     let closure_period = targets
         .iter()
         .filter_map(|(_, _, f)| match &f.kind {
@@ -706,7 +640,7 @@ fn respond(
             _ => None,
         })
         .reduce(f64::min);
-    let subdivisions = match closure_period {
+    Ok(match closure_period {
         Some(period) if samples > 1 => {
             let fastest = a
                 .complex_eigenvalues()
@@ -718,7 +652,9 @@ fn respond(
             } else {
                 period
             };
-            let m = (h_out * HOLD_POINTS_PER_PERIOD / period).ceil().max(1.0);
+            let m = (span.h_out * HOLD_POINTS_PER_PERIOD / period)
+                .ceil()
+                .max(1.0);
             if m * samples as f64 > MAX_CELLS {
                 return Err(Error::TooLarge {
                     samples: m * samples as f64,
@@ -729,7 +665,14 @@ fn respond(
             m as usize
         }
         _ => 1,
-    };
+    })
+}
+
+/// The step boundaries, each with its sample index if it is a sample: the samples, the
+/// hold points between them, the events and the data times of sampled inputs, merged
+/// where closer than the tolerance (a sample absorbing the others).
+fn step_grid(span: &Span, subdivisions: usize, aug: &Augmented<'_>) -> Vec<(f64, Option<usize>)> {
+    let (times, samples, tol) = (&span.times, span.times.len(), span.tol);
     let mut grid: Vec<(f64, Option<usize>)> = Vec::with_capacity(samples * subdivisions);
     for (k, &t) in times.iter().enumerate() {
         grid.push((t, Some(k)));
@@ -740,187 +683,232 @@ fn respond(
             }
         }
     }
-    let mut extra: Vec<f64> = events
+    let mut extra: Vec<f64> = aug
+        .events
         .iter()
         .map(|(t, _)| *t)
-        .filter(|&t| t > t0 + tol)
+        .filter(|&t| t > span.t0 + tol)
         .collect();
-    for (_, hold) in &holds {
+    for (_, hold) in &aug.holds {
         if let Hold::Samples(data_times, _) = hold {
-            extra.extend(data_times.iter().filter(|&&t| t > t0 + tol && t < tf - tol));
+            extra.extend(
+                data_times
+                    .iter()
+                    .filter(|&&t| t > span.t0 + tol && t < span.tf - tol),
+            );
         }
     }
-    if !extra.is_empty() {
-        grid.extend(extra.into_iter().map(|t| (t, None)));
-        grid.sort_by(|x, y| x.0.total_cmp(&y.0).then(y.1.is_some().cmp(&x.1.is_some())));
-        let mut merged: Vec<(f64, Option<usize>)> = Vec::with_capacity(grid.len());
-        for (t, k) in grid {
-            match merged.last_mut() {
-                Some(last) if t - last.0 <= tol => {
-                    if last.1.is_none() && k.is_some() {
-                        *last = (t, k);
-                    }
+    if extra.is_empty() {
+        return grid;
+    }
+    grid.extend(extra.into_iter().map(|t| (t, None)));
+    grid.sort_by(|x, y| x.0.total_cmp(&y.0).then(y.1.is_some().cmp(&x.1.is_some())));
+    let mut merged: Vec<(f64, Option<usize>)> = Vec::with_capacity(grid.len());
+    for (t, k) in grid {
+        match merged.last_mut() {
+            Some(last) if t - last.0 <= tol => {
+                if last.1.is_none() && k.is_some() {
+                    *last = (t, k);
                 }
-                _ => merged.push((t, k)),
             }
+            _ => merged.push((t, k)),
         }
-        grid = merged;
     }
+    merged
+}
 
-    // Step through the grid.
-    let row_major = |m: DMatrix<f64>| m.transpose().as_slice().to_vec();
-    let acc_rows = row_major(a_aug.rows(n, n).into_owned());
+/// The outputs when every step is a sample step and every event falls on a sample:
+/// between events the augmented system is autonomous on a uniform grid, so every output
+/// is a readout of one blocked transition (see `exact::transition_readout`), restarted
+/// from the exact state after each event.
+fn blocked_readout(aug: &Augmented<'_>, mut w: Vec<f64>, span: &Span) -> Outputs {
+    let (n, size, samples, tol) = (aug.n, aug.a_aug.ncols(), span.times.len(), span.tol);
+    let f = aug.forced.len();
+    let g = usize::from(aug.ground);
+    let mut readout = DMatrix::zeros(3 * n + f + g, size);
+    readout
+        .view_mut((0, 0), (2 * n, 2 * n))
+        .fill_with_identity();
+    readout
+        .view_mut((2 * n, 0), (n, size))
+        .copy_from(&aug.a_aug.rows(n, n));
+    for (r, &i) in aug.forced.iter().enumerate() {
+        readout.row_mut(3 * n + r).copy_from(&aug.force_rows.row(i));
+    }
+    if g == 1 {
+        for (c, &d) in aug.displacing.iter().enumerate() {
+            readout[(3 * n + f, c)] = d;
+        }
+    }
+    let blocked = Blocked::new(&aug.a_aug, &readout, span.h_out, samples);
+    let mut outputs: Vec<Vec<f64>> = (0..readout.nrows())
+        .map(|_| Vec::with_capacity(samples))
+        .collect();
+    let (mut start, mut pending) = (0, 0);
+    while start < samples {
+        while pending < aug.events.len() && aug.events[pending].0 <= span.times[start] + tol {
+            apply(&aug.events[pending].1, &aug.kicks, n, &mut w);
+            pending += 1;
+        }
+        let end = match aug.events.get(pending) {
+            Some(&(time, _)) => span.times.partition_point(|&t| t + tol < time),
+            None => samples,
+        }
+        .max(start + 1);
+        w = blocked.run(&w, &mut outputs, end - start);
+        start = end;
+    }
+    let ground = if g == 1 {
+        outputs.pop().unwrap_or_default()
+    } else {
+        Vec::new()
+    };
+    let forces = outputs.split_off(3 * n);
+    let accelerations = outputs.split_off(2 * n);
+    let speeds = outputs.split_off(n);
+    Outputs {
+        coordinates: outputs,
+        speeds,
+        accelerations,
+        forces,
+        ground,
+    }
+}
+
+/// The outputs stepped through `grid` one transition at a time, applying the events and
+/// refreshing each hold's (value, slope) at every step boundary.
+fn step_by_step(
+    aug: &Augmented<'_>,
+    mut w: Vec<f64>,
+    span: &Span,
+    grid: &[(f64, Option<usize>)],
+    subdivisions: usize,
+    p: &Parameters,
+) -> Result<Outputs> {
+    let (n, size, samples, tol) = (aug.n, aug.a_aug.ncols(), span.times.len(), span.tol);
+    let (x0, v0) = p.state_values();
     let mut evaluator = Evaluator {
         p,
-        q0: x0.clone(),
-        u0: v0.clone(),
+        q0: x0,
+        u0: v0,
         measurements: vec![0.0; p.count(Group::Measurement)],
         scratch: Vec::new(),
         args: Vec::new(),
     };
-    let mut hold_values: Vec<f64> = holds
+    let mut hold_values: Vec<f64> = aug
+        .holds
         .iter()
         .map(|(_, h)| evaluator.value(h, grid[0].0))
         .collect::<Result<_>>()?;
-    let forced_index: Vec<usize> = (0..n).filter(|&i| forced[i]).collect();
-    let (coordinates, speeds, accelerations, forces, ground_values) = if holds.is_empty()
-        && grid.len() == samples
-    {
-        // Every step is a sample step and every event falls on a sample: between events
-        // the augmented system is autonomous on a uniform grid, so every output is a
-        // readout of one blocked transition (see `exact::transition_readout`), restarted
-        // from the exact state after each event.
-        let f = forced_index.len();
-        let g = usize::from(ground.is_some());
-        let mut readout = DMatrix::zeros(3 * n + f + g, size);
-        readout
-            .view_mut((0, 0), (2 * n, 2 * n))
-            .fill_with_identity();
-        readout
-            .view_mut((2 * n, 0), (n, size))
-            .copy_from(&a_aug.rows(n, n));
-        for (r, &i) in forced_index.iter().enumerate() {
-            readout.row_mut(3 * n + r).copy_from(&force_rows.row(i));
+    let mut out = Outputs::reserved(n, aug.forced.len(), aug.ground, samples);
+    let row_major = |m: DMatrix<f64>| m.transpose().as_slice().to_vec();
+    let acc_rows = row_major(aug.a_aug.rows(n, n).into_owned());
+    let force_rows = row_major(DMatrix::from_fn(aug.forced.len(), size, |r, c| {
+        aug.force_rows[(aug.forced[r], c)]
+    }));
+    let resolution = (span.h_out / subdivisions as f64).max(f64::MIN_POSITIVE) * 1e-10;
+    let mut transitions = Transitions::new(&aug.a_aug, resolution);
+    let mut next = vec![0.0; size];
+    let mut acc = vec![0.0; n];
+    let mut force = vec![0.0; aug.forced.len()];
+    let mut pending = 0;
+    for j in 0..grid.len() {
+        let (t, output) = grid[j];
+        if j > 0 {
+            matvec(transitions.get(t - grid[j - 1].0), &w, &mut next);
+            std::mem::swap(&mut w, &mut next);
         }
-        if g == 1 {
-            for (c, &d) in displacing.iter().enumerate() {
-                readout[(3 * n + f, c)] = d;
-            }
+        while pending < aug.events.len() && aug.events[pending].0 <= t + tol {
+            apply(&aug.events[pending].1, &aug.kicks, n, &mut w);
+            pending += 1;
         }
-        let blocked = super::exact::Blocked::new(&a_aug, &readout, h_out, samples);
-        let mut outputs: Vec<Vec<f64>> = (0..readout.nrows())
-            .map(|_| Vec::with_capacity(samples))
-            .collect();
-        let (mut start, mut pending) = (0, 0);
-        while start < samples {
-            while pending < events.len() && events[pending].0 <= times[start] + tol {
-                apply(&events[pending].1, &kicks, n, &mut w);
-                pending += 1;
+        if let Some(&(t_next, _)) = grid.get(j + 1) {
+            for (h, (o, hold)) in aug.holds.iter().enumerate() {
+                let now = hold_values[h];
+                let then = evaluator.value(hold, t_next)?;
+                w[*o] = now;
+                w[o + 1] = (then - now) / (t_next - t);
+                hold_values[h] = then;
             }
-            let end = match events.get(pending) {
-                Some(&(time, _)) => times.partition_point(|&t| t + tol < time),
-                None => samples,
-            }
-            .max(start + 1);
-            w = blocked.run(&w, &mut outputs, end - start);
-            start = end;
-        }
-        let ground_values = if g == 1 {
-            outputs.pop().unwrap_or_default()
         } else {
-            Vec::new()
-        };
-        let forces = outputs.split_off(3 * n);
-        let accelerations = outputs.split_off(2 * n);
-        let speeds = outputs.split_off(n);
-        (outputs, speeds, accelerations, forces, ground_values)
-    } else {
+            for (h, (o, _)) in aug.holds.iter().enumerate() {
+                w[*o] = hold_values[h];
+            }
+        }
+        if output.is_some() {
+            matvec(&acc_rows, &w, &mut acc);
+            matvec(&force_rows, &w, &mut force);
+            out.record(aug, &w, &acc, &force);
+        }
+    }
+    Ok(out)
+}
+
+impl Outputs {
+    /// Empty columns with room for `samples` values each.
+    fn reserved(n: usize, forced: usize, ground: bool, samples: usize) -> Self {
         // Built one by one: `vec![v; n]` clones `v`, and a clone does not keep its capacity.
         let reserved = |count: usize| -> Vec<Vec<f64>> {
             (0..count).map(|_| Vec::with_capacity(samples)).collect()
         };
-        let mut coordinates = reserved(n);
-        let mut speeds = reserved(n);
-        let mut accelerations = reserved(n);
-        let mut forces = reserved(forced_index.len());
-        let force_rows = row_major(DMatrix::from_fn(forced_index.len(), size, |r, c| {
-            force_rows[(forced_index[r], c)]
-        }));
-        let mut ground_values = Vec::with_capacity(if ground.is_some() { samples } else { 0 });
-        let resolution = (h_out / subdivisions as f64).max(f64::MIN_POSITIVE) * 1e-10;
-        let mut transitions = Transitions::new(&a_aug, resolution);
-        let mut next = vec![0.0; size];
-        let mut acc = vec![0.0; n];
-        let mut force = vec![0.0; forced_index.len()];
-        let mut pending = 0;
-        for j in 0..grid.len() {
-            let (t, output) = grid[j];
-            if j > 0 {
-                matvec(transitions.get(t - grid[j - 1].0), &w, &mut next);
-                std::mem::swap(&mut w, &mut next);
-            }
-            while pending < events.len() && events[pending].0 <= t + tol {
-                apply(&events[pending].1, &kicks, n, &mut w);
-                pending += 1;
-            }
-            if let Some(&(t_next, _)) = grid.get(j + 1) {
-                for (h, (o, hold)) in holds.iter().enumerate() {
-                    let now = hold_values[h];
-                    let then = evaluator.value(hold, t_next)?;
-                    w[*o] = now;
-                    w[o + 1] = (then - now) / (t_next - t);
-                    hold_values[h] = then;
-                }
-            } else {
-                for (h, (o, _)) in holds.iter().enumerate() {
-                    w[*o] = hold_values[h];
-                }
-            }
-            if output.is_some() {
-                matvec(&acc_rows, &w, &mut acc);
-                matvec(&force_rows, &w, &mut force);
-                for i in 0..n {
-                    coordinates[i].push(w[i]);
-                    speeds[i].push(w[n + i]);
-                    accelerations[i].push(acc[i]);
-                }
-                for (column, &f) in forces.iter_mut().zip(&force) {
-                    column.push(f);
-                }
-                if ground.is_some() {
-                    ground_values.push(displacing.iter().zip(w.iter()).map(|(d, x)| d * x).sum());
-                }
-            }
+        Outputs {
+            coordinates: reserved(n),
+            speeds: reserved(n),
+            accelerations: reserved(n),
+            forces: reserved(forced),
+            ground: Vec::with_capacity(if ground { samples } else { 0 }),
         }
-        (coordinates, speeds, accelerations, forces, ground_values)
-    };
+    }
 
+    /// Appends one sample: the state `w`, the accelerations `acc` and forces `force`
+    /// read out of it, and the ground displacement.
+    fn record(&mut self, aug: &Augmented<'_>, w: &[f64], acc: &[f64], force: &[f64]) {
+        let n = aug.n;
+        for i in 0..n {
+            self.coordinates[i].push(w[i]);
+            self.speeds[i].push(w[n + i]);
+            self.accelerations[i].push(acc[i]);
+        }
+        for (column, &f) in self.forces.iter_mut().zip(force) {
+            column.push(f);
+        }
+        if aug.ground {
+            self.ground.push(
+                aug.displacing
+                    .iter()
+                    .zip(w.iter())
+                    .map(|(d, x)| d * x)
+                    .sum(),
+            );
+        }
+    }
+}
+
+/// The trajectory: the state columns and measurements, then `forcing_function_<name>`
+/// per forced coordinate and `displacing_function` for the ground.
+fn assemble_columns(
+    p: &Parameters,
+    times: Vec<f64>,
+    out: Outputs,
+    forced: &[usize],
+    ground: bool,
+) -> Result<Trajectory> {
     let names: Vec<String> = p.names(Group::Coordinate).map(str::to_string).collect();
     let mut table = assemble(
         p,
         StateHistory {
             times,
-            coordinates,
-            speeds,
-            accelerations,
+            coordinates: out.coordinates,
+            speeds: out.speeds,
+            accelerations: out.accelerations,
         },
     )?;
-    for (column, &i) in forces.into_iter().zip(&forced_index) {
+    for (column, &i) in out.forces.into_iter().zip(forced) {
         table.push_column(&format!("forcing_function_{}", names[i]), None, column)?;
     }
-    if ground.is_some() {
+    if ground {
         let unit = p.coordinate_unit(0);
-        table.push_column("displacing_function", unit.as_deref(), ground_values)?;
+        table.push_column("displacing_function", unit.as_deref(), out.ground)?;
     }
     Ok(table)
-}
-
-/// M⁻¹ of checked (well-conditioned) canonical matrices.
-pub(crate) fn minv(m: &CanonicalMatrices) -> DMatrix<f64> {
-    let n = m.dof();
-    m.mass
-        .clone()
-        .lu()
-        .try_inverse()
-        .unwrap_or_else(|| DMatrix::zeros(n, n))
 }

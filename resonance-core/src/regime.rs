@@ -1,4 +1,8 @@
 //! Damping regimes of a single degree of freedom `m x'' + c x' + k x = 0`.
+//!
+//! A plain classification of three numbers, depending on nothing: it sits below the
+//! `linear` layer (which re-exports it) because the error type names it too
+//! (`Error::NoPeriod`), and errors may not reach up into the layers that raise them.
 
 use std::fmt;
 

@@ -278,7 +278,8 @@ pub fn fourier_harmonics(series: &Fourier) -> Result<Vec<Harmonic>> {
     }
     positive_frequency("frequency", frequency)?;
     if an.len() != bn.len() {
-        return Err(Error::CoefficientLengths {
+        return Err(Error::FourierLengths {
+            on: None,
             cosine: an.len(),
             sine: bn.len(),
         });
@@ -773,7 +774,7 @@ mod tests {
         );
         assert_eq!(
             fourier_harmonics(&series(&[1.0], &[1.0, 2.0], 1.0)).unwrap_err().to_string(),
-            "the Fourier coefficients do not pair up: `a` has 1 values and `b` has 2; give one cosine and one sine coefficient per harmonic (pad the shorter one with zeros)"
+            "the Fourier series has 1 cosine coefficients (`a`) but 2 sine coefficients (`b`); give one of each per harmonic, padding the shorter list with zeros"
         );
         assert_eq!(
             fourier_harmonics(&series(&[1.0], &[1.0], 0.0)).unwrap_err().to_string(),

@@ -1,0 +1,83 @@
+//! The exact free response of any linear system, and the constants-only argument
+//! gathering the coefficient functions share.
+//!
+//! One degree of freedom takes the closed forms of `exact::sdof_free`; more take the
+//! matrix exponential (`exact::transition_readout`), which reads out the accelerations
+//! with the states in one pass.
+
+use nalgebra::{DMatrix, DVector};
+
+use super::exact;
+use super::system::LinearSystem;
+use crate::error::{Error, Result};
+use crate::model::Model;
+use crate::parameters::{Frame, Group, Parameters, Slot};
+use crate::response::{assemble, column_count, StateHistory};
+use crate::sampling::Sampling;
+use crate::trajectory::Trajectory;
+
+/// The exact free response of any linear system: closed forms for one degree of freedom,
+/// the matrix exponential for more. The initial conditions hold at the initial time.
+pub fn free_response<S: LinearSystem + ?Sized>(sys: &S, sampling: Sampling) -> Result<Trajectory> {
+    free_response_of(sys.model(), sampling)
+}
+
+/// [`free_response`] of a linear model.
+pub(crate) fn free_response_of(model: &Model, sampling: Sampling) -> Result<Trajectory> {
+    let p = model.parameters();
+    if p.count(Group::Coordinate) == 0 {
+        return Err(Error::NoCoordinates);
+    }
+    let matrices = model.canonical_matrices()?;
+    sampling.check_size(column_count(p))?;
+    let times = sampling.times()?;
+    let (x0, v0) = p.state_values();
+    let n = matrices.dof();
+    let history = if n == 1 {
+        let (m, c, k) = (
+            matrices.mass[(0, 0)],
+            matrices.damping[(0, 0)],
+            matrices.stiffness[(0, 0)],
+        );
+        let [x, v, a] = exact::sdof_free(m, c, k, x0[0], v0[0], &times);
+        StateHistory {
+            times,
+            coordinates: vec![x],
+            speeds: vec![v],
+            accelerations: vec![a],
+        }
+    } else {
+        let a = matrices.state_matrix();
+        let start = DVector::from_iterator(2 * n, x0.iter().chain(&v0).copied());
+        // States and accelerations (the lower rows of A) in one pass over the samples.
+        let mut readout = DMatrix::identity(3 * n, 2 * n);
+        readout
+            .view_mut((2 * n, 0), (n, 2 * n))
+            .copy_from(&a.rows(n, n));
+        let mut states = exact::transition_readout(&a, &readout, &start, &times);
+        let accelerations = states.split_off(2 * n);
+        let speeds = states.split_off(n);
+        StateHistory {
+            times,
+            coordinates: states,
+            speeds,
+            accelerations,
+        }
+    };
+    assemble(p, history)
+}
+
+/// Gathers the values of a constants-only function's arguments (coefficients, matrices).
+pub(crate) fn constant_arguments(p: &Parameters, slots: &[Slot]) -> Vec<f64> {
+    let measurements = p.values(Group::Measurement);
+    let (q, u) = p.state_values();
+    let frame = Frame {
+        time: 0.0,
+        coordinates: &q,
+        speeds: &u,
+        measurements: &measurements,
+    };
+    let mut out = Vec::new();
+    p.gather(slots, &frame, &mut out);
+    out
+}
