@@ -11,8 +11,9 @@
 //! [`NonLinearSystem::equilibrium`] are exact on them.
 //!
 //! ```
-//! use resonance_core::prelude::*;
-//! use resonance_core::derived::LagrangianSystem;
+//! # extern crate resonance_core as resonance;
+//! use resonance::prelude::*;
+//! use resonance::derived::LagrangianSystem;
 //! use resonance_sym::{Lagrange, Scope};
 //!
 //! let mut s = Scope::new();
@@ -405,14 +406,15 @@ impl fmt::Debug for LagrangianSystem {
 /// coordinates, speeds, earlier measurements and `time`; compiled once.
 ///
 /// ```
-/// use resonance_core::prelude::*;
-/// use resonance_core::derived::ExpressionMeasurements;
+/// # extern crate resonance_core as resonance;
+/// use resonance::prelude::*;
+/// use resonance::derived::ExpressionMeasurements;
 /// let mut sys = MultiDoFLinearSystem::new();
 /// sys.add_constant("l", 2.0)?;
 /// sys.add_coordinate_with_speed("theta", 0.5, "omega", 0.0)?;
 /// sys.add_measurement_expression("x", "l*sin(theta)")?;
 /// assert_eq!(sys.measurement("x")?, 2.0 * 0.5_f64.sin());
-/// # Ok::<(), resonance_core::Error>(())
+/// # Ok::<(), resonance::Error>(())
 /// ```
 pub trait ExpressionMeasurements: System {
     /// Adds measurement `name`, the value of `expression`.

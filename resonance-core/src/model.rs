@@ -35,7 +35,8 @@ use crate::trajectory::Trajectory;
 /// implementing [`Equations`](crate::nonlinear::Equations)).
 ///
 /// ```
-/// use resonance_core::prelude::*;
+/// # extern crate resonance_core as resonance;
+/// use resonance::prelude::*;
 /// let kinetic = by_name(["m", "v"], |[m, v]| m * v * v / 2.0);
 /// assert_eq!(kinetic.names(), ["m", "v"]);
 /// ```
@@ -74,7 +75,8 @@ impl<const N: usize, F> ByName<N, F> {
 /// events and friction.
 ///
 /// ```
-/// use resonance_core::prelude::*;
+/// # extern crate resonance_core as resonance;
+/// use resonance::prelude::*;
 /// let mut sys = SingleDoFLinearSystem::new();
 /// sys.add_constant("mass", 2.0)?;
 /// sys.add_constant("stiffness", 8.0)?;
@@ -82,7 +84,7 @@ impl<const N: usize, F> ByName<N, F> {
 /// // Any order: the names say which is which.
 /// sys.set_canonical_coefficients(by_name(["stiffness", "mass"], |[k, m]| (m, 0.0, k)))?;
 /// assert_eq!(sys.natural_frequency()?, 2.0);
-/// # Ok::<(), resonance_core::Error>(())
+/// # Ok::<(), resonance::Error>(())
 /// ```
 pub fn by_name<const N: usize, R, F>(names: [&str; N], f: F) -> ByName<N, F>
 where
@@ -95,13 +97,14 @@ where
 /// and `X__futr` series); it draws on the [`Canvas`] it is given.
 ///
 /// ```
-/// use resonance_core::prelude::*;
-/// let mut sys = resonance_core::systems::mass_spring_damper();
+/// # extern crate resonance_core as resonance;
+/// use resonance::prelude::*;
+/// let mut sys = resonance::systems::mass_spring_damper();
 /// sys.set_configuration_drawing(drawing_by_name(["position"], |[x], canvas| {
 ///     canvas.rectangle((*x, 0.0), 1.0, 1.0, 0.0);
 /// }))?;
 /// assert!(sys.model().has_configuration_drawing());
-/// # Ok::<(), resonance_core::Error>(())
+/// # Ok::<(), resonance::Error>(())
 /// ```
 pub fn drawing_by_name<const N: usize, F>(names: [&str; N], f: F) -> ByName<N, F>
 where
@@ -209,16 +212,18 @@ impl Attached {
 /// only: change them with `set_coordinate` and `set_speed`.
 ///
 /// ```
-/// use resonance_core::prelude::*;
-/// let sys = resonance_core::systems::mass_spring_damper();
+/// # extern crate resonance_core as resonance;
+/// use resonance::prelude::*;
+/// let sys = resonance::systems::mass_spring_damper();
 /// assert_eq!(*sys.states(), [("position", 0.0), ("velocity", 0.0)]);
 /// ```
 ///
 /// Writing through it does not compile:
 ///
 /// ```compile_fail
-/// use resonance_core::prelude::*;
-/// let mut sys = resonance_core::systems::mass_spring_damper();
+/// # extern crate resonance_core as resonance;
+/// use resonance::prelude::*;
+/// let mut sys = resonance::systems::mass_spring_damper();
 /// sys.states()[0].1 = 1.0;
 /// ```
 #[derive(Clone, Debug, PartialEq)]
@@ -239,14 +244,15 @@ impl<'a> Deref for States<'a> {
 /// through [`Model::slot`], [`Model::value`] and [`Model::set_value`], by index.
 ///
 /// ```
-/// use resonance_core::prelude::*;
+/// # extern crate resonance_core as resonance;
+/// use resonance::prelude::*;
 /// let mut model = Model::single_dof_linear("Spring");
 /// model.add_constant("k", 100.0)?;
 /// let k = model.slot("k")?;
 /// model.set_value(k, 250.0)?;
 /// assert_eq!(model.value(k)?, 250.0);
 /// assert_eq!(model.parameters().constant("k")?, 250.0);
-/// # Ok::<(), resonance_core::Error>(())
+/// # Ok::<(), resonance::Error>(())
 /// ```
 #[derive(Clone)]
 pub struct Model {

@@ -33,7 +33,8 @@ impl DampingRegime {
     /// Classifies (m, c, k); `m` must be positive.
     ///
     /// ```
-    /// use resonance_core::DampingRegime;
+    /// # extern crate resonance_core as resonance;
+    /// use resonance::DampingRegime;
     /// assert_eq!(DampingRegime::classify(1.0, 2.0, 1.0), DampingRegime::CriticallyDamped);
     /// assert_eq!(DampingRegime::classify(1.0, -0.1, 1.0), DampingRegime::Unstable);
     /// ```

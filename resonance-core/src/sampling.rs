@@ -12,7 +12,8 @@ pub const MAX_CELLS: f64 = 2e8;
 /// five seconds from 0 s at 100 Hz.
 ///
 /// ```
-/// use resonance_core::Sampling;
+/// # extern crate resonance_core as resonance;
+/// use resonance::Sampling;
 /// let times = Sampling::until(2.5).starting_at(0.0).at_rate(1.0).times().unwrap();
 /// assert_eq!(times, vec![0.0, 1.25, 2.5]); // round(2.5) = 2 intervals: halves go to even
 /// ```

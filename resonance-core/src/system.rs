@@ -17,8 +17,9 @@ use crate::trajectory::Trajectory;
 /// the closest one), so a typo never creates a new quantity.
 ///
 /// ```
-/// use resonance_core::prelude::*;
-/// let mut sys = resonance_core::systems::mass_spring_damper();
+/// # extern crate resonance_core as resonance;
+/// use resonance::prelude::*;
+/// let mut sys = resonance::systems::mass_spring_damper();
 /// let err = sys.set_constant("dampng", 2.0).unwrap_err();
 /// assert_eq!(
 ///     err.to_string(),
@@ -113,13 +114,14 @@ pub trait System {
     /// resolved now, once; responses then add it as a column.
     ///
     /// ```
-    /// use resonance_core::prelude::*;
+    /// # extern crate resonance_core as resonance;
+    /// use resonance::prelude::*;
     /// let mut sys = SingleDoFLinearSystem::new();
     /// sys.add_constant("m", 2.0)?;
     /// sys.add_coordinate_with_speed("x", 0.0, "v", 3.0)?;
     /// sys.add_measurement("KE", by_name(["m", "v"], |[m, v]| m * v * v / 2.0))?;
     /// assert_eq!(sys.measurement("KE")?, 9.0);
-    /// # Ok::<(), resonance_core::Error>(())
+    /// # Ok::<(), resonance::Error>(())
     /// ```
     fn add_measurement<const N: usize, F>(&mut self, name: &str, f: ByName<N, F>) -> Result<()>
     where
@@ -141,11 +143,12 @@ pub trait System {
     /// measurements. The trajectory is also kept as [`System::result`].
     ///
     /// ```
-    /// use resonance_core::prelude::*;
-    /// let mut sys = resonance_core::systems::mass_spring_damper();
+    /// # extern crate resonance_core as resonance;
+    /// use resonance::prelude::*;
+    /// let mut sys = resonance::systems::mass_spring_damper();
     /// let t = sys.free_response(5.0)?;
     /// assert_eq!(t.len(), 501);
-    /// # Ok::<(), resonance_core::Error>(())
+    /// # Ok::<(), resonance::Error>(())
     /// ```
     fn free_response(&mut self, sampling: impl Into<Sampling>) -> Result<Arc<Trajectory>>
     where

@@ -13,14 +13,15 @@ use crate::error::{Error, Result};
 /// their shortest form that reads back to the same number.
 ///
 /// ```
-/// use resonance_core::prelude::*;
-/// let mut sys = resonance_core::systems::mass_spring_damper();
+/// # extern crate resonance_core as resonance;
+/// use resonance::prelude::*;
+/// let mut sys = resonance::systems::mass_spring_damper();
 /// let t = sys.free_response(Sampling::until(0.01).at_rate(100.0))?;
 /// assert_eq!(
 ///     t.to_csv_string()?.lines().next(),
 ///     Some("time,position,position_acc,velocity")
 /// );
-/// # Ok::<(), resonance_core::Error>(())
+/// # Ok::<(), resonance::Error>(())
 /// ```
 pub trait Table {
     /// The column names.

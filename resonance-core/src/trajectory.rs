@@ -20,7 +20,8 @@ pub struct Column {
 /// `x1, x1_acc, x2, x2_acc, ..., v1, v2, ..., measurements..., forcing columns...`.
 ///
 /// ```
-/// use resonance_core::{Table, Trajectory};
+/// # extern crate resonance_core as resonance;
+/// use resonance::{Table, Trajectory};
 /// let mut t = Trajectory::new(vec![0.0, 0.5, 1.0]);
 /// t.push_column("x", Some("m"), vec![1.0, 0.5, 0.25]).unwrap();
 /// assert_eq!(t.column("x").unwrap()[2], 0.25);

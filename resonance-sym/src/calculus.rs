@@ -95,14 +95,15 @@ impl Expr {
     /// (`∂/∂q` of `q'` is 0). For the derivative along a motion use [`Expr::dt`].
     ///
     /// ```
-    /// use resonance_sym::Scope;
+    /// # mod resonance { pub mod sym { pub use resonance_sym::*; } }
+    /// use resonance::sym::Scope;
     /// let mut s = Scope::new();
     /// s.constants(["m", "l", "g"])?;
     /// let theta = s.coordinate_with_speed("theta", "omega")?;
     /// let energy = s.parse("m*l^2*omega^2/2 - m*g*l*(1 - cos(theta))")?;
     /// assert_eq!(energy.diff(&theta.dt()?)?.to_string(), "l^2*m*omega");
     /// assert_eq!(energy.diff(&theta)?.to_string(), "-g*l*m*sin(theta)");
-    /// # Ok::<(), resonance_sym::Error>(())
+    /// # Ok::<(), resonance::sym::Error>(())
     /// ```
     pub fn diff(&self, var: &Expr) -> Result<Expr, Error> {
         if !var.is_variable() {
@@ -119,14 +120,15 @@ impl Expr {
     /// `d/dt (∂L/∂q')` of Lagrange's equations.
     ///
     /// ```
-    /// use resonance_sym::Scope;
+    /// # mod resonance { pub mod sym { pub use resonance_sym::*; } }
+    /// use resonance::sym::Scope;
     /// let mut s = Scope::new();
     /// s.constant("l")?;
     /// s.coordinate("q")?;
     /// let x = s.parse("l*sin(q)")?;
     /// assert_eq!(x.dt()?.to_string(), "l*q'*cos(q)");
     /// assert_eq!(x.dt()?.dt()?.to_string(), "l*q''*cos(q) - l*q'^2*sin(q)");
-    /// # Ok::<(), resonance_sym::Error>(())
+    /// # Ok::<(), resonance::sym::Error>(())
     /// ```
     pub fn dt(&self) -> Result<Expr, Error> {
         dt_all(std::slice::from_ref(self)).map(|mut v| v.remove(0))
@@ -137,14 +139,15 @@ impl Expr {
     /// its derivatives are distinct variables: substitute each one you mean.
     ///
     /// ```
-    /// use resonance_sym::{Expr, Scope};
+    /// # mod resonance { pub mod sym { pub use resonance_sym::*; } }
+    /// use resonance::sym::{Expr, Scope};
     /// let mut s = Scope::new();
     /// s.constant("l")?;
     /// let q = s.coordinate("q")?;
     /// let e = s.parse("l*cos(q) + q'")?;
     /// let at_rest = e.subs(&[(q.clone(), Expr::int(0)), (q.dt()?, Expr::int(0))]);
     /// assert_eq!(at_rest.to_string(), "l");
-    /// # Ok::<(), resonance_sym::Error>(())
+    /// # Ok::<(), resonance::sym::Error>(())
     /// ```
     pub fn subs(&self, pairs: &[(Expr, Expr)]) -> Expr {
         let map: FastMap<usize, Expr> = pairs.iter().map(|(f, t)| (f.id(), t.clone())).collect();
@@ -156,14 +159,15 @@ impl Expr {
     /// are kept symbolic (they enter the coefficients).
     ///
     /// ```
-    /// use resonance_sym::{Expr, Scope};
+    /// # mod resonance { pub mod sym { pub use resonance_sym::*; } }
+    /// use resonance::sym::{Expr, Scope};
     /// let mut s = Scope::new();
     /// s.constants(["m", "g", "l"])?;
     /// let theta = s.coordinate("theta")?;
     /// let torque = s.parse("-m*g*l*sin(theta)")?;
     /// let linear = torque.linearize(&[(theta.clone(), Expr::int(0))])?;
     /// assert_eq!(linear.to_string(), "-g*l*m*theta");
-    /// # Ok::<(), resonance_sym::Error>(())
+    /// # Ok::<(), resonance::sym::Error>(())
     /// ```
     pub fn linearize(&self, point: &[(Expr, Expr)]) -> Result<Expr, Error> {
         let mut terms = vec![self.subs(point)];
@@ -187,7 +191,8 @@ impl Expr {
     /// With the speeds as variables, the Hessian of a kinetic energy is the mass matrix:
     ///
     /// ```
-    /// use resonance_sym::Scope;
+    /// # mod resonance { pub mod sym { pub use resonance_sym::*; } }
+    /// use resonance::sym::Scope;
     /// let mut s = Scope::new();
     /// s.constants(["m1", "m2", "l1", "l2"])?;
     /// let q1 = s.coordinate("q1")?;
@@ -197,7 +202,7 @@ impl Expr {
     /// let mass = t.hessian(&[q1.dt()?, q2.dt()?])?;
     /// assert_eq!(mass[0][1].to_string(), "l1*l2*m2*cos(q1 - q2)");
     /// assert_eq!(mass[0][0].to_string(), "l1^2*m1 + l1^2*m2");
-    /// # Ok::<(), resonance_sym::Error>(())
+    /// # Ok::<(), resonance::sym::Error>(())
     /// ```
     pub fn hessian(&self, vars: &[Expr]) -> Result<Vec<Vec<Expr>>, Error> {
         let grad = self.gradient(vars)?;
@@ -219,12 +224,13 @@ impl Expr {
 /// appear in all of them).
 ///
 /// ```
-/// use resonance_sym::{dt_all, Scope};
+/// # mod resonance { pub mod sym { pub use resonance_sym::*; } }
+/// use resonance::sym::{dt_all, Scope};
 /// let mut s = Scope::new();
 /// s.coordinates(["x", "y"])?;
 /// let d = dt_all(&[s.parse("x*y")?, s.parse("sin(x*y)")?])?;
 /// assert_eq!(d[1].to_string(), "cos(x*y)*(x'*y + x*y')");
-/// # Ok::<(), resonance_sym::Error>(())
+/// # Ok::<(), resonance::sym::Error>(())
 /// ```
 pub fn dt_all(exprs: &[Expr]) -> Result<Vec<Expr>, Error> {
     let atom = |a: &Expr| match a.node() {
@@ -248,7 +254,8 @@ pub fn dt_all(exprs: &[Expr]) -> Result<Vec<Expr>, Error> {
 /// The Jacobian of an expression vector: `J[i][j] = ∂f_i/∂x_j`.
 ///
 /// ```
-/// use resonance_sym::{jacobian, Scope};
+/// # mod resonance { pub mod sym { pub use resonance_sym::*; } }
+/// use resonance::sym::{jacobian, Scope};
 /// let mut s = Scope::new();
 /// let x = s.coordinate("x")?;
 /// let y = s.coordinate("y")?;
@@ -257,7 +264,7 @@ pub fn dt_all(exprs: &[Expr]) -> Result<Vec<Expr>, Error> {
 /// let text: Vec<Vec<String>> =
 ///     j.iter().map(|row| row.iter().map(|e| e.to_string()).collect()).collect();
 /// assert_eq!(text, [["y", "x"], ["cos(x)", "2*y"]]);
-/// # Ok::<(), resonance_sym::Error>(())
+/// # Ok::<(), resonance::sym::Error>(())
 /// ```
 pub fn jacobian(exprs: &[Expr], vars: &[Expr]) -> Result<Vec<Vec<Expr>>, Error> {
     exprs.iter().map(|e| e.gradient(vars)).collect()
@@ -266,14 +273,15 @@ pub fn jacobian(exprs: &[Expr], vars: &[Expr]) -> Result<Vec<Vec<Expr>>, Error> 
 /// The Hessian of each expression of a vector: `H[k][i][j] = ∂²f_k/∂x_i∂x_j`.
 ///
 /// ```
-/// use resonance_sym::{hessians, Scope};
+/// # mod resonance { pub mod sym { pub use resonance_sym::*; } }
+/// use resonance::sym::{hessians, Scope};
 /// let mut s = Scope::new();
 /// let x = s.coordinate("x")?;
 /// let y = s.coordinate("y")?;
 /// let h = hessians(&[s.parse("x^2*y")?, s.parse("x*y")?], &[x, y])?;
 /// assert_eq!(h[0][0][1].to_string(), "2*x");
 /// assert_eq!(h[1][1][0].to_string(), "1");
-/// # Ok::<(), resonance_sym::Error>(())
+/// # Ok::<(), resonance::sym::Error>(())
 /// ```
 pub fn hessians(exprs: &[Expr], vars: &[Expr]) -> Result<Vec<Vec<Vec<Expr>>>, Error> {
     exprs.iter().map(|e| e.hessian(vars)).collect()

@@ -102,13 +102,14 @@ impl Expr {
     /// compiled [`Program`] is checked against. `vars[i]` takes `values[i]`.
     ///
     /// ```
-    /// use resonance_sym::Scope;
+    /// # mod resonance { pub mod sym { pub use resonance_sym::*; } }
+    /// use resonance::sym::Scope;
     /// let mut s = Scope::new();
     /// let m = s.constant("m")?;
     /// let x = s.coordinate("x")?;
     /// let e = s.parse("m*x'^2/2")?;
     /// assert_eq!(e.eval(&[m, x.dt()?], &[2.0, 3.0])?, 9.0);
-    /// # Ok::<(), resonance_sym::Error>(())
+    /// # Ok::<(), resonance::sym::Error>(())
     /// ```
     pub fn eval(&self, vars: &[Expr], values: &[f64]) -> Result<f64, Error> {
         if vars.len() != values.len() {
@@ -200,7 +201,8 @@ struct Instr {
 /// evaluation takes `&mut self`; clone it for another thread.
 ///
 /// ```
-/// use resonance_sym::{Program, Scope};
+/// # mod resonance { pub mod sym { pub use resonance_sym::*; } }
+/// use resonance::sym::{Program, Scope};
 /// let mut s = Scope::new();
 /// let [g, l] = [s.constant("g")?, s.constant("l")?];
 /// let theta = s.coordinate("theta")?;
@@ -209,7 +211,7 @@ struct Instr {
 /// let mut out = [0.0; 2];
 /// p.eval(&[9.81, 1.0, 0.5, 0.1], &mut out)?;
 /// assert_eq!(out, [0.1, -9.81 * 0.5f64.sin()]);
-/// # Ok::<(), resonance_sym::Error>(())
+/// # Ok::<(), resonance::sym::Error>(())
 /// ```
 #[derive(Clone, Debug)]
 pub struct Program {
@@ -500,14 +502,15 @@ impl Program {
     /// `out` one row of outputs per point.
     ///
     /// ```
-    /// use resonance_sym::{Program, Scope};
+    /// # mod resonance { pub mod sym { pub use resonance_sym::*; } }
+    /// use resonance::sym::{Program, Scope};
     /// let mut s = Scope::new();
     /// let x = s.coordinate("x")?;
     /// let mut p = Program::compile(&[s.parse("x^2")?, s.parse("-x")?], &[x])?;
     /// let mut out = [0.0; 6];
     /// p.eval_batch(&[1.0, 2.0, 3.0], &mut out)?;
     /// assert_eq!(out, [1.0, -1.0, 4.0, -2.0, 9.0, -3.0]);
-    /// # Ok::<(), resonance_sym::Error>(())
+    /// # Ok::<(), resonance::sym::Error>(())
     /// ```
     pub fn eval_batch(&mut self, inputs: &[f64], out: &mut [f64]) -> Result<(), Error> {
         let (n_in, n_out) = (self.inputs.len(), self.outputs.len());

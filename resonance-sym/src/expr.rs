@@ -172,14 +172,15 @@ fn take_children(node: &mut Node, stack: &mut Vec<Expr>) {
 /// [`Expr::sin`], ..., or a [`Scope`](crate::Scope) that parses text.
 ///
 /// ```
-/// use resonance_sym::Expr;
+/// # mod resonance { pub mod sym { pub use resonance_sym::*; } }
+/// use resonance::sym::Expr;
 /// let m = Expr::constant("m")?;
 /// let x = Expr::coordinate("x")?;
 /// let e1 = &m * &x + 2 * &x;
 /// let e2 = Expr::int(2) * &x + &x * &m;
 /// assert_eq!(e1, e2); // same canonical node
 /// assert_eq!(e1.to_string(), "2*x + m*x");
-/// # Ok::<(), resonance_sym::Error>(())
+/// # Ok::<(), resonance::sym::Error>(())
 /// ```
 #[derive(Clone)]
 pub struct Expr(Arc<Inner>);
@@ -354,12 +355,13 @@ impl Expr {
     /// [`derivative_order`](Expr::derivative_order)), or `time`.
     ///
     /// ```
-    /// use resonance_sym::Expr;
+    /// # mod resonance { pub mod sym { pub use resonance_sym::*; } }
+    /// use resonance::sym::Expr;
     /// let theta = Expr::coordinate_with_speed("theta", "omega")?;
     /// assert_eq!(theta.dt()?.name(), Some("theta"));
     /// assert_eq!(Expr::time().name(), Some("time"));
     /// assert_eq!(Expr::int(2).name(), None);
-    /// # Ok::<(), resonance_sym::Error>(())
+    /// # Ok::<(), resonance::sym::Error>(())
     /// ```
     pub fn name(&self) -> Option<&str> {
         match self.node() {
@@ -377,11 +379,12 @@ impl Expr {
     /// The exact rational `num / den`.
     ///
     /// ```
-    /// use resonance_sym::Expr;
+    /// # mod resonance { pub mod sym { pub use resonance_sym::*; } }
+    /// use resonance::sym::Expr;
     /// assert_eq!(Expr::rational(6, -4)?.to_string(), "-3/2");
     /// assert_eq!(Expr::rational(1, 0).unwrap_err().to_string(),
     ///     "the rational 1/0 has a zero denominator");
-    /// # Ok::<(), resonance_sym::Error>(())
+    /// # Ok::<(), resonance::sym::Error>(())
     /// ```
     pub fn rational(num: i64, den: i64) -> Result<Expr, Error> {
         Number::rational(num, den)
@@ -392,10 +395,11 @@ impl Expr {
     /// A float; NaN and infinities are refused because no expression can use them.
     ///
     /// ```
-    /// use resonance_sym::Expr;
+    /// # mod resonance { pub mod sym { pub use resonance_sym::*; } }
+    /// use resonance::sym::Expr;
     /// assert_eq!(Expr::float(0.25)?.to_string(), "0.25");
     /// assert!(Expr::float(f64::NAN).is_err());
-    /// # Ok::<(), resonance_sym::Error>(())
+    /// # Ok::<(), resonance::sym::Error>(())
     /// ```
     pub fn float(x: f64) -> Result<Expr, Error> {
         if x.is_finite() {
@@ -426,10 +430,11 @@ impl Expr {
     /// and must not be `pi`.
     ///
     /// ```
-    /// use resonance_sym::Expr;
+    /// # mod resonance { pub mod sym { pub use resonance_sym::*; } }
+    /// use resonance::sym::Expr;
     /// assert_eq!(Expr::constant("k1")?.to_string(), "k1");
     /// assert!(Expr::constant("2k").is_err());
-    /// # Ok::<(), resonance_sym::Error>(())
+    /// # Ok::<(), resonance::sym::Error>(())
     /// ```
     pub fn constant(name: &str) -> Result<Expr, Error> {
         check_declared_name(name, "constant")?;
@@ -439,10 +444,11 @@ impl Expr {
     /// A generalized coordinate, a function of time: its speed is `q.dt()?`.
     ///
     /// ```
-    /// use resonance_sym::Expr;
+    /// # mod resonance { pub mod sym { pub use resonance_sym::*; } }
+    /// use resonance::sym::Expr;
     /// let q = Expr::coordinate("q1")?;
     /// assert_eq!(q.dt()?.dt()?.to_string(), "q1''");
-    /// # Ok::<(), resonance_sym::Error>(())
+    /// # Ok::<(), resonance::sym::Error>(())
     /// ```
     pub fn coordinate(name: &str) -> Result<Expr, Error> {
         check_declared_name(name, "coordinate")?;
@@ -458,11 +464,12 @@ impl Expr {
     /// `omega'`.
     ///
     /// ```
-    /// use resonance_sym::Expr;
+    /// # mod resonance { pub mod sym { pub use resonance_sym::*; } }
+    /// use resonance::sym::Expr;
     /// let theta = Expr::coordinate_with_speed("theta", "omega")?;
     /// assert_eq!(theta.dt()?.to_string(), "omega");
     /// assert_eq!(theta.dt()?.dt()?.to_string(), "omega'");
-    /// # Ok::<(), resonance_sym::Error>(())
+    /// # Ok::<(), resonance::sym::Error>(())
     /// ```
     pub fn coordinate_with_speed(name: &str, speed: &str) -> Result<Expr, Error> {
         check_declared_name(name, "coordinate")?;
@@ -540,11 +547,12 @@ impl Expr {
     /// The number of distinct nodes of the DAG (what memory and derivative cost scale with).
     ///
     /// ```
-    /// use resonance_sym::Expr;
+    /// # mod resonance { pub mod sym { pub use resonance_sym::*; } }
+    /// use resonance::sym::Expr;
     /// let x = Expr::constant("x")?;
     /// let s = x.sin();
     /// assert_eq!((&s * &x.cos() + s.pow(3)).dag_size(), 7);
-    /// # Ok::<(), resonance_sym::Error>(())
+    /// # Ok::<(), resonance::sym::Error>(())
     /// ```
     pub fn dag_size(&self) -> usize {
         let mut seen = std::collections::HashSet::new();
@@ -560,14 +568,15 @@ impl Expr {
     /// The variables this expression depends on, in canonical order.
     ///
     /// ```
-    /// use resonance_sym::{Expr, Scope};
+    /// # mod resonance { pub mod sym { pub use resonance_sym::*; } }
+    /// use resonance::sym::{Expr, Scope};
     /// let mut s = Scope::new();
     /// s.constants(["m", "g"])?;
     /// s.coordinate("x")?;
     /// let names: Vec<String> = s.parse("m*x'^2/2 + m*g*x")?
     ///     .variables().iter().map(|v| v.to_string()).collect();
     /// assert_eq!(names, ["g", "m", "x", "x'"]);
-    /// # Ok::<(), resonance_sym::Error>(())
+    /// # Ok::<(), resonance::sym::Error>(())
     /// ```
     pub fn variables(&self) -> Vec<Expr> {
         let mut seen = std::collections::HashSet::new();

@@ -20,7 +20,8 @@ pub const RESERVED_COLUMNS: [&str; 2] = ["forcing_function", "displacing_functio
 /// and the response column names are refused.
 ///
 /// ```
-/// use resonance_sym::names::check_name;
+/// # mod resonance { pub mod sym { pub use resonance_sym::*; } }
+/// use resonance::sym::names::check_name;
 /// assert!(check_name("zeta", "constant").is_ok());
 /// let err = check_name("x_acc", "coordinate").unwrap_err();
 /// assert!(err.to_string().contains("_acc"));
@@ -57,7 +58,8 @@ pub fn check_name(name: &str, what: &'static str) -> Result<(), Error> {
 /// Whether `name` is an ASCII identifier `[A-Za-z_][A-Za-z0-9_]*` (keywords included).
 ///
 /// ```
-/// use resonance_sym::names::is_identifier;
+/// # mod resonance { pub mod sym { pub use resonance_sym::*; } }
+/// use resonance::sym::names::is_identifier;
 /// assert!(is_identifier("fn") && is_identifier("_x2"));
 /// assert!(!is_identifier("2x") && !is_identifier("ben stiller") && !is_identifier(""));
 /// ```
@@ -78,7 +80,8 @@ pub fn is_identifier(name: &str) -> bool {
 /// Ties go to the earlier candidate, so suggestions are deterministic.
 ///
 /// ```
-/// use resonance_sym::names::closest;
+/// # mod resonance { pub mod sym { pub use resonance_sym::*; } }
+/// use resonance::sym::names::closest;
 /// let names = ["mass", "damping", "stiffness"];
 /// assert_eq!(closest("stifness", names), Some("stiffness"));
 /// assert_eq!(closest("Mass", names), Some("mass"));
@@ -107,8 +110,9 @@ where
 /// Formats a list of names for a message: `m, c, k`, or `(none)` when empty.
 ///
 /// ```
-/// assert_eq!(resonance_sym::names::list(["m", "c"]), "m, c");
-/// assert_eq!(resonance_sym::names::list(Vec::<&str>::new()), "(none)");
+/// # mod resonance { pub mod sym { pub use resonance_sym::*; } }
+/// assert_eq!(resonance::sym::names::list(["m", "c"]), "m, c");
+/// assert_eq!(resonance::sym::names::list(Vec::<&str>::new()), "(none)");
 /// ```
 pub fn list<I, S>(names: I) -> String
 where

@@ -38,14 +38,15 @@ const FUNCTIONS: [&str; 9] = [
 /// `time` and `pi` are always known. Declaration order is kept for messages.
 ///
 /// ```
-/// use resonance_sym::Scope;
+/// # mod resonance { pub mod sym { pub use resonance_sym::*; } }
+/// use resonance::sym::Scope;
 /// let mut s = Scope::new();
 /// s.constants(["m", "g", "l"])?;
 /// s.coordinate("theta")?;
 /// let err = s.parse("m*g*l*cos(thta)").unwrap_err();
 /// assert_eq!(err.to_string(), "column 11: unknown name 'thta'; did you mean 'theta'?; \
 ///     declared names: m, g, l, theta");
-/// # Ok::<(), resonance_sym::Error>(())
+/// # Ok::<(), resonance::sym::Error>(())
 /// ```
 #[derive(Clone, Debug, Default)]
 pub struct Scope {
@@ -163,7 +164,8 @@ impl Scope {
     /// Parses `text` into a canonical expression.
     ///
     /// ```
-    /// use resonance_sym::Scope;
+    /// # mod resonance { pub mod sym { pub use resonance_sym::*; } }
+    /// use resonance::sym::Scope;
     /// let mut s = Scope::new();
     /// s.constants(["m", "g", "l"])?;
     /// s.coordinate_with_speed("theta", "omega")?;
@@ -171,7 +173,7 @@ impl Scope {
     /// assert_eq!(e.to_string(), "l^2*m*omega^2/2 - g*l*m*(1 - cos(theta))");
     /// assert_eq!(s.parse("2*(m + )").unwrap_err().to_string(),
     ///     "column 8: expected a number, a name or '(', found ')'");
-    /// # Ok::<(), resonance_sym::Error>(())
+    /// # Ok::<(), resonance::sym::Error>(())
     /// ```
     pub fn parse(&self, text: &str) -> Result<Expr, Error> {
         let mut p = Parser {

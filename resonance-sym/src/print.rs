@@ -36,13 +36,14 @@ impl Expr {
     /// letters, trailing digits as subscripts.
     ///
     /// ```
-    /// use resonance_sym::Scope;
+    /// # mod resonance { pub mod sym { pub use resonance_sym::*; } }
+    /// use resonance::sym::Scope;
     /// let mut s = Scope::new();
     /// s.constants(["m", "l", "g"])?;
     /// s.coordinate("theta")?;
     /// let e = s.parse("m*l^2*theta'^2/2 - m*g*l*(1 - cos(theta))")?;
     /// assert_eq!(e.to_unicode(), "l²·m·θ̇²/2 − g·l·m·(1 − cos(θ))");
-    /// # Ok::<(), resonance_sym::Error>(())
+    /// # Ok::<(), resonance::sym::Error>(())
     /// ```
     pub fn to_unicode(&self) -> String {
         print(self, Style::Unicode, 0)
@@ -51,13 +52,14 @@ impl Expr {
     /// LaTeX: `\frac{l^{2} m \dot{\theta}^{2}}{2}`, `\cos\left(q_{1} - q_{2}\right)`.
     ///
     /// ```
-    /// use resonance_sym::Scope;
+    /// # mod resonance { pub mod sym { pub use resonance_sym::*; } }
+    /// use resonance::sym::Scope;
     /// let mut s = Scope::new();
     /// s.constants(["m", "l"])?;
     /// s.coordinate("theta")?;
     /// let e = s.parse("m*l^2*theta'^2/2")?;
     /// assert_eq!(e.to_latex(), r"\frac{l^{2} m \dot{\theta}^{2}}{2}");
-    /// # Ok::<(), resonance_sym::Error>(())
+    /// # Ok::<(), resonance::sym::Error>(())
     /// ```
     pub fn to_latex(&self) -> String {
         print(self, Style::Latex, 0)
@@ -68,7 +70,8 @@ impl Expr {
 /// `pmatrix`.
 ///
 /// ```
-/// use resonance_sym::{latex_matrix, Scope};
+/// # mod resonance { pub mod sym { pub use resonance_sym::*; } }
+/// use resonance::sym::{latex_matrix, Scope};
 /// let mut s = Scope::new();
 /// s.constants(["m", "k"])?;
 /// let m = [
@@ -77,7 +80,7 @@ impl Expr {
 /// ];
 /// assert_eq!(latex_matrix(&m),
 ///     r"\begin{pmatrix} m & 0 \\ 0 & \frac{m}{2} \end{pmatrix}");
-/// # Ok::<(), resonance_sym::Error>(())
+/// # Ok::<(), resonance::sym::Error>(())
 /// ```
 pub fn latex_matrix(rows: &[Vec<Expr>]) -> String {
     let body: Vec<String> = rows

@@ -40,9 +40,10 @@ pub const HOLD_POINTS_PER_PERIOD: f64 = 20.0;
 /// applied as a jump of the speeds.
 ///
 /// ```
-/// use resonance_core::prelude::*;
-/// use resonance_core::linear::{Forcing, GroundMotion};
-/// let mut building = resonance_core::systems::four_story_building();
+/// # extern crate resonance_core as resonance;
+/// use resonance::prelude::*;
+/// use resonance::linear::{Forcing, GroundMotion};
+/// let mut building = resonance::systems::four_story_building();
 /// for i in 1..=4 {
 ///     building.set_coordinate(&format!("x{i}"), 0.0)?;
 /// }
@@ -50,7 +51,7 @@ pub const HOLD_POINTS_PER_PERIOD: f64 = 20.0;
 /// let quake = GroundMotion::new(Sine { amplitude: 0.01, frequency: 1.118 }.into());
 /// let t = building.ground_excitation_response(quake, 60.0)?;
 /// assert_eq!(t.column_names()[12..], ["forcing_function_x1", "displacing_function"]);
-/// # Ok::<(), resonance_core::Error>(())
+/// # Ok::<(), resonance::Error>(())
 /// ```
 #[derive(Clone, Debug)]
 pub struct GroundMotion {
@@ -77,14 +78,15 @@ impl GroundMotion {
     /// drifts, as integrated records do; `displacing_function` shows y.
     ///
     /// ```
-    /// use resonance_core::prelude::*;
-    /// use resonance_core::linear::{Forcing, GroundMotion};
-    /// let mut building = resonance_core::systems::four_story_building();
+    /// # extern crate resonance_core as resonance;
+    /// use resonance::prelude::*;
+    /// use resonance::linear::{Forcing, GroundMotion};
+    /// let mut building = resonance::systems::four_story_building();
     /// let record = Forcing::sampled(vec![0.0, 0.5, 1.0, 1.5], vec![0.0, 2.0, -2.0, 0.0]);
     /// let t = building.ground_excitation_response(GroundMotion::from_acceleration(record), 5.0)?;
     /// let y = t.column("displacing_function")?;
     /// assert!((y[50] - 4.0 * 0.5f64.powi(3) / 6.0).abs() < 1e-15); // a = 4 t, y = 4 t³/6
-    /// # Ok::<(), resonance_core::Error>(())
+    /// # Ok::<(), resonance::Error>(())
     /// ```
     pub fn from_acceleration(acceleration: Forcing) -> Self {
         Self {
@@ -109,14 +111,15 @@ impl GroundMotion {
 /// too; adds a column `forcing_function_<coordinate>` per forced coordinate.
 ///
 /// ```
-/// use resonance_core::prelude::*;
-/// use resonance_core::linear::{forced_response, Forcing};
-/// let sys = resonance_core::systems::mass_spring_damper(); // m = 1, k = 100
+/// # extern crate resonance_core as resonance;
+/// use resonance::prelude::*;
+/// use resonance::linear::{forced_response, Forcing};
+/// let sys = resonance::systems::mass_spring_damper(); // m = 1, k = 100
 /// let t = forced_response(&sys, &[("position", Forcing::step(100.0, 0.0))], 0.5.into())?;
 /// // Undamped step response: x = F/k (1 - cos(wn t)), so x(pi/10) = 2 F/k.
 /// let x = t.column("position")?;
 /// assert!((x[31] - (1.0 - (10.0f64 * 0.31).cos())).abs() < 1e-12);
-/// # Ok::<(), resonance_core::Error>(())
+/// # Ok::<(), resonance::Error>(())
 /// ```
 pub fn forced_response<S: LinearSystem + ?Sized>(
     sys: &S,

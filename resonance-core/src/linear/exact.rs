@@ -131,8 +131,9 @@ pub fn state_matrix(minv_k: &DMatrix<f64>, minv_c: &DMatrix<f64>) -> DMatrix<f64
 /// (exact for any A, defective ones included): one history per state.
 ///
 /// ```
+/// # extern crate resonance_core as resonance;
 /// use nalgebra::{DMatrix, DVector};
-/// use resonance_core::linear::exact::transition_free;
+/// use resonance::linear::exact::transition_free;
 /// // x' = v, v' = -x from (1, 0): x = cos t.
 /// let a = DMatrix::from_row_slice(2, 2, &[0.0, 1.0, -1.0, 0.0]);
 /// let times: Vec<f64> = (0..=1000).map(|k| k as f64 * 0.01).collect();
@@ -157,8 +158,9 @@ const TILE: usize = 16;
 /// from sample to sample.
 ///
 /// ```
+/// # extern crate resonance_core as resonance;
 /// use nalgebra::{DMatrix, DVector};
-/// use resonance_core::linear::exact::transition_readout;
+/// use resonance::linear::exact::transition_readout;
 /// // x' = v, v' = -x: read out the acceleration -x only.
 /// let a = DMatrix::from_row_slice(2, 2, &[0.0, 1.0, -1.0, 0.0]);
 /// let times: Vec<f64> = (0..=100).map(|k| k as f64 * 0.1).collect();

@@ -24,15 +24,16 @@ use crate::table::Table;
 /// Amplitudes and phase lags of the steady-state response, one per frequency.
 ///
 /// ```
-/// use resonance_core::prelude::*;
-/// let mut sys = resonance_core::systems::mass_spring_damper(); // m = 1, k = 100
+/// # extern crate resonance_core as resonance;
+/// use resonance::prelude::*;
+/// let mut sys = resonance::systems::mass_spring_damper(); // m = 1, k = 100
 /// sys.set_constant("damping", 2.0)?; // zeta = 0.1
 /// let response = sys.frequency_response(&[0.0, 10.0, 100.0], 1.0)?;
 /// assert!((response.amplitudes[0] - 0.01).abs() < 1e-17); // F0 / k
 /// assert!((response.amplitudes[1] - 0.05).abs() < 1e-16); // F0 / (c wn)
 /// assert!((response.phases[1] - PI / 2.0).abs() < 1e-15);
 /// assert!(response.phases[2] > 3.1 && response.phases[2] < PI);
-/// # Ok::<(), resonance_core::Error>(())
+/// # Ok::<(), resonance::Error>(())
 /// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct FrequencyResponse {
@@ -49,10 +50,11 @@ pub struct FrequencyResponse {
 /// in rad).
 ///
 /// ```
-/// use resonance_core::prelude::*;
-/// let r = resonance_core::linear::frequency::sdof_frequency_response(1.0, 0.0, 4.0, &[0.0, 4.0], 2.0)?;
+/// # extern crate resonance_core as resonance;
+/// use resonance::prelude::*;
+/// let r = resonance::linear::frequency::sdof_frequency_response(1.0, 0.0, 4.0, &[0.0, 4.0], 2.0)?;
 /// assert_eq!(r.to_csv_string()?, "frequency,amplitude,phase\n0,0.5,0\n4,0.16666666666666666,3.141592653589793\n");
-/// # Ok::<(), resonance_core::Error>(())
+/// # Ok::<(), resonance::Error>(())
 /// ```
 impl Table for FrequencyResponse {
     fn header(&self) -> Vec<String> {
@@ -100,13 +102,14 @@ impl FrequencyResponse {
     /// The point of largest amplitude (the first, if several tie), if any.
     ///
     /// ```
-    /// use resonance_core::prelude::*;
-    /// let mut sys = resonance_core::systems::mass_spring_damper();
+    /// # extern crate resonance_core as resonance;
+    /// use resonance::prelude::*;
+    /// let mut sys = resonance::systems::mass_spring_damper();
     /// sys.set_constant("damping", 2.0)?;
     /// let w: Vec<f64> = (0..2000).map(|i| i as f64 * 0.01).collect();
     /// let peak = sys.frequency_response(&w, 1.0)?.peak().unwrap();
     /// assert!((peak.frequency - sys.resonant_frequency()?).abs() < 0.005);
-    /// # Ok::<(), resonance_core::Error>(())
+    /// # Ok::<(), resonance::Error>(())
     /// ```
     pub fn peak(&self) -> Option<FrequencyPoint> {
         self.iter().reduce(|best, p| {
@@ -212,10 +215,11 @@ fn each(
 /// amplitudes (its magnitude is used) and the same lags behind the (inverted) input.
 ///
 /// ```
-/// use resonance_core::linear::frequency::sdof_frequency_response;
+/// # extern crate resonance_core as resonance;
+/// use resonance::linear::frequency::sdof_frequency_response;
 /// let r = sdof_frequency_response(1.0, 0.0, 100.0, &[20.0], 3.0)?;
 /// assert_eq!((r.amplitudes[0], r.phases[0]), (0.01, std::f64::consts::PI));
-/// # Ok::<(), resonance_core::Error>(())
+/// # Ok::<(), resonance::Error>(())
 /// ```
 pub fn sdof_frequency_response(
     m: f64,
@@ -331,12 +335,13 @@ fn ratio_denominator(r: f64, zeta: f64, quantity: &'static str) -> Result<(f64, 
 /// damping ratio `zeta`.
 ///
 /// ```
-/// use resonance_core::linear::frequency::magnification_factor;
+/// # extern crate resonance_core as resonance;
+/// use resonance::linear::frequency::magnification_factor;
 /// let at_resonance = magnification_factor(1.0, 0.1)?;
 /// assert!((at_resonance.amplitude - 5.0).abs() < 1e-14); // 1 / (2 zeta)
 /// assert_eq!(at_resonance.phase, std::f64::consts::FRAC_PI_2);
 /// assert!(magnification_factor(1.0, 0.0).is_err());
-/// # Ok::<(), resonance_core::Error>(())
+/// # Ok::<(), resonance::Error>(())
 /// ```
 pub fn magnification_factor(frequency_ratio: f64, damping_ratio: f64) -> Result<AmplitudePhase> {
     let (re, im) = ratio_denominator(frequency_ratio, damping_ratio, "magnification factor")?;
@@ -350,12 +355,13 @@ pub fn magnification_factor(frequency_ratio: f64, damping_ratio: f64) -> Result<
 /// frequency ratio `r` and damping ratio `zeta`. It is 1 at r = sqrt(2) for every zeta.
 ///
 /// ```
-/// use resonance_core::linear::frequency::displacement_transmissibility;
+/// # extern crate resonance_core as resonance;
+/// use resonance::linear::frequency::displacement_transmissibility;
 /// let t = displacement_transmissibility(2.0_f64.sqrt(), 0.3)?;
 /// assert!((t.amplitude - 1.0).abs() < 1e-15);
 /// // The original's test: zeta = 0.1, r = 1 gives 5.0990195.
 /// assert!((displacement_transmissibility(1.0, 0.1)?.amplitude - 5.0990195135927845).abs() < 1e-15);
-/// # Ok::<(), resonance_core::Error>(())
+/// # Ok::<(), resonance::Error>(())
 /// ```
 pub fn displacement_transmissibility(
     frequency_ratio: f64,
@@ -399,9 +405,10 @@ pub fn force_transmissibility(frequency_ratio: f64, damping_ratio: f64) -> Resul
 /// resonance, where the mass spins about the common centre of mass.
 ///
 /// ```
-/// use resonance_core::linear::frequency::rotating_unbalance_ratio;
+/// # extern crate resonance_core as resonance;
+/// use resonance::linear::frequency::rotating_unbalance_ratio;
 /// assert!((rotating_unbalance_ratio(100.0, 0.05)?.amplitude - 1.0).abs() < 2e-4);
-/// # Ok::<(), resonance_core::Error>(())
+/// # Ok::<(), resonance::Error>(())
 /// ```
 pub fn rotating_unbalance_ratio(
     frequency_ratio: f64,

@@ -73,7 +73,8 @@ impl Harmonic {
     /// The value at time `t` (seconds).
     ///
     /// ```
-    /// use resonance_core::linear::Harmonic;
+    /// # extern crate resonance_core as resonance;
+    /// use resonance::linear::Harmonic;
     /// let h = Harmonic { frequency: 2.0, cosine: 3.0, sine: 0.0 };
     /// assert_eq!(h.value(0.0), 3.0);
     /// assert_eq!(Harmonic::constant(1.5).value(7.0), 1.5);
@@ -104,7 +105,8 @@ impl Harmonic {
 /// freedom alike.
 ///
 /// ```
-/// use resonance_core::prelude::*;
+/// # extern crate resonance_core as resonance;
+/// use resonance::prelude::*;
 /// let h = Harmonic::from(Cosine { amplitude: 23.0, frequency: 20.0 });
 /// assert_eq!((h.frequency, h.cosine, h.sine), (20.0, 23.0, 0.0));
 /// ```
@@ -141,7 +143,8 @@ pub struct Sinusoid {
 /// `a0` is twice the mean). `a` and `b` have one entry per harmonic.
 ///
 /// ```
-/// use resonance_core::prelude::*;
+/// # extern crate resonance_core as resonance;
+/// use resonance::prelude::*;
 /// let square = Fourier { a0: 0.0, a: vec![0.0; 3], b: vec![1.0, 0.0, 1.0 / 3.0], frequency: 2.0 };
 /// assert_eq!(square.b.len(), 3);
 /// ```
@@ -181,15 +184,16 @@ impl From<Sinusoid> for Harmonic {
 /// A number or a [`Sampling`] converts into it, so the common call stays short:
 ///
 /// ```
-/// use resonance_core::linear::ForcingOptions;
-/// use resonance_core::prelude::*;
-/// let mut sys = resonance_core::systems::mass_spring_damper();
+/// # extern crate resonance_core as resonance;
+/// use resonance::linear::ForcingOptions;
+/// use resonance::prelude::*;
+/// let mut sys = resonance::systems::mass_spring_damper();
 /// let t = sys.sinusoidal_forcing_response(Cosine { amplitude: 1.0, frequency: 5.0 }, 2.0)?;
 /// assert_eq!(t.column_names(), ["position", "position_acc", "velocity", "forcing_function"]);
 /// let options = ForcingOptions::new(Sampling::until(2.0).at_rate(50.0)).forcing_column("F");
 /// let t = sys.sinusoidal_forcing_response(Cosine { amplitude: 1.0, frequency: 5.0 }, options)?;
 /// assert_eq!((t.len(), t.column("F")?[0]), (101, 1.0));
-/// # Ok::<(), resonance_core::Error>(())
+/// # Ok::<(), resonance::Error>(())
 /// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct ForcingOptions {
@@ -253,14 +257,15 @@ pub struct ForcedMotion {
 /// finite, coefficients finite and paired.
 ///
 /// ```
-/// use resonance_core::linear::{fourier_harmonics, Fourier, Harmonic};
+/// # extern crate resonance_core as resonance;
+/// use resonance::linear::{fourier_harmonics, Fourier, Harmonic};
 /// let h = fourier_harmonics(&Fourier { a0: 2.0, a: vec![1.0, 0.0], b: vec![0.0, 3.0], frequency: 5.0 })?;
 /// assert_eq!(h, [
 ///     Harmonic::constant(1.0),
 ///     Harmonic { frequency: 5.0, cosine: 1.0, sine: 0.0 },
 ///     Harmonic { frequency: 10.0, cosine: 0.0, sine: 3.0 },
 /// ]);
-/// # Ok::<(), resonance_core::Error>(())
+/// # Ok::<(), resonance::Error>(())
 /// ```
 pub fn fourier_harmonics(series: &Fourier) -> Result<Vec<Harmonic>> {
     let Fourier {
@@ -299,7 +304,8 @@ pub fn fourier_harmonics(series: &Fourier) -> Result<Vec<Harmonic>> {
 /// `(k A + c w B) cos + (k B - c w A) sin`.
 ///
 /// ```
-/// use resonance_core::linear::{base_forcing, Harmonic};
+/// # extern crate resonance_core as resonance;
+/// use resonance::linear::{base_forcing, Harmonic};
 /// // y = 0.05 sin(3 t) through c = 10, k = 1000: F = 1.5 cos(3 t) + 50 sin(3 t).
 /// let f = base_forcing(10.0, 1000.0, &[Harmonic { frequency: 3.0, cosine: 0.0, sine: 0.05 }]);
 /// assert!((f[0].cosine - 1.5).abs() < 1e-15 && (f[0].sine - 50.0).abs() < 1e-12);
@@ -321,13 +327,14 @@ pub fn base_forcing(c: f64, k: f64, base: &[Harmonic]) -> Vec<Harmonic> {
 /// x = x0 and x' = v0 at `times[0]`, in any regime (c and k of any sign).
 ///
 /// ```
-/// use resonance_core::linear::{sdof_forced, Harmonic};
+/// # extern crate resonance_core as resonance;
+/// use resonance::linear::{sdof_forced, Harmonic};
 /// // Undamped resonance from rest: x = F0 / (2 m w) t sin(w t).
 /// let times: Vec<f64> = (0..=1000).map(|i| i as f64 * 0.01).collect();
 /// let f = sdof_forced(1.0, 0.0, 100.0, 0.0, 0.0, &[Harmonic { frequency: 10.0, cosine: 2.0, sine: 0.0 }], &times)?;
 /// let t = times[1000];
 /// assert!((f.positions[1000] - 0.1 * t * (10.0 * t).sin()).abs() < 1e-14);
-/// # Ok::<(), resonance_core::Error>(())
+/// # Ok::<(), resonance::Error>(())
 /// ```
 pub fn sdof_forced(
     m: f64,

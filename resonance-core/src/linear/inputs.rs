@@ -31,7 +31,8 @@ use crate::parameters::{Parameters, ScalarFn, Slot};
 /// attached or used.
 ///
 /// ```
-/// use resonance_core::prelude::*;
+/// # extern crate resonance_core as resonance;
+/// use resonance::prelude::*;
 /// let gravity = Forcing::constant(-9.81 * 2.0);                // N, for a 2 kg mass
 /// let push = Forcing::step(10.0, 0.5);                         // 10 N from t = 0.5 s
 /// let hammer = Forcing::impulse(0.2, 1.0);                     // 0.2 N s at t = 1 s

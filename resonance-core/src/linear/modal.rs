@@ -37,13 +37,14 @@ const SYMMETRY_TOLERANCE: f64 = 1e-10;
 /// Undamped natural frequencies and mass-normalized mode shapes of `M x'' + K x = 0`.
 ///
 /// ```
-/// use resonance_core::prelude::*;
-/// let building = resonance_core::systems::four_story_building();
+/// # extern crate resonance_core as resonance;
+/// use resonance::prelude::*;
+/// let building = resonance::systems::four_story_building();
 /// let modes = building.undamped_modes()?;
 /// assert!((modes.frequencies()[0] - 0.38828912943221683).abs() < 1e-12); // rad/s
 /// // Mass-normalized: u_j' M u_j = 1 with M = 4000 kg I, so |u_j| = 1/sqrt(4000).
 /// assert!((modes.shape(0).unwrap().norm() - 1.0 / 4000f64.sqrt()).abs() < 1e-15);
-/// # Ok::<(), resonance_core::Error>(())
+/// # Ok::<(), resonance::Error>(())
 /// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct UndampedModes {
@@ -144,12 +145,13 @@ impl UndampedModes {
     /// shape).
     ///
     /// ```
-    /// use resonance_core::prelude::*;
-    /// let modes = resonance_core::systems::four_story_building().undamped_modes()?;
+    /// # extern crate resonance_core as resonance;
+    /// use resonance::prelude::*;
+    /// let modes = resonance::systems::four_story_building().undamped_modes()?;
     /// for (w, shape) in modes.iter() {
     ///     assert!(w > 0.0 && shape.len() == 4);
     /// }
-    /// # Ok::<(), resonance_core::Error>(())
+    /// # Ok::<(), resonance::Error>(())
     /// ```
     pub fn iter(&self) -> impl Iterator<Item = (f64, DVector<f64>)> + '_ {
         self.frequencies
@@ -165,15 +167,16 @@ impl UndampedModes {
     /// rigid-body mode (w = 0).
     ///
     /// ```
-    /// use resonance_core::prelude::*;
-    /// let building = resonance_core::systems::four_story_building();
+    /// # extern crate resonance_core as resonance;
+    /// use resonance::prelude::*;
+    /// let building = resonance::systems::four_story_building();
     /// let modes = building.undamped_modes()?;
     /// let m = building.canonical_matrices()?;
     /// let rayleigh = &m.mass * 0.01 + &m.stiffness * 0.02; // C = 0.01 M + 0.02 K
     /// let zeta = modes.modal_damping_ratios(&rayleigh);
     /// let w = modes.frequencies()[0];
     /// assert!((zeta[0].unwrap() - (0.01 / (2.0 * w) + 0.02 * w / 2.0)).abs() < 1e-12);
-    /// # Ok::<(), resonance_core::Error>(())
+    /// # Ok::<(), resonance::Error>(())
     /// ```
     pub fn modal_damping_ratios(&self, damping: &DMatrix<f64>) -> Vec<Option<f64>> {
         self.frequencies
@@ -333,16 +336,17 @@ impl DampedMode {
 /// natural frequency, each complex pair with the positive imaginary part first.
 ///
 /// ```
-/// use resonance_core::prelude::*;
-/// use resonance_core::linear::Stability;
-/// let mut bicycle = resonance_core::systems::bicycle();
+/// # extern crate resonance_core as resonance;
+/// use resonance::prelude::*;
+/// use resonance::linear::Stability;
+/// let mut bicycle = resonance::systems::bicycle();
 /// bicycle.set_constant("v", 5.0)?;
 /// let modes = bicycle.damped_modes()?;
 /// let weave = &modes.modes()[1];
 /// assert!((weave.eigenvalue.re - -0.7753).abs() < 1e-4);
 /// assert!((weave.eigenvalue.im - 4.4649).abs() < 1e-4);
 /// assert_eq!(modes.stability(), Stability::Stable);
-/// # Ok::<(), resonance_core::Error>(())
+/// # Ok::<(), resonance::Error>(())
 /// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct DampedModes {

@@ -9,7 +9,8 @@ use crate::system::System;
 /// M must be invertible.
 ///
 /// ```
-/// use resonance_core::prelude::*;
+/// # extern crate resonance_core as resonance;
+/// use resonance::prelude::*;
 ///
 /// let mut sys = MultiDoFLinearSystem::new();
 /// sys.add_constant("m", 1.0)?;
@@ -24,7 +25,7 @@ use crate::system::System;
 /// }))?;
 /// let trajectory = sys.free_response(2.0)?;
 /// assert_eq!(trajectory.column_names(), ["x1", "x1_acc", "x2", "x2_acc", "v1", "v2"]);
-/// # Ok::<(), resonance_core::Error>(())
+/// # Ok::<(), resonance::Error>(())
 /// ```
 #[derive(Clone)]
 pub struct MultiDoFLinearSystem {

@@ -17,15 +17,16 @@ use crate::table::Table;
 /// (Gauss-Jordan with partial pivoting) and allocates nothing per frequency.
 ///
 /// ```
-/// use resonance_core::prelude::*;
-/// use resonance_core::linear::Receptance;
-/// let building = resonance_core::systems::four_story_building();
+/// # extern crate resonance_core as resonance;
+/// use resonance::prelude::*;
+/// use resonance::linear::Receptance;
+/// let building = resonance::systems::four_story_building();
 /// let w: Vec<f64> = (0..200).map(|i| 0.01 + 0.0125 * i as f64).collect();
 /// let h = Receptance::of(&building, &w)?;
 /// let top = h.amplitude("x4", "x1")?; // top floor per unit force on the first floor
 /// let peak = (0..w.len()).max_by(|&a, &b| top[a].total_cmp(&top[b])).unwrap();
 /// assert!((w[peak] - 0.388).abs() < 0.01); // the first natural frequency
-/// # Ok::<(), resonance_core::Error>(())
+/// # Ok::<(), resonance::Error>(())
 /// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct Receptance {

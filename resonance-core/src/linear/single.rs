@@ -28,7 +28,8 @@ use crate::trajectory::Trajectory;
 /// A coefficients function may return this or a plain tuple `(m, c, k)`.
 ///
 /// ```
-/// use resonance_core::prelude::*;
+/// # extern crate resonance_core as resonance;
+/// use resonance::prelude::*;
 /// let c = CanonicalCoefficients::from((1.0, 0.2, 40.0));
 /// assert_eq!((c.mass, c.damping, c.stiffness), (1.0, 0.2, 40.0));
 /// assert_eq!(c.as_tuple(), (1.0, 0.2, 40.0));
@@ -91,7 +92,8 @@ impl From<CanonicalCoefficients> for (f64, f64, f64) {
 /// damping ratio, as in the course tutorial):
 ///
 /// ```
-/// use resonance_core::prelude::*;
+/// # extern crate resonance_core as resonance;
+/// use resonance::prelude::*;
 /// use std::f64::consts::PI;
 ///
 /// let mut sys = SingleDoFLinearSystem::new();
@@ -110,7 +112,7 @@ impl From<CanonicalCoefficients> for (f64, f64, f64) {
 /// assert!((sys.period()? - 1.005037815259212).abs() < 1e-15);
 /// let trajectory = sys.free_response(5.0)?;
 /// assert_eq!(trajectory.len(), 501);
-/// # Ok::<(), resonance_core::Error>(())
+/// # Ok::<(), resonance::Error>(())
 /// ```
 #[derive(Clone)]
 pub struct SingleDoFLinearSystem {
@@ -236,9 +238,10 @@ pub trait SingleDoFLinear: LinearSystem {
     /// [`Sinusoid`](super::Sinusoid) or a [`Harmonic`].
     ///
     /// ```
-    /// use resonance_core::prelude::*;
+    /// # extern crate resonance_core as resonance;
+    /// use resonance::prelude::*;
     /// // Inman, Example 2.1.1: m = 10 kg, k = 1000 N/m, x0 = 0, v0 = 0.2 m/s, 23 N at 20 rad/s.
-    /// let mut sys = resonance_core::systems::mass_spring_damper();
+    /// let mut sys = resonance::systems::mass_spring_damper();
     /// sys.set_constant("mass", 10.0)?;
     /// sys.set_constant("stiffness", 1000.0)?;
     /// sys.set_speed("velocity", 0.2)?;
@@ -247,7 +250,7 @@ pub trait SingleDoFLinear: LinearSystem {
     /// let (time, x) = (t.time()[137], t.column("position")?[137]);
     /// let book = 0.02 * (10.0 * time).sin() + 2.3 / 300.0 * ((10.0 * time).cos() - (20.0 * time).cos());
     /// assert!((x - book).abs() < 1e-15);
-    /// # Ok::<(), resonance_core::Error>(())
+    /// # Ok::<(), resonance::Error>(())
     /// ```
     fn sinusoidal_forcing_response(
         &mut self,
@@ -267,8 +270,9 @@ pub trait SingleDoFLinear: LinearSystem {
     /// twice the mean force and the fundamental `frequency` w in rad/s.
     ///
     /// ```
-    /// use resonance_core::prelude::*;
-    /// let mut sys = resonance_core::systems::mass_spring_damper();
+    /// # extern crate resonance_core as resonance;
+    /// use resonance::prelude::*;
+    /// let mut sys = resonance::systems::mass_spring_damper();
     /// sys.set_constant("damping", 2.0)?;
     /// let periodic = sys.periodic_forcing_response(
     ///     Fourier { a0: 0.0, a: vec![5.0], b: vec![0.0], frequency: 3.0 },
@@ -282,7 +286,7 @@ pub trait SingleDoFLinear: LinearSystem {
     ///     20.0,
     /// )?;
     /// assert!((t.column("position")?[2000] - 0.01).abs() < 1e-9);
-    /// # Ok::<(), resonance_core::Error>(())
+    /// # Ok::<(), resonance::Error>(())
     /// ```
     fn periodic_forcing_response(
         &mut self,
@@ -300,13 +304,14 @@ pub trait SingleDoFLinear: LinearSystem {
     /// [`Harmonic`] at 0 rad/s).
     ///
     /// ```
-    /// use resonance_core::linear::Harmonic;
-    /// use resonance_core::prelude::*;
-    /// let mut sys = resonance_core::systems::mass_spring_damper();
+    /// # extern crate resonance_core as resonance;
+    /// use resonance::linear::Harmonic;
+    /// use resonance::prelude::*;
+    /// let mut sys = resonance::systems::mass_spring_damper();
     /// let two_tones: [Harmonic; 2] = [Cosine { amplitude: 1.0, frequency: 9.0 }.into(), Cosine { amplitude: 1.0, frequency: 11.0 }.into()];
     /// let t = sys.harmonic_forcing_response(&two_tones, 10.0)?;
     /// assert_eq!(t.column("forcing_function")?[0], 2.0);
-    /// # Ok::<(), resonance_core::Error>(())
+    /// # Ok::<(), resonance::Error>(())
     /// ```
     fn harmonic_forcing_response(
         &mut self,
@@ -335,12 +340,13 @@ pub trait SingleDoFLinear: LinearSystem {
     /// `m0 e w^2 cos(w t)`. The system's mass is the total mass, the unbalance included.
     ///
     /// ```
-    /// use resonance_core::prelude::*;
-    /// let mut sys = resonance_core::systems::mass_spring_damper();
+    /// # extern crate resonance_core as resonance;
+    /// use resonance::prelude::*;
+    /// let mut sys = resonance::systems::mass_spring_damper();
     /// sys.set_constant("damping", 4.0)?;
     /// let t = sys.rotating_unbalance_response(0.01, 0.02, 30.0, 5.0)?;
     /// assert!((t.column("forcing_function")?[0] - 0.01 * 0.02 * 900.0).abs() < 1e-15);
-    /// # Ok::<(), resonance_core::Error>(())
+    /// # Ok::<(), resonance::Error>(())
     /// ```
     fn rotating_unbalance_response(
         &mut self,
@@ -362,8 +368,9 @@ pub trait SingleDoFLinear: LinearSystem {
     /// `m x'' + c (x' - y') + k (x - y) = 0`, with x the absolute position of the mass.
     ///
     /// ```
-    /// use resonance_core::prelude::*;
-    /// let mut sys = resonance_core::systems::base_excitation();
+    /// # extern crate resonance_core as resonance;
+    /// use resonance::prelude::*;
+    /// let mut sys = resonance::systems::base_excitation();
     /// sys.set_constant("damping", 2.0)?;
     /// let t = sys.sinusoidal_base_displacing_response(Sine { amplitude: 0.01, frequency: 5.0 }, 3.0)?;
     /// assert_eq!(
@@ -375,7 +382,7 @@ pub trait SingleDoFLinear: LinearSystem {
     ///     3.0,
     /// )?;
     /// assert_eq!(t, p);
-    /// # Ok::<(), resonance_core::Error>(())
+    /// # Ok::<(), resonance::Error>(())
     /// ```
     fn sinusoidal_base_displacing_response(
         &mut self,
@@ -420,11 +427,12 @@ pub trait SingleDoFLinear: LinearSystem {
     /// of the response to `amplitude cos(w t)` at each frequency w in rad/s.
     ///
     /// ```
-    /// use resonance_core::prelude::*;
-    /// let sys = resonance_core::systems::mass_spring_damper(); // undamped, wn = 10
+    /// # extern crate resonance_core as resonance;
+    /// use resonance::prelude::*;
+    /// let sys = resonance::systems::mass_spring_damper(); // undamped, wn = 10
     /// let error = sys.frequency_response(&[5.0, 10.0], 1.0).unwrap_err();
     /// assert!(error.to_string().starts_with("the steady-state amplitude at 10 rad/s is unbounded"));
-    /// # Ok::<(), resonance_core::Error>(())
+    /// # Ok::<(), resonance::Error>(())
     /// ```
     fn frequency_response(&self, frequencies: &[f64], amplitude: f64) -> Result<FrequencyResponse> {
         let (m, c, k) = self.canonical_coefficients()?.as_tuple();
@@ -435,15 +443,16 @@ pub trait SingleDoFLinear: LinearSystem {
     /// lag of the mass behind the base, at each frequency (rad/s).
     ///
     /// ```
-    /// use resonance_core::prelude::*;
-    /// use resonance_core::linear::frequency::displacement_transmissibility;
-    /// let mut sys = resonance_core::systems::base_excitation(); // m = 1, k = 100
+    /// # extern crate resonance_core as resonance;
+    /// use resonance::prelude::*;
+    /// use resonance::linear::frequency::displacement_transmissibility;
+    /// let mut sys = resonance::systems::base_excitation(); // m = 1, k = 100
     /// sys.set_constant("damping", 4.0)?; // zeta = 0.2
     /// let t = sys.displacement_transmissibility(&[15.0])?;
     /// let by_ratio = displacement_transmissibility(1.5, 0.2)?;
     /// assert!((t.amplitudes[0] - by_ratio.amplitude).abs() < 1e-15);
     /// assert!((t.phases[0] - by_ratio.phase).abs() < 1e-15);
-    /// # Ok::<(), resonance_core::Error>(())
+    /// # Ok::<(), resonance::Error>(())
     /// ```
     fn displacement_transmissibility(&self, frequencies: &[f64]) -> Result<FrequencyResponse> {
         let (m, c, k) = self.canonical_coefficients()?.as_tuple();
@@ -474,8 +483,9 @@ pub trait SingleDoFLinear: LinearSystem {
     /// amplitude, `wn sqrt(1 - 2 zeta^2)` in rad/s; it exists for `zeta < 1 / sqrt(2)`.
     ///
     /// ```
-    /// use resonance_core::prelude::*;
-    /// let mut sys = resonance_core::systems::mass_spring_damper();
+    /// # extern crate resonance_core as resonance;
+    /// use resonance::prelude::*;
+    /// let mut sys = resonance::systems::mass_spring_damper();
     /// sys.set_constant("damping", 2.0).unwrap(); // zeta = 0.1
     /// assert!((sys.resonant_frequency().unwrap() - 10.0 * 0.98_f64.sqrt()).abs() < 1e-14);
     /// ```
@@ -504,12 +514,13 @@ pub trait SingleDoFLinear: LinearSystem {
     /// frequencies from 0 to 5 ωn, with a line at ωn. Style it, then save it:
     ///
     /// ```
-    /// use resonance_core::prelude::*;
-    /// let sys = resonance_core::systems::mass_spring_damper();
+    /// # extern crate resonance_core as resonance;
+    /// use resonance::prelude::*;
+    /// let sys = resonance::systems::mass_spring_damper();
     /// sys.frequency_response_plot(1.0)?
     ///     .log(true)
     ///     .save(std::env::temp_dir().join("resonance-doc-msd-frf.png"))?;
-    /// # Ok::<(), resonance_core::Error>(())
+    /// # Ok::<(), resonance::Error>(())
     /// ```
     ///
     /// Without damping the amplitude is infinite at ωn itself; the default grid does not

@@ -54,7 +54,8 @@ pub trait LinearSystem: System {
     /// replaces earlier coefficients or matrices.
     ///
     /// ```
-    /// use resonance_core::prelude::*;
+    /// # extern crate resonance_core as resonance;
+    /// use resonance::prelude::*;
     /// let mut sys = MultiDoFLinearSystem::new();
     /// sys.add_constant("m", 1.0)?;
     /// sys.add_constant("k", 10.0)?;
@@ -65,7 +66,7 @@ pub trait LinearSystem: System {
     ///     (mass, DMatrix::zeros(2, 2), dmatrix![2.0 * k, -k; -k, k])
     /// }))?;
     /// assert_eq!(sys.canonical_matrices()?.stiffness[(0, 1)], -10.0);
-    /// # Ok::<(), resonance_core::Error>(())
+    /// # Ok::<(), resonance::Error>(())
     /// ```
     fn set_canonical_matrices<const N: usize, F>(&mut self, f: ByName<N, F>) -> Result<()>
     where
@@ -96,13 +97,14 @@ pub trait LinearSystem: System {
     /// apply it; `free_response` stays the unforced motion.
     ///
     /// ```
-    /// use resonance_core::prelude::*;
-    /// let mut building = resonance_core::systems::four_story_building();
+    /// # extern crate resonance_core as resonance;
+    /// use resonance::prelude::*;
+    /// let mut building = resonance::systems::four_story_building();
     /// building.add_constant("amplitude", 100.0)?;
     /// building.add_forcing("x4", Forcing::function(by_name(["amplitude", "time"], |[a, t]| a * t.sin())))?;
     /// let err = building.add_forcing("x3", Forcing::function(by_name(["x1"], |[x1]| -x1))).unwrap_err();
     /// assert!(err.to_string().starts_with("the forcing on 'x3' reads the coordinate 'x1'"));
-    /// # Ok::<(), resonance_core::Error>(())
+    /// # Ok::<(), resonance::Error>(())
     /// ```
     fn add_forcing(&mut self, coordinate: &str, forcing: Forcing) -> Result<()> {
         augmented::add_forcing(self.model_mut(), coordinate, forcing)
@@ -126,12 +128,13 @@ pub trait LinearSystem: System {
     /// error (not a silent free response).
     ///
     /// ```
-    /// use resonance_core::prelude::*;
-    /// let mut building = resonance_core::systems::four_story_building();
+    /// # extern crate resonance_core as resonance;
+    /// use resonance::prelude::*;
+    /// let mut building = resonance::systems::four_story_building();
     /// building.add_forcing("x4", Sine { amplitude: 100.0, frequency: 2.0 }.into())?;
     /// let t = building.forced_response(100.0)?;
     /// assert_eq!(t.column("forcing_function_x4")?.len(), 10001);
-    /// # Ok::<(), resonance_core::Error>(())
+    /// # Ok::<(), resonance::Error>(())
     /// ```
     fn forced_response(&mut self, sampling: impl Into<Sampling>) -> Result<Arc<Trajectory>>
     where
@@ -209,12 +212,13 @@ pub trait LinearSystem: System {
     /// systems or grids use [`BodePlot::from_receptance`].
     ///
     /// ```
-    /// use resonance_core::prelude::*;
-    /// let building = resonance_core::systems::four_story_building();
+    /// # extern crate resonance_core as resonance;
+    /// use resonance::prelude::*;
+    /// let building = resonance::systems::four_story_building();
     /// building
     ///     .bode_plot("x1", "x4")?
     ///     .save(std::env::temp_dir().join("resonance-doc-bode-default.png"))?;
-    /// # Ok::<(), resonance_core::Error>(())
+    /// # Ok::<(), resonance::Error>(())
     /// ```
     ///
     /// Without damping the magnitude is infinite at each natural frequency; the grid

@@ -26,8 +26,9 @@ pub(crate) type MassFn<T> = Arc<dyn Fn(&[T], &mut [T], &mut [T]) + Send + Sync>;
 /// formula are written as `x * 2.0` (number on the right) or `D::from(2.0)`.
 ///
 /// ```
-/// use resonance_core::nonlinear::Equations;
-/// use resonance_core::nonlinear::DualNum;
+/// # extern crate resonance_core as resonance;
+/// use resonance::nonlinear::Equations;
+/// use resonance::nonlinear::DualNum;
 ///
 /// struct Pendulum;
 /// impl Equations<4, 2> for Pendulum {

@@ -7,7 +7,8 @@ use crate::system::System;
 /// A nonlinear system of any number of degrees of freedom, integrated numerically; coordinate i has speed i.
 ///
 /// ```
-/// use resonance_core::prelude::*;
+/// # extern crate resonance_core as resonance;
+/// use resonance::prelude::*;
 /// // Two pendulums of length l coupled by a spring k at the bobs, in mass matrix form.
 /// let mut sys = MultiDoFNonLinearSystem::new();
 /// for (name, value) in [("m", 1.0), ("l", 1.0), ("g", 9.81), ("k", 2.0)] {
@@ -23,7 +24,7 @@ use crate::system::System;
 /// }))?;
 /// let t = sys.free_response(10.0)?;
 /// assert_eq!(t.column_names(), ["a", "a_acc", "b", "b_acc", "wa", "wb"]);
-/// # Ok::<(), resonance_core::Error>(())
+/// # Ok::<(), resonance::Error>(())
 /// ```
 #[derive(Clone)]
 pub struct MultiDoFNonLinearSystem {

@@ -20,14 +20,15 @@ use crate::error::{Error, Result};
 /// Chosen in code (`Method::Radau5`) or by name, for example from a command line:
 ///
 /// ```
-/// use resonance_core::nonlinear::Method;
+/// # extern crate resonance_core as resonance;
+/// use resonance::nonlinear::Method;
 /// assert_eq!("dop853".parse::<Method>()?, Method::Dop853);
 /// assert_eq!("rungakutta4".parse::<Method>()?, Method::Rk4); // the original's name
 /// assert_eq!(
 ///     "radua5".parse::<Method>().unwrap_err().to_string(),
 ///     "unknown integration method 'radua5' (did you mean 'radau5'?); the methods are: dop853, dopri5, radau5, rk4"
 /// );
-/// # Ok::<(), resonance_core::Error>(())
+/// # Ok::<(), resonance::Error>(())
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
 pub enum Method {
@@ -102,7 +103,8 @@ impl FromStr for Method {
 /// `atol + rtol * |y|` per state.
 ///
 /// ```
-/// use resonance_core::nonlinear::{Method, Solver};
+/// # extern crate resonance_core as resonance;
+/// use resonance::nonlinear::{Method, Solver};
 /// let solver = Solver::new(Method::Radau5).tolerances(1e-8, 1e-10).max_step(0.01);
 /// assert_eq!(solver.rtol, 1e-8);
 /// assert_eq!(Solver::default().method, Method::Dop853);

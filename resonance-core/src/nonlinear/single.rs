@@ -7,7 +7,8 @@ use crate::system::System;
 /// A nonlinear system of one degree of freedom, integrated numerically.
 ///
 /// ```
-/// use resonance_core::prelude::*;
+/// # extern crate resonance_core as resonance;
+/// use resonance::prelude::*;
 /// let mut sys = SingleDoFNonLinearSystem::new();
 /// sys.add_constant("g", 9.81)?;
 /// sys.add_constant("l", 1.0)?;
@@ -17,7 +18,7 @@ use crate::system::System;
 /// }))?;
 /// let t = sys.free_response(5.0)?;
 /// assert_eq!(t.len(), 501);
-/// # Ok::<(), resonance_core::Error>(())
+/// # Ok::<(), resonance::Error>(())
 /// ```
 #[derive(Clone)]
 pub struct SingleDoFNonLinearSystem {

@@ -29,7 +29,8 @@ pub trait NonLinearSystem: System {
     /// `arguments` (constants, coordinates, speeds, measurements, `time`).
     ///
     /// ```
-    /// use resonance_core::prelude::*;
+    /// # extern crate resonance_core as resonance;
+    /// use resonance::prelude::*;
     /// let mut sys = SingleDoFNonLinearSystem::new();
     /// sys.add_constant("g", 9.81)?;
     /// sys.add_constant("l", 1.0)?;
@@ -39,7 +40,7 @@ pub trait NonLinearSystem: System {
     /// }))?;
     /// let t = sys.free_response(2.0)?;
     /// assert_eq!(t.column_names(), ["theta", "theta_acc", "omega"]);
-    /// # Ok::<(), resonance_core::Error>(())
+    /// # Ok::<(), resonance::Error>(())
     /// ```
     fn set_equations<const N: usize, const S: usize, F>(&mut self, f: ByName<N, F>) -> Result<()>
     where
@@ -80,7 +81,8 @@ pub trait NonLinearSystem: System {
     /// so it may depend on the coordinates.
     ///
     /// ```
-    /// use resonance_core::prelude::*;
+    /// # extern crate resonance_core as resonance;
+    /// use resonance::prelude::*;
     /// let mut sys = SingleDoFNonLinearSystem::new();
     /// sys.add_constant("m", 2.0)?;
     /// sys.add_constant("k", 8.0)?;
@@ -88,7 +90,7 @@ pub trait NonLinearSystem: System {
     /// sys.set_mass_matrix_equations(by_name(["m", "k", "x"], |[m, k, x]| ([[m]], [-k * x])))?;
     /// let t = sys.free_response(Sampling::until(1.0).at_rate(1.0))?;
     /// assert!((t.column("x")?[1] - 2.0_f64.cos()).abs() < 1e-9); // wn = 2 rad/s
-    /// # Ok::<(), resonance_core::Error>(())
+    /// # Ok::<(), resonance::Error>(())
     /// ```
     fn set_mass_matrix_equations<const N: usize, const D: usize, F>(
         &mut self,
@@ -134,7 +136,8 @@ pub trait NonLinearSystem: System {
     /// it is the deceleration it causes (force over inertia).
     ///
     /// ```
-    /// use resonance_core::prelude::*;
+    /// # extern crate resonance_core as resonance;
+    /// use resonance::prelude::*;
     /// let mut sys = SingleDoFNonLinearSystem::new();
     /// for (name, value) in [("m", 1.0), ("k", 100.0), ("F", 3.0)] {
     ///     sys.add_constant(name, value)?;
@@ -145,7 +148,7 @@ pub trait NonLinearSystem: System {
     /// let t = sys.free_response(2.0)?;
     /// // 0.1 -> -0.04 -> -0.02, and there |k x| = 2 N no longer beats the 3 N friction.
     /// assert!((t.column("x")?[200] + 0.02).abs() < 1e-9);
-    /// # Ok::<(), resonance_core::Error>(())
+    /// # Ok::<(), resonance::Error>(())
     /// ```
     fn add_coulomb_friction<const N: usize, F>(
         &mut self,
@@ -186,7 +189,8 @@ pub trait NonLinearSystem: System {
     /// the run locates the time to machine precision and applies `action`.
     ///
     /// ```
-    /// use resonance_core::prelude::*;
+    /// # extern crate resonance_core as resonance;
+    /// use resonance::prelude::*;
     /// let mut ball = SingleDoFNonLinearSystem::new();
     /// ball.add_constant("g", 9.81)?;
     /// ball.add_coordinate_with_speed("y", 1.0, "v", 0.0)?;
@@ -196,7 +200,7 @@ pub trait NonLinearSystem: System {
     /// ball.free_response(1.0)?;
     /// let first = &ball.events()[0];
     /// assert!((first.time - (2.0 / 9.81_f64).sqrt()).abs() < 1e-12);
-    /// # Ok::<(), resonance_core::Error>(())
+    /// # Ok::<(), resonance::Error>(())
     /// ```
     fn add_event<const N: usize, F>(
         &mut self,
@@ -233,7 +237,8 @@ pub trait NonLinearSystem: System {
     /// seconds. The latest trajectory and events are left as they were.
     ///
     /// ```
-    /// use resonance_core::prelude::*;
+    /// # extern crate resonance_core as resonance;
+    /// use resonance::prelude::*;
     /// let mut sys = SingleDoFNonLinearSystem::new();
     /// sys.add_constant("g", 9.81)?;
     /// sys.add_coordinate_with_speed("theta", 0.01, "omega", 0.0)?;
@@ -243,7 +248,7 @@ pub trait NonLinearSystem: System {
     /// // Small swings: nearly 2 pi / sqrt(g), longer by theta0^2 / 16.
     /// let small = 2.0 * PI / 9.81_f64.sqrt() * (1.0 + 0.01_f64.powi(2) / 16.0);
     /// assert!((sys.period(10.0)? - small).abs() < 1e-8);
-    /// # Ok::<(), resonance_core::Error>(())
+    /// # Ok::<(), resonance::Error>(())
     /// ```
     fn period(&self, longest: f64) -> Result<f64> {
         if !(longest.is_finite() && longest > 0.0) {

@@ -113,7 +113,8 @@ impl ShapeRef<'_> {
 /// as PNG or SVG through `save`, `to_png` and `to_svg`.
 ///
 /// ```
-/// use resonance_core::plot::{Canvas, Color};
+/// # extern crate resonance_core as resonance;
+/// use resonance::plot::{Canvas, Color};
 /// let mut canvas = Canvas::new();
 /// canvas.ground((-1.0, -0.5), (3.0, -0.5), 0.1);
 /// canvas.spring((-1.0, 0.0), (1.0, 0.0), 0.25, 8);
@@ -122,7 +123,7 @@ impl ShapeRef<'_> {
 /// let path = std::env::temp_dir().join("resonance-doc-canvas.svg");
 /// # #[cfg(feature = "plot")] // rendering; the drawing itself needs no feature
 /// canvas.save(&path)?;
-/// # Ok::<(), resonance_core::Error>(())
+/// # Ok::<(), resonance::Error>(())
 /// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct Canvas {

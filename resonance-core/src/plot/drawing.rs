@@ -184,10 +184,11 @@ fn sample_at(trajectory: &Trajectory, time: f64) -> Result<usize> {
 /// function: it draws from scratch each time.
 ///
 /// ```
-/// use resonance_core::prelude::*;
-/// use resonance_core::plot::{Color, ConfigurationDrawing};
+/// # extern crate resonance_core as resonance;
+/// use resonance::prelude::*;
+/// use resonance::plot::{Color, ConfigurationDrawing};
 ///
-/// let mut sys = resonance_core::systems::mass_spring_damper();
+/// let mut sys = resonance::systems::mass_spring_damper();
 /// sys.set_configuration_drawing(drawing_by_name(["position", "time"], |[x, t], canvas| {
 ///     canvas.ground((-1.0, -0.5), (2.0, -0.5), 0.1);
 ///     canvas.spring((-1.0, 0.0), (x - 0.5, 0.0), 0.25, 10);
@@ -199,7 +200,7 @@ fn sample_at(trajectory: &Trajectory, time: f64) -> Result<usize> {
 /// let path = std::env::temp_dir().join("resonance-doc-configuration.png");
 /// # #[cfg(feature = "plot")] // rendering; the drawing itself needs no feature
 /// sys.plot_configuration(&path)?;
-/// # Ok::<(), resonance_core::Error>(())
+/// # Ok::<(), resonance::Error>(())
 /// ```
 pub trait ConfigurationDrawing: System {
     /// Attaches the drawing function `f`, called with the named `arguments` (constants,

@@ -18,7 +18,8 @@ use crate::plot::output::{fail, picture_methods, Draw, DEFAULT_SIZE};
 /// degree of freedom ([`SingleDoFLinear::frequency_response_plot`](crate::SingleDoFLinear::frequency_response_plot)), or given.
 ///
 /// ```
-/// use resonance_core::plot::FrequencyResponsePlot;
+/// # extern crate resonance_core as resonance;
+/// use resonance::plot::FrequencyResponsePlot;
 /// let (m, c, k) = (1.0, 2.0, 100.0);
 /// let w: Vec<f64> = (0..200).map(|i| 50.0 * i as f64 / 199.0).collect();
 /// let amplitude = w.iter().map(|w| 1.0 / ((k - m * w * w).powi(2) + (c * w).powi(2)).sqrt()).collect();
@@ -28,7 +29,7 @@ use crate::plot::output::{fail, picture_methods, Draw, DEFAULT_SIZE};
 ///     .log(true)
 ///     .amplitude_label("Amplitude [m]")
 ///     .save(std::env::temp_dir().join("resonance-doc-frf.svg"))?;
-/// # Ok::<(), resonance_core::Error>(())
+/// # Ok::<(), resonance::Error>(())
 /// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct FrequencyResponsePlot {
@@ -77,16 +78,17 @@ impl FrequencyResponsePlot {
     /// amplitude axis with [`amplitude_label`](Self::amplitude_label)).
     ///
     /// ```
-    /// use resonance_core::plot::FrequencyResponsePlot;
-    /// use resonance_core::prelude::*;
-    /// let mut sys = resonance_core::systems::base_excitation();
+    /// # extern crate resonance_core as resonance;
+    /// use resonance::plot::FrequencyResponsePlot;
+    /// use resonance::prelude::*;
+    /// let mut sys = resonance::systems::base_excitation();
     /// sys.set_constant("damping", 4.0)?;
     /// let w: Vec<f64> = (0..200).map(|i| 0.25 * i as f64).collect();
     /// FrequencyResponsePlot::from_response(&sys.displacement_transmissibility(&w)?)?
     ///     .amplitude_label("Transmissibility X/Y")
     ///     .natural_frequencies(vec![sys.natural_frequency()?])
     ///     .save(std::env::temp_dir().join("resonance-doc-transmissibility.png"))?;
-    /// # Ok::<(), resonance_core::Error>(())
+    /// # Ok::<(), resonance::Error>(())
     /// ```
     pub fn from_response(response: &FrequencyResponse) -> Result<Self> {
         Self::new(
@@ -236,8 +238,9 @@ impl Draw for FrequencyResponsePlot {
 /// output behind the input.
 ///
 /// ```
+/// # extern crate resonance_core as resonance;
 /// use nalgebra::Complex;
-/// use resonance_core::plot::BodePlot;
+/// use resonance::plot::BodePlot;
 /// let w: Vec<f64> = (0..300).map(|i| 10f64.powf(-1.0 + 3.0 * i as f64 / 299.0)).collect();
 /// // The receptance of m = 1 kg, c = 2 kg/s, k = 100 N/m.
 /// let h = w.iter().map(|&w| Complex::new(100.0 - w * w, 2.0 * w).inv()).collect();
@@ -245,7 +248,7 @@ impl Draw for FrequencyResponsePlot {
 ///     .natural_frequencies(vec![10.0])
 ///     .magnitude_label("|α| [dB re 1 m/N]")
 ///     .save(std::env::temp_dir().join("resonance-doc-bode.png"))?;
-/// # Ok::<(), resonance_core::Error>(())
+/// # Ok::<(), resonance::Error>(())
 /// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct BodePlot {
@@ -334,15 +337,16 @@ impl BodePlot {
     /// 1 m/N for coordinates in m). Every frequency must be positive.
     ///
     /// ```
-    /// use resonance_core::plot::BodePlot;
-    /// use resonance_core::prelude::*;
-    /// let building = resonance_core::systems::four_story_building();
+    /// # extern crate resonance_core as resonance;
+    /// use resonance::plot::BodePlot;
+    /// use resonance::prelude::*;
+    /// let building = resonance::systems::four_story_building();
     /// let w: Vec<f64> = (0..300).map(|i| 0.1 * 30f64.powf(i as f64 / 299.0)).collect();
     /// let modes = building.undamped_modes()?;
     /// BodePlot::from_receptance(&building.receptance(&w)?, "x1", "x4")?
     ///     .natural_frequencies(modes.frequencies().to_vec())
     ///     .save(std::env::temp_dir().join("resonance-doc-building-bode.svg"))?;
-    /// # Ok::<(), resonance_core::Error>(())
+    /// # Ok::<(), resonance::Error>(())
     /// ```
     pub fn from_receptance(receptance: &Receptance, output: &str, input: &str) -> Result<Self> {
         let values = receptance.entry(output, input)?;
@@ -425,13 +429,14 @@ impl FrequencyResponse {
     /// use [`FrequencyResponsePlot::from_response`] to add natural frequencies or labels.
     ///
     /// ```
-    /// use resonance_core::prelude::*;
-    /// let mut sys = resonance_core::systems::mass_spring_damper();
+    /// # extern crate resonance_core as resonance;
+    /// use resonance::prelude::*;
+    /// let mut sys = resonance::systems::mass_spring_damper();
     /// sys.set_constant("damping", 2.0)?;
     /// let w: Vec<f64> = (1..=100).map(|i| 0.3 * i as f64).collect();
     /// sys.frequency_response(&w, 1.0)?
     ///     .plot(std::env::temp_dir().join("resonance-doc-response.svg"))?;
-    /// # Ok::<(), resonance_core::Error>(())
+    /// # Ok::<(), resonance::Error>(())
     /// ```
     pub fn plot(&self, path: impl AsRef<std::path::Path>) -> Result<()> {
         FrequencyResponsePlot::from_response(self)?.save(path)

@@ -35,7 +35,8 @@ impl CenteredRectangle {
 /// counterclockwise about its centre (the original's `centered_rectangle`).
 ///
 /// ```
-/// use resonance_core::plot::centered_rectangle;
+/// # extern crate resonance_core as resonance;
+/// use resonance::plot::centered_rectangle;
 /// let r = centered_rectangle((1.0, 2.0), 2.0, 1.0, 30.0);
 /// assert!((r.lower_left.0 - 0.38397459621556135).abs() < 1e-15);
 /// assert!((r.lower_left.1 - 1.0669872981077806).abs() < 1e-15);
@@ -65,7 +66,8 @@ pub fn centered_rectangle(
 /// `n = 0` gives the straight line from one end to the other.
 ///
 /// ```
-/// use resonance_core::plot::spring;
+/// # extern crate resonance_core as resonance;
+/// use resonance::plot::spring;
 /// let (x, y) = spring(0.0, 1.0, 0.0, 0.0, 0.1, 2);
 /// assert_eq!(x, [0.0, 0.125, 0.375, 0.625, 0.875, 1.0]);
 /// assert_eq!(y, [0.0, -0.05, 0.05, -0.05, 0.05, 0.0]);

@@ -13,14 +13,15 @@ use crate::plot::output::{fail, picture_methods, Draw};
 /// the bottom up, as a shear building's modes are drawn.
 ///
 /// ```
-/// use resonance_core::plot::ModeShapePlot;
+/// # extern crate resonance_core as resonance;
+/// use resonance::plot::ModeShapePlot;
 /// let shapes = vec![vec![0.7071, 1.0], vec![1.0, -0.7071]];
 /// ModeShapePlot::new(shapes)?
 ///     .natural_frequencies(vec![0.765, 1.848])
 ///     .coordinate_names(vec!["x1".into(), "x2".into()])
 ///     .grounded(true)
 ///     .save(std::env::temp_dir().join("resonance-doc-modes.png"))?;
-/// # Ok::<(), resonance_core::Error>(())
+/// # Ok::<(), resonance::Error>(())
 /// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct ModeShapePlot {
@@ -79,13 +80,14 @@ impl ModeShapePlot {
     /// its base, like the building).
     ///
     /// ```
-    /// use resonance_core::plot::ModeShapePlot;
-    /// use resonance_core::prelude::*;
-    /// let building = resonance_core::systems::four_story_building();
+    /// # extern crate resonance_core as resonance;
+    /// use resonance::plot::ModeShapePlot;
+    /// use resonance::prelude::*;
+    /// let building = resonance::systems::four_story_building();
     /// ModeShapePlot::from_modes(&building.undamped_modes()?)?
     ///     .grounded(true)
     ///     .save(std::env::temp_dir().join("resonance-doc-building-modes.svg"))?;
-    /// # Ok::<(), resonance_core::Error>(())
+    /// # Ok::<(), resonance::Error>(())
     /// ```
     pub fn from_modes(modes: &UndampedModes) -> Result<Self> {
         let shapes = modes
@@ -125,12 +127,13 @@ impl UndampedModes {
     /// [`ModeShapePlot::from_modes`] to ground the chain, add a title or resize.
     ///
     /// ```
-    /// use resonance_core::prelude::*;
-    /// let building = resonance_core::systems::four_story_building();
+    /// # extern crate resonance_core as resonance;
+    /// use resonance::prelude::*;
+    /// let building = resonance::systems::four_story_building();
     /// building
     ///     .undamped_modes()?
     ///     .plot(std::env::temp_dir().join("resonance-doc-modes-plot.png"))?;
-    /// # Ok::<(), resonance_core::Error>(())
+    /// # Ok::<(), resonance::Error>(())
     /// ```
     pub fn plot(&self, path: impl AsRef<std::path::Path>) -> Result<()> {
         ModeShapePlot::from_modes(self)?.save(path)

@@ -43,10 +43,11 @@ impl ImageFormat {
     /// The format named by the extension of `path` (`.png` or `.svg`, any case).
     ///
     /// ```
-    /// use resonance_core::plot::ImageFormat;
+    /// # extern crate resonance_core as resonance;
+    /// use resonance::plot::ImageFormat;
     /// assert_eq!(ImageFormat::from_path("out/fig.SVG")?, ImageFormat::Svg);
     /// assert!(ImageFormat::from_path("fig.jpg").is_err());
-    /// # Ok::<(), resonance_core::Error>(())
+    /// # Ok::<(), resonance::Error>(())
     /// ```
     pub fn from_path(path: impl AsRef<Path>) -> Result<Self> {
         let path = path.as_ref();

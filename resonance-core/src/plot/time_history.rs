@@ -14,8 +14,9 @@ use crate::trajectory::Trajectory;
 /// labelled with the column name and unit.
 ///
 /// ```
-/// use resonance_core::prelude::*;
-/// let mut sys = resonance_core::systems::mass_spring_damper();
+/// # extern crate resonance_core as resonance;
+/// use resonance::prelude::*;
+/// let mut sys = resonance::systems::mass_spring_damper();
 /// sys.set_coordinate("position", 0.1)?;
 /// let trajectory = sys.free_response(2.0)?;
 /// let dir = std::env::temp_dir();
@@ -26,7 +27,7 @@ use crate::trajectory::Trajectory;
 ///     .title("Free response")
 ///     .size(800, 500)
 ///     .save(dir.join("resonance-doc-xv.png"))?;
-/// # Ok::<(), resonance_core::Error>(())
+/// # Ok::<(), resonance::Error>(())
 /// ```
 #[derive(Clone, Debug)]
 pub struct TimeHistoryPlot<'a> {

@@ -38,13 +38,14 @@ impl MassMatrixEquations<8, 2> for BallChannelEquations {
 /// measurements `pend_x`, `pend_y`, `ball_x`, `ball_y`, `trough_x`, `trough_y`.
 ///
 /// ```
-/// use resonance_core::prelude::*;
-/// let sys = resonance_core::systems::nonlinear_ball_channel_pendulum();
+/// # extern crate resonance_core as resonance;
+/// use resonance::prelude::*;
+/// let sys = resonance::systems::nonlinear_ball_channel_pendulum();
 /// let lin = sys.linearize(&[0.0, 0.0])?;
 /// assert!(lin.exact);
 /// let (mp, mb, r, l) = (0.012, 0.0035, 0.1, 0.2);
 /// assert!((lin.matrices.mass[(0, 0)] - (mp * l * l + mb * r * r)).abs() < 1e-15);
-/// # Ok::<(), resonance_core::Error>(())
+/// # Ok::<(), resonance::Error>(())
 /// ```
 pub fn nonlinear_ball_channel_pendulum() -> MultiDoFNonLinearSystem {
     build().expect("the built-in defaults are valid")

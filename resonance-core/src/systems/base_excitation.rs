@@ -19,11 +19,12 @@ use crate::linear::SingleDoFLinearSystem;
 /// regime, the default undamped one included:
 ///
 /// ```
-/// use resonance_core::prelude::*;
-/// let mut sys = resonance_core::systems::base_excitation();
+/// # extern crate resonance_core as resonance;
+/// use resonance::prelude::*;
+/// let mut sys = resonance::systems::base_excitation();
 /// let t = sys.sinusoidal_base_displacing_response(Sine { amplitude: 0.01, frequency: 5.0 }, 2.0)?;
 /// assert_eq!(t.column("displacing_function")?[0], 0.0);
-/// # Ok::<(), resonance_core::Error>(())
+/// # Ok::<(), resonance::Error>(())
 /// ```
 pub fn base_excitation() -> SingleDoFLinearSystem {
     build().expect("the built-in defaults are valid")

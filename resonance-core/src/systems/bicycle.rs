@@ -143,7 +143,8 @@ pub struct BenchmarkMatrices {
 /// not write `IRzz` and `IFzz` into its input.
 ///
 /// ```
-/// use resonance_core::systems::{benchmark_par_to_canonical, BenchmarkParameters};
+/// # extern crate resonance_core as resonance;
+/// use resonance::systems::{benchmark_par_to_canonical, BenchmarkParameters};
 /// let m = benchmark_par_to_canonical(&BenchmarkParameters::default());
 /// assert!((m.k0[(0, 0)] - -80.95).abs() < 1e-12);
 /// ```
@@ -206,11 +207,12 @@ pub fn benchmark_par_to_canonical(p: &BenchmarkParameters) -> BenchmarkMatrices 
 /// symmetric, so use `damped_modes()`.
 ///
 /// ```
-/// use resonance_core::prelude::*;
-/// let mut bicycle = resonance_core::systems::bicycle();
+/// # extern crate resonance_core as resonance;
+/// use resonance::prelude::*;
+/// let mut bicycle = resonance::systems::bicycle();
 /// bicycle.set_constant("v", 2.0)?;
 /// assert_eq!(bicycle.damped_modes()?.stability().to_string(), "unstable"); // too slow
-/// # Ok::<(), resonance_core::Error>(())
+/// # Ok::<(), resonance::Error>(())
 /// ```
 pub fn bicycle() -> MultiDoFLinearSystem {
     build().expect("the built-in defaults are valid")

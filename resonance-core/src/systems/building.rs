@@ -10,11 +10,12 @@ use crate::system::System;
 /// 0.001, 0.010, 0.020, 0.025 m (the original's `FourStoryBuildingSystem`).
 ///
 /// ```
-/// use resonance_core::prelude::*;
-/// let mut building = resonance_core::systems::four_story_building();
+/// # extern crate resonance_core as resonance;
+/// use resonance::prelude::*;
+/// let mut building = resonance::systems::four_story_building();
 /// let t = building.free_response(10.0)?;
 /// assert_eq!(t.column("x4")?[0], 0.025);
-/// # Ok::<(), resonance_core::Error>(())
+/// # Ok::<(), resonance::Error>(())
 /// ```
 pub fn four_story_building() -> MultiDoFLinearSystem {
     build().expect("the built-in defaults are valid")

@@ -29,14 +29,15 @@ impl MassMatrixEquations<6, 1> for ClockEquations {
 /// `bob_sway`, `kinetic_energy`, `potential_energy`, `total_energy`.
 ///
 /// ```
-/// use resonance_core::prelude::*;
-/// let mut clock = resonance_core::systems::nonlinear_clock_pendulum();
+/// # extern crate resonance_core as resonance;
+/// use resonance::prelude::*;
+/// let mut clock = resonance::systems::nonlinear_clock_pendulum();
 /// clock.set_coordinate("angle", 5.0_f64.to_radians())?;
 /// clock.set_constant("coeff_of_friction", 0.1)?;
 /// let t = clock.free_response(10.0)?;
 /// // The friction torque (2 mN m) beats gravity's pull within 0.29 degrees of vertical.
 /// assert!(t.column("angle")?[1000].abs() < 0.29_f64.to_radians());
-/// # Ok::<(), resonance_core::Error>(())
+/// # Ok::<(), resonance::Error>(())
 /// ```
 pub fn nonlinear_clock_pendulum() -> SingleDoFNonLinearSystem {
     build().expect("the built-in defaults are valid")

@@ -8,8 +8,9 @@ use crate::system::System;
 /// `MassSpringDamperSystem`).
 ///
 /// ```
-/// use resonance_core::prelude::*;
-/// let sys = resonance_core::systems::mass_spring_damper();
+/// # extern crate resonance_core as resonance;
+/// use resonance::prelude::*;
+/// let sys = resonance::systems::mass_spring_damper();
 /// assert_eq!(sys.period().unwrap(), 0.6283185307179586);
 /// ```
 pub fn mass_spring_damper() -> SingleDoFLinearSystem {

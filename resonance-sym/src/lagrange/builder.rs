@@ -57,13 +57,14 @@ impl Lagrange {
     /// coordinates, in this order (the order of the rows of the mass matrix).
     ///
     /// ```
-    /// use resonance_sym::{Lagrange, Scope};
+    /// # mod resonance { pub mod sym { pub use resonance_sym::*; } }
+    /// use resonance::sym::{Lagrange, Scope};
     /// let mut s = Scope::new();
     /// s.coordinate_with_speed("x", "v")?;
     /// let err = Lagrange::with_coordinates(&s, &["v"]).unwrap_err();
     /// assert_eq!(err.to_string(), "'v' is the speed of the coordinate 'x', but the list \
     ///     of generalized coordinates needs a coordinate; use 'x'");
-    /// # Ok::<(), resonance_sym::Error>(())
+    /// # Ok::<(), resonance::sym::Error>(())
     /// ```
     pub fn with_coordinates(scope: &Scope, names: &[&str]) -> Result<Lagrange, Error> {
         if names.is_empty() {
@@ -194,7 +195,8 @@ impl Lagrange {
     /// constants, the coordinates and the speeds.
     ///
     /// ```
-    /// use resonance_sym::{Lagrange, Scope};
+    /// # mod resonance { pub mod sym { pub use resonance_sym::*; } }
+    /// use resonance::sym::{Lagrange, Scope};
     /// let mut s = Scope::new();
     /// s.constants(["m", "k", "F", "w"])?;
     /// s.coordinate_with_speed("x", "v")?;
@@ -202,7 +204,7 @@ impl Lagrange {
     /// lm.kinetic_energy("m*v^2/2")?.potential_energy("k*x^2/2")?;
     /// lm.generalized_force("x", "F*cos(w*time)")?;
     /// assert_eq!(lm.equations_of_motion()?.forcing()[0].to_string(), "-k*x + F*cos(w*time)");
-    /// # Ok::<(), resonance_sym::Error>(())
+    /// # Ok::<(), resonance::sym::Error>(())
     /// ```
     pub fn generalized_force(
         &mut self,

@@ -10,13 +10,14 @@ use crate::Error;
 /// expressions computes, as expressions.
 ///
 /// ```
-/// use resonance_sym::{lagrange::directional_derivatives, Expr, Scope};
+/// # mod resonance { pub mod sym { pub use resonance_sym::*; } }
+/// use resonance::sym::{lagrange::directional_derivatives, Expr, Scope};
 /// let mut s = Scope::new();
 /// let x = s.coordinate("x")?;
 /// let t = Expr::constant("t_x")?;
 /// let d = directional_derivatives(&[s.parse("x^3")?], &[x], &[t])?;
 /// assert_eq!(d[0].to_string(), "3*t_x*x^2");
-/// # Ok::<(), resonance_sym::Error>(())
+/// # Ok::<(), resonance::sym::Error>(())
 /// ```
 pub fn directional_derivatives(
     exprs: &[Expr],

@@ -11,14 +11,15 @@ impl EquationsOfMotion {
     /// M and f in Unicode, as aligned rows (`M = [ … ]`, then `f = [ … ]`).
     ///
     /// ```
-    /// use resonance_sym::{Lagrange, Scope};
+    /// # mod resonance { pub mod sym { pub use resonance_sym::*; } }
+    /// use resonance::sym::{Lagrange, Scope};
     /// let mut s = Scope::new();
     /// s.constants(["m", "k"])?;
     /// s.coordinate_with_speed("x", "v")?;
     /// let mut lm = Lagrange::new(&s)?;
     /// lm.kinetic_energy("m*v^2/2")?.potential_energy("k*x^2/2")?;
     /// assert_eq!(lm.equations_of_motion()?.to_unicode(), "M = [ m ]\nf = [ −k·x ]\n");
-    /// # Ok::<(), resonance_sym::Error>(())
+    /// # Ok::<(), resonance::sym::Error>(())
     /// ```
     pub fn to_unicode(&self) -> String {
         struct Text<'a>(&'a EquationsOfMotion);

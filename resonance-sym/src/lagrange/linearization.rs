@@ -88,7 +88,8 @@ impl EquationsOfMotion {
     /// the same.
     ///
     /// ```
-    /// use resonance_sym::{Expr, Lagrange, Scope};
+    /// # mod resonance { pub mod sym { pub use resonance_sym::*; } }
+    /// use resonance::sym::{Expr, Lagrange, Scope};
     /// let mut s = Scope::new();
     /// s.constants(["m", "g", "l"])?;
     /// s.coordinate_with_speed("theta", "omega")?;
@@ -103,7 +104,7 @@ impl EquationsOfMotion {
     ///     equilibrium: the generalized forces there do not vanish (on theta: \
     ///     -g*l*m*sin(1/2)); choose an equilibrium, or call linearize_anyway to \
     ///     linearize about it all the same");
-    /// # Ok::<(), resonance_sym::Error>(())
+    /// # Ok::<(), resonance::sym::Error>(())
     /// ```
     pub fn linearize(&self, point: &[(&str, Expr)]) -> Result<Linearization, Error> {
         let lin = self.linearize_anyway(point)?;

@@ -19,7 +19,8 @@
 //! inverted symbolically.
 //!
 //! ```
-//! use resonance_sym::{Lagrange, Scope};
+//! # mod resonance { pub mod sym { pub use resonance_sym::*; } }
+//! use resonance::sym::{Lagrange, Scope};
 //! let mut s = Scope::new();
 //! s.constants(["m", "g", "l"])?;
 //! s.coordinate_with_speed("theta", "omega")?;
@@ -32,7 +33,7 @@
 //! assert_eq!(eom.forcing()[0].to_string(), "-g*l*m*sin(theta)");
 //! let lin = eom.linearize(&[("theta", 0.into())])?;
 //! assert_eq!(lin.stiffness()[0][0].to_string(), "g*l*m");
-//! # Ok::<(), resonance_sym::Error>(())
+//! # Ok::<(), resonance::sym::Error>(())
 //! ```
 //!
 //! The files: `term` (what inputs accept), `builder` ([`Lagrange`]), `quadratic` and

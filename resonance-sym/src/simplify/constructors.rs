@@ -12,10 +12,11 @@ impl Expr {
     /// The sum of the terms (0 for none).
     ///
     /// ```
-    /// use resonance_sym::Expr;
+    /// # mod resonance { pub mod sym { pub use resonance_sym::*; } }
+    /// use resonance::sym::Expr;
     /// let x = Expr::constant("x")?;
     /// assert_eq!(Expr::sum([x.clone(), Expr::int(1), x.clone()]).to_string(), "1 + 2*x");
-    /// # Ok::<(), resonance_sym::Error>(())
+    /// # Ok::<(), resonance::sym::Error>(())
     /// ```
     pub fn sum<I: IntoIterator<Item = Expr>>(terms: I) -> Expr {
         add(terms.into_iter().collect())
@@ -29,11 +30,12 @@ impl Expr {
     /// `self ^ exp`; `exp` may be any expression or an `i64`.
     ///
     /// ```
-    /// use resonance_sym::Expr;
+    /// # mod resonance { pub mod sym { pub use resonance_sym::*; } }
+    /// use resonance::sym::Expr;
     /// let x = Expr::constant("x")?;
     /// assert_eq!(x.pow(2).pow(3).to_string(), "x^6");
     /// assert_eq!(Expr::int(8).pow(Expr::rational(2, 3)?).to_string(), "4");
-    /// # Ok::<(), resonance_sym::Error>(())
+    /// # Ok::<(), resonance::sym::Error>(())
     /// ```
     pub fn pow<E: Into<Expr>>(&self, exp: E) -> Expr {
         pow(self, &exp.into())
@@ -52,11 +54,12 @@ impl Expr {
     /// Sine.
     ///
     /// ```
-    /// use resonance_sym::Expr;
+    /// # mod resonance { pub mod sym { pub use resonance_sym::*; } }
+    /// use resonance::sym::Expr;
     /// let x = Expr::constant("x")?;
     /// assert_eq!((-&x).sin().to_string(), "-sin(x)");
     /// assert_eq!((x.sin().pow(2) + x.cos().pow(2)).to_string(), "1");
-    /// # Ok::<(), resonance_sym::Error>(())
+    /// # Ok::<(), resonance::sym::Error>(())
     /// ```
     pub fn sin(&self) -> Expr {
         function(Func::Sin, self)

@@ -12,13 +12,14 @@ impl Expr {
     /// then apply to the expanded sum). Opt-in because it can grow an expression a lot.
     ///
     /// ```
-    /// use resonance_sym::Scope;
+    /// # mod resonance { pub mod sym { pub use resonance_sym::*; } }
+    /// use resonance::sym::Scope;
     /// let mut s = Scope::new();
     /// s.constants(["l1", "l2"])?;
     /// s.coordinates(["q1", "q2"])?;
     /// let e = s.parse("(l1*cos(q1) + l2*cos(q2))^2 + (l1*sin(q1) + l2*sin(q2))^2")?;
     /// assert_eq!(e.expand().to_string(), "l1^2 + l2^2 + 2*l1*l2*cos(q1 - q2)");
-    /// # Ok::<(), resonance_sym::Error>(())
+    /// # Ok::<(), resonance::sym::Error>(())
     /// ```
     pub fn expand(&self) -> Expr {
         let mut memo = FastMap::default();

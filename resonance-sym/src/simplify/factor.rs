@@ -14,13 +14,14 @@ impl Expr {
     /// `factor_terms` does: `m*g*l - m*g*l*cos(theta)` becomes `g*l*m*(1 - cos(theta))`.
     ///
     /// ```
-    /// use resonance_sym::Scope;
+    /// # mod resonance { pub mod sym { pub use resonance_sym::*; } }
+    /// use resonance::sym::Scope;
     /// let mut s = Scope::new();
     /// s.constants(["m", "g", "l"])?;
     /// s.coordinate("theta")?;
     /// let e = s.parse("m*g*l - m*g*l*cos(theta)")?;
     /// assert_eq!(e.factor_terms().to_string(), "g*l*m*(1 - cos(theta))");
-    /// # Ok::<(), resonance_sym::Error>(())
+    /// # Ok::<(), resonance::sym::Error>(())
     /// ```
     pub fn factor_terms(&self) -> Expr {
         let mut memo = FastMap::default();
@@ -31,13 +32,14 @@ impl Expr {
     /// `c + (a + b)*x`. Useful to read the coefficients of the accelerations.
     ///
     /// ```
-    /// use resonance_sym::Scope;
+    /// # mod resonance { pub mod sym { pub use resonance_sym::*; } }
+    /// use resonance::sym::Scope;
     /// let mut s = Scope::new();
     /// s.constants(["a", "b", "c"])?;
     /// let x = s.coordinate("x")?;
     /// let e = s.parse("a*x'' + b*x'' + c*x''^2 + c")?;
     /// assert_eq!(e.collect(&x.dt()?.dt()?).to_string(), "c*x''^2 + x''*(a + b) + c");
-    /// # Ok::<(), resonance_sym::Error>(())
+    /// # Ok::<(), resonance::sym::Error>(())
     /// ```
     pub fn collect(&self, var: &Expr) -> Expr {
         let Node::Add(terms) = self.node() else {
