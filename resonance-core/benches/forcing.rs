@@ -8,6 +8,7 @@ use nalgebra::Complex;
 use resonance_core::linear::{sdof_forced, Harmonic};
 use resonance_core::prelude::*;
 use resonance_core::systems::mass_spring_damper;
+use resonance_testing::{rk4, tutorial_msd};
 
 /// RK4 steps per sample that bring its error near 1e-10 of the amplitude (error ~ h^4).
 const EQUAL_ACCURACY_SUBSTEPS: usize = 24;
@@ -15,7 +16,7 @@ const EQUAL_ACCURACY_SUBSTEPS: usize = 24;
 /// Fixed-step RK4 of `m x'' + c x' + k x = f0 cos(w t)` from rest over `samples` samples
 /// `h` apart, `substeps` steps per sample, storing x, v, x'' and F as the exact response
 /// does.
-fn rk4(
+fn rk4_baseline(
     (m, c, k): (f64, f64, f64),
     (f0, w): (f64, f64),
     h: f64,
@@ -23,25 +24,20 @@ fn rk4(
     substeps: usize,
 ) -> [Vec<f64>; 4] {
     let force = |t: f64| f0 * (w * t).cos();
-    let rate = |t: f64, x: f64, v: f64| (v, (force(t) - c * v - k * x) / m);
+    let rate = |t: f64, &[x, v]: &[f64; 2]| [v, (force(t) - c * v - k * x) / m];
     let mut out: [Vec<f64>; 4] = std::array::from_fn(|_| Vec::with_capacity(samples + 1));
-    let (mut x, mut v) = (0.0, 0.0);
+    let mut state = [0.0, 0.0];
     let dt = h / substeps as f64;
     for i in 0..=samples {
         let t = i as f64 * h;
         let f = force(t);
+        let [x, v] = state;
         out[0].push(x);
         out[1].push(v);
         out[2].push((f - c * v - k * x) / m);
         out[3].push(f);
         for s in 0..substeps {
-            let t = t + s as f64 * dt;
-            let (k1x, k1v) = rate(t, x, v);
-            let (k2x, k2v) = rate(t + dt / 2.0, x + dt / 2.0 * k1x, v + dt / 2.0 * k1v);
-            let (k3x, k3v) = rate(t + dt / 2.0, x + dt / 2.0 * k2x, v + dt / 2.0 * k2v);
-            let (k4x, k4v) = rate(t + dt, x + dt * k3x, v + dt * k3v);
-            x += dt / 6.0 * (k1x + 2.0 * k2x + 2.0 * k3x + k4x);
-            v += dt / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
+            rk4::step(&rate, t + s as f64 * dt, &mut state, dt);
         }
     }
     out
@@ -65,8 +61,7 @@ fn naive_frequency_response(
 
 fn bench(c: &mut Criterion) {
     // The course tutorial's system: m = 1 kg, k = 100 N/m, here with c = 0.2 kg/s.
-    let mut sys = mass_spring_damper();
-    sys.set_constant("damping", 0.2).unwrap();
+    let mut sys = tutorial_msd();
     let coefficients = sys.canonical_coefficients().unwrap().as_tuple();
     let wn = sys.natural_frequency().unwrap();
 
@@ -95,7 +90,7 @@ fn bench(c: &mut Criterion) {
     let reference = exact.column("position").unwrap();
     let scale = reference.iter().fold(0.0_f64, |s, v| s.max(v.abs()));
     for substeps in [1, EQUAL_ACCURACY_SUBSTEPS] {
-        let [x, ..] = rk4(coefficients, (f0, w), 0.01, 100_000, substeps);
+        let [x, ..] = rk4_baseline(coefficients, (f0, w), 0.01, 100_000, substeps);
         let error = x
             .iter()
             .zip(reference)
@@ -133,11 +128,11 @@ fn bench(c: &mut Criterion) {
         })
     });
     group.bench_function("rk4_baseline", |b| {
-        b.iter(|| rk4(coefficients, (f0, black_box(w)), 0.01, 100_000, 1))
+        b.iter(|| rk4_baseline(coefficients, (f0, black_box(w)), 0.01, 100_000, 1))
     });
     group.bench_function("rk4_baseline/equal_accuracy", |b| {
         b.iter(|| {
-            rk4(
+            rk4_baseline(
                 coefficients,
                 (f0, black_box(w)),
                 0.01,
@@ -162,7 +157,7 @@ fn bench(c: &mut Criterion) {
         })
     });
     group.bench_function("rk4_baseline/undamped_resonance", |b| {
-        b.iter(|| rk4((1.0, 0.0, 100.0), (f0, black_box(wn)), 0.01, 100_000, 1))
+        b.iter(|| rk4_baseline((1.0, 0.0, 100.0), (f0, black_box(wn)), 0.01, 100_000, 1))
     });
     group.finish();
 }

@@ -9,6 +9,7 @@ use criterion::{criterion_group, criterion_main, Criterion};
 use resonance_core::nonlinear::{Method, NonLinearSystem, SingleDoFNonLinearSystem, Solver};
 use resonance_core::systems::nonlinear_clock_pendulum;
 use resonance_core::System;
+use resonance_testing::max_diff;
 
 fn clock(mu: f64, solver: Solver) -> SingleDoFNonLinearSystem {
     let mut sys = nonlinear_clock_pendulum();
@@ -27,24 +28,17 @@ fn angle(mu: f64, solver: Solver, span: f64) -> Vec<f64> {
         .to_vec()
 }
 
-fn max_error(a: &[f64], b: &[f64]) -> f64 {
-    a.iter()
-        .zip(b)
-        .map(|(x, y)| (x - y).abs())
-        .fold(0.0, f64::max)
-}
-
 fn bench(c: &mut Criterion) {
     let dop853 = Solver::default().tolerances(1e-8, 1e-10);
     for mu in [0.0, 0.1] {
         for span in [10.0, 1000.0] {
             let reference = angle(mu, Solver::default().tolerances(1e-13, 1e-15), span);
-            let error = max_error(&angle(mu, dop853, span), &reference);
+            let error = max_diff(&angle(mu, dop853, span), &reference);
             // The fewest RK4 substeps (powers of two) that reach the same accuracy.
             let mut substeps = 1;
             let rk4 = loop {
                 let solver = Solver::new(Method::Rk4).rk4_substeps(substeps);
-                let e = max_error(&angle(mu, solver, span), &reference);
+                let e = max_diff(&angle(mu, solver, span), &reference);
                 if e <= error || substeps >= 1024 {
                     break (solver, e);
                 }

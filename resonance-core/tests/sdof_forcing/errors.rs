@@ -2,8 +2,7 @@
 
 use resonance_core::prelude::*;
 use resonance_core::systems::mass_spring_damper;
-
-use crate::msd;
+use resonance_testing::msd;
 
 fn message<T: std::fmt::Debug>(r: Result<T, Error>) -> String {
     r.unwrap_err().to_string()

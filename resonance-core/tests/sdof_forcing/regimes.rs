@@ -2,8 +2,7 @@
 //! initial conditions at an initial time other than zero.
 
 use resonance_core::prelude::*;
-
-use crate::{msd, relative_error, rk4};
+use resonance_testing::{msd, relative_error, rk4};
 
 /// (label, m, c, k)
 const REGIMES: [(&str, f64, f64, f64); 13] = [
@@ -42,7 +41,12 @@ fn sampling() -> Sampling {
 
 fn check(label: &str, (m, c, k): (f64, f64, f64), t: &Trajectory, force: impl Fn(f64) -> f64) {
     let times = t.time();
-    let (x_ref, v_ref) = rk4((m, c, k), (X0, V0), &force, times, 200);
+    // 200 RK4 steps between consecutive samples.
+    let rate = |t: f64, &[x, v]: &[f64; 2]| [v, (force(t) - c * v - k * x) / m];
+    let (x_ref, v_ref): (Vec<f64>, Vec<f64>) = rk4::at_times(rate, [X0, V0], times, 200)
+        .into_iter()
+        .map(|[x, v]| (x, v))
+        .unzip();
     let x = t.column("x").unwrap();
     let v = t.column("v").unwrap();
     let a = t.column("x_acc").unwrap();

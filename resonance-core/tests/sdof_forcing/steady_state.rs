@@ -7,8 +7,9 @@ use resonance_core::linear::frequency::{
     rotating_unbalance_ratio,
 };
 use resonance_core::prelude::*;
+use resonance_testing::{msd, relative_error};
 
-use crate::{fit_sinusoid, msd};
+use crate::fit_sinusoid;
 
 const WN: f64 = 2.0 * PI; // 1 Hz, as in the original's transmissibility test
 const ZETAS: [f64; 5] = [0.05, 0.2, 0.7, 1.0, 2.0];
@@ -280,5 +281,5 @@ fn undamped_resonance_grows_as_t_sin() {
             Sampling::until(100.0).at_rate(500.0),
         )
         .unwrap();
-    assert!(crate::relative_error(again.column("x").unwrap(), x) < 1e-12);
+    assert!(relative_error(again.column("x").unwrap(), x) < 1e-12);
 }

@@ -1,9 +1,10 @@
-//! The textbook cases of the original's test suite (spec section 4).
+//! The textbook cases of the original's test suite.
 
 use resonance_core::prelude::*;
 use resonance_core::systems::{base_excitation, mass_spring_damper};
+use resonance_testing::msd;
 
-use crate::{fit_sinusoid, msd};
+use crate::fit_sinusoid;
 
 /// Inman, Example 2.1.1: m = 10 kg, k = 1000 N/m, x0 = 0, v0 = 0.2 m/s, F0 = 23 N,
 /// w = 20 rad/s.
@@ -217,7 +218,7 @@ fn original_base_excitation_sinusoidal_equals_periodic() {
         )
         .unwrap();
     assert_eq!(sinusoidal, periodic);
-    // The default base excitation system is undamped; the original refuses it (spec 1.7).
+    // The default base excitation system is undamped; the original refuses it.
     let mut undamped = base_excitation();
     assert!(undamped
         .sinusoidal_base_displacing_response(

@@ -1,23 +1,10 @@
 //! Exact linear free responses against independent methods and closed forms.
 
-mod common;
-
-use common::{max_abs, max_diff, rk4_linear};
 use nalgebra::{DMatrix, DVector};
 use resonance::linear::exact;
 use resonance::prelude::*;
 use resonance::systems::four_story_building;
-
-fn sdof(m: f64, c: f64, k: f64, x0: f64, v0: f64) -> SingleDoFLinearSystem {
-    let mut sys = SingleDoFLinearSystem::new();
-    sys.add_constant("m", m).unwrap();
-    sys.add_constant("c", c).unwrap();
-    sys.add_constant("k", k).unwrap();
-    sys.add_coordinate_with_speed("x", x0, "v", v0).unwrap();
-    sys.set_canonical_coefficients(by_name(["m", "c", "k"], |[m, c, k]| (m, c, k)))
-        .unwrap();
-    sys
-}
+use resonance_testing::{building_state, max_abs, max_diff, msd, rk4};
 
 /// The same system through the matrix exponential of its 2x2 state matrix.
 fn by_expm(m: f64, c: f64, k: f64, x0: f64, v0: f64, times: &[f64]) -> (Vec<f64>, Vec<f64>) {
@@ -49,7 +36,7 @@ fn closed_forms_match_matrix_exponential_in_every_regime() {
     cases.push(("negative stiffness, damped".into(), 1.0, -k));
     for (label, c, k) in cases {
         for (x0, v0) in [(3.0, 5.0), (1.0, 0.0), (0.0, -2.0)] {
-            let mut sys = sdof(m, c, k, x0, v0);
+            let mut sys = msd(m, c, k, x0, v0);
             let t = sys
                 .free_response(Sampling::until(6.0).starting_at(1.0).at_rate(50.0))
                 .unwrap();
@@ -90,11 +77,11 @@ fn regime_label_never_changes_the_numbers() {
     let (m, k) = (1.0, 100.0);
     let c1 = 20.0;
     let times = Sampling::until(2.0).times().unwrap();
-    let below = sdof(m, c1 * (1.0 - 1e-10), k, 1.0, 0.5)
+    let below = msd(m, c1 * (1.0 - 1e-10), k, 1.0, 0.5)
         .free_response(2.0)
         .unwrap();
-    let at = sdof(m, c1, k, 1.0, 0.5).free_response(2.0).unwrap();
-    let above = sdof(m, c1 * (1.0 + 1e-10), k, 1.0, 0.5)
+    let at = msd(m, c1, k, 1.0, 0.5).free_response(2.0).unwrap();
+    let above = msd(m, c1 * (1.0 + 1e-10), k, 1.0, 0.5)
         .free_response(2.0)
         .unwrap();
     let x_at = at.column("x").unwrap();
@@ -111,14 +98,14 @@ fn regime_label_never_changes_the_numbers() {
 #[test]
 fn textbook_closed_forms() {
     // The original's torsional pendulum test: I = 2, k = 8, x0 = 3, v0 = 5.
-    let t = sdof(2.0, 0.0, 8.0, 3.0, 5.0).free_response(1.0).unwrap();
+    let t = msd(2.0, 0.0, 8.0, 3.0, 5.0).free_response(1.0).unwrap();
     let expected: Vec<f64> = t
         .time()
         .iter()
         .map(|t| 2.5 * (2.0 * t).sin() + 3.0 * (2.0 * t).cos())
         .collect();
     assert!(max_diff(t.column("x").unwrap(), &expected) < 1e-14);
-    let t = sdof(2.0, 0.0, -8.0, 3.0, 5.0).free_response(1.0).unwrap();
+    let t = msd(2.0, 0.0, -8.0, 3.0, 5.0).free_response(1.0).unwrap();
     let expected: Vec<f64> = t
         .time()
         .iter()
@@ -130,7 +117,7 @@ fn textbook_closed_forms() {
     let wd = wn * (1.0 - zeta * zeta).sqrt();
     let amp = (((5.0 + zeta * wn * 3.0_f64).powi(2) + (3.0 * wd).powi(2)) / (wd * wd)).sqrt();
     let phi = (3.0 * wd).atan2(5.0 + zeta * wn * 3.0);
-    let t = sdof(2.0, 1.0, 8.0, 3.0, 5.0).free_response(1.0).unwrap();
+    let t = msd(2.0, 1.0, 8.0, 3.0, 5.0).free_response(1.0).unwrap();
     let expected: Vec<f64> = t
         .time()
         .iter()
@@ -141,7 +128,7 @@ fn textbook_closed_forms() {
 
 #[test]
 fn initial_conditions_hold_at_initial_time() {
-    let mut sys = sdof(1.0, 0.2, 100.0, 0.1, 0.0);
+    let mut sys = msd(1.0, 0.2, 100.0, 0.1, 0.0);
     let late = sys
         .free_response(Sampling::until(6.0).starting_at(1.0))
         .unwrap();
@@ -156,8 +143,9 @@ fn four_story_building_against_fine_rk4() {
     let mut building = four_story_building();
     let t = building.free_response(30.0).unwrap();
     let a = building.state_matrix().unwrap();
-    let x0 = DVector::from_vec(vec![0.001, 0.010, 0.020, 0.025, 0.0, 0.0, 0.0, 0.0]);
-    let reference = rk4_linear(&a, &x0, 0.01, t.len(), 4);
+    // Four RK4 steps per 0.01 s sample.
+    let rate = |_: f64, x: &DVector<f64>| &a * x;
+    let reference = rk4::uniform(rate, 0.0, building_state(), 0.01 / 4.0, 4, t.len() - 1);
     for (i, name) in ["x1", "x2", "x3", "x4", "v1", "v2", "v3", "v4"]
         .iter()
         .enumerate()
@@ -211,7 +199,9 @@ fn non_proportionally_damped_three_dof_against_fine_rk4() {
         .unwrap();
     let a = sys.state_matrix().unwrap();
     let x0 = DVector::from_vec(vec![0.1, -0.05, 0.02, 0.0, 0.3, 0.6]);
-    let reference = rk4_linear(&a, &x0, 1.0 / 200.0, t.len(), 16);
+    // Sixteen RK4 steps per 1/200 s sample.
+    let rate = |_: f64, x: &DVector<f64>| &a * x;
+    let reference = rk4::uniform(rate, 0.0, x0, 1.0 / 200.0 / 16.0, 16, t.len() - 1);
     for (i, name) in ["x1", "x2", "x3", "v1", "v2", "v3"].iter().enumerate() {
         let r: Vec<f64> = reference.iter().map(|s| s[i]).collect();
         let err = max_diff(t.column(name).unwrap(), &r);

@@ -6,15 +6,9 @@ use resonance::derived::{ExpressionMeasurements, LagrangianSystem};
 use resonance::prelude::*;
 use resonance::sym::{Expr, Lagrange, Scope};
 use resonance::systems::nonlinear_ball_channel_pendulum;
+use resonance_testing::max_diff;
 
 type R = Result<(), Box<dyn std::error::Error>>;
-
-fn max_difference(a: &[f64], b: &[f64]) -> f64 {
-    assert_eq!(a.len(), b.len());
-    a.iter()
-        .zip(b)
-        .fold(0.0_f64, |m, (x, y)| m.max((x - y).abs()))
-}
 
 fn derived_pendulum() -> Result<LagrangianSystem, Box<dyn std::error::Error>> {
     let mut s = Scope::new();
@@ -49,7 +43,7 @@ fn derived_pendulum_equals_the_hand_written_one() -> R {
     let b = hand_written_pendulum(1.0)?.free_response(5.0)?;
     assert_eq!(a.column_names(), b.column_names());
     for column in ["theta", "theta_acc", "omega"] {
-        let d = max_difference(a.column(column)?, b.column(column)?);
+        let d = max_diff(a.column(column)?, b.column(column)?);
         assert!(d < 1e-8, "{column}: {d}");
     }
     // Constants stay settable by name: a longer pendulum, and the mass drops out.
@@ -57,7 +51,7 @@ fn derived_pendulum_equals_the_hand_written_one() -> R {
     derived.set_constant("m", 7.0)?;
     let a = derived.free_response(5.0)?;
     let b = hand_written_pendulum(2.5)?.free_response(5.0)?;
-    let d = max_difference(a.column("theta")?, b.column("theta")?);
+    let d = max_diff(a.column("theta")?, b.column("theta")?);
     assert!(d < 1e-8, "after set_constant: {d}");
     Ok(())
 }
@@ -96,11 +90,12 @@ fn derived_ball_channel_pendulum_equals_the_built_in_one() -> R {
     let mut built_in = nonlinear_ball_channel_pendulum();
     let b = built_in.free_response(3.0)?;
     for column in ["theta", "phi", "alpha", "beta", "ball_x"] {
-        let d = max_difference(a.column(column)?, b.column(column)?);
+        let d = max_diff(a.column(column)?, b.column(column)?);
         assert!(d < 1e-8, "{column}: {d}");
     }
-    // The linear system about the bottom: the M and K of spec 1.9, and the same as the
-    // core's own (dual-number) linearization of the built-in system.
+    // The linear system about the bottom: the M and K of the original's linear ball-channel
+    // pendulum, and the same as the core's own (dual-number) linearization of the built-in
+    // system.
     let linear = derived.linear_system(&[])?;
     let mine = linear.canonical_matrices()?;
     let theirs = built_in.linearize(&[0.0, 0.0])?.matrices;
@@ -174,7 +169,7 @@ fn linearized_double_pendulum_matches_small_swings() -> R {
     let lin = linear.free_response(4.0)?;
     let non = sys.free_response(4.0)?;
     for column in ["q1", "q2"] {
-        let d = max_difference(lin.column(column)?, non.column(column)?);
+        let d = max_diff(lin.column(column)?, non.column(column)?);
         assert!(d < 1e-10, "{column}: {d}");
     }
     // Upside down is an equilibrium too, and an unstable one: K is negative definite.
@@ -346,7 +341,7 @@ fn forced_damped_cart_pendulum_equals_the_hand_written_one() -> R {
     let a = derived.free_response(5.0)?;
     let b = hand.free_response(5.0)?;
     for column in ["x", "theta", "v", "omega", "x_acc"] {
-        let d = max_difference(a.column(column)?, b.column(column)?);
+        let d = max_diff(a.column(column)?, b.column(column)?);
         assert!(d < 1e-8, "{column}: {d}");
     }
     // Linearized: C holds the cart damping, K the spring and gravity.

@@ -1,40 +1,10 @@
-//! Forced responses (issue 4): closed forms for one DoF, a fine-step RK4 for many,
-//! superposition, exactness of sampled data, the hold error bound, ground motion, errors.
+//! Forced responses: closed forms for one DoF, a fine-step RK4 for many, superposition,
+//! exactness of sampled data, the hold error bound, ground motion, errors.
 
 use resonance::linear::{forced_response, ground_excitation_response, Forcing, GroundMotion};
 use resonance::prelude::*;
 use resonance::systems::{four_story_building, mass_spring_damper};
-
-/// Fixed-step classical RK4 of y' = f(t, y), returning y at every multiple of `every`
-/// steps.
-fn rk4(
-    f: impl Fn(f64, &[f64]) -> Vec<f64>,
-    y0: &[f64],
-    t0: f64,
-    h: f64,
-    steps: usize,
-    every: usize,
-) -> Vec<Vec<f64>> {
-    let mut y = y0.to_vec();
-    let mut out = vec![y.clone()];
-    let add = |y: &[f64], k: &[f64], s: f64| -> Vec<f64> {
-        y.iter().zip(k).map(|(a, b)| a + s * b).collect()
-    };
-    for i in 0..steps {
-        let t = t0 + i as f64 * h;
-        let k1 = f(t, &y);
-        let k2 = f(t + h / 2.0, &add(&y, &k1, h / 2.0));
-        let k3 = f(t + h / 2.0, &add(&y, &k2, h / 2.0));
-        let k4 = f(t + h, &add(&y, &k3, h));
-        for j in 0..y.len() {
-            y[j] += h / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]);
-        }
-        if (i + 1) % every == 0 {
-            out.push(y.clone());
-        }
-    }
-    out
-}
+use resonance_testing::{forced_building, rk4, BUILDING_STATE};
 
 /// m = 2, c = 1.2, k = 50 (wn = 5, zeta = 0.06), at rest.
 fn damped_sdof() -> SingleDoFLinearSystem {
@@ -149,16 +119,7 @@ fn chain3() -> MultiDoFLinearSystem {
 
 #[test]
 fn forced_building_matches_fine_rk4() {
-    let mut building = four_story_building();
-    building
-        .add_forcing(
-            "x4",
-            Forcing::from(Sine {
-                amplitude: 100.0,
-                frequency: 2.0,
-            }),
-        )
-        .unwrap();
+    let mut building = forced_building();
     building
         .add_forcing("x2", Forcing::step(-50.0, 3.3))
         .unwrap();
@@ -166,10 +127,8 @@ fn forced_building_matches_fine_rk4() {
     let a = building.state_matrix().unwrap();
     let f = |stepped: bool| {
         let a = &a;
-        move |time: f64, y: &[f64]| -> Vec<f64> {
-            let mut d: Vec<f64> = (0..8)
-                .map(|i| (0..8).map(|j| a[(i, j)] * y[j]).sum())
-                .collect();
+        move |time: f64, y: &[f64; 8]| -> [f64; 8] {
+            let mut d: [f64; 8] = std::array::from_fn(|i| (0..8).map(|j| a[(i, j)] * y[j]).sum());
             d[7] += 100.0 * (2.0 * time).sin() / 4000.0;
             if stepped {
                 d[5] += -50.0 / 4000.0;
@@ -177,11 +136,11 @@ fn forced_building_matches_fine_rk4() {
             d
         }
     };
-    let y0 = [0.001, 0.010, 0.020, 0.025, 0.0, 0.0, 0.0, 0.0];
-    // Integrate in two legs so the step time is a step boundary for RK4 too.
-    let leg1 = rk4(f(false), &y0, 0.0, 5e-4, 6_600, 20);
-    let leg2 = rk4(f(true), leg1.last().unwrap(), 3.3, 5e-4, 33_400, 20);
-    let reference: Vec<&Vec<f64>> = leg1.iter().chain(&leg2[1..]).collect();
+    // Integrate in two legs so the step time is a step boundary for RK4 too; 20 steps of
+    // 5e-4 s per 0.01 s sample.
+    let leg1 = rk4::uniform(f(false), 0.0, BUILDING_STATE, 5e-4, 20, 330);
+    let leg2 = rk4::uniform(f(true), 3.3, *leg1.last().unwrap(), 5e-4, 20, 1_670);
+    let reference: Vec<&[f64; 8]> = leg1.iter().chain(&leg2[1..]).collect();
     assert_eq!(reference.len(), 2001);
     let mut worst: f64 = 0.0;
     for (i, name) in ["x1", "x2", "x3", "x4", "v1", "v2", "v3", "v4"]
@@ -411,17 +370,18 @@ fn ground_motion_of_a_damped_chain_matches_rk4_and_closed_forms() {
         ]
     );
     // The physical equations: m1 x1'' = -k1 (x1 - y) - c1 (v1 - y') - k2 (x1 - x2) - c2 (v1 - v2).
-    let f = |time: f64, s: &[f64]| -> Vec<f64> {
+    let f = |time: f64, s: &[f64; 4]| -> [f64; 4] {
         let (y, dy) = (y0 * (w * time).sin(), y0 * w * (w * time).cos());
-        let (x1, x2, v1, v2) = (s[0], s[1], s[2], s[3]);
-        vec![
+        let [x1, x2, v1, v2] = *s;
+        [
             v1,
             v2,
             (-80.0 * (x1 - y) - 0.8 * (v1 - dy) - 30.0 * (x1 - x2) - 0.2 * (v1 - v2)) / 2.0,
             (-30.0 * (x2 - x1) - 0.2 * (v2 - v1)) / 1.0,
         ]
     };
-    let reference = rk4(f, &[0.0; 4], 0.0, 1e-4, 100_000, 100);
+    // 100 steps of 1e-4 s per 0.01 s sample.
+    let reference = rk4::uniform(f, 0.0, [0.0; 4], 1e-4, 100, 1_000);
     for (i, name) in ["x1", "x2", "v1", "v2"].iter().enumerate() {
         let column = t.column(name).unwrap();
         for (k, y) in reference.iter().enumerate() {
@@ -742,17 +702,16 @@ fn steer_torque_on_the_bicycle_matches_rk4() {
     let m = bike.canonical_matrices().unwrap();
     let a = bike.state_matrix().unwrap();
     let b = m.mass.clone().try_inverse().unwrap().column(1).into_owned();
-    let f = |time: f64, y: &[f64]| -> Vec<f64> {
+    let f = |time: f64, y: &[f64; 4]| -> [f64; 4] {
         let torque = if time < 0.5 { 4.0 * time } else { 2.0 };
-        (0..4)
-            .map(|i| {
-                let free: f64 = (0..4).map(|j| a[(i, j)] * y[j]).sum();
-                free + if i >= 2 { b[i - 2] * torque } else { 0.0 }
-            })
-            .collect()
+        std::array::from_fn(|i| {
+            let free: f64 = (0..4).map(|j| a[(i, j)] * y[j]).sum();
+            free + if i >= 2 { b[i - 2] * torque } else { 0.0 }
+        })
     };
-    // 0.5 s is a multiple of the step, so the kink of the torque is a step boundary.
-    let reference = rk4(f, &[0.0, 0.0, 0.5, 0.0], 0.0, 1e-4, 40_000, 100);
+    // 0.5 s is a multiple of the step, so the kink of the torque is a step boundary; 100
+    // steps of 1e-4 s per 0.01 s sample.
+    let reference = rk4::uniform(f, 0.0, [0.0, 0.0, 0.5, 0.0], 1e-4, 100, 400);
     for (i, name) in ["phi", "delta", "phidot", "deltadot"].iter().enumerate() {
         let column = t.column(name).unwrap();
         for (k, y) in reference.iter().enumerate() {

@@ -1,5 +1,5 @@
-//! Modal analysis and receptance (issue 4): closed forms, the spec's numbers, the
-//! published bicycle benchmark, independent solves, and modal superposition against the
+//! Modal analysis and receptance: closed forms, the original's numbers, the published
+//! bicycle benchmark, independent solves, and modal superposition against the
 //! matrix-exponential free response.
 
 use nalgebra::Complex;
@@ -210,7 +210,7 @@ fn bicycle_benchmark_matrices_and_eigenvalues() {
             assert!((x - y).abs() < tol, "{a} vs {b:?}");
         }
     };
-    // Spec 3.4, row by row.
+    // The original's benchmark_par_to_canonical, row by row.
     let b = benchmark_par_to_canonical(&BenchmarkParameters::default());
     close(
         &b.m,
@@ -243,7 +243,7 @@ fn bicycle_benchmark_matrices_and_eigenvalues() {
         1e-13,
     );
 
-    // Spec 1.12: the canonical matrices at the default v = 4.6 m/s.
+    // The original's canonical matrices at the default v = 4.6 m/s.
     let mut bike = bicycle();
     assert_eq!(
         bike.model().parameters().count(resonance::Group::Constant),
@@ -280,7 +280,7 @@ fn bicycle_benchmark_matrices_and_eigenvalues() {
     let weave = &stable.modes()[1];
     assert!((weave.eigenvalue - Complex::new(-0.3780, 3.8728)).norm() < 1e-4);
 
-    // Spec 1.12 and Meijaard et al. (2007), table 2: v = 5 m/s.
+    // The original's numbers and Meijaard et al. (2007), table 2: v = 5 m/s.
     bike.set_constant("v", 5.0).unwrap();
     let modes = bike.damped_modes().unwrap();
     let l = modes.eigenvalues();

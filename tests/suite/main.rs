@@ -1,0 +1,14 @@
+//! The integration tests of `resonance`: one binary, a module per capability, each driving
+//! the public API as a user's crate would. The independent references they check against
+//! (a fixed-step RK4, the reference systems, error measures) live in the unpublished
+//! `resonance-testing` crate, shared with the benchmarks.
+
+mod derived;
+mod forced;
+mod linear_free_response;
+mod modal;
+mod model_proptest;
+mod nonlinear;
+mod one_model;
+mod plots;
+mod system_model;
