@@ -73,9 +73,9 @@ pub mod prelude {
         Crossing, EventAction, Method, MultiDoFNonLinearSystem, NonLinearSystem,
         SingleDoFNonLinearSystem, Solver,
     };
-    pub use crate::plot::{Canvas, Color, ConfigurationDrawing};
     #[cfg(feature = "plot")]
     pub use crate::plot::{BodePlot, FrequencyResponsePlot, ModeShapePlot, TimeHistoryPlot};
+    pub use crate::plot::{Canvas, Color, ConfigurationDrawing};
     pub use crate::Error;
     pub use crate::{by_name, drawing_by_name, ByName, Model, Table};
     pub use crate::{

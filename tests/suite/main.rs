@@ -10,5 +10,6 @@ mod modal;
 mod model_proptest;
 mod nonlinear;
 mod one_model;
+#[cfg(feature = "plot")]
 mod plots;
 mod system_model;
