@@ -44,10 +44,8 @@ use num_dual::Dual64;
 use resonance_sym::{EquationsOfMotion, Expr, Linearization, Node, Program, Scope, Term};
 
 use crate::error::{Error, Result};
-use crate::linear::{
-    is_coefficients, LinearSystem, MatricesFn, MultiDoFLinearSystem, COEFFICIENTS,
-};
-use crate::model::{Attached, Model, Role};
+use crate::linear::{LinearSystem, MultiDoFLinearSystem};
+use crate::model::{is_coefficients, Attached, MatricesFn, Model, Role, COEFFICIENTS};
 use crate::nonlinear::{MultiDoFNonLinearSystem, NonLinearSystem};
 use crate::parameters::Group;
 use crate::system::System;

@@ -17,100 +17,29 @@ use std::fmt;
 use std::ops::Deref;
 use std::sync::Arc;
 
+pub use crate::binding::{by_name, drawing_by_name, ByName};
 use crate::error::{Error, Result};
-use crate::linear::{CoefficientsFn, Forcing, MatricesFn};
+use nalgebra::DMatrix;
+
+use crate::linear::{CanonicalCoefficients, Forcing};
 use crate::nonlinear::{ActionKind, Crossing, EventFn, EventRecord, Form, LevelsFn, RunStats};
 use crate::nonlinear::{Solver, EQUATIONS};
 use crate::parameters::{Group, Parameters, ScalarFn, Slot};
-use crate::plot::{Arg, Canvas, Drawing};
-use crate::sampling::Sampling;
+use crate::plot::Drawing;
 use crate::trajectory::Trajectory;
 
-/// A function together with the names of its arguments: the one argument of every method
-/// that attaches a function to a system.
-///
-/// The closure receives the values of `names` in the order written, so the names, not the
-/// positions, say what each argument is. Build one with [`by_name`] (closures of numbers),
-/// [`drawing_by_name`] (drawing closures) or [`ByName::new`] (any value, for example a type
-/// implementing [`Equations`](crate::nonlinear::Equations)).
-///
-/// ```
-/// # extern crate resonance_core as resonance;
-/// use resonance::prelude::*;
-/// let kinetic = by_name(["m", "v"], |[m, v]| m * v * v / 2.0);
-/// assert_eq!(kinetic.names(), ["m", "v"]);
-/// ```
-#[derive(Clone)]
-pub struct ByName<const N: usize, F> {
-    names: Vec<String>,
-    f: F,
-}
+/// How messages name a linear system's coefficient function.
+pub(crate) const COEFFICIENTS: &str = "canonical coefficients function";
 
-impl<const N: usize, F> ByName<N, F> {
-    /// `f` with the names of its `N` arguments; the attaching method says what `f` must be.
-    pub fn new(names: [&str; N], f: F) -> Self {
-        Self {
-            names: names.iter().map(|s| s.to_string()).collect(),
-            f,
-        }
-    }
+/// `(m, c, k)` from the resolved constants.
+pub(crate) type CoefficientsFn = Arc<dyn Fn(&[f64]) -> CanonicalCoefficients + Send + Sync>;
+/// `(M, C, K)` from the resolved constants.
+pub(crate) type MatricesFn =
+    Arc<dyn Fn(&[f64]) -> (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>) + Send + Sync>;
 
-    /// The names of the arguments, in order.
-    pub fn names(&self) -> &[String] {
-        &self.names
-    }
-
-    /// The function.
-    pub fn function(&self) -> &F {
-        &self.f
-    }
-
-    pub(crate) fn into_parts(self) -> (Vec<String>, F) {
-        (self.names, self.f)
-    }
-}
-
-/// A closure of numbers with the names of its arguments (constants, coordinates, speeds,
-/// measurements, `time`), for coefficients, matrices, equations, measurements, forcing,
-/// events and friction.
-///
-/// ```
-/// # extern crate resonance_core as resonance;
-/// use resonance::prelude::*;
-/// let mut sys = SingleDoFLinearSystem::new();
-/// sys.add_constant("mass", 2.0)?;
-/// sys.add_constant("stiffness", 8.0)?;
-/// sys.add_coordinate_with_speed("x", 1.0, "v", 0.0)?;
-/// // Any order: the names say which is which.
-/// sys.set_canonical_coefficients(by_name(["stiffness", "mass"], |[k, m]| (m, 0.0, k)))?;
-/// assert_eq!(sys.natural_frequency()?, 2.0);
-/// # Ok::<(), resonance::Error>(())
-/// ```
-pub fn by_name<const N: usize, R, F>(names: [&str; N], f: F) -> ByName<N, F>
-where
-    F: Fn([f64; N]) -> R,
-{
-    ByName::new(names, f)
-}
-
-/// A drawing closure with the names of its arguments (as for [`by_name`], plus `X__hist`
-/// and `X__futr` series); it draws on the [`Canvas`] it is given.
-///
-/// ```
-/// # extern crate resonance_core as resonance;
-/// use resonance::prelude::*;
-/// let mut sys = resonance::systems::mass_spring_damper();
-/// sys.set_configuration_drawing(drawing_by_name(["position"], |[x], canvas| {
-///     canvas.rectangle((*x, 0.0), 1.0, 1.0, 0.0);
-/// }))?;
-/// assert!(sys.model().has_configuration_drawing());
-/// # Ok::<(), resonance::Error>(())
-/// ```
-pub fn drawing_by_name<const N: usize, F>(names: [&str; N], f: F) -> ByName<N, F>
-where
-    F: for<'a> Fn([Arg<'a>; N], &mut Canvas),
-{
-    ByName::new(names, f)
+/// Whether a role is the coefficients' (one replaces the other).
+pub(crate) fn is_coefficients(role: &Role) -> bool {
+    matches!(role, Role::Coefficients(_) | Role::Matrices(_))
 }
 
 /// Whether a model's equations are linear (canonical coefficients) or nonlinear
@@ -194,7 +123,7 @@ impl Attached {
         };
         match &self.role {
             Role::Coefficients(_) | Role::Matrices(_) => {
-                format!("the {}", crate::linear::COEFFICIENTS)
+                format!("the {COEFFICIENTS}")
             }
             Role::Equations(_) => format!("the {EQUATIONS}"),
             Role::Friction(_) => format!("the friction on '{}'", target(Group::Speed)),
@@ -552,18 +481,6 @@ impl Model {
     pub(crate) fn resolve(&self, context: &str, names: &[String]) -> Result<Vec<Slot>> {
         let names: Vec<&str> = names.iter().map(String::as_str).collect();
         self.parameters.resolve(context, &names)
-    }
-
-    /// The free response: exact for a linear model, integrated for a nonlinear one. Kept
-    /// as the latest result.
-    pub(crate) fn free_response(&mut self, sampling: Sampling) -> Result<Arc<Trajectory>> {
-        match self.family {
-            Family::Linear => {
-                let trajectory = crate::linear::free_response_of(self, sampling)?;
-                Ok(self.keep(trajectory))
-            }
-            Family::NonLinear => self.run(sampling),
-        }
     }
 }
 

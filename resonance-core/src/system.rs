@@ -3,7 +3,7 @@
 use std::sync::Arc;
 
 use crate::error::Result;
-use crate::model::{ByName, Model, States};
+use crate::model::{ByName, Family, Model, States};
 use crate::sampling::Sampling;
 use crate::trajectory::Trajectory;
 
@@ -160,7 +160,14 @@ pub trait System {
     /// [`free_response`](System::free_response) on a [`Sampling`] grid, callable on a
     /// `dyn System`.
     fn free_response_on(&mut self, sampling: Sampling) -> Result<Arc<Trajectory>> {
-        self.model_mut().free_response(sampling)
+        let model = self.model_mut();
+        match model.family() {
+            Family::Linear => {
+                let trajectory = crate::linear::free_response_of(model, sampling)?;
+                Ok(model.keep(trajectory))
+            }
+            Family::NonLinear => model.run(sampling),
+        }
     }
 }
 

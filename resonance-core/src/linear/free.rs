@@ -11,7 +11,7 @@ use super::exact;
 use super::system::LinearSystem;
 use crate::error::{Error, Result};
 use crate::model::Model;
-use crate::parameters::{Frame, Group, Parameters, Slot};
+use crate::parameters::Group;
 use crate::response::{assemble, column_count, StateHistory};
 use crate::sampling::Sampling;
 use crate::trajectory::Trajectory;
@@ -65,19 +65,4 @@ pub(crate) fn free_response_of(model: &Model, sampling: Sampling) -> Result<Traj
         }
     };
     assemble(p, history)
-}
-
-/// Gathers the values of a constants-only function's arguments (coefficients, matrices).
-pub(crate) fn constant_arguments(p: &Parameters, slots: &[Slot]) -> Vec<f64> {
-    let measurements = p.values(Group::Measurement);
-    let (q, u) = p.state_values();
-    let frame = Frame {
-        time: 0.0,
-        coordinates: &q,
-        speeds: &u,
-        measurements: &measurements,
-    };
-    let mut out = Vec::new();
-    p.gather(slots, &frame, &mut out);
-    out
 }

@@ -20,8 +20,8 @@
 use std::sync::Arc;
 
 use super::harmonic::{Cosine, Fourier, Harmonic, Sine, Sinusoid};
+use crate::binding::ByName;
 use crate::error::{Error, Result};
-use crate::model::ByName;
 use crate::parameters::{Parameters, ScalarFn, Slot};
 
 /// A force (or moment) as a function of time, to attach to one coordinate.
@@ -513,7 +513,7 @@ mod tests {
             "the sampled forcing on 'x1' has the value NaN at position 1; give at least one (time, value) pair, the same number of times and values, strictly increasing times and finite numbers"
         );
         assert_eq!(
-            e(Forcing::function(crate::model::by_name(["time"], |[t]| t)).with_shortest_period(-1.0)),
+            e(Forcing::function(crate::binding::by_name(["time"], |[t]| t)).with_shortest_period(-1.0)),
             "the shortest period declared for the forcing on 'x1' is -1 s, but it must be a positive number of seconds"
         );
         assert_eq!(

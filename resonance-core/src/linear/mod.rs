@@ -39,7 +39,7 @@ pub use augmented::{
 };
 pub use canonical::{CanonicalMatrices, MIN_MASS_RCOND};
 pub use free::free_response;
-pub(crate) use free::{constant_arguments, free_response_of};
+pub(crate) use free::free_response_of;
 pub use frequency::{AmplitudePhase, FrequencyPoint, FrequencyResponse};
 pub use harmonic::{
     base_forcing, fourier_harmonics, sdof_forced, Cosine, ForcedMotion, ForcingOptions, Fourier,
@@ -53,4 +53,3 @@ pub use multi::MultiDoFLinearSystem;
 pub use receptance::Receptance;
 pub use single::{CanonicalCoefficients, SingleDoFLinear, SingleDoFLinearSystem};
 pub use system::LinearSystem;
-pub(crate) use system::{is_coefficients, CoefficientsFn, MatricesFn, COEFFICIENTS};

@@ -12,8 +12,9 @@ use super::harmonic::{
     base_response, check_sinusoid, forced, fourier_harmonics, unbalance, Extra, ForcingOptions,
     Fourier, Harmonic,
 };
-use super::system::{is_coefficients, CoefficientsFn, LinearSystem, COEFFICIENTS};
+use super::system::LinearSystem;
 use crate::error::{finite, Error, Result};
+use crate::model::{is_coefficients, CoefficientsFn, COEFFICIENTS};
 use crate::model::{Attached, ByName, Model, Role};
 #[cfg(feature = "plot")]
 use crate::plot::axes;
@@ -567,11 +568,7 @@ pub(crate) fn coefficients(model: &Model) -> Result<CanonicalCoefficients> {
                 n,
             });
         }
-        return c(&super::free::constant_arguments(
-            model.parameters(),
-            &f.slots,
-        ))
-        .checked();
+        return c(&model.parameters().constant_arguments(&f.slots)).checked();
     }
     let m = model.canonical_matrices()?;
     if m.dof() != 1 {

@@ -12,33 +12,17 @@ use nalgebra::DMatrix;
 
 use super::augmented::{self, GroundMotion};
 use super::canonical::CanonicalMatrices;
-use super::free::constant_arguments;
 use super::inputs::Forcing;
 use super::modal::{self, DampedModes, UndampedModes};
 use super::receptance::Receptance;
-use super::single::CanonicalCoefficients;
 use crate::error::{Error, Result};
-use crate::model::{Attached, ByName, Model, Role};
+use crate::model::{is_coefficients, Attached, ByName, MatricesFn, Model, Role, COEFFICIENTS};
 use crate::parameters::Group;
 #[cfg(feature = "plot")]
 use crate::plot::BodePlot;
 use crate::sampling::Sampling;
 use crate::system::System;
 use crate::trajectory::Trajectory;
-
-/// How messages name a linear system's coefficient function.
-pub(crate) const COEFFICIENTS: &str = "canonical coefficients function";
-
-/// `(m, c, k)` from the resolved constants.
-pub(crate) type CoefficientsFn = Arc<dyn Fn(&[f64]) -> CanonicalCoefficients + Send + Sync>;
-/// `(M, C, K)` from the resolved constants.
-pub(crate) type MatricesFn =
-    Arc<dyn Fn(&[f64]) -> (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>) + Send + Sync>;
-
-/// Whether a role is the coefficients' (one replaces the other).
-pub(crate) fn is_coefficients(role: &Role) -> bool {
-    matches!(role, Role::Coefficients(_) | Role::Matrices(_))
-}
 
 /// A system whose equations are linear with constant coefficients, `M v' + C v + K x =
 /// F(t)`: every exact response, the frequency-domain and modal tools, and their plots.
@@ -235,7 +219,7 @@ impl Model {
         let f = self
             .find(is_coefficients)
             .ok_or(Error::MissingCoefficients)?;
-        let args = constant_arguments(&self.parameters, &f.slots);
+        let args = self.parameters.constant_arguments(&f.slots);
         let n = self.parameters.count(Group::Coordinate);
         match &f.role {
             Role::Coefficients(c) => {

@@ -6,7 +6,7 @@ use std::sync::Arc;
 
 use super::equations::{Mode, Rhs};
 use super::ode::{Control, StepObserver};
-use crate::model::ByName;
+use crate::binding::ByName;
 use crate::parameters::{Frame, Group, Slot};
 
 /// Which zero crossings of an event function count.

@@ -48,7 +48,7 @@ impl Model {
             if slots.iter().any(|&s| p.varies(s)) {
                 return false;
             }
-            let args = crate::linear::constant_arguments(p, slots);
+            let args = p.constant_arguments(slots);
             let (fk, fs) = levels(&args);
             fk == 0.0 && (fs == 0.0 || fs.is_nan())
         };

@@ -49,6 +49,22 @@ impl Arguments {
 pub(crate) struct Measurer(Vec<Arguments>);
 
 impl Parameters {
+    /// The values of a constants-only function's arguments (coefficients, matrices,
+    /// constant friction levels): the current state at time 0.
+    pub(crate) fn constant_arguments(&self, slots: &[Slot]) -> Vec<f64> {
+        let measurements = self.values(super::Group::Measurement);
+        let (q, u) = self.state_values();
+        let frame = Frame {
+            time: 0.0,
+            coordinates: &q,
+            speeds: &u,
+            measurements: &measurements,
+        };
+        let mut out = Vec::new();
+        self.gather(slots, &frame, &mut out);
+        out
+    }
+
     /// Copies the values of `slots` at `frame` into `out` (cleared first).
     pub fn gather(&self, slots: &[Slot], frame: &Frame<'_>, out: &mut Vec<f64>) {
         out.clear();

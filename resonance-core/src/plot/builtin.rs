@@ -1,7 +1,7 @@
 //! The configuration drawings of the built-in systems.
 
+use crate::binding::drawing_by_name;
 use crate::error::Result;
-use crate::model::drawing_by_name;
 use crate::plot::canvas::Color;
 use crate::plot::drawing::ConfigurationDrawing;
 use crate::system::System;

@@ -1,8 +1,8 @@
 use nalgebra::{dmatrix, DMatrix};
 
+use crate::binding::by_name;
 use crate::error::Result;
 use crate::linear::{LinearSystem, MultiDoFLinearSystem};
-use crate::model::by_name;
 use crate::system::System;
 
 /// The 25 geometry and mass parameters of the Whipple bicycle model in the notation of

@@ -1,8 +1,8 @@
 use nalgebra::{DMatrix, Matrix4};
 
+use crate::binding::by_name;
 use crate::error::Result;
 use crate::linear::{LinearSystem, MultiDoFLinearSystem};
-use crate::model::by_name;
 use crate::system::System;
 
 /// A four-story building as a shear-frame chain: floor masses `m1..m4` 4000 kg, story

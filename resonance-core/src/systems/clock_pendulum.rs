@@ -1,7 +1,7 @@
 use num_dual::DualNum;
 
+use crate::binding::{by_name, ByName};
 use crate::error::Result;
-use crate::model::{by_name, ByName};
 use crate::nonlinear::{MassMatrixEquations, NonLinearSystem, SingleDoFNonLinearSystem};
 use crate::system::System;
 

@@ -1,6 +1,6 @@
+use crate::binding::by_name;
 use crate::error::Result;
 use crate::linear::{SingleDoFLinear, SingleDoFLinearSystem};
-use crate::model::by_name;
 use crate::system::System;
 
 /// A mass on a spring and a viscous damper: `mass` 1 kg, `damping` 0 kg/s, `stiffness`
