@@ -1,6 +1,6 @@
 //! The four-story building's modes, its receptance, a forced response at the first natural
 //! frequency and an earthquake-like ground motion; then the bicycle's eigenvalues against
-//! speed. The code of the README's modal analysis section.
+//! speed. The code of the guide's modes chapter (docs/guide/06-modes.md).
 //!
 //! Run with `cargo run --release --example building_modes`.
 

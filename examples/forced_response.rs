@@ -1,4 +1,4 @@
-//! Forced vibration of one degree of freedom (issue 3): a sinusoidal force with its
+//! Forced vibration of one degree of freedom: a sinusoidal force with its
 //! transient, the frequency response around resonance, the undamped resonance growth, a
 //! sawtooth force from its Fourier series, a car on a bumpy road (base excitation and
 //! transmissibility) and an unbalanced tire; trajectories written to CSV.

@@ -1,4 +1,4 @@
-//! The code of the README's Lagrange section: a double pendulum derived from its
+//! The code of the guide's Lagrange chapter (docs/guide/09-lagrange.md): a double pendulum derived from its
 //! energies, its linearized M and K printed, and simulated (nonlinear and linear).
 
 use resonance::derived::{ExpressionMeasurements, LagrangianSystem};

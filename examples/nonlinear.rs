@@ -1,5 +1,5 @@
 //! A large-angle pendulum against its linearization, and the clock pendulum with Coulomb
-//! friction in its joint that brings it to rest (the README's nonlinear section).
+//! friction in its joint that brings it to rest (the guide's nonlinear chapter, docs/guide/07-nonlinear.md).
 //!
 //! Run with `cargo run --release --example nonlinear`.
 

@@ -1,4 +1,4 @@
-//! The pictures of the README: a time history, a frequency response, a Bode plot of a
+//! The pictures of the README and the guide (docs/images): a time history, a frequency response, a Bode plot of a
 //! building receptance, mode shapes and configuration drawings.
 //!
 //! Run with `cargo run --release --example pictures` (writes into `docs/images/`), or give

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Reference values for resonance's Lagrange's method, from SymPy.
 
-Writes tests/fixtures/lagrange_sympy.json: for each system (the five of issue 8, and three
+Writes tests/fixtures/lagrange_sympy.json: for each system (the five course systems, and three
 that exercise gyroscopic terms, a time-dependent mass matrix and a kinetic energy part
 without speeds), its energies as text (the
 same text the Rust tests parse), and at several random states and constants the mass

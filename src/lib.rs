@@ -48,6 +48,11 @@ pub mod prelude {
 #[cfg(doctest)]
 pub struct ReadmeDoctests;
 
+/// The "Adding a system type" example of ARCHITECTURE.md, compiled as a doc test.
+#[doc = include_str!("../ARCHITECTURE.md")]
+#[cfg(doctest)]
+pub struct ArchitectureDoctests;
+
 #[cfg(doctest)]
 pub mod guide {
     //! The guide's chapters (`docs/guide/`), compiled and run as doc tests like the README:

@@ -26,6 +26,8 @@
 //! (`resonance::prelude`, `resonance::systems`, ...) together with the symbolic engine; the
 //! example above is written with the paths a program using the facade writes.
 
+#![warn(missing_docs)]
+
 mod binding;
 pub mod derived;
 pub mod error;

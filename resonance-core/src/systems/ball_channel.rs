@@ -5,7 +5,7 @@ use crate::error::Result;
 use crate::nonlinear::{MassMatrixEquations, MultiDoFNonLinearSystem, NonLinearSystem};
 use crate::system::System;
 
-/// The Lagrange equations of the ball in a channel on a pendulum (spec 1.10):
+/// The Lagrange equations of the ball in a channel on a pendulum (as the original derives them):
 /// `M(phi) [alpha', beta'] = -rest`, written once for any number type.
 struct BallChannelEquations;
 
