@@ -276,6 +276,22 @@ pub enum Error {
         available: Vec<String>,
     },
 
+    /// A column named like the time index.
+    #[error("a trajectory column cannot be called '{name}': the time index is the first column of every trajectory already; choose another name")]
+    TimeColumn {
+        /// The name.
+        name: String,
+    },
+
+    /// A time span that ends before it starts.
+    #[error("the time span from {start} s to {end} s {}", if start.is_nan() || end.is_nan() { "has a bound that is not a number; give two times in seconds" } else { "ends before it starts; give the earlier time first" })]
+    BadTimeSpan {
+        /// Its start, in seconds.
+        start: f64,
+        /// Its end, in seconds.
+        end: f64,
+    },
+
     /// A trajectory column of that name exists already.
     #[error("the trajectory already has a column '{name}'; give the new column another name")]
     ColumnTaken {
@@ -300,6 +316,19 @@ pub enum Error {
     /// A linear system was simulated before its equations were given.
     #[error("no canonical coefficients function is set; attach one with set_canonical_coefficients (for example `sys.set_canonical_coefficients(by_name([\"m\", \"c\", \"k\"], |[m, c, k]| (m, c, k)))`)")]
     MissingCoefficients,
+
+    /// A many-DoF linear system was simulated before its matrices were given.
+    #[error("no canonical matrices function is set; attach one with set_canonical_matrices (for example `sys.set_canonical_matrices(by_name([\"m\", \"k\"], |[m, k]| (mass, damping, stiffness)))` with the three n x n matrices built from the constants)")]
+    MissingMatrices,
+
+    /// A measurement that is not a finite number at the current state.
+    #[error("the measurement '{name}' is {value} at the current state and time 0; check its function and the values it reads (a division by zero, or the square root or logarithm of a negative number)")]
+    MeasurementNotFinite {
+        /// The measurement.
+        name: String,
+        /// Its value.
+        value: f64,
+    },
 
     /// A canonical coefficients function read a name that changes with time.
     #[error("the canonical coefficients function reads the {group} '{name}', but coefficients may depend only on constants and on measurements of constants; the state and time enter through the equation itself, so use a nonlinear system if a coefficient must vary")]

@@ -91,6 +91,11 @@ impl Trajectory {
 
     /// Appends a column; its length must match the time index and its name be new.
     pub fn push_column(&mut self, name: &str, unit: Option<&str>, values: Vec<f64>) -> Result<()> {
+        if name.eq_ignore_ascii_case("time") {
+            return Err(Error::TimeColumn {
+                name: name.to_string(),
+            });
+        }
         if self.columns.iter().any(|c| c.name == name) {
             return Err(Error::ColumnTaken {
                 name: name.to_string(),
@@ -111,11 +116,15 @@ impl Trajectory {
         Ok(())
     }
 
-    /// The samples with `start <= time <= end`, every column kept.
-    pub fn between(&self, start: f64, end: f64) -> Trajectory {
+    /// The samples with `start <= time <= end`, every column kept. Bounds that are not
+    /// numbers, or an end before the start, are refused.
+    pub fn between(&self, start: f64, end: f64) -> Result<Trajectory> {
+        if start.is_nan() || end.is_nan() || end < start {
+            return Err(Error::BadTimeSpan { start, end });
+        }
         let first = self.time.partition_point(|&t| t < start);
         let last = self.time.partition_point(|&t| t <= end).max(first);
-        Trajectory {
+        Ok(Trajectory {
             time: self.time[first..last].to_vec(),
             columns: self
                 .columns
@@ -125,7 +134,7 @@ impl Trajectory {
                     ..c.clone()
                 })
                 .collect(),
-        }
+        })
     }
 }
 
@@ -178,11 +187,21 @@ mod tests {
     #[test]
     fn slicing_and_lookup() {
         let t = sample();
-        let s = t.between(0.05, 0.2);
+        let s = t.between(0.05, 0.2).unwrap();
         assert_eq!(s.time(), &[0.1, 0.2]);
         assert_eq!(s.column("v").unwrap(), &[-2.5, f64::MIN_POSITIVE]);
         assert_eq!(s.unit("x").unwrap(), Some("m"));
-        assert!(t.between(5.0, 6.0).is_empty());
+        assert!(t.between(5.0, 6.0).unwrap().is_empty());
+        assert_eq!(
+            t.between(0.2, 0.1).unwrap_err().to_string(),
+            "the time span from 0.2 s to 0.1 s ends before it starts; give the earlier time first"
+        );
+        assert!(t.between(f64::NAN, 0.1).is_err());
+        let mut u = sample();
+        assert_eq!(
+            u.push_column("Time", None, vec![0.0; 3]).unwrap_err().to_string(),
+            "a trajectory column cannot be called 'Time': the time index is the first column of every trajectory already; choose another name"
+        );
         assert_eq!(
             t.column("X").unwrap_err().to_string(),
             "the trajectory has no column 'X' (did you mean 'x'?); its columns are: x, v"

@@ -512,3 +512,41 @@ fn superposition_checks_the_state_length() {
         "the system has no coordinates; add one, with its speed, using add_coordinate_with_speed"
     );
 }
+
+/// With the marginal band set to zero, bisection on the forward speed finds the
+/// bicycle's weave and capsize speeds of Meijaard et al. (2007), section 5:
+/// v_w = 4.2923825363418488 m/s and v_c = 6.0242620153883737 m/s.
+#[test]
+fn bisection_on_stability_finds_the_weave_and_capsize_speeds() {
+    let mut bike = bicycle();
+    let mut stable_at = |v: f64| {
+        bike.set_constant("v", v).unwrap();
+        bike.damped_modes().unwrap().stability_within(0.0) == Stability::Stable
+    };
+    let mut bisect = |mut lo: f64, mut hi: f64, stable_above: bool| {
+        while hi - lo > 1e-12 {
+            let mid = 0.5 * (lo + hi);
+            if stable_at(mid) == stable_above {
+                hi = mid;
+            } else {
+                lo = mid;
+            }
+        }
+        0.5 * (lo + hi)
+    };
+    let weave = bisect(4.0, 5.0, true);
+    let capsize = bisect(5.0, 7.0, false);
+    assert!(
+        (weave - 4.292_382_536_341_849).abs() < 1e-9,
+        "weave speed {weave}"
+    );
+    assert!(
+        (capsize - 6.024_262_015_388_374).abs() < 1e-9,
+        "capsize speed {capsize}"
+    );
+    // The default band (1e-9 of the spectral radius) agrees away from the boundaries.
+    bike.set_constant("v", 5.0).unwrap();
+    let modes = bike.damped_modes().unwrap();
+    assert_eq!(modes.stability(), Stability::Stable);
+    assert_eq!(modes.stability(), modes.stability_within(0.0));
+}

@@ -460,3 +460,33 @@ fn csv_file_errors_name_the_path() {
     assert_eq!(text.lines().count(), 4);
     assert!(text.lines().nth(1).unwrap().starts_with("0,1,"));
 }
+
+/// Traps that used to give an answer without a word: a negative receptance frequency, a
+/// measurement that is NaN, a many-DoF system without matrices (told to use the
+/// single-DoF method), a time column, swapped slice bounds.
+#[test]
+fn numeric_traps_are_refused_with_what_to_do() {
+    let building = four_story_building();
+    assert_eq!(
+        building.receptance(&[1.0, -2.0]).unwrap_err().to_string(),
+        "the argument `frequencies[1]` is -2 rad/s, but it must be zero or positive (an angular frequency; cos(-w t) = cos(w t), so drop the sign)"
+    );
+    let mut msd = mass_spring_damper();
+    msd.add_measurement("ratio", by_name(["position"], |[x]| x / x))
+        .unwrap();
+    assert_eq!(
+        msd.measurement("ratio").unwrap_err().to_string(),
+        "the measurement 'ratio' is NaN at the current state and time 0; check its function and the values it reads (a division by zero, or the square root or logarithm of a negative number)"
+    );
+    let mut sys = MultiDoFLinearSystem::new();
+    sys.add_coordinate_with_speed("x1", 0.0, "v1", 0.0).unwrap();
+    assert_eq!(
+        err(sys.free_response(1.0)),
+        "no canonical matrices function is set; attach one with set_canonical_matrices (for example `sys.set_canonical_matrices(by_name([\"m\", \"k\"], |[m, k]| (mass, damping, stiffness)))` with the three n x n matrices built from the constants)"
+    );
+    let t = mass_spring_damper().free_response(1.0).unwrap();
+    assert_eq!(
+        err(t.between(0.5, 0.2)),
+        "the time span from 0.5 s to 0.2 s ends before it starts; give the earlier time first"
+    );
+}

@@ -41,6 +41,7 @@ pub use canonical::{CanonicalMatrices, MIN_MASS_RCOND};
 pub use free::free_response;
 pub(crate) use free::free_response_of;
 pub use frequency::{AmplitudePhase, FrequencyPoint, FrequencyResponse};
+pub(crate) use harmonic::non_negative_frequency;
 pub use harmonic::{
     base_forcing, fourier_harmonics, sdof_forced, Cosine, ForcedMotion, ForcingOptions, Fourier,
     Harmonic, Sine, Sinusoid, DISPLACING_COLUMN, FORCING_COLUMN,
@@ -48,7 +49,7 @@ pub use harmonic::{
 pub use inputs::Forcing;
 #[cfg(feature = "plot")]
 pub(crate) use modal::undamped_modes as modal_undamped;
-pub use modal::{DampedMode, DampedModes, Stability, UndampedModes};
+pub use modal::{DampedMode, DampedModes, Stability, UndampedModes, STABILITY_TOLERANCE};
 pub use multi::MultiDoFLinearSystem;
 pub use receptance::Receptance;
 pub use single::{CanonicalCoefficients, SingleDoFLinear, SingleDoFLinearSystem};

@@ -319,18 +319,33 @@ impl DampedMode {
         self.eigenvalue.im.abs() > self.tolerance
     }
 
-    /// Whether the mode decays, persists or grows.
+    /// Whether the mode decays, persists or grows: a real part within
+    /// [`STABILITY_TOLERANCE`] of the spectral radius of zero counts as persisting
+    /// (marginal), since rounding leaves undamped modes a real part of that size.
     pub fn stability(&self) -> Stability {
+        self.stability_within(self.tolerance)
+    }
+
+    /// [`stability`](DampedMode::stability) with the real parts within `tolerance` (1/s)
+    /// of zero counted as marginal: 0 gives the sign of the computed real part, as a
+    /// bisection on a parameter (the bicycle's weave speed, say) needs.
+    pub fn stability_within(&self, tolerance: f64) -> Stability {
         let re = self.eigenvalue.re;
-        if re < -self.tolerance {
+        let tolerance = tolerance.abs();
+        if re < -tolerance {
             Stability::Stable
-        } else if re > self.tolerance {
+        } else if re > tolerance {
             Stability::Unstable
         } else {
             Stability::MarginallyStable
         }
     }
 }
+
+/// Real parts of eigenvalues within this fraction of the spectral radius of zero count as
+/// zero in [`DampedModes::stability`]: rounding leaves undamped modes real parts of about
+/// 1e-15 times the radius, far below it.
+pub const STABILITY_TOLERANCE: f64 = 1e-9;
 
 /// All 2n eigenpairs of the state matrix of `M x'' + C x' + K x = 0`, sorted by
 /// natural frequency, each complex pair with the positive imaginary part first.
@@ -360,7 +375,7 @@ impl DampedModes {
         let (values, vectors) = eigenpairs(a)?;
         let n = a.nrows() / 2;
         let radius = values.iter().map(|l| l.norm()).fold(0.0, f64::max);
-        let tolerance = 1e-9 * radius;
+        let tolerance = STABILITY_TOLERANCE * radius;
         let mut modes: Vec<DampedMode> = values
             .into_iter()
             .zip(vectors)
@@ -413,9 +428,36 @@ impl DampedModes {
     }
 
     /// The system's stability: unstable if any mode grows, marginally stable if none grows
-    /// but one persists, stable if every mode decays.
+    /// but one persists, stable if every mode decays. Real parts within
+    /// [`STABILITY_TOLERANCE`] times the spectral radius of zero count as persisting; see
+    /// [`stability_within`](DampedModes::stability_within) for another tolerance.
     pub fn stability(&self) -> Stability {
         let s: Vec<Stability> = self.modes.iter().map(DampedMode::stability).collect();
+        Self::combine(&s)
+    }
+
+    /// [`stability`](DampedModes::stability) with real parts within `tolerance` (1/s) of
+    /// zero counted as marginal.
+    ///
+    /// ```
+    /// # extern crate resonance_core as resonance;
+    /// use resonance::prelude::*;
+    /// let mut bicycle = resonance::systems::bicycle();
+    /// bicycle.set_constant("v", 5.0)?;
+    /// let modes = bicycle.damped_modes()?;
+    /// assert_eq!(modes.stability_within(0.0), modes.stability()); // clearly stable at 5 m/s
+    /// # Ok::<(), resonance::Error>(())
+    /// ```
+    pub fn stability_within(&self, tolerance: f64) -> Stability {
+        let s: Vec<Stability> = self
+            .modes
+            .iter()
+            .map(|m| m.stability_within(tolerance))
+            .collect();
+        Self::combine(&s)
+    }
+
+    fn combine(s: &[Stability]) -> Stability {
         if s.contains(&Stability::Unstable) {
             Stability::Unstable
         } else if s.contains(&Stability::MarginallyStable) {

@@ -51,6 +51,7 @@ impl Receptance {
         let n = m.dof();
         for (i, &w) in frequencies.iter().enumerate() {
             finite(|| format!("the frequency at position {i}"), w)?;
+            crate::linear::non_negative_frequency(&format!("frequencies[{i}]"), w)?;
         }
         let mut values = vec![Complex::new(0.0, 0.0); frequencies.len() * n * n];
         let mut a = vec![Complex::new(0.0, 0.0); n * n];

@@ -216,9 +216,12 @@ pub trait LinearSystem: System {
 impl Model {
     /// The checked canonical matrices of a linear model at the current constants.
     pub(crate) fn canonical_matrices(&self) -> Result<CanonicalMatrices> {
-        let f = self
-            .find(is_coefficients)
-            .ok_or(Error::MissingCoefficients)?;
+        let missing = if self.parameters.is_single_dof() {
+            Error::MissingCoefficients
+        } else {
+            Error::MissingMatrices
+        };
+        let f = self.find(is_coefficients).ok_or(missing)?;
         let args = self.parameters.constant_arguments(&f.slots);
         let n = self.parameters.count(Group::Coordinate);
         match &f.role {

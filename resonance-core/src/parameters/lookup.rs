@@ -65,7 +65,16 @@ impl Parameters {
     /// The value of measurement `name`, computed afresh at the current state and `time = 0`.
     pub fn measurement(&self, name: &str) -> Result<f64> {
         match self.find(name) {
-            Some((Group::Measurement, i)) => Ok(self.measure_now()[i]),
+            Some((Group::Measurement, i)) => {
+                let value = self.measure_now()[i];
+                if !value.is_finite() {
+                    return Err(Error::MeasurementNotFinite {
+                        name: name.to_string(),
+                        value,
+                    });
+                }
+                Ok(value)
+            }
             Some((g, _)) => Err(Error::ReaderGroup {
                 name: name.to_string(),
                 group: g.word(),

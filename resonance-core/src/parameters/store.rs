@@ -52,6 +52,11 @@ impl Parameters {
     }
 
     /// Empty storage for a system of at most `n` coordinates (1 for single-DoF systems).
+    /// Whether the store holds at most one coordinate (a single-DoF system).
+    pub(crate) fn is_single_dof(&self) -> bool {
+        self.max_coordinates == Some(1)
+    }
+
     pub(crate) fn with_max_coordinates(n: usize) -> Self {
         Self {
             max_coordinates: Some(n),
