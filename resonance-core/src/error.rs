@@ -539,6 +539,21 @@ pub enum Error {
     },
 
     // --- Nonlinear systems and the ODE solvers ---
+    /// Explicit equations whose first derivatives are not the speeds.
+    #[error("the equations give d({coordinate})/dt = {got} at {state}, but d({coordinate})/dt is the speed {speed} = {expected}; return the derivatives in state order: first every speed, then the accelerations (for example `[omega, -g / l * theta.sin()]`)")]
+    DerivativeNotSpeed {
+        /// The coordinate.
+        coordinate: String,
+        /// Its speed.
+        speed: String,
+        /// What the equations gave.
+        got: f64,
+        /// The speed's value.
+        expected: f64,
+        /// The state, `name = value, ...`.
+        state: String,
+    },
+
     /// A nonlinear system was simulated before its equations were given.
     #[error("no equations of motion are set; attach them with set_equations (for example `sys.set_equations(by_name([\"g\", \"l\", \"theta\", \"omega\"], |[g, l, theta, omega]| [omega, -g / l * theta.sin()]))`) or with set_mass_matrix_equations")]
     MissingEquations,

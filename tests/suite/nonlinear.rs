@@ -743,3 +743,29 @@ fn stiff_problems_need_radau5() -> R {
     );
     Ok(())
 }
+
+/// Derivatives returned out of state order (the acceleration first) are refused before
+/// the run, naming the coordinate, the speed and both values, even from rest, where
+/// both happen to be zero.
+#[test]
+fn derivatives_out_of_state_order_are_refused() {
+    let mut sys = SingleDoFNonLinearSystem::new();
+    sys.add_constant("g", 9.81).unwrap();
+    sys.add_coordinate_with_speed("theta", 0.0, "omega", 0.0)
+        .unwrap();
+    sys.set_equations(by_name(["g", "theta", "omega"], |[g, theta, omega]| {
+        [-g * theta.sin(), omega]
+    }))
+    .unwrap();
+    let moved = 1e-3_f64;
+    let got = -9.81 * moved.sin();
+    assert_eq!(
+        sys.free_response(1.0).unwrap_err().to_string(),
+        format!("the equations give d(theta)/dt = {got} at theta = {moved}, omega = {moved}, but d(theta)/dt is the speed omega = {moved}; return the derivatives in state order: first every speed, then the accelerations (for example `[omega, -g / l * theta.sin()]`)")
+    );
+    sys.set_equations(by_name(["g", "theta", "omega"], |[g, theta, omega]| {
+        [omega, -g * theta.sin()]
+    }))
+    .unwrap();
+    assert!(sys.free_response(1.0).is_ok());
+}

@@ -3,7 +3,7 @@
 
 use std::sync::Arc;
 
-use super::equations::{Fatal, FrictionRun, LevelsFn, Rhs};
+use super::equations::{Fatal, Form, FrictionRun, LevelsFn, Rhs};
 use super::events::{ActionKind, Driver, EventRun, ResolvedAction};
 use super::ode::{integrate, OdeProblem};
 use crate::error::{Error, Result};
@@ -28,6 +28,42 @@ pub struct RunStats {
 }
 
 impl Model {
+    /// Refuses explicit equations whose first n derivatives are not the speeds (the
+    /// derivatives returned out of state order), checked at the initial state and at a
+    /// state with every value moved by 1e-3 (1 + |value|), to a relative 1e-12; a state
+    /// where the equations are not finite is left to the run to report.
+    fn check_speeds_first(&self, form: &Form, slots: &[Slot], t0: f64) -> Result<()> {
+        if !matches!(form, Form::Explicit { .. }) {
+            return Ok(());
+        }
+        let p = &self.parameters;
+        let n = p.count(Group::Coordinate);
+        let rhs = Rhs::new(p.clone(), form, slots.to_vec(), Vec::new());
+        let (q, u) = p.state_values();
+        let start: Vec<f64> = q.into_iter().chain(u).collect();
+        let moved: Vec<f64> = start.iter().map(|v| v + 1e-3 * (1.0 + v.abs())).collect();
+        let mut dy = vec![0.0; 2 * n];
+        for y in [start, moved] {
+            if !rhs.eval(t0, &y, &mut dy) {
+                return Ok(());
+            }
+            for i in 0..n {
+                let (got, speed) = (dy[i], y[n + i]);
+                if (got - speed).abs() > 1e-12 * got.abs().max(speed.abs()) {
+                    let names = self.state_names();
+                    return Err(Error::DerivativeNotSpeed {
+                        coordinate: names[i].clone(),
+                        speed: names[n + i].clone(),
+                        got,
+                        expected: speed,
+                        state: self.describe(&y),
+                    });
+                }
+            }
+        }
+        Ok(())
+    }
+
     /// Integrates the equations on `sampling`; the trajectory, event log and counts are
     /// kept as the latest result.
     pub(crate) fn run(&mut self, sampling: Sampling) -> Result<Arc<Trajectory>> {
@@ -42,6 +78,7 @@ impl Model {
         self.solver.check()?;
         sampling.check_size(column_count(p))?;
         let times = sampling.times()?;
+        self.check_speeds_first(&form, &slots, times[0])?;
         // An element whose levels are constant zeros (a frictionless clock) is left out,
         // so that its speed's zero crossings do not restart the integration.
         let zero_levels = |slots: &[Slot], levels: &LevelsFn| {
