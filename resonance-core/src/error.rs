@@ -672,6 +672,17 @@ pub enum Error {
     },
 
     // --- Events and friction ---
+    /// An event function that is zero at the initial time and moves in its direction.
+    #[error("the event '{name}' is zero at the initial time {time} s ({state}) and moves on in its direction from there, so its crossing would be missed (a crossing needs a value of the other sign before it); start where the event function is not zero, for example a small distance above the floor")]
+    EventAtStart {
+        /// The event.
+        name: String,
+        /// The initial time, in seconds.
+        time: f64,
+        /// The initial state, `name = value, ...`.
+        state: String,
+    },
+
     /// A friction level that is negative or not finite.
     #[error("the friction level is {value} at t = {time} s (state: {state}), but it must be a finite number at or above zero; check the friction function")]
     BadFrictionLevel {

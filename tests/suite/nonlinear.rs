@@ -769,3 +769,37 @@ fn derivatives_out_of_state_order_are_refused() {
     .unwrap();
     assert!(sys.free_response(1.0).is_ok());
 }
+
+/// A ball released on the floor would fall through it unseen (its event function starts
+/// at zero, and a crossing needs a positive value before it): refused, naming the event.
+/// Thrown upwards from the floor it moves away from the crossing, and runs.
+#[test]
+fn an_event_leaving_zero_at_the_start_is_refused() {
+    let mut ball = SingleDoFNonLinearSystem::new();
+    ball.add_constant("g", 9.81).unwrap();
+    ball.add_coordinate_with_speed("y", 0.0, "v", 0.0).unwrap();
+    ball.set_equations(by_name(["v", "g"], |[v, g]| [v, -g]))
+        .unwrap();
+    let floor = by_name(["y"], |[y]| y);
+    ball.add_event(
+        "bounce",
+        floor,
+        Crossing::Falling,
+        EventAction::reflect("v", 0.8),
+    )
+    .unwrap();
+    assert_eq!(
+        ball.free_response(1.0).unwrap_err().to_string(),
+        "the event 'bounce' is zero at the initial time 0 s (y = 0, v = 0) and moves on in its direction from there, so its crossing would be missed (a crossing needs a value of the other sign before it); start where the event function is not zero, for example a small distance above the floor"
+    );
+    ball.set_speed("v", 3.0).unwrap();
+    let t = ball.free_response(1.0).unwrap();
+    // Up and back down: the first bounce at 2 v0 / g.
+    let first = &ball.events()[0];
+    assert!(
+        (first.time - 2.0 * 3.0 / 9.81).abs() < 1e-9,
+        "{}",
+        first.time
+    );
+    assert!(t.column("y").unwrap().iter().all(|&y| y >= -1e-9));
+}

@@ -246,6 +246,35 @@ impl<'m, 'a> Driver<'m, 'a> {
         self.before = self.values(t, y);
     }
 
+    /// The first user event with an action whose function is zero at the start and moves
+    /// from there in its direction (a ball released on the floor): it would be missed, since a crossing
+    /// needs a value of the other sign before it. The motion is probed with two explicit
+    /// Euler steps of `h`, which also see a start from rest (the second-order term).
+    pub(crate) fn leaving_zero_at_start(&mut self, t: f64, y: &[f64], h: f64) -> Option<usize> {
+        // Only events that act: a missed record changes no motion (the period search
+        // starts at a turning point on purpose).
+        let zero: Vec<usize> = (0..self.events.len())
+            .filter(|&k| self.before[k] == 0.0)
+            .filter(|&k| !matches!(self.events[k].action, ResolvedAction::Record))
+            .collect();
+        if zero.is_empty() {
+            return None;
+        }
+        let mut probe = y.to_vec();
+        for step in 0..2 {
+            self.model.eval(t + step as f64 * h, &probe, &mut self.dy);
+            for (p, d) in probe.iter_mut().zip(&self.dy) {
+                *p += h * d;
+            }
+        }
+        let after = self.values(t + 2.0 * h, &probe);
+        zero.into_iter().find(|&k| match self.events[k].direction {
+            Crossing::Falling => after[k] < 0.0,
+            Crossing::Rising => after[k] > 0.0,
+            Crossing::Either => after[k] != 0.0,
+        })
+    }
+
     /// Decides whether element `j`, at rest, sticks or slips (and which way).
     fn settle(&mut self, j: usize, t: f64, y: &mut [f64]) {
         let speed = self.model.n + self.model.frictions[j].speed;

@@ -130,12 +130,20 @@ impl Model {
         let mut y0: Vec<f64> = q0.into_iter().chain(u0).collect();
         let t0 = times[0];
         driver.start(t0, &mut y0);
-        let problem = Problem(&model);
         let interval = if times.len() > 1 {
             times[1] - times[0]
         } else {
             1.0
         };
+        if let Some(k) = driver.leaving_zero_at_start(t0, &y0, 1e-6 * interval) {
+            let name = driver.events[k].name.clone();
+            return Err(Error::EventAtStart {
+                name,
+                time: t0,
+                state: self.describe(&y0),
+            });
+        }
+        let problem = Problem(&model);
         let mut stats = None;
         if model.fatal.borrow().is_none() {
             driver.output(t0, &y0);
