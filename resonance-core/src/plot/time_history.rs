@@ -40,6 +40,8 @@ pub struct TimeHistoryPlot<'a> {
 
 /// Pixels per panel in the default height.
 const PANEL_HEIGHT: u32 = 170;
+/// The fewest pixels a stacked panel is drawn in; more panels than fit are refused.
+const MIN_PANEL_HEIGHT: i32 = 20;
 
 impl<'a> TimeHistoryPlot<'a> {
     /// The plot of `columns` of `trajectory`, in that order; the columns must exist and
@@ -175,7 +177,16 @@ impl Draw for TimeHistoryPlot<'_> {
         // The last panel also holds the time labels: give it their height.
         let (w, h) = area.dim_in_pixel();
         let x_area = 60;
-        let panel = ((h as i32 - x_area) / count as i32).max(20);
+        let panel = (h as i32 - x_area) / count as i32;
+        if panel < MIN_PANEL_HEIGHT {
+            return Err(Error::PlotData {
+                what: "time history",
+                why: format!(
+                    "{count} stacked panels do not fit in a picture {} pixels high (each needs at least {MIN_PANEL_HEIGHT}); plot fewer columns with plot_columns, draw them in one panel with overlay(true), or make the picture taller with size(width, height), up to 10000 pixels",
+                    self.size.1
+                ),
+            });
+        }
         let mut rest = area;
         let buckets = (w as usize).max(100);
         for (p, &c) in self.columns.iter().enumerate() {
