@@ -155,16 +155,11 @@ impl LagrangianSystem {
         let names: Vec<String> = equations.constants().iter().map(parameter_name).collect();
         for (name, _) in constants {
             if !names.iter().any(|n| n == name) {
-                return Err(Error::UnknownName {
-                    name: name.to_string(),
-                    context: "the constants of the equations of motion".to_string(),
-                    suggestion: resonance_sym::names::closest(
-                        name,
-                        names.iter().map(String::as_str),
-                    )
-                    .map(str::to_string),
-                    available: names.clone(),
-                });
+                return Err(Error::unknown_name(
+                    name,
+                    "the constants of the equations of motion",
+                    names,
+                ));
             }
         }
         let missing: Vec<String> = names

@@ -7,6 +7,8 @@
 
 use thiserror::Error;
 
+use resonance_sym::names::with_article;
+
 use crate::regime::DampingRegime;
 
 /// The result type of this crate.
@@ -22,7 +24,7 @@ pub enum Error {
     Name(#[from] resonance_sym::Error),
 
     /// A function, measurement or lookup asked for a name the system does not have.
-    #[error("unknown name '{name}' in {context}{}; the system has: {}", did_you_mean(.suggestion), resonance_sym::names::list(.available))]
+    #[error("unknown name '{name}' in {context}{}; the system has: {}{note}", did_you_mean(.suggestion), resonance_sym::names::list(.available))]
     UnknownName {
         /// The name that was asked for.
         name: String,
@@ -32,6 +34,9 @@ pub enum Error {
         suggestion: Option<String>,
         /// Every name that would have been accepted there.
         available: Vec<String>,
+        /// What may be read there, when that is narrower than it looks ("; a measurement
+        /// may read only ..."), or empty.
+        note: &'static str,
     },
 
     /// `set_constant`, `set_coordinate` or `set_speed` of a name the system does not have
@@ -51,7 +56,7 @@ pub enum Error {
     },
 
     /// A name of another group was given to a setter (`set_constant("position", ..)`).
-    #[error("'{name}' is a {group}, not a {wanted}; change it with {setter}")]
+    #[error("'{name}' is {}, not {}; change it with {setter}", with_article(.group), with_article(.wanted))]
     SetterGroup {
         /// The name.
         name: String,
@@ -65,7 +70,7 @@ pub enum Error {
 
     /// A reader (`constant`, `coordinate`, `speed`, `measurement`) was given a name of
     /// another group.
-    #[error("'{name}' is a {group}, not a {wanted}; read it with {reader}")]
+    #[error("'{name}' is {}, not {}; read it with {reader}", with_article(.group), with_article(.wanted))]
     ReaderGroup {
         /// The name.
         name: String,
@@ -78,7 +83,7 @@ pub enum Error {
     },
 
     /// A name of the wrong kind where a particular kind is needed.
-    #[error("'{name}' is a {group}, but {context} needs a {needed}")]
+    #[error("'{name}' is {}, but {context} needs {}", with_article(.group), with_article(.needed))]
     WrongGroup {
         /// The name.
         name: String,
@@ -118,7 +123,7 @@ pub enum Error {
     },
 
     /// The coordinates and speeds are not paired one to one.
-    #[error("there are {coordinates} coordinates and {speeds} speeds; there must be one speed for each coordinate (speed i is the time derivative of coordinate i), so add the missing ones")]
+    #[error("the system has {} and {}; there must be one speed for each coordinate (speed i is the time derivative of coordinate i), so add the missing ones", count(.coordinates, "coordinate", "coordinates"), count(.speeds, "speed", "speeds"))]
     SpeedCountMismatch {
         /// How many coordinates.
         coordinates: usize,
@@ -127,7 +132,7 @@ pub enum Error {
     },
 
     /// A name is already used by another constant, coordinate, speed or measurement.
-    #[error("'{name}' is already a {existing}: names must be unique across constants, coordinates, speeds and measurements; choose another name, or remove the {existing} first")]
+    #[error("'{name}' is already {}: names must be unique across constants, coordinates, speeds and measurements; choose another name, or remove the {existing} first", with_article(.existing))]
     NameTaken {
         /// The name that clashed.
         name: String,
@@ -179,7 +184,7 @@ pub enum Error {
     },
 
     /// A list of values has the wrong length.
-    #[error("{what} has {got} values, but it needs {expected}: one per {per_one}, in the system's order")]
+    #[error("{what} has {}, but it needs {expected}: one per {per_one}, in the system's order", count(.got, "value", "values"))]
     WrongLength {
         /// What was given ("the equilibrium coordinates").
         what: &'static str,
@@ -284,9 +289,7 @@ pub enum Error {
     },
 
     /// A column's length does not match the time index.
-    #[error(
-        "the column '{name}' has {got} values, but the trajectory has {expected} sample times"
-    )]
+    #[error("the column '{name}' has {}, but the trajectory has {}", count(.got, "value", "values"), count(.expected, "sample time", "sample times"))]
     ColumnLength {
         /// The name.
         name: String,
@@ -311,7 +314,7 @@ pub enum Error {
     },
 
     /// A matrix has the wrong shape.
-    #[error("the {matrix} matrix is {rows}x{cols}, but it must be {n}x{n} (a row and a column for each of the {n} coordinates)")]
+    #[error("the {matrix} matrix is {rows}x{cols}, but it must be {n}x{n} (a row and a column for {})", each_of(.n, "coordinate", "coordinates"))]
     Shape {
         /// "mass", "damping" or "stiffness".
         matrix: &'static str,
@@ -436,7 +439,7 @@ pub enum Error {
     },
 
     /// An initial state handed to modal superposition has the wrong length.
-    #[error("the initial state has {coordinates} coordinates and {speeds} speeds, but the modes belong to a system of {n} coordinates; give {n} of each, in the system's order")]
+    #[error("the initial state has {} and {}, but the modes belong to a system of {}; give {n} of each, in the system's order", count(.coordinates, "coordinate", "coordinates"), count(.speeds, "speed", "speeds"), count(.n, "coordinate", "coordinates"))]
     StateLength {
         /// Coordinates given.
         coordinates: usize,
@@ -468,7 +471,7 @@ pub enum Error {
 
     /// Fourier coefficients that do not pair up: a cosine and a sine list of different
     /// lengths, given to a one-DoF response or to a forcing on a coordinate.
-    #[error("the Fourier series{} has {cosine} cosine coefficients (`a`) but {sine} sine coefficients (`b`); give one of each per harmonic, padding the shorter list with zeros", forcing_text(.on))]
+    #[error("the Fourier series{} has {} (`a`) but {} (`b`); give one of each per harmonic, padding the shorter list with zeros", forcing_text(.on), count(.cosine, "cosine coefficient", "cosine coefficients"), count(.sine, "sine coefficient", "sine coefficients"))]
     FourierLengths {
         /// The coordinate the forcing pushes, when the series is a forcing.
         on: Option<String>,
@@ -501,7 +504,7 @@ pub enum Error {
     GroundImpulse,
 
     /// The ground influence vector has the wrong length.
-    #[error("the ground influence vector has {got} entries, but the system has {n} coordinates; give one entry per coordinate (1 for a coordinate that moves with the ground, 0 for one that does not)")]
+    #[error("the ground influence vector has {}, but the system has {}; give one entry per coordinate (1 for a coordinate that moves with the ground, 0 for one that does not)", count(.got, "entry", "entries"), count(.n, "coordinate", "coordinates"))]
     InfluenceLength {
         /// Its length.
         got: usize,
@@ -515,7 +518,7 @@ pub enum Error {
     MissingEquations,
 
     /// Explicit equations return the wrong number of derivatives.
-    #[error("the equations return {got} values, but the system has {expected} states ({states}); return one derivative per state, in state order: the derivatives of the coordinates first, then those of the speeds")]
+    #[error("the equations return {}, but the system has {} ({states}); return one derivative per state, in state order: the derivatives of the coordinates first, then those of the speeds", count(.got, "value", "values"), count(.expected, "state", "states"))]
     DerivativeCount {
         /// How many values the equations return.
         got: usize,
@@ -526,7 +529,7 @@ pub enum Error {
     },
 
     /// Mass matrix equations for the wrong number of coordinates.
-    #[error("the mass matrix equations are for {got} coordinates, but the system has {expected} ({coordinates}); return a {expected}x{expected} mass matrix and {expected} forces")]
+    #[error("the mass matrix equations are for {}, but the system has {expected} ({coordinates}); return a {expected}x{expected} mass matrix and {}", count(.got, "coordinate", "coordinates"), count(.expected, "force", "forces"))]
     MassMatrixSize {
         /// The size the equations give.
         got: usize,
@@ -547,6 +550,22 @@ pub enum Error {
         time: f64,
         /// The state, `name = value, ...`.
         state: String,
+    },
+
+    /// The fixed-step RK4 blew up: the state grew without bound until a derivative
+    /// overflowed, which with a fixed step most likely means the step is too long.
+    #[error("the RK4 solution blew up: the equations gave {value} for the derivative of '{of}' at t = {time} s (state: {state}); the fixed step h = {step} s is probably too long for the system's fastest rate |λ| (RK4 is stable only while h |λ| is below about 2.8, and a mass m on a spring k has |λ| = sqrt(k/m)), so shorten it with Solver::new(Method::Rk4).rk4_substeps(n), which makes h = {step} s / n, or with a higher sample rate, or let Method::Dop853 (the default) choose its own step; if a step well below 2.8 / |λ| fails the same way, the system itself is unstable")]
+    Rk4Unstable {
+        /// The state whose derivative was not finite.
+        of: String,
+        /// The value.
+        value: f64,
+        /// When.
+        time: f64,
+        /// The state, `name = value, ...`.
+        state: String,
+        /// The RK4 step in seconds: the sample interval over `Solver::rk4_substeps`.
+        step: f64,
     },
 
     /// The mass matrix could not be solved at some state.
@@ -644,6 +663,20 @@ pub enum Error {
     BadRestitution {
         /// The value.
         value: f64,
+    },
+
+    /// A second event of a name already attached (events are never replaced).
+    #[error("the event '{name}' is already attached, and an event cannot be replaced or removed; give this one another name")]
+    EventTaken {
+        /// The name.
+        name: String,
+    },
+
+    /// A second friction element on a speed that has one.
+    #[error("the speed '{speed}' already has a friction element, and a speed can have only one; give its kinetic and static levels together in one add_stick_slip_friction call (or add the levels of several contacts in one function)")]
+    FrictionTaken {
+        /// The speed.
+        speed: String,
     },
 
     /// Events came without end (impacts accumulating in finite time, say).
@@ -767,6 +800,28 @@ impl Error {
             context: context.into(),
             suggestion,
             available,
+            note: "",
+        }
+    }
+
+    /// The same error with `note` (starting with "; ") after an unknown name's list of
+    /// names; any other error is returned as it is.
+    pub(crate) fn with_note(self, note: &'static str) -> Self {
+        match self {
+            Error::UnknownName {
+                name,
+                context,
+                suggestion,
+                available,
+                ..
+            } => Error::UnknownName {
+                name,
+                context,
+                suggestion,
+                available,
+                note,
+            },
+            other => other,
         }
     }
 
@@ -788,6 +843,20 @@ impl Error {
             residual: residual.join(", "),
             hint,
         }
+    }
+}
+
+/// `n` and its noun, singular or plural: `1 value`, `2 values`.
+pub(crate) fn count(n: &usize, one: &str, many: &str) -> String {
+    format!("{n} {}", if *n == 1 { one } else { many })
+}
+
+/// `the 1 coordinate` or `each of the 3 coordinates`.
+fn each_of(n: &usize, one: &str, many: &str) -> String {
+    if *n == 1 {
+        format!("the 1 {one}")
+    } else {
+        format!("each of the {n} {many}")
     }
 }
 

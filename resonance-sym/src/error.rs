@@ -2,6 +2,8 @@
 
 use thiserror::Error;
 
+use crate::names::with_article;
+
 /// What can go wrong in the symbolic crate. Messages name the offending item and the fix.
 #[derive(Debug, Clone, PartialEq, Eq, Error)]
 #[non_exhaustive]
@@ -15,7 +17,7 @@ pub enum Error {
         what: &'static str,
     },
     /// `time`, in any case, is the simulation time.
-    #[error("'{name}' cannot be a {what} name: 'time' (in any case) is reserved for the simulation time; choose another name such as 't0' or 'duration'")]
+    #[error("'{name}' cannot be {} name: 'time' (in any case) is reserved for the simulation time; choose another name such as 't0' or 'duration'", with_article(.what))]
     ReservedTime {
         /// The refused name.
         name: String,
@@ -23,7 +25,7 @@ pub enum Error {
         what: &'static str,
     },
     /// A name ending in a suffix the library appends itself.
-    #[error("'{name}' cannot be a {what} name: the suffix '{suffix}' is reserved (the library adds _acc, __hist and __futr to names itself); choose another name")]
+    #[error("'{name}' cannot be {} name: the suffix '{suffix}' is reserved (the library adds _acc, __hist and __futr to names itself); choose another name", with_article(.what))]
     ReservedSuffix {
         /// The refused name.
         name: String,
@@ -33,7 +35,7 @@ pub enum Error {
         suffix: &'static str,
     },
     /// A name that a response uses for one of its columns.
-    #[error("'{name}' cannot be a {what} name: it is the name of a response column; choose another name")]
+    #[error("'{name}' cannot be {} name: it is the name of a response column; choose another name", with_article(.what))]
     ReservedColumn {
         /// The refused name.
         name: String,
@@ -42,7 +44,8 @@ pub enum Error {
     },
     /// `pi` names the built-in constant π.
     #[error(
-        "'{name}' cannot be a {what} name: it is the built-in constant π; choose another name"
+        "'{name}' cannot be {} name: it is the built-in constant π; choose another name",
+        with_article(.what)
     )]
     BuiltinName {
         /// The refused name.

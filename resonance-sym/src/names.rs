@@ -127,6 +127,21 @@ where
     }
 }
 
+/// `word` with its indefinite article, for messages: `a constant`, `an event`.
+///
+/// ```
+/// # mod resonance { pub mod sym { pub use resonance_sym::*; } }
+/// assert_eq!(resonance::sym::names::with_article("event"), "an event");
+/// assert_eq!(resonance::sym::names::with_article("speed"), "a speed");
+/// ```
+pub fn with_article(word: &str) -> String {
+    let vowel = word
+        .chars()
+        .next()
+        .is_some_and(|c| "aeiouAEIOU".contains(c));
+    format!("{} {word}", if vowel { "an" } else { "a" })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -465,7 +465,7 @@ fn bad_input_gives_typed_errors_with_the_full_story() -> R {
     );
     assert_eq!(
         message(sys.set_equations(by_name(["omega"], |[w]| [w])).unwrap_err()),
-        "the equations return 1 values, but the system has 2 states (theta, omega); return one derivative per state, in state order: the derivatives of the coordinates first, then those of the speeds"
+        "the equations return 1 value, but the system has 2 states (theta, omega); return one derivative per state, in state order: the derivatives of the coordinates first, then those of the speeds"
     );
     assert_eq!(
         message(sys.set_equations(by_name(["omgea"], |[w]| [w, w])).unwrap_err()),
@@ -740,6 +740,84 @@ fn stiff_problems_need_radau5() -> R {
     assert!(
         explicit > 10_000 && implicit < 1_000,
         "{explicit} vs {implicit}"
+    );
+    Ok(())
+}
+
+#[test]
+fn an_rk4_blow_up_blames_the_step_and_names_the_fix() -> R {
+    // |λ| = sqrt(k/m) = 1000 rad/s, and the default 100 Hz sampling makes h = 0.01 s:
+    // h |λ| = 10, far past RK4's stability limit of about 2.8.
+    let mut sys = SingleDoFNonLinearSystem::new();
+    sys.add_constant("m", 1.0)?;
+    sys.add_constant("k", 1e6)?;
+    sys.add_coordinate_with_speed("x", 0.1, "v", 0.0)?;
+    sys.set_equations(by_name(["m", "k", "x", "v"], |[m, k, x, v]| {
+        [v, -k / m * x]
+    }))?;
+    sys.set_solver(Solver::new(Method::Rk4))?;
+    let e = sys.free_response(2.0).unwrap_err();
+    let Error::Rk4Unstable { time, state, .. } = &e else {
+        panic!("{e}");
+    };
+    assert!(
+        state.starts_with("x = -") && state.contains(", v = -"),
+        "{state}"
+    );
+    assert_eq!(
+        e.to_string(),
+        format!("the RK4 solution blew up: the equations gave inf for the derivative of 'v' at t = {time} s (state: {state}); the fixed step h = 0.01 s is probably too long for the system's fastest rate |λ| (RK4 is stable only while h |λ| is below about 2.8, and a mass m on a spring k has |λ| = sqrt(k/m)), so shorten it with Solver::new(Method::Rk4).rk4_substeps(n), which makes h = 0.01 s / n, or with a higher sample rate, or let Method::Dop853 (the default) choose its own step; if a step well below 2.8 / |λ| fails the same way, the system itself is unstable")
+    );
+    // The fix the message names: 4 steps per sample make h |λ| = 2.5.
+    sys.set_solver(Solver::new(Method::Rk4).rk4_substeps(4))?;
+    let t = sys.free_response(2.0)?;
+    assert!(t.column("x")?.iter().all(|x| x.abs() <= 0.1 + 1e-12));
+    // A derivative that is not finite at an ordinary state is not blamed on the step.
+    let mut root = SingleDoFNonLinearSystem::new();
+    root.add_coordinate_with_speed("theta", 1.0, "omega", 0.0)?;
+    root.set_equations(by_name(["omega", "time"], |[w, t]| [w, (0.5 - t).sqrt()]))?;
+    root.set_solver(Solver::new(Method::Rk4))?;
+    let e = root.free_response(1.0).unwrap_err().to_string();
+    assert!(
+        e.starts_with("the equations gave NaN for the derivative of 'omega' at t = 0.5"),
+        "{e}"
+    );
+    Ok(())
+}
+
+#[test]
+fn a_second_event_or_friction_element_is_refused_without_suggesting_a_removal() -> R {
+    let mut ball = SingleDoFNonLinearSystem::new();
+    ball.add_constant("g", 9.81)?;
+    ball.add_constant("F", 0.1)?;
+    ball.add_coordinate_with_speed("y", 1.0, "v", 0.0)?;
+    ball.set_equations(by_name(["v", "g"], |[v, g]| [v, -g]))?;
+    let floor = || by_name(["y"], |[y]| y);
+    ball.add_event(
+        "bounce",
+        floor(),
+        Crossing::Falling,
+        EventAction::reflect("v", 0.8),
+    )?;
+    assert_eq!(
+        ball.add_event("bounce", floor(), Crossing::Falling, EventAction::stop())
+            .unwrap_err()
+            .to_string(),
+        "the event 'bounce' is already attached, and an event cannot be replaced or removed; give this one another name"
+    );
+    ball.add_coulomb_friction("v", by_name(["F"], |[f]| f))?;
+    assert_eq!(
+        ball.add_stick_slip_friction("v", by_name(["F"], |[f]| (f, 2.0 * f)))
+            .unwrap_err()
+            .to_string(),
+        "the speed 'v' already has a friction element, and a speed can have only one; give its kinetic and static levels together in one add_stick_slip_friction call (or add the levels of several contacts in one function)"
+    );
+    // An event name takes "an".
+    assert_eq!(
+        ball.add_event("Time", floor(), Crossing::Falling, EventAction::stop())
+            .unwrap_err()
+            .to_string(),
+        "'Time' cannot be an event name: 'time' (in any case) is reserved for the simulation time; choose another name such as 't0' or 'duration'"
     );
     Ok(())
 }

@@ -519,7 +519,7 @@ fn frequency_plot_refusals() {
     let e = |r: Result<FrequencyResponsePlot, Error>| r.unwrap_err().to_string();
     assert_eq!(
         e(FrequencyResponsePlot::new(vec![0.0, 1.0], vec![1.0], vec![0.0, 0.1])),
-        "cannot draw the frequency response plot: there are 2 frequencies but 1 amplitudes; give one value for each"
+        "cannot draw the frequency response plot: there are 2 frequencies but 1 amplitude; give one value for each"
     );
     assert_eq!(
         e(FrequencyResponsePlot::new(
@@ -620,7 +620,7 @@ fn mode_shape_plot() {
         ModeShapePlot::new(vec![vec![1.0, 2.0], vec![1.0]])
             .unwrap_err()
             .to_string(),
-        "cannot draw the mode shape plot: mode 2 has 1 entries but mode 1 has 2; every mode needs one entry per coordinate"
+        "cannot draw the mode shape plot: mode 2 has 1 entry but mode 1 has 2; every mode needs one entry per coordinate"
     );
     assert_eq!(
         ModeShapePlot::new(vec![vec![1.0, 2.0]])
@@ -629,6 +629,6 @@ fn mode_shape_plot() {
             .to_png()
             .unwrap_err()
             .to_string(),
-        "cannot draw the mode shape plot: there are 1 coordinate names for 2 coordinates; give one name per coordinate"
+        "cannot draw the mode shape plot: there is 1 coordinate name for 2 coordinates; give one name per coordinate"
     );
 }

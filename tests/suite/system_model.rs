@@ -285,6 +285,53 @@ fn naming_errors() {
 }
 
 #[test]
+fn a_measurement_reads_only_names_added_before_it() {
+    let mut sys = tutorial();
+    // "PE" comes later: names resolve when a measurement is added, so it is unknown now.
+    assert_eq!(
+        err(sys.add_measurement("E", by_name(["KE", "PE"], |[a, b]| a + b))),
+        "unknown name 'KE' in the measurement 'E'; the system has: m, fn, zeta, x, v, time; a measurement may read only constants, coordinates, speeds, time and measurements added before it"
+    );
+    sys.add_measurement("KE", by_name(["m", "v"], |[m, v]| m * v * v / 2.0))
+        .unwrap();
+    assert_eq!(
+        err(sys.add_measurement("E", by_name(["KE", "PE"], |[a, b]| a + b))),
+        "unknown name 'PE' in the measurement 'E' (did you mean 'KE'?); the system has: m, fn, zeta, x, v, KE, time; a measurement may read only constants, coordinates, speeds, time and measurements added before it"
+    );
+    // Elsewhere an unknown name has no such note.
+    assert_eq!(
+        err(sys.measurement("PE")),
+        "unknown name 'PE' in the measurements (did you mean 'KE'?); the system has: KE"
+    );
+}
+
+#[test]
+fn counts_and_articles_agree_with_their_numbers() {
+    let one = |mass: DMatrix<f64>| {
+        let mut sys = MultiDoFLinearSystem::new();
+        sys.add_coordinate_with_speed("x", 0.1, "v", 0.0).unwrap();
+        sys.set_canonical_matrices(by_name([], move |[]| {
+            (mass.clone(), DMatrix::zeros(1, 1), DMatrix::identity(1, 1))
+        }))
+        .unwrap();
+        sys
+    };
+    assert_eq!(
+        err(one(DMatrix::identity(2, 2)).free_response(1.0)),
+        "the mass matrix is 2x2, but it must be 1x1 (a row and a column for the 1 coordinate)"
+    );
+    let ground = GroundMotion::new(Forcing::from(Sine {
+        amplitude: 1.0,
+        frequency: 1.0,
+    }))
+    .with_influence(vec![1.0, 1.0]);
+    assert_eq!(
+        err(one(DMatrix::identity(1, 1)).ground_excitation_response(ground, 1.0)),
+        "the ground influence vector has 2 entries, but the system has 1 coordinate; give one entry per coordinate (1 for a coordinate that moves with the ground, 0 for one that does not)"
+    );
+}
+
+#[test]
 fn coefficient_function_errors() {
     let mut sys = tutorial();
     assert_eq!(

@@ -781,7 +781,7 @@ mod tests {
         );
         assert_eq!(
             fourier_harmonics(&series(&[1.0], &[1.0, 2.0], 1.0)).unwrap_err().to_string(),
-            "the Fourier series has 1 cosine coefficients (`a`) but 2 sine coefficients (`b`); give one of each per harmonic, padding the shorter list with zeros"
+            "the Fourier series has 1 cosine coefficient (`a`) but 2 sine coefficients (`b`); give one of each per harmonic, padding the shorter list with zeros"
         );
         assert_eq!(
             fourier_harmonics(&series(&[1.0], &[1.0], 0.0)).unwrap_err().to_string(),

@@ -21,7 +21,7 @@ use std::sync::Arc;
 
 use super::harmonic::{Cosine, Fourier, Harmonic, Sine, Sinusoid};
 use crate::binding::ByName;
-use crate::error::{Error, Result};
+use crate::error::{count, Error, Result};
 use crate::parameters::{Parameters, ScalarFn, Slot};
 
 /// A force (or moment) as a function of time, to attach to one coordinate.
@@ -286,9 +286,9 @@ impl Forcing {
                 };
                 if times.len() != values.len() {
                     return Err(bad(format!(
-                        "has {} times but {} values",
-                        times.len(),
-                        values.len()
+                        "has {} but {}",
+                        count(&times.len(), "time", "times"),
+                        count(&values.len(), "value", "values")
                     )));
                 }
                 if times.is_empty() {
@@ -498,7 +498,7 @@ mod tests {
         let e = |f: Forcing| f.check("x1").unwrap_err().to_string();
         assert_eq!(
             e(Forcing::from(Fourier { a0: 0.0, a: vec![1.0, 2.0], b: vec![1.0], frequency: 1.0 })),
-            "the Fourier series forcing on 'x1' has 2 cosine coefficients (`a`) but 1 sine coefficients (`b`); give one of each per harmonic, padding the shorter list with zeros"
+            "the Fourier series forcing on 'x1' has 2 cosine coefficients (`a`) but 1 sine coefficient (`b`); give one of each per harmonic, padding the shorter list with zeros"
         );
         assert_eq!(
             e(Forcing::sampled(vec![0.0, 1.0, 1.0], vec![0.0; 3])),
@@ -506,7 +506,7 @@ mod tests {
         );
         assert_eq!(
             e(Forcing::sampled(vec![0.0, 1.0], vec![0.0])),
-            "the sampled forcing on 'x1' has 2 times but 1 values; give at least one (time, value) pair, the same number of times and values, strictly increasing times and finite numbers"
+            "the sampled forcing on 'x1' has 2 times but 1 value; give at least one (time, value) pair, the same number of times and values, strictly increasing times and finite numbers"
         );
         assert_eq!(
             e(Forcing::sampled(vec![0.0, 1.0], vec![0.0, f64::NAN])),

@@ -143,15 +143,12 @@ impl Receptance {
         self.coordinates
             .iter()
             .position(|c| c == name)
-            .ok_or_else(|| Error::UnknownName {
-                name: name.to_string(),
-                context: format!("the receptance ({role} coordinate)"),
-                suggestion: resonance_sym::names::closest(
+            .ok_or_else(|| {
+                Error::unknown_name(
                     name,
-                    self.coordinates.iter().map(String::as_str),
+                    format!("the receptance ({role} coordinate)"),
+                    &self.coordinates,
                 )
-                .map(str::to_string),
-                available: self.coordinates.clone(),
             })
     }
 

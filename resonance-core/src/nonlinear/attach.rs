@@ -185,9 +185,8 @@ impl Model {
             .iter()
             .any(|f| matches!(f.role, Role::Friction(_)) && f.targets == [Slot::Speed(i)]);
         if taken {
-            return Err(Error::NameTaken {
-                name: speed.to_string(),
-                existing: "speed with friction",
+            return Err(Error::FrictionTaken {
+                speed: speed.to_string(),
             });
         }
         let slots = self.resolve(&format!("the {context}"), names)?;
@@ -212,9 +211,8 @@ impl Model {
             .iter()
             .any(|f| matches!(&f.role, Role::Event { name: n, .. } if n == name));
         if taken {
-            return Err(Error::NameTaken {
+            return Err(Error::EventTaken {
                 name: name.to_string(),
-                existing: "event",
             });
         }
         let slots = self.resolve(&format!("the event '{name}'"), names)?;

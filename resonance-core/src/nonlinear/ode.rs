@@ -569,7 +569,10 @@ fn crate_error<Y: Buffer>(solver: &Solver, e: DeError<f64, Y>) -> Error {
         DeError::MaxSteps { t, y } => (
             t,
             y.slice().to_vec(),
-            format!("it took more than {} steps", solver.max_steps),
+            format!(
+                "it took more than {}",
+                crate::error::count(&solver.max_steps, "step", "steps")
+            ),
             "the equations may be stiff (try Method::Radau5) or the time span very long; raise Solver::max_steps if the steps are needed",
         ),
         DeError::StepSize { t, y } => (

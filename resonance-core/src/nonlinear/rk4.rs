@@ -88,7 +88,10 @@ pub(crate) fn integrate(
                     .map(|v| format!("{v:e}"))
                     .collect::<Vec<_>>()
                     .join(", "),
-                reason: format!("it took more than {max_steps} steps"),
+                reason: format!(
+                    "it took more than {}",
+                    crate::error::count(&max_steps, "step", "steps")
+                ),
                 hint: "lower Solver::rk4_substeps or raise Solver::max_steps",
             });
         }

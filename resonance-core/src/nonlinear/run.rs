@@ -5,13 +5,17 @@ use std::sync::Arc;
 
 use super::equations::{Fatal, FrictionRun, LevelsFn, Rhs};
 use super::events::{ActionKind, Driver, EventRun, ResolvedAction};
-use super::ode::{integrate, OdeProblem};
+use super::ode::{integrate, Method, OdeProblem};
 use crate::error::{Error, Result};
 use crate::model::{Model, Role};
 use crate::parameters::{Group, Slot};
 use crate::response::{assemble, column_count, StateHistory};
 use crate::sampling::Sampling;
 use crate::trajectory::Trajectory;
+
+/// A state this large has grown without bound: no vibration problem reaches it, while a
+/// fixed step too long for the system's fastest rate multiplies the state every step.
+const BLOWN_UP: f64 = 1e100;
 
 /// Counts of the latest run.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -112,7 +116,9 @@ impl Model {
             }
         }
         if let Some(fatal) = model.fatal.borrow().clone() {
-            return Err(self.fatal_error(fatal));
+            let rk4_step = (self.solver.method == Method::Rk4)
+                .then(|| interval / self.solver.rk4_substeps as f64);
+            return Err(self.fatal_error(fatal, rk4_step));
         }
         if let Some((time, count)) = driver.too_many {
             return Err(Error::TooManyEvents { count, time });
@@ -164,19 +170,31 @@ impl Model {
         }
     }
 
-    /// The error a fatal evaluation stands for, with the states named.
-    pub(super) fn fatal_error(&self, fatal: Fatal) -> Error {
+    /// The error a fatal evaluation stands for, with the states named; `rk4_step` is the
+    /// step of a fixed-step RK4 run, whose overflow from a huge state is blamed on it.
+    pub(super) fn fatal_error(&self, fatal: Fatal, rk4_step: Option<f64>) -> Error {
         match fatal {
             Fatal::NonFinite {
                 time,
                 state,
                 index,
                 value,
-            } => Error::NonFiniteDerivative {
-                of: self.state_names()[index].clone(),
-                value,
-                time,
-                state: self.describe(&state),
+            } => match rk4_step {
+                Some(step) if state.iter().any(|v| v.is_nan() || v.abs() >= BLOWN_UP) => {
+                    Error::Rk4Unstable {
+                        of: self.state_names()[index].clone(),
+                        value,
+                        time,
+                        state: self.describe(&state),
+                        step,
+                    }
+                }
+                _ => Error::NonFiniteDerivative {
+                    of: self.state_names()[index].clone(),
+                    value,
+                    time,
+                    state: self.describe(&state),
+                },
             },
             Fatal::Singular { time, state, ratio } => Error::SingularMassAt {
                 ratio,

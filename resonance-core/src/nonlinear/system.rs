@@ -312,7 +312,7 @@ pub trait NonLinearSystem: System {
         let mut dy = vec![0.0; y.len()];
         rhs.eval(time, &y, &mut dy);
         if let Some(fatal) = rhs.fatal.borrow().clone() {
-            return Err(model.fatal_error(fatal));
+            return Err(model.fatal_error(fatal, None));
         }
         Ok(dy)
     }

@@ -8,6 +8,10 @@ use resonance_sym::names;
 use super::{Group, Slot};
 use crate::error::{finite, Error, Result};
 
+/// Added to an unknown name in a measurement: names resolve when the measurement is
+/// added, so a measurement added later is unknown too.
+const EARLIER_ONLY: &str = "; a measurement may read only constants, coordinates, speeds, time and measurements added before it";
+
 /// A scalar function of resolved arguments, shareable between threads and clones.
 pub type ScalarFn = Arc<dyn Fn(&[f64]) -> f64 + Send + Sync>;
 
@@ -290,7 +294,9 @@ impl Parameters {
                 name: name.to_string(),
             });
         }
-        let slots = self.resolve(&format!("the measurement '{name}'"), arguments)?;
+        let slots = self
+            .resolve(&format!("the measurement '{name}'"), arguments)
+            .map_err(|e| e.with_note(EARLIER_ONLY))?;
         let varies = slots.iter().any(|&s| self.varies(s));
         self.measurements.push(Measurement {
             name: name.to_string(),

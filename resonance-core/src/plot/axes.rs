@@ -2,7 +2,7 @@
 
 use plotters::prelude::*;
 
-use crate::error::{Error, Result};
+use crate::error::{count, Error, Result};
 use crate::plot::output::FONT;
 
 /// Line colour of data curves (matplotlib's first colour, which course material shows).
@@ -60,21 +60,33 @@ pub(crate) fn check_finite(values: &[f64], what: impl Fn(usize) -> String) -> Re
     }
 }
 
-/// Refuses data whose lengths differ or that has fewer than two points.
-pub(crate) fn check_lengths(what: &'static str, lengths: &[(&str, usize)]) -> Result<()> {
-    let (first, n) = lengths[0];
-    for &(name, len) in &lengths[1..] {
+/// Refuses data whose lengths differ or that has fewer than two points; each list is
+/// named by its `(singular, plural)` noun.
+pub(crate) fn check_lengths(what: &'static str, lengths: &[(&str, &str, usize)]) -> Result<()> {
+    let (first_one, first, n) = lengths[0];
+    for &(one, many, len) in &lengths[1..] {
         if len != n {
+            let (verb, many_first) = if n == 1 {
+                ("is", first_one)
+            } else {
+                ("are", first)
+            };
             return Err(Error::PlotData {
                 what,
-                why: format!("there are {n} {first} but {len} {name}; give one value for each"),
+                why: format!(
+                    "there {verb} {n} {many_first} but {}; give one value for each",
+                    count(&len, one, many)
+                ),
             });
         }
     }
     if n < 2 {
         return Err(Error::PlotData {
             what,
-            why: format!("it needs at least 2 {first} to draw a curve, and there are {n}"),
+            why: format!(
+                "it needs at least 2 {first} to draw a curve, and there {} {n}",
+                if n == 1 { "is" } else { "are" }
+            ),
         });
     }
     Ok(())

@@ -56,6 +56,7 @@ fn resolve(p: &Parameters, arguments: &[String]) -> Result<(Vec<Slot>, Vec<Kind>
                 context,
                 suggestion,
                 available,
+                note,
                 ..
             }) => {
                 return Err(Error::UnknownName {
@@ -63,6 +64,7 @@ fn resolve(p: &Parameters, arguments: &[String]) -> Result<(Vec<Slot>, Vec<Kind>
                     context,
                     suggestion: suggestion.map(|s| format!("{s}{suffix}")),
                     available,
+                    note,
                 })
             }
             Err(e) => return Err(e),
@@ -248,8 +250,8 @@ pub trait ConfigurationDrawing: System {
             return Err(Error::PlotData {
                 what: "configuration drawing",
                 why: format!(
-                    "the trajectory has {} samples, numbered from 0, so there is no sample {index}",
-                    trajectory.len()
+                    "the trajectory has {}, numbered from 0, so there is no sample {index}",
+                    crate::error::count(&trajectory.len(), "sample", "samples")
                 ),
             });
         }

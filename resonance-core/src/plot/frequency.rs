@@ -53,9 +53,9 @@ impl FrequencyResponsePlot {
         axes::check_lengths(
             FRF,
             &[
-                ("frequencies", frequencies.len()),
-                ("amplitudes", amplitude.len()),
-                ("phases", phase.len()),
+                ("frequency", "frequencies", frequencies.len()),
+                ("amplitude", "amplitudes", amplitude.len()),
+                ("phase", "phases", phase.len()),
             ],
         )?;
         axes::check_frequencies(FRF, &frequencies, false)?;
@@ -303,9 +303,9 @@ impl BodePlot {
         axes::check_lengths(
             BODE,
             &[
-                ("frequencies", frequencies.len()),
-                ("magnitudes", magnitude.len()),
-                ("phases", phase.len()),
+                ("frequency", "frequencies", frequencies.len()),
+                ("magnitude", "magnitudes", magnitude.len()),
+                ("phase", "phases", phase.len()),
             ],
         )?;
         axes::check_frequencies(BODE, &frequencies, true)?;

@@ -50,9 +50,9 @@ impl ModeShapePlot {
                 return Err(Error::PlotData {
                     what: MODES,
                     why: format!(
-                        "mode {} has {} entries but mode 1 has {n}; every mode needs one entry per coordinate",
+                        "mode {} has {} but mode 1 has {n}; every mode needs one entry per coordinate",
                         j + 1,
-                        shape.len()
+                        crate::error::count(&shape.len(), "entry", "entries")
                     ),
                 });
             }
@@ -160,8 +160,12 @@ impl Draw for ModeShapePlot {
             return Err(Error::PlotData {
                 what: MODES,
                 why: format!(
-                    "there are {} coordinate names for {n} coordinates; give one name per coordinate",
-                    self.names.len()
+                    "there {} for {}; give one name per coordinate",
+                    match self.names.len() {
+                        1 => "is 1 coordinate name".to_string(),
+                        k => format!("are {k} coordinate names"),
+                    },
+                    crate::error::count(&n, "coordinate", "coordinates")
                 ),
             });
         }

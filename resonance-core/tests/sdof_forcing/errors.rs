@@ -21,7 +21,7 @@ fn mismatched_fourier_coefficients() {
             },
             1.0
         )),
-        "the Fourier series has 2 cosine coefficients (`a`) but 1 sine coefficients (`b`); give one of each per harmonic, padding the shorter list with zeros"
+        "the Fourier series has 2 cosine coefficients (`a`) but 1 sine coefficient (`b`); give one of each per harmonic, padding the shorter list with zeros"
     );
     assert!(matches!(
         sys.periodic_base_displacing_response(
