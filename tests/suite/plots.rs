@@ -519,7 +519,7 @@ fn frequency_plot_refusals() {
     let e = |r: Result<FrequencyResponsePlot, Error>| r.unwrap_err().to_string();
     assert_eq!(
         e(FrequencyResponsePlot::new(vec![0.0, 1.0], vec![1.0], vec![0.0, 0.1])),
-        "cannot draw the frequency response plot: there are 2 frequencies but 1 amplitudes; give one value for each"
+        "cannot draw the frequency response plot: there are 2 frequencies but 1 amplitude; give one value for each"
     );
     assert_eq!(
         e(FrequencyResponsePlot::new(
@@ -620,7 +620,7 @@ fn mode_shape_plot() {
         ModeShapePlot::new(vec![vec![1.0, 2.0], vec![1.0]])
             .unwrap_err()
             .to_string(),
-        "cannot draw the mode shape plot: mode 2 has 1 entries but mode 1 has 2; every mode needs one entry per coordinate"
+        "cannot draw the mode shape plot: mode 2 has 1 entry but mode 1 has 2; every mode needs one entry per coordinate"
     );
     assert_eq!(
         ModeShapePlot::new(vec![vec![1.0, 2.0]])
@@ -629,6 +629,34 @@ fn mode_shape_plot() {
             .to_png()
             .unwrap_err()
             .to_string(),
-        "cannot draw the mode shape plot: there are 1 coordinate names for 2 coordinates; give one name per coordinate"
+        "cannot draw the mode shape plot: there is 1 coordinate name for 2 coordinates; give one name per coordinate"
     );
+}
+
+/// More stacked panels than fit are refused (they used to be cut silently), with the
+/// ways out; the same columns fit once the picture is tall enough.
+#[test]
+fn too_many_stacked_panels_are_refused() {
+    let times: Vec<f64> = (0..10).map(|i| i as f64 * 0.1).collect();
+    let mut t = Trajectory::new(times.clone());
+    for c in 0..300 {
+        t.push_column(
+            &format!("c{c}"),
+            None,
+            times.iter().map(|x| x * c as f64).collect(),
+        )
+        .unwrap();
+    }
+    let path = std::env::temp_dir().join("resonance-test-too-many-panels.png");
+    assert_eq!(
+        t.plot(&path).unwrap_err().to_string(),
+        "cannot draw the time history: 300 stacked panels do not fit in a picture 2400 pixels high (each needs at least 20); plot fewer columns with plot_columns, draw them in one panel with overlay(true), or make the picture taller with size(width, height), up to 10000 pixels"
+    );
+    let names: Vec<String> = (0..300).map(|c| format!("c{c}")).collect();
+    let names: Vec<&str> = names.iter().map(String::as_str).collect();
+    t.time_history(&names[..100])
+        .unwrap()
+        .size(800, 2400)
+        .save(&path)
+        .unwrap();
 }
