@@ -175,7 +175,7 @@ pub enum Error {
     },
 
     /// A value given or computed is NaN or infinite.
-    #[error("{what} is {value}, but it must be a finite number; check for a division by zero or an overflow")]
+    #[error("{what} is {}, but it must be a finite number; check for a division by zero or an overflow", crate::error::num(*value))]
     NonFinite {
         /// What was not finite, for example "constant 'm'".
         what: String,
@@ -197,7 +197,7 @@ pub enum Error {
     },
 
     /// A positive number of seconds was needed.
-    #[error("the argument `{argument}` is {value} s, but it must be a positive, finite number of seconds ({meaning})")]
+    #[error("the argument `{argument}` is {} s, but it must be a positive, finite number of seconds ({meaning})", crate::error::num(*value))]
     BadDuration {
         /// The argument.
         argument: &'static str,
@@ -227,7 +227,7 @@ pub enum Error {
     },
 
     /// A time is not finite.
-    #[error("the {which} time is {value}, but it must be a finite number of seconds")]
+    #[error("the {which} time is {}, but it must be a finite number of seconds", crate::error::num(*value))]
     BadTime {
         /// "initial" or "final".
         which: &'static str,
@@ -254,7 +254,7 @@ pub enum Error {
     },
 
     /// A response grew past what a float can hold, or a measurement gave NaN.
-    #[error("the {what} became {value} at t = {time} s; the response grows without bound (an unstable system) or a function divides by zero there, so check the equations or simulate a shorter time span")]
+    #[error("the {what} became {} at t = {} s; the response grows without bound (an unstable system) or a function divides by zero there, so check the equations or simulate a shorter time span", crate::error::num(*value), crate::error::num(*time))]
     Overflow {
         /// Which quantity.
         what: String,
@@ -325,7 +325,7 @@ pub enum Error {
     MissingMatrices,
 
     /// A measurement that is not a finite number at the current state.
-    #[error("the measurement '{name}' is {value} at the current state and time 0; check its function and the values it reads (a division by zero, or the square root or logarithm of a negative number)")]
+    #[error("the measurement '{name}' is {} at the current state and time 0; check its function and the values it reads (a division by zero, or the square root or logarithm of a negative number)", crate::error::num(*value))]
     MeasurementNotFinite {
         /// The measurement.
         name: String,
@@ -372,7 +372,7 @@ pub enum Error {
     },
 
     /// A physical argument (mass, eccentricity, damping ratio) is negative.
-    #[error("the argument `{argument}` is {value}, but it must be zero or positive ({meaning})")]
+    #[error("the argument `{argument}` is {}, but it must be zero or positive ({meaning})", crate::error::num(*value))]
     NegativeArgument {
         /// The argument.
         argument: &'static str,
@@ -394,7 +394,7 @@ pub enum Error {
     // --- Frequency domain ---
     /// A frequency (or frequency ratio) argument is negative, or zero where a period is
     /// needed.
-    #[error("the argument `{argument}` is {value}{unit}, but it must be {requirement}")]
+    #[error("the argument `{argument}` is {}{unit}, but it must be {requirement}", crate::error::num(*value))]
     BadFrequency {
         /// The argument, for example `frequency` or `frequencies[3]`.
         argument: String,
@@ -442,7 +442,7 @@ pub enum Error {
 
     // --- Modal analysis ---
     /// The undamped modes need symmetric M and K.
-    #[error("the {matrix} matrix is not symmetric (entry ({row}, {col}) is {value} but entry ({col}, {row}) is {mirror}), so the undamped modes of the symmetric eigenproblem K u = w^2 M u do not exist; use damped_modes(), which handles any M, C and K")]
+    #[error("the {matrix} matrix is not symmetric (entry ({row}, {col}) is {} but entry ({col}, {row}) is {mirror}), so the undamped modes of the symmetric eigenproblem K u = w^2 M u do not exist; use damped_modes(), which handles any M, C and K", crate::error::num(*value))]
     NonSymmetric {
         /// "mass" or "stiffness".
         matrix: &'static str,
@@ -520,7 +520,7 @@ pub enum Error {
     },
 
     /// A closure forcing declared a shortest period that is not a positive number.
-    #[error("the shortest period declared for the forcing on '{coordinate}' is {value} s, but it must be a positive number of seconds")]
+    #[error("the shortest period declared for the forcing on '{coordinate}' is {} s, but it must be a positive number of seconds", crate::error::num(*value))]
     BadPeriod {
         /// The coordinate the forcing pushes.
         coordinate: String,
@@ -584,7 +584,7 @@ pub enum Error {
     },
 
     /// The equations gave NaN or infinity.
-    #[error("the equations gave {value} for the derivative of '{of}' at t = {time} s (state: {state}); check for a division by zero, a square root or logarithm of a negative number, or an overflow at that state")]
+    #[error("the equations gave {} for the derivative of '{of}' at t = {} s (state: {state}); check for a division by zero, a square root or logarithm of a negative number, or an overflow at that state", crate::error::num(*value), crate::error::num(*time))]
     NonFiniteDerivative {
         /// The state whose derivative was not finite.
         of: String,
@@ -598,7 +598,7 @@ pub enum Error {
 
     /// The fixed-step RK4 blew up: the state grew without bound until a derivative
     /// overflowed, which with a fixed step most likely means the step is too long.
-    #[error("the RK4 solution blew up: the equations gave {value} for the derivative of '{of}' at t = {time} s (state: {state}); the fixed step h = {step} s is probably too long for the system's fastest rate |λ| (RK4 is stable only while h |λ| is below about 2.8, and a mass m on a spring k has |λ| = sqrt(k/m)), so shorten it with Solver::new(Method::Rk4).rk4_substeps(n), which makes h = {step} s / n, or with a higher sample rate, or let Method::Dop853 (the default) choose its own step; if a step well below 2.8 / |λ| fails the same way, the system itself is unstable")]
+    #[error("the RK4 solution blew up: the equations gave {} for the derivative of '{of}' at t = {} s (state: {state}); the fixed step h = {} s is probably too long for the system's fastest rate |λ| (RK4 is stable only while h |λ| is below about 2.8, and a mass m on a spring k has |λ| = sqrt(k/m)), so shorten it with Solver::new(Method::Rk4).rk4_substeps(n), which makes h = {} s / n, or with a higher sample rate, or let Method::Dop853 (the default) choose its own step; if a step well below 2.8 / |λ| fails the same way, the system itself is unstable", crate::error::num(*value), crate::error::num(*time), crate::error::num(*step), crate::error::num(*step))]
     Rk4Unstable {
         /// The state whose derivative was not finite.
         of: String,
@@ -613,7 +613,7 @@ pub enum Error {
     },
 
     /// The mass matrix could not be solved at some state.
-    #[error("the mass matrix is singular at t = {time} s (state: {state}; smallest to largest pivot {ratio:e}, below 1e-12): every coordinate needs inertia at every state, so check the mass matrix for a zero row or a configuration where two coordinates describe the same motion")]
+    #[error("the mass matrix is singular at t = {} s (state: {state}; smallest to largest pivot {ratio:e}, below 1e-12): every coordinate needs inertia at every state, so check the mass matrix for a zero row or a configuration where two coordinates describe the same motion", crate::error::num(*time))]
     SingularMassAt {
         /// Smallest over largest pivot magnitude.
         ratio: f64,
@@ -624,7 +624,7 @@ pub enum Error {
     },
 
     /// The integrator gave up.
-    #[error("the {method} solver failed at t = {time} s (state: {state}): {reason}; {hint}")]
+    #[error("the {method} solver failed at t = {} s (state: {state}): {reason}; {hint}", crate::error::num(*time))]
     IntegrationFailed {
         /// The method's name.
         method: &'static str,
@@ -650,7 +650,7 @@ pub enum Error {
     },
 
     /// A solver setting out of range.
-    #[error("the {what} is {value}, but it must be a positive number (the defaults: rtol 1e-10, atol 1e-12, no maximum step, 1e7 steps, 1 RK4 step per sample)")]
+    #[error("the {what} is {}, but it must be a positive number (the defaults: rtol 1e-10, atol 1e-12, no maximum step, 1e7 steps, 1 RK4 step per sample)", crate::error::num(*value))]
     BadSolverSetting {
         /// Which setting.
         what: &'static str,
@@ -692,7 +692,7 @@ pub enum Error {
 
     // --- Events and friction ---
     /// An event function that is zero at the initial time and moves in its direction.
-    #[error("the event '{name}' is zero at the initial time {time} s ({state}) and moves on in its direction from there, so its crossing would be missed (a crossing needs a value of the other sign before it); start where the event function is not zero, for example a small distance above the floor")]
+    #[error("the event '{name}' is zero at the initial time {} s ({state}) and moves on in its direction from there, so its crossing would be missed (a crossing needs a value of the other sign before it); start where the event function is not zero, for example a small distance above the floor", crate::error::num(*time))]
     EventAtStart {
         /// The event.
         name: String,
@@ -703,7 +703,7 @@ pub enum Error {
     },
 
     /// A friction level that is negative or not finite.
-    #[error("the friction level is {value} at t = {time} s (state: {state}), but it must be a finite number at or above zero; check the friction function")]
+    #[error("the friction level is {} at t = {} s (state: {state}), but it must be a finite number at or above zero; check the friction function", crate::error::num(*value), crate::error::num(*time))]
     BadFrictionLevel {
         /// The level.
         value: f64,
@@ -714,7 +714,7 @@ pub enum Error {
     },
 
     /// A coefficient of restitution outside [0, 1].
-    #[error("the coefficient of restitution is {value}, but it must be between 0 (a dead stop) and 1 (a perfectly elastic bounce)")]
+    #[error("the coefficient of restitution is {}, but it must be between 0 (a dead stop) and 1 (a perfectly elastic bounce)", crate::error::num(*value))]
     BadRestitution {
         /// The value.
         value: f64,
@@ -735,7 +735,7 @@ pub enum Error {
     },
 
     /// Events came without end (impacts accumulating in finite time, say).
-    #[error("the run had {count} events by t = {time} s and was stopped: events that come ever faster (a ball bouncing with restitution below 1 makes infinitely many impacts in a finite time) never let it finish; end the run earlier, or add an event with EventAction::stop()")]
+    #[error("the run had {count} events by t = {} s and was stopped: events that come ever faster (a ball bouncing with restitution below 1 makes infinitely many impacts in a finite time) never let it finish; end the run earlier, or add an event with EventAction::stop()", crate::error::num(*time))]
     TooManyEvents {
         /// How many events there were.
         count: usize,
@@ -810,7 +810,7 @@ pub enum Error {
     NoTrajectory,
 
     /// A drawing was asked at a time outside the computed trajectory.
-    #[error("the time {time} s is outside the trajectory, which runs from {start} s to {end} s; pick a time in that span")]
+    #[error("the time {} s is outside the trajectory, which runs from {} s to {} s; pick a time in that span", crate::error::num(*time), crate::error::num(*start), crate::error::num(*end))]
     TimeOutsideTrajectory {
         /// The time asked for.
         time: f64,
@@ -915,6 +915,18 @@ fn each_of(n: &usize, one: &str, many: &str) -> String {
     }
 }
 
+/// A number as messages show it: the shortest form that reads back to the same value,
+/// or 6 significant digits in scientific notation when |x| >= 1e6 or 0 < |x| < 1e-4 (so a
+/// runaway state reads `1.00000e300`, not 301 digits).
+pub(crate) fn num(x: f64) -> String {
+    let a = x.abs();
+    if x.is_finite() && (a >= 1e6 || (a > 0.0 && a < 1e-4)) {
+        format!("{x:.5e}")
+    } else {
+        format!("{x}")
+    }
+}
+
 fn list_or_none(names: &[String]) -> String {
     if names.is_empty() {
         "none".to_string()
@@ -961,5 +973,33 @@ pub(crate) fn finite(what: impl FnOnce() -> String, value: f64) -> Result<f64> {
             what: what(),
             value,
         })
+    }
+}
+
+#[cfg(test)]
+mod number_tests {
+    use super::*;
+
+    /// Ordinary numbers keep their shortest round-trip form; runaway and tiny ones are
+    /// shown with 6 significant digits instead of hundreds.
+    #[test]
+    fn messages_show_numbers_readably() {
+        assert_eq!(num(0.5), "0.5");
+        assert_eq!(num(-123456.5), "-123456.5");
+        assert_eq!(num(0.0001), "0.0001");
+        assert_eq!(num(0.0), "0");
+        assert_eq!(num(1e300), "1.00000e300");
+        assert_eq!(num(-2.5e-300), "-2.50000e-300");
+        assert_eq!(num(f64::NAN), "NaN");
+        assert_eq!(num(f64::INFINITY), "inf");
+        let e = Error::TimeOutsideTrajectory {
+            time: 1e-300,
+            start: 0.5,
+            end: 1e7,
+        };
+        assert_eq!(
+            e.to_string(),
+            "the time 1.00000e-300 s is outside the trajectory, which runs from 0.5 s to 1.00000e7 s; pick a time in that span"
+        );
     }
 }

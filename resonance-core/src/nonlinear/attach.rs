@@ -39,7 +39,7 @@ impl Model {
         self.state_names()
             .iter()
             .zip(y)
-            .map(|(n, v)| format!("{n} = {v}"))
+            .map(|(n, v)| format!("{n} = {}", crate::error::num(*v)))
             .collect::<Vec<_>>()
             .join(", ")
     }
