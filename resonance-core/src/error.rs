@@ -635,7 +635,7 @@ pub enum Error {
         /// What happened.
         reason: String,
         /// What to try.
-        hint: &'static str,
+        hint: String,
     },
 
     /// A method name that does not exist.

@@ -881,3 +881,25 @@ fn a_second_event_or_friction_element_is_refused_without_suggesting_a_removal() 
     );
     Ok(())
 }
+
+/// A step cap too small for the span runs out the steps; the message blames the cap,
+/// not stiffness.
+#[test]
+fn a_too_small_max_step_is_named_as_the_cause() {
+    let mut sys = SingleDoFNonLinearSystem::new();
+    sys.add_constant("g", 9.81).unwrap();
+    sys.add_coordinate_with_speed("theta", 0.1, "omega", 0.0)
+        .unwrap();
+    sys.set_equations(by_name(["g", "theta", "omega"], |[g, theta, omega]| {
+        [omega, -g * theta.sin()]
+    }))
+    .unwrap();
+    sys.set_solver(Solver::default().max_step(1e-5).max_steps(1000))
+        .unwrap();
+    let message = sys.free_response(1.0).unwrap_err().to_string();
+    assert!(
+        message.ends_with("it took more than 1000 steps; the largest step allowed, Solver::max_step = 1.00000e-5 s, times Solver::max_steps = 1000 covers only 0.01 s of the 1 s to go; raise max_step (by default it has no limit) or max_steps"),
+        "{message}"
+    );
+    assert!(!message.contains("stiff"), "{message}");
+}

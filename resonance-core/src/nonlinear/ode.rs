@@ -545,7 +545,7 @@ where
                 stats.accepted += s.steps.accepted;
                 stats.rejected += s.steps.rejected;
             }
-            Err(e) => return Err(crate_error(solver, e)),
+            Err(e) => return Err(crate_error(solver, e, t0, tf)),
         }
         match control {
             Control::Restart(t, state) => {
@@ -563,41 +563,56 @@ where
     Ok(stats)
 }
 
-fn crate_error<Y: Buffer>(solver: &Solver, e: DeError<f64, Y>) -> Error {
+fn crate_error<Y: Buffer>(solver: &Solver, e: DeError<f64, Y>, t0: f64, tf: f64) -> Error {
     let method = solver.method.name();
     let (time, state, reason, hint) = match e {
-        DeError::MaxSteps { t, y } => (
-            t,
-            y.slice().to_vec(),
-            format!(
-                "it took more than {}",
-                crate::error::count(&solver.max_steps, "step", "steps")
-            ),
-            "the equations may be stiff (try Method::Radau5) or the time span very long; raise Solver::max_steps if the steps are needed",
-        ),
+        DeError::MaxSteps { t, y } => {
+            let reach = solver.max_step * solver.max_steps as f64;
+            let hint = if reach <= (tf - t0).abs() {
+                // The step cap, not the equations, ran out the steps.
+                format!(
+                    "the largest step allowed, Solver::max_step = {} s, times Solver::max_steps = {} covers only {} s of the {} s to go; raise max_step (by default it has no limit) or max_steps",
+                    crate::error::num(solver.max_step),
+                    solver.max_steps,
+                    crate::error::num(reach),
+                    crate::error::num((tf - t0).abs())
+                )
+            } else {
+                "the equations may be stiff (try Method::Radau5) or the time span very long; raise Solver::max_steps if the steps are needed".to_string()
+            };
+            (
+                t,
+                y.slice().to_vec(),
+                format!(
+                    "it took more than {}",
+                    crate::error::count(&solver.max_steps, "step", "steps")
+                ),
+                hint,
+            )
+        }
         DeError::StepSize { t, y } => (
             t,
             y.slice().to_vec(),
             "its step size fell below what it can resolve, so it cannot meet the tolerance".to_string(),
-            "the equations may jump there (declare friction with add_coulomb_friction and impacts with add_event instead of sign() or if/else), be stiff (try Method::Radau5), or the tolerance may be too tight (keep rtol above about 1e-14)",
+            "the equations may jump there (declare friction with add_coulomb_friction and impacts with add_event instead of sign() or if/else), be stiff (try Method::Radau5), or the tolerance may be too tight (keep rtol above about 1e-14)".to_string(),
         ),
         DeError::Stiffness { t, y } => (
             t,
             y.slice().to_vec(),
             "the problem is stiff there".to_string(),
-            "use Method::Radau5",
+            "use Method::Radau5".to_string(),
         ),
         DeError::LinearAlgebra { t, y, msg } => (
             t,
             y.slice().to_vec(),
             format!("a linear solve failed ({msg})"),
-            "the equations may be singular there; check them, or try Method::Dop853",
+            "the equations may be singular there; check them, or try Method::Dop853".to_string(),
         ),
         other => (
             f64::NAN,
             Vec::new(),
             format!("{other:?}"),
-            "check the equations and the solver settings",
+            "check the equations and the solver settings".to_string(),
         ),
     };
     Error::IntegrationFailed {

@@ -92,7 +92,7 @@ pub(crate) fn integrate(
                     "it took more than {}",
                     crate::error::count(&max_steps, "step", "steps")
                 ),
-                hint: "lower Solver::rk4_substeps or raise Solver::max_steps",
+                hint: "lower Solver::rk4_substeps or raise Solver::max_steps".to_string(),
             });
         }
         let mut end = t0 + k as f64 * h;
