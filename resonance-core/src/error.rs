@@ -483,6 +483,19 @@ pub enum Error {
     DefectiveModes,
 
     // --- Forcing ---
+    /// A closure forcing that the first-order hold cannot follow.
+    #[error("the forcing on '{coordinate}' changes faster than its hold grid can follow even at a step of {} s: between two grid points near t = {} s it departs from the straight line by {} of its largest value (more than 1.24 %); a jump belongs in Forcing::step, measured data in Forcing::sampled, and a sinusoid in Sine or Cosine (exact); or declare the forcing's shortest period with with_shortest_period", crate::error::num(*step), crate::error::num(*time), crate::error::num(*ratio))]
+    ForcingTooFast {
+        /// The coordinate the forcing pushes.
+        coordinate: String,
+        /// The largest midpoint error over the largest value.
+        ratio: f64,
+        /// Where it is largest, in seconds.
+        time: f64,
+        /// The finest hold step tried, in seconds.
+        step: f64,
+    },
+
     /// A forced response was asked of a system with no forcing attached.
     #[error("forced_response needs a forcing, and none is attached; attach one with add_forcing (for example `sys.add_forcing(\"x1\", Sine {{ amplitude: 1.0, frequency: 2.0 }}.into())`), or call free_response for the unforced motion")]
     NoForcing,

@@ -724,3 +724,61 @@ fn steer_torque_on_the_bicycle_matches_rk4() {
         }
     }
 }
+
+/// A closure forcing faster than the system's own periods, on a coarse sampling grid:
+/// the hold grid is refined until it follows the closure, so the response matches the
+/// exact one of the same sinusoid to the hold's documented accuracy (it was 79 % off);
+/// a closure that jumps is refused with what to use instead.
+#[test]
+fn a_fast_closure_forcing_refines_its_hold_grid() {
+    let mut exact = four_story_building();
+    let mut held = four_story_building();
+    for i in 1..=4 {
+        for sys in [&mut exact, &mut held] {
+            sys.set_coordinate(&format!("x{i}"), 0.0).unwrap();
+        }
+    }
+    exact
+        .add_forcing(
+            "x4",
+            Sine {
+                amplitude: 100.0,
+                frequency: 20.0,
+            }
+            .into(),
+        )
+        .unwrap();
+    held.add_forcing(
+        "x4",
+        Forcing::function(by_name(["time"], |[t]| 100.0 * (20.0 * t).sin())),
+    )
+    .unwrap();
+    let grid = Sampling::until(30.0).at_rate(1.0);
+    let a = exact.forced_response(grid.clone()).unwrap();
+    let b = held.forced_response(grid).unwrap();
+    let (xa, xb) = (a.column("x4").unwrap(), b.column("x4").unwrap());
+    let scale = xa.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+    let error = xa
+        .iter()
+        .zip(xb)
+        .fold(0.0_f64, |m, (p, q)| m.max((p - q).abs()));
+    assert!(error < 0.01 * scale, "error {error} of {scale}");
+
+    let mut jump = four_story_building();
+    jump.add_forcing(
+        "x1",
+        Forcing::function(by_name(["time"], |[t]| if t < 0.5 { 0.0 } else { 100.0 })),
+    )
+    .unwrap();
+    let message = jump
+        .forced_response(Sampling::until(1.0).at_rate(10.0))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        message.starts_with(
+            "the forcing on 'x1' changes faster than its hold grid can follow even at a step of "
+        ),
+        "{message}"
+    );
+    assert!(message.ends_with("a jump belongs in Forcing::step, measured data in Forcing::sampled, and a sinusoid in Sine or Cosine (exact); or declare the forcing's shortest period with with_shortest_period"), "{message}");
+}

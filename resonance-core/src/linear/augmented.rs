@@ -447,6 +447,7 @@ fn respond(
     let aug = Augmented::new(&matrices, &a, &targets, &generators, forced, &span);
     let w = initial_state(p, &generators, aug.a_aug.ncols());
     let subdivisions = hold_subdivisions(&targets, &a, &span)?;
+    let subdivisions = refine_for_closures(&aug, &span, p, subdivisions)?;
     let grid = step_grid(&span, subdivisions, &aug);
     let outputs = if aug.holds.is_empty() && grid.len() == span.times.len() {
         blocked_readout(&aug, w, &span)
@@ -669,6 +670,84 @@ fn hold_subdivisions(
         }
         _ => 1,
     })
+}
+
+/// The largest first-order-hold error accepted at the midpoints of the hold grid, as a
+/// fraction of the closure's largest value: a sinusoid held at 20 points per period
+/// (`(w h)^2 / 8` with `w h = 2 pi / 20`).
+const HOLD_TOLERANCE: f64 = 0.0124;
+/// How many times the hold grid may be halved for a closure before it is refused.
+const MAX_REFINEMENTS: usize = 8;
+
+/// Halves the hold grid until every closure's first-order hold is within
+/// [`HOLD_TOLERANCE`] of its largest value at the midpoints of the grid, so a closure
+/// faster than the system's own periods is resolved too; a closure that still is not
+/// after [`MAX_REFINEMENTS`] halvings (a jump, or content far faster) is refused.
+fn refine_for_closures(
+    aug: &Augmented<'_>,
+    span: &Span,
+    p: &Parameters,
+    mut subdivisions: usize,
+) -> Result<usize> {
+    let closures: Vec<&Hold<'_>> = aug
+        .holds
+        .iter()
+        .map(|(_, hold)| *hold)
+        .filter(|hold| matches!(hold, Hold::Closure { .. }))
+        .collect();
+    let samples = span.times.len();
+    if closures.is_empty() || samples < 2 {
+        return Ok(subdivisions);
+    }
+    let (q0, u0) = p.state_values();
+    let mut evaluator = Evaluator {
+        p,
+        q0,
+        u0,
+        measurements: vec![0.0; p.count(Group::Measurement)],
+        scratch: Vec::new(),
+        args: Vec::new(),
+    };
+    for refinement in 0..=MAX_REFINEMENTS {
+        let steps = subdivisions * (samples - 1);
+        let h = (span.tf - span.t0) / steps as f64;
+        let mut worst: Option<(&str, f64, f64)> = None;
+        for hold in &closures {
+            let Hold::Closure { coordinate, .. } = hold else {
+                continue;
+            };
+            let (mut largest, mut error, mut at) = (0.0_f64, 0.0_f64, span.t0);
+            let mut left = evaluator.value(hold, span.t0)?;
+            for j in 0..steps {
+                let t = span.t0 + j as f64 * h;
+                let right = evaluator.value(hold, t + h)?;
+                let mid = evaluator.value(hold, t + 0.5 * h)?;
+                largest = largest.max(left.abs()).max(mid.abs());
+                let e = (mid - 0.5 * (left + right)).abs();
+                if e > error {
+                    (error, at) = (e, t + 0.5 * h);
+                }
+                left = right;
+            }
+            if error > HOLD_TOLERANCE * largest {
+                worst = Some((coordinate, error / largest, at));
+            }
+        }
+        let Some((coordinate, ratio, at)) = worst else {
+            return Ok(subdivisions);
+        };
+        let next = 2 * subdivisions;
+        if refinement == MAX_REFINEMENTS || (next * samples) as f64 > MAX_CELLS {
+            return Err(Error::ForcingTooFast {
+                coordinate: coordinate.to_string(),
+                ratio,
+                time: at,
+                step: h,
+            });
+        }
+        subdivisions = next;
+    }
+    Ok(subdivisions)
 }
 
 /// The step boundaries, each with its sample index if it is a sample: the samples, the
