@@ -754,7 +754,7 @@ fn a_fast_closure_forcing_refines_its_hold_grid() {
     )
     .unwrap();
     let grid = Sampling::until(30.0).at_rate(1.0);
-    let a = exact.forced_response(grid.clone()).unwrap();
+    let a = exact.forced_response(grid).unwrap();
     let b = held.forced_response(grid).unwrap();
     let (xa, xb) = (a.column("x4").unwrap(), b.column("x4").unwrap());
     let scale = xa.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
