@@ -289,7 +289,7 @@ pub enum Error {
     },
 
     /// A time span that ends before it starts.
-    #[error("the time span from {start} s to {end} s {}", if start.is_nan() || end.is_nan() { "has a bound that is not a number; give two times in seconds" } else { "ends before it starts; give the earlier time first" })]
+    #[error("the time span from {} s to {} s {}", num(*start), num(*end), if start.is_nan() || end.is_nan() { "has a bound that is not a number; give two times in seconds" } else { "ends before it starts; give the earlier time first" })]
     BadTimeSpan {
         /// Its start, in seconds.
         start: f64,
@@ -356,7 +356,7 @@ pub enum Error {
     },
 
     /// A mass (or a diagonal entry of the mass matrix) is zero or negative.
-    #[error("the mass{} is {value}, but it must be positive; check the mass constant and the canonical coefficients function", row_text(.row))]
+    #[error("the mass{} is {}, but it must be positive; check the mass constant and the canonical coefficients function", row_text(.row), num(*value))]
     NonPositiveMass {
         /// The value.
         value: f64,
@@ -434,7 +434,7 @@ pub enum Error {
     },
 
     /// The dynamic stiffness matrix is singular at a frequency.
-    #[error("at w = {frequency} rad/s the dynamic stiffness K - w^2 M + i w C is singular, so the receptance is infinite there (w is an undamped natural frequency, or 0 for a system that can drift away); add damping or leave that frequency out")]
+    #[error("at w = {} rad/s the dynamic stiffness K - w^2 M + i w C is singular, so the receptance is infinite there (w is an undamped natural frequency, or 0 for a system that can drift away); add damping or leave that frequency out", num(*frequency))]
     SingularDynamicStiffness {
         /// The frequency in rad/s.
         frequency: f64,
@@ -483,6 +483,24 @@ pub enum Error {
     DefectiveModes,
 
     // --- Forcing ---
+    /// A measurement with the name of a forcing column of the response.
+    #[error("the measurement '{measurement}' has the name of the column the forced response gives the force on '{coordinate}'; rename the measurement (a forcing column needs that name)")]
+    MeasurementNamedLikeForcing {
+        /// The measurement.
+        measurement: String,
+        /// The forced coordinate.
+        coordinate: String,
+    },
+
+    /// A declared shortest period so short that the hold grid cannot be made.
+    #[error("the shortest period declared for a closure forcing is {} s, which needs {} hold points at 20 per period, more than can be computed; with_shortest_period takes seconds, so check its unit (a millisecond is 0.001)", crate::error::num(*period), crate::error::num(*points))]
+    DeclaredPeriodTooShort {
+        /// The declared period, in seconds.
+        period: f64,
+        /// The hold points it needs.
+        points: f64,
+    },
+
     /// A closure forcing that the first-order hold cannot follow.
     #[error("the forcing on '{coordinate}' changes faster than its hold grid can follow even at a step of {} s: between two grid points near t = {} s it departs from the straight line by {} of its largest value (more than 1.24 %); a jump belongs in Forcing::step, measured data in Forcing::sampled, and a sinusoid in Sine or Cosine (exact); or declare the forcing's shortest period with with_shortest_period", crate::error::num(*step), crate::error::num(*time), crate::error::num(*ratio))]
     ForcingTooFast {
@@ -556,7 +574,7 @@ pub enum Error {
 
     // --- Nonlinear systems and the ODE solvers ---
     /// Explicit equations whose first derivatives are not the speeds.
-    #[error("the equations give d({coordinate})/dt = {got} at {state}, but d({coordinate})/dt is the speed {speed} = {expected}; return the derivatives in state order: first every speed, then the accelerations (for example `[omega, -g / l * theta.sin()]`)")]
+    #[error("the equations give d({coordinate})/dt = {} at {state}, but d({coordinate})/dt is the speed {speed} = {}; return the derivatives in state order: first every speed, then the accelerations (for example `[omega, -g / l * theta.sin()]`)", num(*got), num(*expected))]
     DerivativeNotSpeed {
         /// The coordinate.
         coordinate: String,

@@ -782,3 +782,40 @@ fn a_fast_closure_forcing_refines_its_hold_grid() {
     );
     assert!(message.ends_with("a jump belongs in Forcing::step, measured data in Forcing::sampled, and a sinusoid in Sine or Cosine (exact); or declare the forcing's shortest period with with_shortest_period"), "{message}");
 }
+
+/// A declared shortest period in the wrong unit, and a measurement named like a forcing
+/// column, are refused for what they are (they read as a too-large trajectory and a taken
+/// column before).
+#[test]
+fn a_wrong_unit_period_and_a_column_named_measurement_say_what_they_are() {
+    let mut building = four_story_building();
+    building
+        .add_forcing(
+            "x4",
+            Forcing::function(by_name(["time"], |[t]| (2000.0 * t).sin()))
+                .with_shortest_period(1e-9),
+        )
+        .unwrap();
+    assert_eq!(
+        building.forced_response(10.0).unwrap_err().to_string(),
+        "the shortest period declared for a closure forcing is 1.00000e-9 s, which needs 2.00200e11 hold points at 20 per period, more than can be computed; with_shortest_period takes seconds, so check its unit (a millisecond is 0.001)"
+    );
+    let mut building = four_story_building();
+    building
+        .add_measurement("forcing_function_x4", by_name(["x4"], |[x]| 2.0 * x))
+        .unwrap();
+    building
+        .add_forcing(
+            "x4",
+            Sine {
+                amplitude: 1.0,
+                frequency: 1.0,
+            }
+            .into(),
+        )
+        .unwrap();
+    assert_eq!(
+        building.forced_response(1.0).unwrap_err().to_string(),
+        "the measurement 'forcing_function_x4' has the name of the column the forced response gives the force on 'x4'; rename the measurement (a forcing column needs that name)"
+    );
+}

@@ -429,6 +429,7 @@ fn respond(
     let span = Span::new(&sampling)?;
     let targets = gather_targets(p, &matrices, forcing, ground)?;
     let forced = forced_coordinates(n, &targets);
+    check_column_names(p, &forced)?;
     let extra_columns = forced.len() + usize::from(ground.is_some());
     sampling.check_size(column_count(p) + extra_columns)?;
 
@@ -659,6 +660,14 @@ fn hold_subdivisions(
             let m = (span.h_out * HOLD_POINTS_PER_PERIOD / period)
                 .ceil()
                 .max(1.0);
+            let declared = period < f64::INFINITY
+                && period <= 2.0 * std::f64::consts::PI / fastest.max(f64::MIN_POSITIVE);
+            if m * samples as f64 > MAX_CELLS && declared {
+                return Err(Error::DeclaredPeriodTooShort {
+                    period,
+                    points: m * samples as f64,
+                });
+            }
             if m * samples as f64 > MAX_CELLS {
                 return Err(Error::TooLarge {
                     samples: m * samples as f64,
@@ -964,6 +973,22 @@ impl Outputs {
             );
         }
     }
+}
+
+/// Refuses a measurement named like a forcing column of this response
+/// (`forcing_function_<coordinate>`), before anything is computed.
+fn check_column_names(p: &Parameters, forced: &[usize]) -> Result<()> {
+    for &i in forced {
+        let coordinate = p.names(Group::Coordinate).nth(i).unwrap_or_default();
+        let column = format!("forcing_function_{coordinate}");
+        if let Some((Group::Measurement, _)) = p.find(&column) {
+            return Err(Error::MeasurementNamedLikeForcing {
+                measurement: column,
+                coordinate: coordinate.to_string(),
+            });
+        }
+    }
+    Ok(())
 }
 
 /// The trajectory: the state columns and measurements, then `forcing_function_<name>`
