@@ -12,9 +12,7 @@
 //!
 //! ```
 //! # extern crate resonance_core as resonance;
-//! use resonance::prelude::*;
-//! use resonance::derived::LagrangianSystem;
-//! use resonance_sym::{Lagrange, Scope};
+//! use resonance::prelude::*; // Scope, Lagrange and LagrangianSystem included
 //!
 //! let mut s = Scope::new();
 //! s.constants(["m", "g", "l"])?;
@@ -27,12 +25,10 @@
 //! )?;
 //! sys.set_coordinate("theta", 0.1)?;
 //! let linear = sys.linear_system(&[])?; // about theta = 0
-//! let wn = (9.81_f64).sqrt();
 //! assert!((linear.canonical_matrices()?.stiffness[(0, 0)] - 9.81).abs() < 1e-12);
 //! sys.set_constant("l", 4.0)?; // still settable by name
 //! let t = sys.free_response(1.0)?;
 //! assert_eq!(t.column_names(), ["theta", "theta_acc", "omega"]);
-//! # let _ = wn;
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 

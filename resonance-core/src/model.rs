@@ -284,7 +284,7 @@ impl Model {
             });
         }
         resonance_sym::names::check_name(coordinate, "coordinate")?;
-        self.parameters.check_room(coordinate)?;
+        self.parameters.check_room(Group::Coordinate, coordinate)?;
         // Check the speed before anything is added, so a refusal leaves the model as it was.
         if let Some((g, _)) = self.parameters.find(speed) {
             return Err(Error::NameTaken {
@@ -370,17 +370,12 @@ impl Model {
                     user: format!("the measurement '{m}'"),
                 });
             }
-            let reads = |f: &&Attached| f.all_slots().any(|s| s.group() == Some((*g, *i)));
-            if let Some(f) = self.functions.iter().find(reads) {
-                let same_kind = |o: &&Attached| {
-                    std::mem::discriminant(&o.role) == std::mem::discriminant(&f.role)
-                };
-                let ordinal = self
-                    .functions
-                    .iter()
-                    .filter(same_kind)
-                    .position(|o| std::ptr::eq(o, f))
-                    .map_or(1, |k| k + 1);
+            let reads = |f: &Attached| f.all_slots().any(|s| s.group() == Some((*g, *i)));
+            if let Some(k) = self.functions.iter().position(reads) {
+                let f = &self.functions[k];
+                let kind = std::mem::discriminant(&f.role);
+                let same_kind = |o: &&Attached| std::mem::discriminant(&o.role) == kind;
+                let ordinal = 1 + self.functions[..k].iter().filter(same_kind).count();
                 return Err(Error::InUse {
                     name: n.clone(),
                     user: f.label(p, ordinal),

@@ -353,27 +353,21 @@ impl From<Harmonic> for Forcing {
 impl From<Cosine> for Forcing {
     /// `amplitude cos(frequency t)`.
     fn from(c: Cosine) -> Self {
-        Self::series(0.0, vec![c.amplitude], vec![0.0], c.frequency)
+        Harmonic::from(c).into()
     }
 }
 
 impl From<Sine> for Forcing {
     /// `amplitude sin(frequency t)`.
     fn from(s: Sine) -> Self {
-        Self::series(0.0, vec![0.0], vec![s.amplitude], s.frequency)
+        Harmonic::from(s).into()
     }
 }
 
 impl From<Sinusoid> for Forcing {
     /// `amplitude cos(frequency t - lag)`.
     fn from(s: Sinusoid) -> Self {
-        let (sin, cos) = s.lag.sin_cos();
-        Self::series(
-            0.0,
-            vec![s.amplitude * cos],
-            vec![s.amplitude * sin],
-            s.frequency,
-        )
+        Harmonic::from(s).into()
     }
 }
 

@@ -98,15 +98,7 @@ impl Parameters {
         names::check_name(name, group.word())?;
         finite(|| format!("{} '{name}'", group.word()), value)?;
         if group != Group::Constant {
-            if let (Some(max), Some(existing)) = (self.max_coordinates, self.list(group).first()) {
-                if self.list(group).len() >= max {
-                    return Err(Error::SecondCoordinate {
-                        what: group.word(),
-                        existing: existing.name.clone(),
-                        name: name.to_string(),
-                    });
-                }
-            }
+            self.check_room(group, name)?;
         }
         self.list_mut(group).push(Named {
             name: name.to_string(),
@@ -116,12 +108,14 @@ impl Parameters {
         Ok(())
     }
 
-    /// Whether one more coordinate (with its speed) may be added.
-    pub(crate) fn check_room(&self, name: &str) -> Result<()> {
-        if let (Some(max), Some(existing)) = (self.max_coordinates, self.coordinates.first()) {
-            if self.coordinates.len() >= max {
+    /// Whether one more entry of `group` (a coordinate, or a speed) may be added: a
+    /// single-DoF store holds one of each.
+    pub(crate) fn check_room(&self, group: Group, name: &str) -> Result<()> {
+        let list = self.list(group);
+        if let (Some(max), Some(existing)) = (self.max_coordinates, list.first()) {
+            if list.len() >= max {
                 return Err(Error::SecondCoordinate {
-                    what: "coordinate",
+                    what: group.word(),
                     existing: existing.name.clone(),
                     name: name.to_string(),
                 });

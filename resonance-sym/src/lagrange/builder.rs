@@ -40,15 +40,7 @@ impl Lagrange {
     /// Lagrange's method with every coordinate declared in `scope` as a generalized
     /// coordinate, in declaration order.
     pub fn new(scope: &Scope) -> Result<Lagrange, Error> {
-        let names: Vec<String> = scope
-            .names()
-            .filter(|n| {
-                scope
-                    .get(n)
-                    .is_some_and(|e| e.derivative_order() == Some(0))
-            })
-            .map(str::to_string)
-            .collect();
+        let names = declared_coordinates(scope);
         let names: Vec<&str> = names.iter().map(String::as_str).collect();
         Lagrange::with_coordinates(scope, &names)
     }
@@ -254,15 +246,7 @@ fn coordinate_named(scope: &Scope, name: &str, place: &str) -> Result<Expr, Erro
             }),
         },
         None => {
-            let coordinates: Vec<String> = scope
-                .names()
-                .filter(|n| {
-                    scope
-                        .get(n)
-                        .is_some_and(|e| e.derivative_order() == Some(0))
-                })
-                .map(str::to_string)
-                .collect();
+            let coordinates = declared_coordinates(scope);
             Err(Error::Undeclared {
                 name: name.to_string(),
                 place: place.trim_start_matches("the ").into(),
@@ -271,4 +255,17 @@ fn coordinate_named(scope: &Scope, name: &str, place: &str) -> Result<Expr, Erro
             })
         }
     }
+}
+
+/// The coordinates declared in `scope`, in declaration order.
+fn declared_coordinates(scope: &Scope) -> Vec<String> {
+    scope
+        .names()
+        .filter(|n| {
+            scope
+                .get(n)
+                .is_some_and(|e| e.derivative_order() == Some(0))
+        })
+        .map(str::to_string)
+        .collect()
 }
