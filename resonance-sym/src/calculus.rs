@@ -5,7 +5,7 @@
 //! the DAG, not the size of the printed tree.
 
 use crate::expr::{Expr, FastMap, Func, Node};
-use crate::simplify::{add, function, mul, pow};
+use crate::simplify::{add, atan2, function, mul, pow};
 use crate::Error;
 
 /// The derivative of one atom with respect to what is being differentiated by.
@@ -80,8 +80,41 @@ pub(crate) fn derive(
                     Func::Abs => function(Func::Sign, x),
                     // Zero almost everywhere (the jump at 0 has no derivative).
                     Func::Sign => Expr::int(0),
+                    Func::Sinh => function(Func::Cosh, x),
+                    Func::Cosh => function(Func::Sinh, x),
+                    Func::Tanh => add(vec![Expr::int(1), mul(vec![Expr::int(-1), pow(e, &Expr::int(2))])]),
+                    // ±1/sqrt(1 - x²) and 1/(1 + x²), as SymPy writes them.
+                    Func::Asin | Func::Acos => {
+                        let root = pow(
+                            &add(vec![Expr::int(1), mul(vec![Expr::int(-1), pow(x, &Expr::int(2))])]),
+                            &Expr::rational(-1, 2)?,
+                        );
+                        if *f == Func::Asin {
+                            root
+                        } else {
+                            mul(vec![Expr::int(-1), root])
+                        }
+                    }
+                    Func::Atan => pow(&add(vec![Expr::int(1), pow(x, &Expr::int(2))]), &Expr::int(-1)),
                 };
                 mul(vec![outer, dx])
+            }
+        }
+        Node::Atan2(y, x) => {
+            // (x y' − y x') / (x² + y²)
+            let dy = derive(y, atom, memo)?;
+            let dx = derive(x, atom, memo)?;
+            if dy.is_zero() && dx.is_zero() {
+                zero
+            } else {
+                let r2 = add(vec![pow(x, &Expr::int(2)), pow(y, &Expr::int(2))]);
+                mul(vec![
+                    add(vec![
+                        mul(vec![x.clone(), dy]),
+                        mul(vec![Expr::int(-1), y.clone(), dx]),
+                    ]),
+                    pow(&r2, &Expr::int(-1)),
+                ])
             }
         }
     };
@@ -299,6 +332,7 @@ pub(crate) fn subs(e: &Expr, map: &FastMap<usize, Expr>, memo: &mut FastMap<usiz
         Node::Mul(v) => mul(v.iter().map(|t| subs(t, map, memo)).collect()),
         Node::Pow(b, x) => pow(&subs(b, map, memo), &subs(x, map, memo)),
         Node::Function(f, x) => function(*f, &subs(x, map, memo)),
+        Node::Atan2(y, x) => atan2(&subs(y, map, memo), &subs(x, map, memo)),
         _ => e.clone(),
     };
     memo.insert(e.id(), out.clone());

@@ -53,6 +53,12 @@ pub enum Error {
         /// What it was to name.
         what: &'static str,
     },
+    /// `t`, which expressions read as time.
+    #[error("'t' cannot be {} name: `t` means time in expressions (cos(w*t) is cos(w*time)); name the {what} 'thickness' or 't0'", with_article(.what))]
+    TimeAlias {
+        /// What it was to name.
+        what: &'static str,
+    },
     /// A name declared twice (or a coordinate and its speed sharing one name).
     #[error("'{name}' is declared twice; each name may name one quantity only")]
     Redeclared {
@@ -106,7 +112,7 @@ pub enum Error {
         declared: String,
     },
     /// A function that does not exist.
-    #[error("column {column}: unknown function '{name}'{}; functions: sin, cos, tan, exp, ln, log, sqrt, abs, sign", did_you_mean(.suggestion))]
+    #[error("column {column}: unknown function '{name}'{}; functions: sin, cos, tan, exp, ln, log, sqrt, abs, sign, sinh, cosh, tanh, asin, acos, atan, atan2", did_you_mean(.suggestion))]
     UnknownFunction {
         /// 1-based column of the name.
         column: usize,
@@ -124,6 +130,17 @@ pub enum Error {
         name: String,
         /// What that name is ("a constant", "time").
         kind: &'static str,
+    },
+    /// Text a student often writes that means something else here (`np.sin`, `e^x`,
+    /// `xdot`, `//`, a decimal comma, an unmatched `)`), with what to write instead.
+    #[error("column {column}: {found}; {instead}")]
+    Notation {
+        /// 1-based column (in characters) of the offending spot.
+        column: usize,
+        /// What was written, and why it does not mean what it seems to.
+        found: String,
+        /// What to write instead.
+        instead: String,
     },
     /// A division by an exact zero (or zero to a negative power).
     #[error("column {column}: division by zero")]
@@ -243,6 +260,51 @@ pub enum Error {
     #[error("the mass matrix is singular (smallest to largest pivot {ratio} at generic states): the accelerations cannot be found; check the kinetic energy for two coordinates that describe the same motion")]
     SingularMassMatrix {
         /// The smallest over the largest pivot of the elimination, as text (`0e0`).
+        ratio: String,
+    },
+    /// A name given twice in a list that takes each once.
+    #[error("'{name}' is given twice in {place}; give each once")]
+    Repeated {
+        /// The repeated name.
+        name: String,
+        /// Where: "the operating point", "the list of generalized coordinates".
+        place: &'static str,
+    },
+    /// A value in an operating point that uses something other than the constants.
+    #[error("the value of '{name}' in the operating point uses {kind} '{uses}', but a value there may use only the constants ({constants}); give the number or an expression of the constants")]
+    PointValue {
+        /// The coordinate or speed whose value it is (boxed, like the others, to keep the
+        /// error small).
+        name: Box<str>,
+        /// The name it uses.
+        uses: Box<str>,
+        /// What that is: "the coordinate", "the speed", "time".
+        kind: &'static str,
+        /// The constants.
+        constants: Box<str>,
+    },
+    /// A term of Rayleigh's dissipation function without a speed.
+    #[error("the dissipation function has the term {term}, which uses no speed: Rayleigh's dissipation function is a function of the speeds (c*{speed}^2/2 gives the damping force c*{speed}); write the term with a speed, or put a force of the coordinates in the potential energy or a generalized force")]
+    DissipationWithoutSpeed {
+        /// The term.
+        term: String,
+        /// A speed, for the example.
+        speed: String,
+    },
+    /// A diagonal entry of the mass matrix that no positive constants make positive.
+    #[error("the kinetic energy gives the speed '{speed}' the inertia {entry} (its diagonal entry of the mass matrix), which is negative or zero for every positive value of the constants: a kinetic energy is positive for every motion; check the signs of the terms of the kinetic energy with '{speed}' (a mass m at speed v has m*v^2/2)")]
+    NegativeInertia {
+        /// The speed.
+        speed: String,
+        /// The diagonal entry.
+        entry: String,
+    },
+    /// A mass matrix singular at the operating point of a linearization.
+    #[error("the mass matrix is singular at the operating point {point} (smallest to largest pivot {ratio} for generic positive constants): the accelerations there cannot be found from the kinetic energy, so no linear system describes the motion near it; choose another operating point, or coordinates that are not singular there (a spherical pendulum at its pole, for example)")]
+    SingularMassMatrixAt {
+        /// The operating point, `q = value, ...`.
+        point: String,
+        /// The smallest over the largest pivot, as text.
         ratio: String,
     },
     /// An operating point that is not an equilibrium.

@@ -35,6 +35,7 @@ enum Lowered {
     Powf(Expr, Expr),
     Sqrt(Expr),
     Fun(Func, Expr),
+    Atan2(Expr, Expr),
 }
 
 fn lower(e: &Expr) -> Lowered {
@@ -87,6 +88,7 @@ fn lower(e: &Expr) -> Lowered {
             }
         }
         Node::Function(f, x) => Lowered::Fun(*f, x.clone()),
+        Node::Atan2(y, x) => Lowered::Atan2(y.clone(), x.clone()),
     }
 }
 
@@ -168,6 +170,7 @@ fn walk(e: &Expr, env: &FastMap<&Expr, f64>, vars: &[Expr]) -> Result<f64, Error
         Lowered::Powf(b, x) => walk(&b, env, vars)?.powf(walk(&x, env, vars)?),
         Lowered::Sqrt(b) => walk(&b, env, vars)?.sqrt(),
         Lowered::Fun(f, x) => f.apply(walk(&x, env, vars)?),
+        Lowered::Atan2(y, x) => walk(&y, env, vars)?.atan2(walk(&x, env, vars)?),
     })
 }
 
@@ -182,6 +185,8 @@ enum Op {
     Powf(u32, u32),
     Sqrt(u32),
     Fun(Func, u32),
+    /// `atan2(y, x)`.
+    Atan2(u32, u32),
     /// `a + b*c`, two roundings (the same bits as the two operations).
     MulAdd(u32, u32, u32),
     /// `a - b*c`.
@@ -352,6 +357,11 @@ impl Compiler {
                 let x = self.compile(&x, inputs)?;
                 self.emit(Op::Fun(f, x))
             }
+            Lowered::Atan2(y, x) => {
+                let y = self.compile(&y, inputs)?;
+                let x = self.compile(&x, inputs)?;
+                self.emit(Op::Atan2(y, x))
+            }
         };
         self.slots.insert(e.clone(), slot);
         Ok(slot)
@@ -365,9 +375,12 @@ fn fuse_multiply_add(code: Vec<Instr>, outputs: &[u32], registers: usize) -> Vec
     let mut product: Vec<Option<(u32, u32)>> = vec![None; registers];
     for ins in &code {
         let operands: &[u32] = match &ins.op {
-            Op::Add(a, b) | Op::Sub(a, b) | Op::Mul(a, b) | Op::Div(a, b) | Op::Powf(a, b) => {
-                &[*a, *b]
-            }
+            Op::Add(a, b)
+            | Op::Sub(a, b)
+            | Op::Mul(a, b)
+            | Op::Div(a, b)
+            | Op::Powf(a, b)
+            | Op::Atan2(a, b) => &[*a, *b],
             Op::Neg(a) | Op::Powi(a, _) | Op::Sqrt(a) | Op::Fun(_, a) => std::slice::from_ref(a),
             Op::MulAdd(..) | Op::MulSub(..) => &[],
         };
@@ -480,6 +493,7 @@ impl Program {
                 Op::Powf(a, b) => r[a as usize].powf(r[b as usize]),
                 Op::Sqrt(a) => r[a as usize].sqrt(),
                 Op::Fun(f, a) => f.apply(r[a as usize]),
+                Op::Atan2(a, b) => r[a as usize].atan2(r[b as usize]),
                 Op::MulAdd(a, b, c) => r[a as usize] + r[b as usize] * r[c as usize],
                 Op::MulSub(a, b, c) => r[a as usize] - r[b as usize] * r[c as usize],
             };
@@ -556,6 +570,7 @@ impl Program {
                 Op::Powf(a, b) => lanewise2(&r[a as usize], &r[b as usize], f64::powf),
                 Op::Sqrt(a) => lanewise(&r[a as usize], f64::sqrt),
                 Op::Fun(f, a) => lanewise(&r[a as usize], |x| f.apply(x)),
+                Op::Atan2(a, b) => lanewise2(&r[a as usize], &r[b as usize], f64::atan2),
                 Op::MulAdd(a, b, c) => {
                     let (x, y, z) = (&r[a as usize], &r[b as usize], &r[c as usize]);
                     let mut v = [0.0; LANES];

@@ -35,11 +35,23 @@ pub enum Func {
     Abs,
     /// Sign: -1, 0 or 1.
     Sign,
+    /// Hyperbolic sine.
+    Sinh,
+    /// Hyperbolic cosine.
+    Cosh,
+    /// Hyperbolic tangent.
+    Tanh,
+    /// Inverse sine, in [-π/2, π/2].
+    Asin,
+    /// Inverse cosine, in [0, π].
+    Acos,
+    /// Inverse tangent, in (-π/2, π/2). The two-argument form is [`Node::Atan2`].
+    Atan,
 }
 
 impl Func {
     /// All functions, in canonical order.
-    pub const ALL: [Func; 7] = [
+    pub const ALL: [Func; 13] = [
         Func::Sin,
         Func::Cos,
         Func::Tan,
@@ -47,6 +59,12 @@ impl Func {
         Func::Ln,
         Func::Abs,
         Func::Sign,
+        Func::Sinh,
+        Func::Cosh,
+        Func::Tanh,
+        Func::Asin,
+        Func::Acos,
+        Func::Atan,
     ];
 
     /// The name the parser reads and the text printer writes.
@@ -59,6 +77,12 @@ impl Func {
             Func::Ln => "ln",
             Func::Abs => "abs",
             Func::Sign => "sign",
+            Func::Sinh => "sinh",
+            Func::Cosh => "cosh",
+            Func::Tanh => "tanh",
+            Func::Asin => "asin",
+            Func::Acos => "acos",
+            Func::Atan => "atan",
         }
     }
 
@@ -80,6 +104,12 @@ impl Func {
                     x // 0, -0 or NaN
                 }
             }
+            Func::Sinh => x.sinh(),
+            Func::Cosh => x.cosh(),
+            Func::Tanh => x.tanh(),
+            Func::Asin => x.asin(),
+            Func::Acos => x.acos(),
+            Func::Atan => x.atan(),
         }
     }
 }
@@ -116,6 +146,9 @@ pub enum Node {
     Pow(Expr, Expr),
     /// A function applied to its argument.
     Function(Func, Expr),
+    /// `atan2(y, x)`: the angle of the point (x, y), in (-π, π] (the argument order of
+    /// C, NumPy and SymPy).
+    Atan2(Expr, Expr),
 }
 
 struct Inner {
@@ -151,11 +184,11 @@ fn take_children(node: &mut Node, stack: &mut Vec<Expr>) {
     };
     if matches!(
         node,
-        Node::Add(_) | Node::Mul(_) | Node::Pow(..) | Node::Function(..)
+        Node::Add(_) | Node::Mul(_) | Node::Pow(..) | Node::Function(..) | Node::Atan2(..)
     ) {
         match std::mem::replace(node, Node::Pi) {
             Node::Add(v) | Node::Mul(v) => v.into_iter().for_each(&mut keep),
-            Node::Pow(b, e) => {
+            Node::Pow(b, e) | Node::Atan2(b, e) => {
                 keep(b);
                 keep(e);
             }
@@ -538,7 +571,7 @@ impl Expr {
     pub fn children(&self) -> Vec<Expr> {
         match self.node() {
             Node::Add(v) | Node::Mul(v) => v.clone(),
-            Node::Pow(b, e) => vec![b.clone(), e.clone()],
+            Node::Pow(b, e) | Node::Atan2(b, e) => vec![b.clone(), e.clone()],
             Node::Function(_, a) => vec![a.clone()],
             _ => Vec::new(),
         }
@@ -610,9 +643,13 @@ impl Expr {
     }
 }
 
-/// Checks a name for a constant, coordinate or speed: the naming rules, and not `pi`.
+/// Checks a name for a constant, coordinate or speed: the naming rules, not `pi`, and
+/// not `t` (which the parser reads as time).
 pub(crate) fn check_declared_name(name: &str, what: &'static str) -> Result<(), Error> {
     check_name(name, what)?;
+    if name == "t" {
+        return Err(Error::TimeAlias { what });
+    }
     if name == "pi" {
         return Err(Error::BuiltinName {
             name: name.to_string(),
@@ -654,7 +691,7 @@ fn rank(e: &Expr) -> u8 {
         Node::Constant(_) => 2,
         Node::Time => 3,
         Node::Coordinate { .. } => 4,
-        Node::Function(..) => 5,
+        Node::Function(..) | Node::Atan2(..) => 5,
         Node::Pow(..) => 6,
         Node::Add(_) => 7,
         Node::Mul(_) => 8,
@@ -699,6 +736,10 @@ fn cmp_atom(a: &Expr, b: &Expr) -> Ordering {
                 },
             ) => n1.cmp(n2).then_with(|| o1.cmp(o2)).then_with(|| s1.cmp(s2)),
             (Node::Function(f, x), Node::Function(g, y)) => f.cmp(g).then_with(|| x.cmp(y)),
+            // Two-argument functions after the one-argument ones.
+            (Node::Function(..), Node::Atan2(..)) => Ordering::Less,
+            (Node::Atan2(..), Node::Function(..)) => Ordering::Greater,
+            (Node::Atan2(y1, x1), Node::Atan2(y2, x2)) => y1.cmp(y2).then_with(|| x1.cmp(x2)),
             (Node::Pow(..), Node::Pow(..)) => cmp_factor(a, b),
             (Node::Add(x), Node::Add(y)) => cmp_lists(x, y),
             (Node::Mul(_), Node::Mul(_)) => a.cmp(b),

@@ -29,9 +29,15 @@ use crate::Error;
 /// exponents each open one level (the parser recurses, so this bounds the stack).
 pub const MAX_DEPTH: usize = 200;
 
-const FUNCTIONS: [&str; 9] = [
-    "sin", "cos", "tan", "exp", "ln", "log", "sqrt", "abs", "sign",
+/// The function names the parser reads (with `arcsin`, `arccos`, `arctan` and `sgn` as
+/// other spellings), for suggestions.
+const FUNCTIONS: [&str; 16] = [
+    "sin", "cos", "tan", "exp", "ln", "log", "sqrt", "abs", "sign", "sinh", "cosh", "tanh",
+    "asin", "acos", "atan", "atan2",
 ];
+
+/// Module prefixes of Python code (`np.sin`), which expressions do without.
+const MODULES: [&str; 6] = ["np", "numpy", "math", "cmath", "sp", "sympy"];
 
 /// The names a text may use: constants, coordinates, and the speeds named after them.
 ///
@@ -184,6 +190,15 @@ impl Scope {
         };
         let e = p.sum()?;
         p.skip_ws();
+        if let Some(e) = p.decimal_comma() {
+            return Err(e);
+        }
+        if p.peek() == Some(')') {
+            return Err(p.notation(
+                "this ')' closes no '('",
+                "remove it, or open it with '(' where the group starts",
+            ));
+        }
         if let Some(c) = p.peek() {
             // `2x` or `m(x + 1)`: say how to multiply.
             let expected = if c.is_alphanumeric() || c == '(' || c == '.' {
@@ -238,6 +253,40 @@ impl Parser<'_> {
         }
     }
 
+    /// Text a student often writes that means something else here, at the current column.
+    fn notation(&self, found: &str, instead: &str) -> Error {
+        Error::Notation {
+            column: self.column(),
+            found: found.to_string(),
+            instead: instead.to_string(),
+        }
+    }
+
+    /// `0,5`: a decimal comma, refused with the number written with a point.
+    fn decimal_comma(&self) -> Option<Error> {
+        if self.peek() != Some(',') || !self.peek_at(1).is_some_and(|c| c.is_ascii_digit()) {
+            return None;
+        }
+        let before = self.chars[..self.pos]
+            .iter()
+            .rev()
+            .take_while(|c| c.is_ascii_digit())
+            .count();
+        if before == 0 {
+            return None;
+        }
+        let after = self.chars[self.pos + 1..]
+            .iter()
+            .take_while(|c| c.is_ascii_digit())
+            .count();
+        let whole: String = self.chars[self.pos - before..self.pos].iter().collect();
+        let fraction: String = self.chars[self.pos + 1..self.pos + 1 + after].iter().collect();
+        Some(self.notation(
+            &format!("'{whole},{fraction}' has a decimal comma"),
+            &format!("write {whole}.{fraction} (the decimal separator is '.')"),
+        ))
+    }
+
     fn enter(&mut self) -> Result<(), Error> {
         self.depth += 1;
         if self.depth > MAX_DEPTH {
@@ -262,7 +311,7 @@ impl Parser<'_> {
                     self.pos += 1;
                     terms.push(self.product()?);
                 }
-                Some('-' | '−') => {
+                Some('-' | '−' | '–') => {
                     last_operator = Some(self.column());
                     self.pos += 1;
                     terms.push(-self.product()?);
@@ -292,6 +341,12 @@ impl Parser<'_> {
                     self.pos += 1;
                     left = finite(left * self.unary()?, column)?;
                 }
+                (Some('/'), Some('/')) => {
+                    return Err(self.notation(
+                        "'//' is Python's floor division",
+                        "write '/' to divide (floor(x) is not a function here)",
+                    ));
+                }
                 (Some('/'), _) => {
                     let column = self.column();
                     self.pos += 1;
@@ -310,7 +365,7 @@ impl Parser<'_> {
     fn unary(&mut self) -> Result<Expr, Error> {
         self.skip_ws();
         let sign = match self.peek() {
-            Some('-' | '−') => -1,
+            Some('-' | '−' | '–') => -1,
             Some('+') => 1,
             _ => return self.power(),
         };
@@ -380,7 +435,9 @@ impl Parser<'_> {
                 let e = self.sum()?;
                 self.skip_ws();
                 if self.peek() != Some(')') {
-                    return Err(self.unexpected("')'"));
+                    return Err(self
+                        .decimal_comma()
+                        .unwrap_or_else(|| self.unexpected("')'")));
                 }
                 self.pos += 1;
                 Ok(e)
@@ -437,10 +494,24 @@ impl Parser<'_> {
         if !name.is_ascii() {
             return self.unicode_name(name, column);
         }
-        // `sin²(θ)`: a power written between a function's name and its argument.
+        if MODULES.contains(&name.as_str())
+            && self.peek() == Some('.')
+            && self.peek_at(1).is_some_and(|c| c.is_ascii_alphabetic())
+        {
+            self.pos = start;
+            return Err(self.notation(
+                &format!("'{name}.' is a Python module prefix"),
+                &format!("write the function without it (sin(x), not {name}.sin(x))"),
+            ));
+        }
+        // `sin²(θ)` or `sin^2(θ)`: a power written between a function's name and its
+        // argument.
         let mut power = None;
         if function_named(&name).is_some() {
             power = self.superscript()?;
+            if power.is_none() {
+                power = self.function_power(&name)?;
+            }
         }
         let after_name = self.pos;
         self.skip_ws();
@@ -458,18 +529,21 @@ impl Parser<'_> {
             self.pos += 1;
             let arg = self.sum()?;
             self.skip_ws();
-            if self.peek() != Some(')') {
-                let what = if self.peek() == Some(',') {
-                    format!("')' ({name} takes one argument)")
-                } else {
-                    "')'".to_string()
-                };
-                return Err(self.unexpected(&what));
-            }
-            self.pos += 1;
-            let value = match f {
-                Some(f) => Expr::function(f, &arg),
-                None => arg.sqrt(),
+            let value = if f == Call::Atan2 {
+                if self.peek() != Some(',') {
+                    return Err(self.unexpected("',' (atan2 takes two arguments: y, x)"));
+                }
+                self.pos += 1;
+                let x = self.sum()?;
+                self.skip_ws();
+                self.close(&name, "two arguments")?;
+                arg.atan2(&x)
+            } else {
+                self.close(&name, "one argument")?;
+                match f {
+                    Call::Unary(f) => Expr::function(f, &arg),
+                    _ => arg.sqrt(),
+                }
             };
             let value = match power {
                 Some(k) => value.pow(k),
@@ -490,14 +564,36 @@ impl Parser<'_> {
                 self.skip_ws();
                 return Err(self.unexpected(&format!("'(' after the function '{name}'")));
             }
-            None => {
-                return Err(Error::UnknownName {
-                    column,
-                    suggestion: closest(&name, self.scope.names()).map(str::to_string),
-                    declared: list(self.scope.names()),
-                    name,
-                })
-            }
+            None => match self.speed_spelled(&name) {
+                Some(Ok(speed)) => speed,
+                Some(Err(hint)) => {
+                    return Err(Error::Notation {
+                        column,
+                        found: format!("unknown name '{name}'"),
+                        instead: hint,
+                    })
+                }
+                None => {
+                    self.skip_ws();
+                    if name == "e"
+                        && (self.peek() == Some('^')
+                            || (self.peek() == Some('*') && self.peek_at(1) == Some('*')))
+                    {
+                        return Err(Error::Notation {
+                            column,
+                            found: "'e' is not declared (e^x is not the exponential here)"
+                                .to_string(),
+                            instead: "write the exponential as exp(x)".to_string(),
+                        });
+                    }
+                    return Err(Error::UnknownName {
+                        column,
+                        suggestion: closest(&name, self.scope.names()).map(str::to_string),
+                        declared: list(self.scope.names()),
+                        name,
+                    });
+                }
+            },
         };
         let mut e = e;
         while self.peek() == Some('\'') {
@@ -527,6 +623,95 @@ impl Parser<'_> {
 }
 
 impl Parser<'_> {
+    /// The `)` that closes a call of `name`, or why it is missing.
+    fn close(&mut self, name: &str, arguments: &str) -> Result<(), Error> {
+        if self.peek() == Some(')') {
+            self.pos += 1;
+            return Ok(());
+        }
+        if let Some(e) = self.decimal_comma() {
+            return Err(e);
+        }
+        let what = if self.peek() == Some(',') {
+            format!("')' ({name} takes {arguments})")
+        } else {
+            "')'".to_string()
+        };
+        Err(self.unexpected(&what))
+    }
+
+    /// `^2` or `**2` between a function's name and its `(`: the power of the function, as
+    /// `sin²(x)` is. A negative power is refused: `sin^-1(x)` reads as the inverse sine
+    /// in books and as `1/sin(x)` in algebra.
+    fn function_power(&mut self, name: &str) -> Result<Option<i64>, Error> {
+        let start = self.pos;
+        let operator = match (self.peek(), self.peek_at(1)) {
+            (Some('^'), _) => 1,
+            (Some('*'), Some('*')) => 2,
+            _ => return Ok(None),
+        };
+        self.pos += operator;
+        let negative = matches!(self.peek(), Some('-' | '−' | '–'));
+        if negative {
+            self.pos += 1;
+        }
+        let digits = self.pos;
+        while self.peek().is_some_and(|c| c.is_ascii_digit()) {
+            self.pos += 1;
+        }
+        let text: String = self.chars[digits..self.pos].iter().collect();
+        let after = self.pos;
+        self.skip_ws();
+        let called = self.peek() == Some('(');
+        match text.parse::<i64>() {
+            Ok(k) if called && negative => {
+                self.pos = start;
+                let inverse = match name {
+                    "sin" | "cos" | "tan" => format!("a{name}(x) for the inverse"),
+                    _ => "the inverse function".to_string(),
+                };
+                Err(self.notation(
+                    &format!("{name}^-{k}(x) could mean the inverse function or 1/{name}(x)^{k}"),
+                    &format!("write {inverse}, or 1/{name}(x)^{k} for the reciprocal"),
+                ))
+            }
+            Ok(k) if called => {
+                self.pos = after;
+                Ok(Some(k))
+            }
+            _ => {
+                self.pos = start;
+                Ok(None)
+            }
+        }
+    }
+
+    /// An undeclared name that spells the speed of a declared coordinate: `x_dot` is
+    /// `x'` (the name the core gives a speed without one of its own), `xdot` and `xd`
+    /// are hinted.
+    fn speed_spelled(&self, name: &str) -> Option<Result<Expr, String>> {
+        let coordinate = |base: &str| {
+            self.scope
+                .get(base)
+                .filter(|e| e.derivative_order() == Some(0))
+                .cloned()
+        };
+        if let Some(q) = name.strip_suffix("_dot").and_then(coordinate) {
+            return q.dt().ok().map(Ok);
+        }
+        let base = name
+            .strip_suffix("dot")
+            .or_else(|| name.strip_suffix("_d"))
+            .or_else(|| name.strip_suffix("_prime"))?;
+        let q = coordinate(base)?;
+        let speed = q.dt().ok()?;
+        let own = match speed.node() {
+            Node::Coordinate { speed: Some(u), .. } => format!("named '{u}' (or written {base}')"),
+            _ => format!("written {base}' (or {base}_dot)"),
+        };
+        Some(Err(format!("the speed of the coordinate '{base}' is {own}")))
+    }
+
     /// A superscript integer such as `²` or `⁻¹`, if one follows.
     fn superscript(&mut self) -> Result<Option<i64>, Error> {
         let start = self.pos;
@@ -619,15 +804,27 @@ fn finite(e: Expr, column: usize) -> Result<Expr, Error> {
     }
 }
 
-/// `Some(Some(f))` for a function, `Some(None)` for `sqrt`, `None` for anything else.
-fn function_named(name: &str) -> Option<Option<Func>> {
+/// What a function name calls.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Call {
+    Unary(Func),
+    Sqrt,
+    Atan2,
+}
+
+/// The function a name calls, `None` for anything else.
+fn function_named(name: &str) -> Option<Call> {
     match name {
-        "sqrt" => Some(None),
-        "log" => Some(Some(Func::Ln)),
-        "sgn" => Some(Some(Func::Sign)),
+        "sqrt" => Some(Call::Sqrt),
+        "atan2" => Some(Call::Atan2),
+        "log" => Some(Call::Unary(Func::Ln)),
+        "sgn" => Some(Call::Unary(Func::Sign)),
+        "arcsin" => Some(Call::Unary(Func::Asin)),
+        "arccos" => Some(Call::Unary(Func::Acos)),
+        "arctan" => Some(Call::Unary(Func::Atan)),
         _ => Func::ALL
             .iter()
             .find(|f| f.name() == name)
-            .map(|f| Some(*f)),
+            .map(|f| Call::Unary(*f)),
     }
 }

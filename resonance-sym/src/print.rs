@@ -314,6 +314,14 @@ fn print_prec(e: &Expr, style: Style) -> (String, u8) {
         Node::Add(terms) => (print_sum(terms, style), SUM),
         Node::Mul(_) | Node::Pow(..) => print_product(e, style),
         Node::Function(f, x) => (print_function(*f, x, style, None), ATOM),
+        Node::Atan2(y, x) => {
+            let (y, x) = (print(y, style, 0), print(x, style, 0));
+            let text = match style {
+                Style::Latex => format!("\\operatorname{{atan2}}\\left({y}, {x}\\right)"),
+                _ => format!("atan2({y}, {x})"),
+            };
+            (text, ATOM)
+        }
     }
 }
 
@@ -359,6 +367,9 @@ fn print_function(f: Func, x: &Expr, style: Style, power: Option<String>) -> Str
                 Func::Exp => format!("e^{{{arg}}}"),
                 Func::Abs => format!("\\left|{arg}\\right|{p}"),
                 Func::Sign => format!("\\operatorname{{sgn}}{p}\\left({arg}\\right)"),
+                Func::Asin | Func::Acos | Func::Atan => {
+                    format!("\\arc{}{p}\\left({arg}\\right)", &f.name()[1..])
+                }
                 _ => format!("\\{}{p}\\left({arg}\\right)", f.name()),
             }
         }

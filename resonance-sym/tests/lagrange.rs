@@ -418,8 +418,9 @@ fn bad_input_messages() {
     let x = s.get("x").unwrap().clone();
     assert_eq!(
         text(eom.linearize(&[("q1", x)]).unwrap_err()),
-        "the value of 'q1' in the operating point uses 'x', which is not declared; declared \
-         names: m1, m2, l1, l2, g"
+        "the value of 'q1' in the operating point uses the coordinate 'x', but a value there \
+         may use only the constants (m1, m2, l1, l2, g); give the number or an expression of \
+         the constants"
     );
 }
 

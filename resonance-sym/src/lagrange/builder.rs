@@ -66,8 +66,9 @@ impl Lagrange {
         for &name in names {
             let q = coordinate_named(scope, name, "the list of generalized coordinates")?;
             if coordinates.contains(&q) {
-                return Err(Error::Redeclared {
+                return Err(Error::Repeated {
                     name: name.to_string(),
+                    place: "the list of generalized coordinates",
                 });
             }
             coordinates.push(q);
@@ -176,8 +177,25 @@ impl Lagrange {
 
     /// Adds to Rayleigh's dissipation function R, whose derivative by a speed is the
     /// damping force on that coordinate (`c v²/2` gives the force `c v`).
+    ///
+    /// Every term must use a speed: a term of the coordinates alone (`c*x^2/2`) adds no
+    /// force and is refused.
     pub fn dissipation(&mut self, r: impl Term) -> Result<&mut Lagrange, Error> {
         let r = self.input(r, "dissipation function", true)?;
+        let terms = match r.node() {
+            Node::Add(terms) => terms.clone(),
+            _ if r.is_zero() => Vec::new(),
+            _ => vec![r.clone()],
+        };
+        if let Some(term) = terms
+            .iter()
+            .find(|t| !self.speeds.iter().any(|u| t.depends_on(u)))
+        {
+            return Err(Error::DissipationWithoutSpeed {
+                term: term.to_string(),
+                speed: self.speeds[0].to_string(),
+            });
+        }
         self.dissipation = &self.dissipation + r;
         Ok(self)
     }

@@ -3,6 +3,7 @@
 
 use super::builder::Lagrange;
 use super::derivatives::diff_all;
+use super::sign::sign;
 use crate::expr::Expr;
 use crate::simplify::{add, mul};
 use crate::Error;
@@ -25,6 +26,14 @@ impl Lagrange {
             if row.iter().all(Expr::is_zero) {
                 return Err(Error::MassMatrixZeroRow {
                     speed: self.speeds[k].to_string(),
+                });
+            }
+        }
+        for (k, row) in mass.iter().enumerate() {
+            if sign(&row[k]).never_positive() {
+                return Err(Error::NegativeInertia {
+                    speed: self.speeds[k].to_string(),
+                    entry: row[k].to_string(),
                 });
             }
         }
@@ -110,33 +119,37 @@ impl EquationsOfMotion {
     /// Checks M at two generic points (made-up positive constants, coordinates and speeds
     /// away from special angles): singular at both means singular everywhere that matters.
     fn check_mass_matrix(&self) -> Result<(), Error> {
-        let n = self.coordinates.len();
-        let mut vars: Vec<Expr> = self.constants.clone();
-        vars.extend(self.coordinates.iter().cloned());
-        vars.extend(self.speeds.iter().cloned());
-        vars.push(Expr::time());
-        let flat: Vec<Expr> = self.mass.iter().flatten().cloned().collect();
-        let Ok(mut program) = crate::Program::compile(&flat, &vars) else {
-            return Ok(());
-        };
-        let mut best: f64 = 0.0;
-        for seed in [0.37_f64, 0.71] {
-            let values: Vec<f64> = (0..vars.len())
-                .map(|i| 0.8 + ((i as f64 + 1.0) * seed * 7.3).sin().abs())
-                .collect();
-            let mut m = vec![0.0; n * n];
-            if program.eval(&values, &mut m).is_err() {
-                return Ok(());
-            }
-            best = best.max(pivot_ratio(&mut m, n));
-        }
-        if best.is_finite() && best < 1e-12 {
-            return Err(Error::SingularMassMatrix {
+        match generic_pivot_ratio(&self.mass, self) {
+            Some(best) if best < 1e-12 => Err(Error::SingularMassMatrix {
                 ratio: format!("{best:e}"),
-            });
+            }),
+            _ => Ok(()),
         }
-        Ok(())
     }
+}
+
+/// The better pivot ratio of `mass` (a matrix of the variables of `eom`) at two generic
+/// points (made-up positive constants, coordinates and speeds away from special angles):
+/// under 1e-12 at both means singular everywhere that matters. `None` when it cannot be
+/// evaluated there.
+pub(super) fn generic_pivot_ratio(mass: &[Vec<Expr>], eom: &EquationsOfMotion) -> Option<f64> {
+    let n = mass.len();
+    let mut vars: Vec<Expr> = eom.constants.clone();
+    vars.extend(eom.coordinates.iter().cloned());
+    vars.extend(eom.speeds.iter().cloned());
+    vars.push(Expr::time());
+    let flat: Vec<Expr> = mass.iter().flatten().cloned().collect();
+    let mut program = crate::Program::compile(&flat, &vars).ok()?;
+    let mut best: f64 = 0.0;
+    for seed in [0.37_f64, 0.71] {
+        let values: Vec<f64> = (0..vars.len())
+            .map(|i| 0.8 + ((i as f64 + 1.0) * seed * 7.3).sin().abs())
+            .collect();
+        let mut m = vec![0.0; n * n];
+        program.eval(&values, &mut m).ok()?;
+        best = best.max(pivot_ratio(&mut m, n));
+    }
+    best.is_finite().then_some(best)
 }
 
 /// Gaussian elimination with partial pivoting: the smallest over the largest pivot (0 for

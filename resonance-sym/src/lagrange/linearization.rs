@@ -2,7 +2,7 @@
 //! `M δq̈ + C δq̇ + K δq = F(t)`.
 
 use super::derivatives::{diff_all, subs_all};
-use super::equations::EquationsOfMotion;
+use super::equations::{generic_pivot_ratio, EquationsOfMotion};
 use crate::expr::{Expr, FastMap, Node};
 use crate::names::{closest, list};
 use crate::simplify::add;
@@ -12,22 +12,10 @@ impl EquationsOfMotion {
     /// The operating point as substitution pairs: named coordinates and speeds take their
     /// values, the others zero; accelerations are zero.
     fn operating_point(&self, point: &[(&str, Expr)]) -> Result<Vec<(Expr, Expr)>, Error> {
-        let mut values: Vec<Option<Expr>> = vec![None; 2 * self.coordinates.len()];
+        let n = self.coordinates.len();
+        let mut values: Vec<Option<Expr>> = vec![None; 2 * n];
         for (name, value) in point {
-            let found = self
-                .coordinates
-                .iter()
-                .chain(&self.speeds)
-                .position(|v| v.to_string() == *name);
-            let Some(i) = found else {
-                if name.ends_with('\'') {
-                    return Err(Error::WrongKind {
-                        name: name.to_string(),
-                        kind: "an acceleration",
-                        place: "the operating point".into(),
-                        needed: "coordinates and speeds (its accelerations are zero)",
-                    });
-                }
+            let Some(i) = self.state_index(name)? else {
                 let declared: Vec<String> = self
                     .coordinates
                     .iter()
@@ -41,20 +29,45 @@ impl EquationsOfMotion {
                     declared: list(&declared).into(),
                 });
             };
+            let state = if i < n {
+                &self.coordinates[i]
+            } else {
+                &self.speeds[i - n]
+            };
             if values[i].is_some() {
-                return Err(Error::Redeclared {
-                    name: name.to_string(),
+                return Err(Error::Repeated {
+                    name: state.to_string(),
+                    place: "the operating point",
                 });
             }
             for v in value.variables() {
-                if !matches!(v.node(), Node::Constant(_)) || !self.constants.contains(&v) {
-                    return Err(Error::Undeclared {
-                        name: v.to_string(),
-                        place: format!("value of '{name}' in the operating point").into(),
-                        suggestion: None,
-                        declared: list(self.constants.iter().map(Expr::to_string)).into(),
-                    });
-                }
+                let kind = match v.node() {
+                    Node::Constant(_) if self.constants.contains(&v) => continue,
+                    Node::Constant(_) => {
+                        let constants: Vec<String> =
+                            self.constants.iter().map(Expr::to_string).collect();
+                        return Err(Error::Undeclared {
+                            name: v.to_string(),
+                            place: format!("value of '{name}' in the operating point").into(),
+                            suggestion: closest(
+                                &v.to_string(),
+                                constants.iter().map(String::as_str),
+                            )
+                            .map(Into::into),
+                            declared: list(&constants).into(),
+                        });
+                    }
+                    Node::Time => "time",
+                    Node::Coordinate { order: 0, .. } => "the coordinate",
+                    Node::Coordinate { order: 1, .. } => "the speed",
+                    _ => "the acceleration",
+                };
+                return Err(Error::PointValue {
+                    name: (*name).into(),
+                    uses: v.to_string().into(),
+                    kind,
+                    constants: list(self.constants.iter().map(Expr::to_string)).into(),
+                });
             }
             values[i] = Some(value.clone());
         }
@@ -69,6 +82,31 @@ impl EquationsOfMotion {
             pairs.push((u.dt()?, Expr::int(0)));
         }
         Ok(pairs)
+    }
+
+    /// The place of a coordinate or speed in the state (coordinates, then speeds), by any
+    /// name it parses as (`omega`, `theta'`, `theta_dot`); an acceleration is refused.
+    fn state_index(&self, name: &str) -> Result<Option<usize>, Error> {
+        let n = self.coordinates.len();
+        for (k, (q, u)) in self.coordinates.iter().zip(&self.speeds).enumerate() {
+            let base = q.to_string();
+            if name == base {
+                return Ok(Some(k));
+            }
+            if name == u.to_string() || name == format!("{base}'") || name == format!("{base}_dot")
+            {
+                return Ok(Some(n + k));
+            }
+            if name == format!("{u}'") || name == format!("{base}''") {
+                return Err(Error::WrongKind {
+                    name: name.to_string(),
+                    kind: "an acceleration",
+                    place: "the operating point".into(),
+                    needed: "coordinates and speeds (its accelerations are zero)",
+                });
+            }
+        }
+        Ok(None)
     }
 
     /// What keeps the operating point from being an equilibrium: the time-independent part
@@ -156,6 +194,16 @@ impl EquationsOfMotion {
             .iter()
             .map(|row| subs_all(row, &pairs, &mut memo))
             .collect();
+        if let Some(ratio) = generic_pivot_ratio(&mass, self).filter(|r| *r < 1e-12) {
+            let point: Vec<String> = pairs[..2 * n]
+                .iter()
+                .map(|(v, x)| format!("{v} = {x}"))
+                .collect();
+            return Err(Error::SingularMassMatrixAt {
+                point: point.join(", "),
+                ratio: format!("{ratio:e}"),
+            });
+        }
         let f0 = subs_all(&self.forcing, &pairs, &mut memo);
         let (residual, varying): (Vec<Expr>, Vec<Expr>) = f0.iter().map(split_time).unzip();
         Ok(Linearization {

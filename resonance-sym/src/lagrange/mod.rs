@@ -39,7 +39,8 @@
 //! The files: `term` (what inputs accept), `builder` ([`Lagrange`]), `quadratic` and
 //! `inertia` (the route through the quadratic form of T), `equations`
 //! ([`EquationsOfMotion`]), `linearization` ([`Linearization`]), `derivatives` (shared
-//! passes over many expressions, [`directional_derivatives`]) and `display` (printing).
+//! passes over many expressions, [`directional_derivatives`]), `sign` (the sign of an
+//! inertia for positive constants) and `display` (printing).
 
 mod builder;
 mod derivatives;
@@ -48,6 +49,7 @@ mod equations;
 mod inertia;
 mod linearization;
 mod quadratic;
+mod sign;
 mod term;
 
 pub use builder::Lagrange;

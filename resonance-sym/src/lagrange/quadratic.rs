@@ -112,6 +112,13 @@ impl Lagrange {
                     return None;
                 }
             }
+            Node::Atan2(y, x) => {
+                if self.poly(y, memo)?.is_constant() && self.poly(x, memo)?.is_constant() {
+                    constant()
+                } else {
+                    return None;
+                }
+            }
             Node::Function(_, x) => {
                 if self.poly(x, memo)?.is_constant() {
                     constant()

@@ -1,7 +1,7 @@
 //! The public building API on [`Expr`]: sums, products, powers and the functions, each
 //! put in canonical form as it is built.
 
-use super::functions::function;
+use super::functions::{atan2, function};
 use super::powers::pow;
 use super::products::mul;
 use super::sums::add;
@@ -93,5 +93,60 @@ impl Expr {
     /// Sign (-1, 0 or 1).
     pub fn sign(&self) -> Expr {
         function(Func::Sign, self)
+    }
+
+    /// Hyperbolic sine.
+    pub fn sinh(&self) -> Expr {
+        function(Func::Sinh, self)
+    }
+
+    /// Hyperbolic cosine.
+    pub fn cosh(&self) -> Expr {
+        function(Func::Cosh, self)
+    }
+
+    /// Hyperbolic tangent.
+    pub fn tanh(&self) -> Expr {
+        function(Func::Tanh, self)
+    }
+
+    /// Inverse sine.
+    pub fn asin(&self) -> Expr {
+        function(Func::Asin, self)
+    }
+
+    /// Inverse cosine: exact at 0 and ±1, and `acos(−x) = π − acos(x)`.
+    ///
+    /// ```
+    /// # mod resonance { pub mod sym { pub use resonance_sym::*; } }
+    /// use resonance::sym::Expr;
+    /// let x = Expr::constant("x")?;
+    /// assert_eq!(Expr::int(0).acos().to_string(), "pi/2");
+    /// assert_eq!((-&x).acos().to_string(), "pi - acos(x)");
+    /// assert_eq!(x.acos().cos(), x);
+    /// # Ok::<(), resonance::sym::Error>(())
+    /// ```
+    pub fn acos(&self) -> Expr {
+        function(Func::Acos, self)
+    }
+
+    /// Inverse tangent.
+    pub fn atan(&self) -> Expr {
+        function(Func::Atan, self)
+    }
+
+    /// The angle of the point `(x, self)`, in (−π, π]: `self` is y, as in `f64::atan2`.
+    ///
+    /// ```
+    /// # mod resonance { pub mod sym { pub use resonance_sym::*; } }
+    /// use resonance::sym::Expr;
+    /// let (y, x) = (Expr::constant("y")?, Expr::constant("x")?);
+    /// assert_eq!(y.atan2(&x).to_string(), "atan2(y, x)");
+    /// assert_eq!(Expr::int(0).atan2(&Expr::int(-1)), Expr::pi());
+    /// assert_eq!(y.atan2(&Expr::int(2)).to_string(), "atan(y/2)");
+    /// # Ok::<(), resonance::sym::Error>(())
+    /// ```
+    pub fn atan2(&self, x: &Expr) -> Expr {
+        atan2(self, x)
     }
 }

@@ -1,6 +1,6 @@
 //! The opt-in expansion: products and integer powers of sums multiplied out.
 
-use super::functions::function;
+use super::functions::{atan2, function};
 use super::powers::pow;
 use super::products::mul;
 use super::sums::add;
@@ -59,6 +59,7 @@ fn expand(e: &Expr, memo: &mut FastMap<usize, Expr>) -> Expr {
             }
         }
         Node::Function(f, x) => function(*f, &expand(x, memo)),
+        Node::Atan2(y, x) => atan2(&expand(y, memo), &expand(x, memo)),
         _ => e.clone(),
     };
     memo.insert(e.id(), out.clone());

@@ -2,7 +2,7 @@
 //! the terms of a sum grouped by the powers of one variable (`collect`).
 
 use super::content::rational_content;
-use super::functions::function;
+use super::functions::{atan2, function};
 use super::powers::pow;
 use super::products::mul;
 use super::sums::add;
@@ -91,6 +91,7 @@ fn factor_terms(e: &Expr, memo: &mut FastMap<usize, Expr>) -> Expr {
         Node::Mul(v) => mul(v.iter().map(|f| factor_terms(f, memo)).collect()),
         Node::Pow(b, x) => pow(&factor_terms(b, memo), &factor_terms(x, memo)),
         Node::Function(f, x) => function(*f, &factor_terms(x, memo)),
+        Node::Atan2(y, x) => atan2(&factor_terms(y, memo), &factor_terms(x, memo)),
         _ => e.clone(),
     };
     memo.insert(e.id(), out.clone());

@@ -43,7 +43,7 @@ mod sums;
 mod trig;
 
 pub(crate) use content::is_primitive;
-pub(crate) use functions::function;
+pub(crate) use functions::{atan2, function};
 pub(crate) use negation::reads_negative;
 pub(crate) use powers::pow;
 pub(crate) use products::mul;
