@@ -795,6 +795,26 @@ pub enum Error {
         entry: String,
     },
 
+    /// Equations that change with time at one state, asked for an equilibrium.
+    #[error("the equations of motion change with time at the state {state} ({change}): a time-dependent input was found, and equilibrium() and linearize() need equations that do not depend on time (read at t = 0 it would be a static load); leave the input out of the equations, linearize, and give it to the linear system as forcing, for example `linear.system.add_forcing(\"{coordinate}\", Cosine {{ amplitude, frequency }}.into())`")]
+    TimeDependentEquations {
+        /// The state, `q = value, ...`.
+        state: String,
+        /// What changed: the forces on each coordinate at 0 s and 1 s, or the mass matrix.
+        change: String,
+        /// A coordinate, for the example.
+        coordinate: String,
+    },
+
+    /// A derived system whose mass matrix is not positive definite.
+    #[error("the kinetic energy is not positive for every motion at {state}: its mass matrix there is not positive definite ({detail}), so the accelerations cannot be found (or the motion is not physical); check the kinetic energy's terms and the constants' values (masses and inertias positive), or choose coordinates that are not singular there")]
+    KineticEnergyNotPositive {
+        /// Where: the constants and coordinates it was evaluated at.
+        state: String,
+        /// The matrix or what failed.
+        detail: String,
+    },
+
     // --- Plots ---
     /// A plot was asked to draw no columns.
     #[error("no columns were given to plot; name at least one, for example `trajectory.plot_columns(\"x.png\", &[\"x\"])`, or call `trajectory.plot(\"all.png\")` to draw every column")]

@@ -141,6 +141,18 @@ impl Forcing {
         }
     }
 
+    /// A closure of the named `arguments` known only at run time (a force given as an
+    /// expression), followed by a first-order hold as [`Forcing::function`] is.
+    pub(crate) fn from_arguments(arguments: Vec<String>, func: ScalarFn) -> Self {
+        Self {
+            kind: Kind::Function {
+                arguments,
+                func,
+                shortest_period: None,
+            },
+        }
+    }
+
     /// Declares the shortest period (s) present in a closure forcing, so the hold grid
     /// takes at least 20 points per that period too (it always does per the system's
     /// shortest natural period). No effect on other inputs, which are exact.

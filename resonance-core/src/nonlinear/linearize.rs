@@ -4,12 +4,17 @@
 //! Plain `f64` closures are differentiated by central differences with one Richardson
 //! extrapolation; the difference between the two last estimates is reported as the
 //! error estimate, and a derivative whose estimate is not small is refused.
+//!
+//! Both read the equations at `time = 0`. Equations that change with time at the same
+//! state (a driving force written into them) have no equilibrium to speak of: they are
+//! refused, with how to give the input as forcing instead, rather than read as a static
+//! load frozen at its value at t = 0.
 
 use nalgebra::DMatrix;
 use num_dual::Dual64;
 
 use super::equations::Form;
-use crate::error::{Error, Result};
+use crate::error::{num, Error, Result};
 use crate::linear::{CanonicalMatrices, LinearSystem, MultiDoFLinearSystem};
 use crate::model::{by_name, Model};
 use crate::parameters::{Frame, Group, Slot};
@@ -43,11 +48,15 @@ struct Forces<'a> {
 
 impl Forces<'_> {
     fn args(&self, q: &[f64], v: &[f64]) -> Vec<f64> {
+        self.args_at(0.0, q, v)
+    }
+
+    fn args_at(&self, time: f64, q: &[f64], v: &[f64]) -> Vec<f64> {
         let p = &self.core.parameters;
         let mut m = vec![0.0; p.count(Group::Measurement)];
-        p.measure(0.0, q, v, &mut m, &mut Vec::new());
+        p.measure(time, q, v, &mut m, &mut Vec::new());
         let frame = Frame {
-            time: 0.0,
+            time,
             coordinates: q,
             speeds: v,
             measurements: &m,
@@ -59,8 +68,13 @@ impl Forces<'_> {
 
     /// `(M, r)` at a state.
     fn eval(&self, q: &[f64], v: &[f64]) -> (Vec<f64>, Vec<f64>) {
+        self.eval_at(0.0, q, v)
+    }
+
+    /// `(M, r)` at a state and time.
+    fn eval_at(&self, time: f64, q: &[f64], v: &[f64]) -> (Vec<f64>, Vec<f64>) {
         let n = self.n;
-        let args = self.args(q, v);
+        let args = self.args_at(time, q, v);
         match self.form {
             Form::Explicit { f, .. } => {
                 let mut dy = vec![0.0; 2 * n];
@@ -183,6 +197,42 @@ impl Forces<'_> {
     }
 }
 
+/// Refuses equations that change between t = 0 and t = 1 s at rest at `q`: a
+/// time-dependent input written into them, which no equilibrium holds.
+fn time_independent(f: &Forces<'_>, q: &[f64]) -> Result<()> {
+    let zero = vec![0.0; f.n];
+    let (m0, r0) = f.eval_at(0.0, q, &zero);
+    let (m1, r1) = f.eval_at(1.0, q, &zero);
+    let scale = max_abs(&m0).max(max_abs(&r0)).max(1.0);
+    let changed = |a: &[f64], b: &[f64]| {
+        a.iter()
+            .zip(b)
+            .any(|(x, y)| (x - y).abs() > 1e-12 * scale || x.is_nan() != y.is_nan())
+    };
+    if !changed(&m0, &m1) && !changed(&r0, &r1) {
+        return Ok(());
+    }
+    let p = &f.core.parameters;
+    let forces: Vec<String> = p
+        .names(Group::Coordinate)
+        .zip(r0.iter().zip(&r1))
+        .filter(|(_, (a, b))| a != b)
+        .map(|(name, (a, b))| format!("on {name}: {} at 0 s, {} at 1 s", num(*a), num(*b)))
+        .collect();
+    let coordinate = p.names(Group::Coordinate).next().unwrap_or("x").to_string();
+    Err(Error::TimeDependentEquations {
+        state: f
+            .core
+            .describe(&q.iter().copied().chain(zero).collect::<Vec<_>>()),
+        change: if forces.is_empty() {
+            "the mass matrix".to_string()
+        } else {
+            format!("the generalized forces {}", forces.join(", "))
+        },
+        coordinate,
+    })
+}
+
 fn forces(core: &Model) -> Result<Forces<'_>> {
     let (form, slots) = core.equations()?;
     let n = core.parameters.count(Group::Coordinate);
@@ -213,6 +263,7 @@ pub(crate) fn equilibrium(core: &Model) -> Result<Vec<f64>> {
     let f = forces(core)?;
     let n = f.n;
     let (mut q, _) = core.parameters.state_values();
+    time_independent(&f, &q)?;
     let zero = vec![0.0; n];
     let mut residual = f.eval(&q, &zero).1;
     for _ in 0..100 {
@@ -252,6 +303,7 @@ pub(crate) fn linearize(core: &Model, coordinates: &[f64]) -> Result<Linearizati
             per_one: "coordinate",
         });
     }
+    time_independent(&f, coordinates)?;
     let zero = vec![0.0; n];
     let (m, r) = f.eval(coordinates, &zero);
     let (dq, e_q) = f.jacobian(coordinates, &zero, false);

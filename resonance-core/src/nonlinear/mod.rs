@@ -32,10 +32,11 @@ mod single;
 mod system;
 
 pub use equations::{Equations, MassMatrixEquations};
-pub(crate) use equations::{Form, LevelsFn, EQUATIONS};
+pub(crate) use equations::{Form, LevelsFn, MassFn, EQUATIONS};
 pub(crate) use events::{ActionKind, EventFn};
 pub use events::{Crossing, EventAction, EventRecord, MAX_EVENTS};
 pub use linearize::Linearization;
+pub(crate) use linearize::{equilibrium, linearize};
 pub use multi::MultiDoFNonLinearSystem;
 /// The number trait generic equations are written over (from `num-dual`).
 pub use num_dual::DualNum;

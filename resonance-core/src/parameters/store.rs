@@ -241,6 +241,13 @@ impl Parameters {
         self.coordinate_unit(i).map(|u| format!("{u}/s^2"))
     }
 
+    /// Measurement `i`: its name, argument slots and function (to copy it to another
+    /// system with the same names).
+    pub(crate) fn measurement_parts(&self, i: usize) -> (&str, &[Slot], &ScalarFn) {
+        let m = &self.measurements[i];
+        (&m.name, &m.slots, &m.func)
+    }
+
     pub(crate) fn measurement_unit(&self, i: usize) -> Option<String> {
         self.measurements[i].unit.clone()
     }
