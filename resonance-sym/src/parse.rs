@@ -670,9 +670,13 @@ impl Parser<'_> {
                     "sin" | "cos" | "tan" => format!("a{name}(x) for the inverse"),
                     _ => "the inverse function".to_string(),
                 };
+                let reciprocal = match k {
+                    1 => format!("1/{name}(x)"),
+                    _ => format!("1/{name}(x)^{k}"),
+                };
                 Err(self.notation(
-                    &format!("{name}^-{k}(x) could mean the inverse function or 1/{name}(x)^{k}"),
-                    &format!("write {inverse}, or 1/{name}(x)^{k} for the reciprocal"),
+                    &format!("{name}^-{k}(x) could mean the inverse function or {reciprocal}"),
+                    &format!("write {inverse}, or {reciprocal} for the reciprocal"),
                 ))
             }
             Ok(k) if called => {

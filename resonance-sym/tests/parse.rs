@@ -64,11 +64,11 @@ fn error_positions_and_messages() {
         ),
         (
             "2*sine(x)",
-            "column 3: unknown function 'sine'; did you mean 'sin'?; functions: sin, cos, tan, exp, ln, log, sqrt, abs, sign",
+            "column 3: unknown function 'sine'; did you mean 'sin'?; functions: sin, cos, tan, exp, ln, log, sqrt, abs, sign, sinh, cosh, tanh, asin, acos, atan, atan2",
         ),
         (
             "frobnicate(x)",
-            "column 1: unknown function 'frobnicate'; functions: sin, cos, tan, exp, ln, log, sqrt, abs, sign",
+            "column 1: unknown function 'frobnicate'; functions: sin, cos, tan, exp, ln, log, sqrt, abs, sign, sinh, cosh, tanh, asin, acos, atan, atan2",
         ),
         ("2*(m + )", "column 8: expected a number, a name or '(', found ')'"),
         ("x +* m", "column 4: expected a number, a name or '(', found '*'"),
