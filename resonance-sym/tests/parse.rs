@@ -73,7 +73,7 @@ fn error_positions_and_messages() {
         ("2*(m + )", "column 8: expected a number, a name or '(', found ')'"),
         ("x +* m", "column 4: expected a number, a name or '(', found '*'"),
         ("(x", "column 3: expected ')', found the end of the text"),
-        ("x)", "column 2: expected an operator or the end of the text, found ')'"),
+        ("x)", "column 2: this ')' closes no '('; remove it, or open it with '(' where the group starts"),
         (
             "x m",
             "column 3: expected an operator or the end of the text (write '*' to multiply), found 'm'",
