@@ -105,9 +105,8 @@ fn function_of_number(f: Func, n: Number) -> Option<Expr> {
         }),
         (Func::Ln, Number::Float(x)) if x <= 0.0 => None,
         // Outside the domain (asin(2.0)) the function stays, like ln of a negative.
-        (_, Number::Float(x)) if f.apply(x).is_finite() => {
-            Some(Expr::number(Number::float(f.apply(x))))
-        }
+        (Func::Asin | Func::Acos, Number::Float(x)) if x.abs() > 1.0 => None,
+        (_, Number::Float(x)) => Some(Expr::number(Number::float(f.apply(x)))),
         _ => None,
     }
 }
