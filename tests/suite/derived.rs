@@ -372,3 +372,185 @@ fn speeds_without_names_of_their_own() -> R {
     }
     Ok(())
 }
+
+/// A pendulum on a spring (stretch x, angle theta) driven by the torque T0 cos(w t).
+fn driven_sprung_pendulum() -> Result<LagrangianSystem, Box<dyn std::error::Error>> {
+    let mut s = Scope::new();
+    s.constants(["m", "k", "l", "g", "T0", "w"])?;
+    s.coordinate("x")?;
+    s.coordinate("theta")?;
+    let mut lm = Lagrange::new(&s)?;
+    lm.kinetic_energy("m*(x'^2 + (l + x)^2*theta'^2)/2")?
+        .potential_energy("k*x^2/2 - m*g*(l + x)*cos(theta)")?
+        .generalized_force("theta", "T0*cos(w*time)")?;
+    Ok(LagrangianSystem::new(
+        lm.equations_of_motion()?,
+        &[("m", 2.0), ("k", 200.0), ("l", 0.5), ("g", 9.81), ("T0", 0.3), ("w", 3.0)],
+    )?)
+}
+
+#[test]
+fn time_dependent_forces_survive_linearization() -> R {
+    let mut sys = driven_sprung_pendulum()?;
+    let (m, k, l, g, t0, w) = (2.0, 200.0, 0.5, 9.81, 0.3, 3.0);
+    let x0 = m * g / k;
+    // The torque is the input, not a static load: the equilibrium is the hanging one.
+    sys.set_coordinate("x", 0.05)?;
+    let eq = sys.equilibrium()?;
+    assert!((eq[0] - x0).abs() < 1e-12 && eq[1].abs() < 1e-12, "{eq:?}");
+    let linearized = sys.linearize(&eq)?;
+    assert!(linearized.exact);
+    // The linear system keeps the torque as an exact harmonic input and drives
+    // m L² θ'' + m g L θ = T0 cos(w t), L = l + x0, from rest.
+    sys.set_coordinate("x", x0)?;
+    let mut linear = sys.linear_system(&[("x", Expr::float(x0)?)])?;
+    let forcing = linear.forcing();
+    assert_eq!(forcing.len(), 1);
+    assert_eq!(forcing[0].0, "theta");
+    assert_eq!(forcing[0].1.value(0.7), Some(t0 * (w * 0.7_f64).cos()));
+    let t = linear.forced_response(4.0)?;
+    let big_l = l + x0;
+    let (mass, stiffness) = (m * big_l * big_l, m * g * big_l);
+    let wn = (stiffness / mass).sqrt();
+    let theta = t.column("theta")?;
+    let worst = t
+        .time()
+        .iter()
+        .zip(theta)
+        .map(|(&tt, &th)| {
+            let exact = t0 / (stiffness - mass * w * w) * ((w * tt).cos() - (wn * tt).cos());
+            (th - exact).abs()
+        })
+        .fold(0.0, f64::max);
+    assert!(worst < 1e-12, "{worst}");
+    assert!(t.column("x")?.iter().all(|x| x.abs() < 1e-15));
+    Ok(())
+}
+
+#[test]
+fn forces_of_other_shapes_become_polynomial_and_closure_inputs() -> R {
+    let mut s = Scope::new();
+    s.constants(["m", "k", "F0", "a", "b"])?;
+    s.coordinate("x")?;
+    let mut lm = Lagrange::new(&s)?;
+    lm.kinetic_energy("m*x'^2/2")?.potential_energy("k*x^2/2")?;
+    lm.generalized_force("x", "F0 + b*time^2 + F0*sin(a*time + 1) + exp(-a*time)")?;
+    let sys = LagrangianSystem::new(
+        lm.equations_of_motion()?,
+        &[("m", 1.0), ("k", 4.0), ("F0", 0.5), ("a", 2.0), ("b", 0.25)],
+    )?;
+    // The constant F0 is a static load (x = F0/k is the equilibrium); the rest is input.
+    let mut linear = sys.linear_system(&[("x", Expr::rational(1, 8)?)])?;
+    let forcing = linear.forcing();
+    assert_eq!(forcing.len(), 3, "a polynomial, a harmonic and a closure");
+    let t = 0.3;
+    assert_eq!(forcing[0].1.value(t), Some(0.25 * t * t));
+    let harmonic = forcing[1].1.value(t).ok_or("exact")?;
+    assert!((harmonic - 0.5 * (2.0 * t + 1.0).sin()).abs() < 1e-15);
+    assert_eq!(forcing[2].1.value(t), None, "a closure needs the constants");
+    // The closure's column in the response is the remaining force.
+    let r = linear.forced_response(1.0)?;
+    let total = r.column("forcing_function_x")?;
+    let i = 30;
+    let ti = r.time()[i];
+    let expected = 0.25 * ti * ti + 0.5 * (2.0 * ti + 1.0).sin() + (-2.0 * ti).exp();
+    assert!((total[i] - expected).abs() < 1e-12, "{} vs {expected}", total[i]);
+    Ok(())
+}
+
+#[test]
+fn measurements_carry_over_to_the_linear_system() -> R {
+    let mut sys = driven_sprung_pendulum()?;
+    sys.add_measurement_expression("bob_x", "(l + x)*sin(theta)")?;
+    let x0 = 2.0 * 9.81 / 200.0;
+    sys.set_coordinate("x", x0 + 0.01)?;
+    sys.set_coordinate("theta", 0.02)?;
+    let linear = sys.linear_system(&[("x", Expr::float(x0)?)])?;
+    // The linear system's coordinates are deviations; the measurement reads the point plus them.
+    assert!((linear.coordinate("x")? - 0.01).abs() < 1e-15);
+    let expected = (0.5 + x0 + 0.01) * 0.02_f64.sin();
+    assert!((linear.measurement("bob_x")? - expected).abs() < 1e-15);
+    Ok(())
+}
+
+#[test]
+fn closure_equations_that_change_with_time_are_refused_by_equilibrium() -> R {
+    let mut sys = SingleDoFNonLinearSystem::new();
+    sys.add_constant("k", 4.0)?;
+    sys.add_coordinate_with_speed("x", 0.0, "v", 0.0)?;
+    sys.set_equations(by_name(["k", "x", "v", "time"], |[k, x, v, t]| {
+        [v, -k * x + (2.0 * t).cos()]
+    }))?;
+    let expected = "the equations of motion change with time at the state x = 0, v = 0 (the \
+                    generalized forces on x: 1 at 0 s, -0.4161468365471424 at 1 s): a \
+                    time-dependent input was found, and equilibrium() and linearize() need \
+                    equations that do not depend on time (read at t = 0 it would be a static \
+                    load); leave the input out of the equations, linearize, and give it to the \
+                    linear system as forcing, for example `linear.system.add_forcing(\"x\", \
+                    Cosine { amplitude, frequency }.into())`";
+    assert_eq!(sys.equilibrium().unwrap_err().to_string(), expected);
+    assert_eq!(sys.linearize(&[0.0]).unwrap_err().to_string(), expected);
+    Ok(())
+}
+
+#[test]
+fn a_kinetic_energy_that_is_not_positive_is_refused_at_the_constants_values() -> R {
+    let mut s = Scope::new();
+    s.constants(["m1", "m2"])?;
+    s.coordinate("x")?;
+    let mut lm = Lagrange::new(&s)?;
+    // Positive for m1 > m2 only: the values decide.
+    lm.kinetic_energy("(m1 - m2)*x'^2/2")?;
+    let eom = lm.equations_of_motion()?;
+    assert!(LagrangianSystem::new(eom.clone(), &[("m1", 2.0), ("m2", 1.0)]).is_ok());
+    let err = LagrangianSystem::new(eom, &[("m1", 1.0), ("m2", 2.0)]).unwrap_err();
+    assert_eq!(
+        err.to_string(),
+        "the kinetic energy is not positive for every motion at m1 = 1, m2 = 2, x = 0.77: its \
+         mass matrix there is not positive definite (M = [[-1]]), so the accelerations cannot \
+         be found (or the motion is not physical); check the kinetic energy's terms and the \
+         constants' values (masses and inertias positive), or choose coordinates that are not \
+         singular there"
+    );
+    Ok(())
+}
+
+#[test]
+fn the_new_functions_linearize_exactly() -> R {
+    // V = k x²/2 + c F(x) for each new function: Newton finds the equilibrium with the
+    // exact (dual-number) Jacobian; its stiffness matches central differences of the
+    // compiled force and the symbolic linear system.
+    for f in [
+        "sinh(x)",
+        "cosh(x)",
+        "tanh(2*x)",
+        "asin(x/2)",
+        "acos(x/2)",
+        "atan(3*x)",
+        "atan2(x, 2 + x^2)",
+    ] {
+        let mut s = Scope::new();
+        s.constants(["m", "k", "c"])?;
+        s.coordinate("x")?;
+        let mut lm = Lagrange::new(&s)?;
+        lm.kinetic_energy("m*x'^2/2")?
+            .potential_energy(format!("k*x^2/2 + c*{f}").as_str())?;
+        let eom = lm.equations_of_motion()?;
+        let mut sys = LagrangianSystem::new(eom.clone(), &[("m", 1.5), ("k", 2.0), ("c", 0.3)])?;
+        sys.set_coordinate("x", 0.1)?;
+        let eq = sys.equilibrium()?;
+        let lin = sys.linearize(&eq)?;
+        assert!(lin.exact, "{f}");
+        let mut vars: Vec<Expr> = eom.constants().to_vec();
+        vars.push(eom.coordinates()[0].clone());
+        let force = |x: f64| eom.forcing()[0].eval(&vars, &[1.5, 2.0, 0.3, x]);
+        let h = 1e-5;
+        let fd = -(force(eq[0] + h)? - force(eq[0] - h)?) / (2.0 * h);
+        let exact = lin.matrices.stiffness[(0, 0)];
+        assert!((exact - fd).abs() < 1e-8 * exact.abs(), "{f}: {exact} vs {fd}");
+        let symbolic = sys.linear_system_anyway(&[("x", Expr::float(eq[0])?)])?;
+        let k = symbolic.canonical_matrices()?.stiffness[(0, 0)];
+        assert!((k - exact).abs() < 1e-13 * exact.abs(), "{f}: {k} vs {exact}");
+    }
+    Ok(())
+}
