@@ -82,11 +82,17 @@ pub(crate) fn derive(
                     Func::Sign => Expr::int(0),
                     Func::Sinh => function(Func::Cosh, x),
                     Func::Cosh => function(Func::Sinh, x),
-                    Func::Tanh => add(vec![Expr::int(1), mul(vec![Expr::int(-1), pow(e, &Expr::int(2))])]),
+                    Func::Tanh => add(vec![
+                        Expr::int(1),
+                        mul(vec![Expr::int(-1), pow(e, &Expr::int(2))]),
+                    ]),
                     // ±1/sqrt(1 - x²) and 1/(1 + x²), as SymPy writes them.
                     Func::Asin | Func::Acos => {
                         let root = pow(
-                            &add(vec![Expr::int(1), mul(vec![Expr::int(-1), pow(x, &Expr::int(2))])]),
+                            &add(vec![
+                                Expr::int(1),
+                                mul(vec![Expr::int(-1), pow(x, &Expr::int(2))]),
+                            ]),
                             &Expr::rational(-1, 2)?,
                         );
                         if *f == Func::Asin {
@@ -95,7 +101,10 @@ pub(crate) fn derive(
                             mul(vec![Expr::int(-1), root])
                         }
                     }
-                    Func::Atan => pow(&add(vec![Expr::int(1), pow(x, &Expr::int(2))]), &Expr::int(-1)),
+                    Func::Atan => pow(
+                        &add(vec![Expr::int(1), pow(x, &Expr::int(2))]),
+                        &Expr::int(-1),
+                    ),
                 };
                 mul(vec![outer, dx])
             }

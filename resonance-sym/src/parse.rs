@@ -32,8 +32,8 @@ pub const MAX_DEPTH: usize = 200;
 /// The function names the parser reads (with `arcsin`, `arccos`, `arctan` and `sgn` as
 /// other spellings), for suggestions.
 const FUNCTIONS: [&str; 16] = [
-    "sin", "cos", "tan", "exp", "ln", "log", "sqrt", "abs", "sign", "sinh", "cosh", "tanh",
-    "asin", "acos", "atan", "atan2",
+    "sin", "cos", "tan", "exp", "ln", "log", "sqrt", "abs", "sign", "sinh", "cosh", "tanh", "asin",
+    "acos", "atan", "atan2",
 ];
 
 /// Module prefixes of Python code (`np.sin`), which expressions do without.
@@ -280,7 +280,9 @@ impl Parser<'_> {
             .take_while(|c| c.is_ascii_digit())
             .count();
         let whole: String = self.chars[self.pos - before..self.pos].iter().collect();
-        let fraction: String = self.chars[self.pos + 1..self.pos + 1 + after].iter().collect();
+        let fraction: String = self.chars[self.pos + 1..self.pos + 1 + after]
+            .iter()
+            .collect();
         Some(self.notation(
             &format!("'{whole},{fraction}' has a decimal comma"),
             &format!("write {whole}.{fraction} (the decimal separator is '.')"),
@@ -713,7 +715,9 @@ impl Parser<'_> {
             Node::Coordinate { speed: Some(u), .. } => format!("named '{u}' (or written {base}')"),
             _ => format!("written {base}' (or {base}_dot)"),
         };
-        Some(Err(format!("the speed of the coordinate '{base}' is {own}")))
+        Some(Err(format!(
+            "the speed of the coordinate '{base}' is {own}"
+        )))
     }
 
     /// A superscript integer such as `²` or `⁻¹`, if one follows.

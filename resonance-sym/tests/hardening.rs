@@ -29,7 +29,10 @@ fn inertia_that_cannot_be_is_refused_naming_the_speed() {
     let mut lm = Lagrange::new(&s).unwrap();
     lm.kinetic_energy("m*(v1^2 - v2^2)/2").unwrap();
     let err = text(lm.equations_of_motion());
-    assert!(err.starts_with("the kinetic energy gives the speed 'v2' the inertia -m "), "{err}");
+    assert!(
+        err.starts_with("the kinetic energy gives the speed 'v2' the inertia -m "),
+        "{err}"
+    );
 }
 
 #[test]
@@ -141,7 +144,10 @@ fn parser_hints_for_common_student_inputs() {
     s.coordinate("x").unwrap();
     s.coordinate_with_speed("theta", "omega").unwrap();
     // The core's default speed name reads as the speed.
-    assert_eq!(s.parse("m*x_dot^2/2").unwrap(), s.parse("m*x'^2/2").unwrap());
+    assert_eq!(
+        s.parse("m*x_dot^2/2").unwrap(),
+        s.parse("m*x'^2/2").unwrap()
+    );
     assert_eq!(
         text(s.parse("m*xdot^2/2")),
         "column 3: unknown name 'xdot'; the speed of the coordinate 'x' is written x' (or \
@@ -153,7 +159,10 @@ fn parser_hints_for_common_student_inputs() {
          'omega' (or written theta')"
     );
     // Powers of functions as textbooks write them.
-    assert_eq!(s.parse("sin^2(theta)").unwrap(), s.parse("sin(theta)^2").unwrap());
+    assert_eq!(
+        s.parse("sin^2(theta)").unwrap(),
+        s.parse("sin(theta)^2").unwrap()
+    );
     assert_eq!(s.parse("cos**2(x) + sin²(x)").unwrap(), Expr::int(1));
     assert_eq!(
         text(s.parse("sin^-1(x)")),
@@ -235,7 +244,10 @@ fn the_new_functions_parse_print_and_differentiate() {
     assert_eq!(s.parse("asin(-1)").unwrap(), -Expr::pi() / 2);
     assert_eq!(s.parse("atan(1)").unwrap(), Expr::pi() / 4);
     assert_eq!(s.parse("acos(-1)").unwrap(), Expr::pi());
-    assert_eq!(s.parse("acos(-x)").unwrap(), s.parse("pi - acos(x)").unwrap());
+    assert_eq!(
+        s.parse("acos(-x)").unwrap(),
+        s.parse("pi - acos(x)").unwrap()
+    );
     assert_eq!(s.parse("sinh(-x) + sinh(x)").unwrap(), Expr::int(0));
     assert_eq!(s.parse("cosh(-x)").unwrap(), s.parse("cosh(x)").unwrap());
     assert_eq!(s.parse("cos(acos(x))").unwrap(), x);
@@ -252,7 +264,9 @@ fn the_new_functions_parse_print_and_differentiate() {
          exp, ln, log, sqrt, abs, sign, sinh, cosh, tanh, asin, acos, atan, atan2"
     );
     // LaTeX and Unicode.
-    let e = s.parse("asin(x)^2 + acos(x) + atan2(y, x) + tanh(a)").unwrap();
+    let e = s
+        .parse("asin(x)^2 + acos(x) + atan2(y, x) + tanh(a)")
+        .unwrap();
     assert_eq!(
         e.to_latex(),
         "\\tanh\\left(a\\right) + \\arcsin^{2}\\left(x\\right) + \\arccos\\left(x\\right) + \
@@ -303,6 +317,9 @@ fn the_new_functions_evaluate_alike_compiled_and_walked() {
     let batch: Vec<f64> = (0..9).flat_map(|i| [1.3, 0.1 * i as f64, -0.4]).collect();
     let mut many = vec![0.0; 9 * exprs.len()];
     p.eval_batch(&batch, &mut many).unwrap();
-    assert_eq!(many[6 * exprs.len() + 6], (-0.4_f64).atan2(0.6000000000000001));
+    assert_eq!(
+        many[6 * exprs.len() + 6],
+        (-0.4_f64).atan2(0.6000000000000001)
+    );
     assert!(Func::ALL.contains(&Func::Atan));
 }

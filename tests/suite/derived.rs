@@ -385,7 +385,14 @@ fn driven_sprung_pendulum() -> Result<LagrangianSystem, Box<dyn std::error::Erro
         .generalized_force("theta", "T0*cos(w*time)")?;
     Ok(LagrangianSystem::new(
         lm.equations_of_motion()?,
-        &[("m", 2.0), ("k", 200.0), ("l", 0.5), ("g", 9.81), ("T0", 0.3), ("w", 3.0)],
+        &[
+            ("m", 2.0),
+            ("k", 200.0),
+            ("l", 0.5),
+            ("g", 9.81),
+            ("T0", 0.3),
+            ("w", 3.0),
+        ],
     )?)
 }
 
@@ -454,7 +461,11 @@ fn forces_of_other_shapes_become_polynomial_and_closure_inputs() -> R {
     let i = 30;
     let ti = r.time()[i];
     let expected = 0.25 * ti * ti + 0.5 * (2.0 * ti + 1.0).sin() + (-2.0 * ti).exp();
-    assert!((total[i] - expected).abs() < 1e-12, "{} vs {expected}", total[i]);
+    assert!(
+        (total[i] - expected).abs() < 1e-12,
+        "{} vs {expected}",
+        total[i]
+    );
     Ok(())
 }
 
@@ -547,10 +558,16 @@ fn the_new_functions_linearize_exactly() -> R {
         let h = 1e-5;
         let fd = -(force(eq[0] + h)? - force(eq[0] - h)?) / (2.0 * h);
         let exact = lin.matrices.stiffness[(0, 0)];
-        assert!((exact - fd).abs() < 1e-8 * exact.abs(), "{f}: {exact} vs {fd}");
+        assert!(
+            (exact - fd).abs() < 1e-8 * exact.abs(),
+            "{f}: {exact} vs {fd}"
+        );
         let symbolic = sys.linear_system_anyway(&[("x", Expr::float(eq[0])?)])?;
         let k = symbolic.canonical_matrices()?.stiffness[(0, 0)];
-        assert!((k - exact).abs() < 1e-13 * exact.abs(), "{f}: {k} vs {exact}");
+        assert!(
+            (k - exact).abs() < 1e-13 * exact.abs(),
+            "{f}: {k} vs {exact}"
+        );
     }
     Ok(())
 }

@@ -68,10 +68,7 @@ pub(super) fn sign(e: &Expr) -> Sign {
             .map(sign)
             .reduce(Sign::plus)
             .unwrap_or(Sign::Zero),
-        Node::Mul(factors) => factors
-            .iter()
-            .map(sign)
-            .fold(Sign::Positive, Sign::times),
+        Node::Mul(factors) => factors.iter().map(sign).fold(Sign::Positive, Sign::times),
         Node::Pow(b, x) => {
             let base = sign(b);
             let even = x

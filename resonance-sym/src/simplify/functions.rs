@@ -129,7 +129,9 @@ pub(crate) fn atan2(y: &Expr, x: &Expr) -> Expr {
             _ => {}
         }
     }
-    if x.as_number().is_some_and(|b| !b.is_zero() && !b.is_negative()) {
+    if x.as_number()
+        .is_some_and(|b| !b.is_zero() && !b.is_negative())
+    {
         return function(Func::Atan, &mul(vec![y.clone(), pow(x, &Expr::int(-1))]));
     }
     Expr::intern(Node::Atan2(y.clone(), x.clone()))
