@@ -9,7 +9,7 @@ use crate::error::Result;
 use crate::parameters::Group;
 use crate::system::System;
 
-/// Measurements given as expressions (text or [`Expr`]) of a system's constants,
+/// Measurements given as expressions (text or [`Expr`](resonance_sym::Expr)) of a system's constants,
 /// coordinates, speeds, earlier measurements and `time`; compiled once.
 ///
 /// ```
