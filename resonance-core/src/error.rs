@@ -851,6 +851,27 @@ pub enum Error {
         end: f64,
     },
 
+    // --- Built-in systems ---
+    /// `systems::by_name` of a name that is not a built-in system.
+    #[error("there is no built-in system '{name}'{}; the built-in systems are: {}", did_you_mean(.suggestion), resonance_sym::names::list(.available))]
+    UnknownSystem {
+        /// The name that was given.
+        name: String,
+        /// The closest built-in name, if one is close.
+        suggestion: Option<String>,
+        /// Every built-in system's name, in the registry's order.
+        available: Vec<String>,
+    },
+
+    /// The response to its own input was asked of a built-in system that has none.
+    #[error("the built-in system '{system}' has no input of its own (only {}); attach one with add_forcing and call forced_response, or use a base or forcing response", resonance_sym::names::list(.with_input))]
+    NoOwnInput {
+        /// The system's registry name.
+        system: String,
+        /// The registry names of the systems that have one.
+        with_input: Vec<String>,
+    },
+
     // --- I/O ---
     /// Writing a file failed.
     #[error("could not write {path}: {source}")]

@@ -42,6 +42,8 @@ pub mod sampling;
 pub mod system;
 pub mod systems;
 pub mod table;
+#[cfg(feature = "plot")]
+pub mod tour;
 pub mod trajectory;
 
 pub use error::{Error, Result};

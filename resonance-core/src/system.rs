@@ -4,6 +4,7 @@ use std::sync::Arc;
 
 use crate::error::Result;
 use crate::model::{ByName, Family, Model, States};
+use crate::parameters::{Group, Slot};
 use crate::sampling::Sampling;
 use crate::trajectory::Trajectory;
 
@@ -107,6 +108,38 @@ pub trait System {
     /// only; change them with `set_coordinate` and `set_speed`).
     fn states(&self) -> States<'_> {
         self.model().states()
+    }
+
+    /// The system with every coordinate and speed set to 0, for a forced run from rest
+    /// (some built-in systems start displaced or moving, as the original's do).
+    ///
+    /// ```
+    /// # extern crate resonance_core as resonance;
+    /// use resonance::prelude::*;
+    /// let building = resonance::systems::four_story_building().at_rest();
+    /// assert_eq!(building.coordinate("x4")?, 0.0);
+    /// # Ok::<(), resonance::Error>(())
+    /// ```
+    fn at_rest(mut self) -> Self
+    where
+        Self: Sized,
+    {
+        self.set_at_rest();
+        self
+    }
+
+    /// Sets every coordinate and speed to 0, in place (what [`System::at_rest`] does, on a
+    /// `dyn System`).
+    fn set_at_rest(&mut self) {
+        let p = self.model().parameters();
+        let (coordinates, speeds) = (p.count(Group::Coordinate), p.count(Group::Speed));
+        let slots = (0..coordinates)
+            .map(Slot::Coordinate)
+            .chain((0..speeds).map(Slot::Speed));
+        for slot in slots {
+            // Zero is finite and the slots exist, so setting cannot fail.
+            let _ = self.model_mut().set_value(slot, 0.0);
+        }
     }
 
     /// Adds measurement `name`, computed by `f` from the names it was given (constants,

@@ -40,14 +40,15 @@ impl MassMatrixEquations<8, 2> for BallChannelEquations {
 /// ```
 /// # extern crate resonance_core as resonance;
 /// use resonance::prelude::*;
-/// let sys = resonance::systems::nonlinear_ball_channel_pendulum();
+/// let sys = resonance::systems::ball_channel_pendulum_nonlinear();
 /// let lin = sys.linearize(&[0.0, 0.0])?;
 /// assert!(lin.exact);
 /// let (mp, mb, r, l) = (0.012, 0.0035, 0.1, 0.2);
 /// assert!((lin.matrices.mass[(0, 0)] - (mp * l * l + mb * r * r)).abs() < 1e-15);
 /// # Ok::<(), resonance::Error>(())
 /// ```
-pub fn nonlinear_ball_channel_pendulum() -> MultiDoFNonLinearSystem {
+#[doc(alias = "nonlinear_ball_channel_pendulum")]
+pub fn ball_channel_pendulum_nonlinear() -> MultiDoFNonLinearSystem {
     build().expect("the built-in defaults are valid")
 }
 

@@ -31,7 +31,7 @@ impl MassMatrixEquations<6, 1> for ClockEquations {
 /// ```
 /// # extern crate resonance_core as resonance;
 /// use resonance::prelude::*;
-/// let mut clock = resonance::systems::nonlinear_clock_pendulum();
+/// let mut clock = resonance::systems::clock_pendulum_nonlinear();
 /// clock.set_coordinate("angle", 5.0_f64.to_radians())?;
 /// clock.set_constant("coeff_of_friction", 0.1)?;
 /// let t = clock.free_response(10.0)?;
@@ -39,7 +39,8 @@ impl MassMatrixEquations<6, 1> for ClockEquations {
 /// assert!(t.column("angle")?[1000].abs() < 0.29_f64.to_radians());
 /// # Ok::<(), resonance::Error>(())
 /// ```
-pub fn nonlinear_clock_pendulum() -> SingleDoFNonLinearSystem {
+#[doc(alias = "nonlinear_clock_pendulum")]
+pub fn clock_pendulum_nonlinear() -> SingleDoFNonLinearSystem {
     build().expect("the built-in defaults are valid")
 }
 

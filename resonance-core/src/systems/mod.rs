@@ -22,10 +22,16 @@ mod bicycle;
 mod building;
 mod clock_pendulum;
 mod mass_spring_damper;
+mod registry;
 
-pub use ball_channel::nonlinear_ball_channel_pendulum;
+pub use ball_channel::ball_channel_pendulum_nonlinear;
+#[doc(hidden)]
+pub use ball_channel::ball_channel_pendulum_nonlinear as nonlinear_ball_channel_pendulum;
 pub use base_excitation::base_excitation;
 pub use bicycle::{benchmark_par_to_canonical, bicycle, BenchmarkMatrices, BenchmarkParameters};
 pub use building::four_story_building;
-pub use clock_pendulum::nonlinear_clock_pendulum;
+pub use clock_pendulum::clock_pendulum_nonlinear;
+#[doc(hidden)]
+pub use clock_pendulum::clock_pendulum_nonlinear as nonlinear_clock_pendulum;
 pub use mass_spring_damper::mass_spring_damper;
+pub use registry::{by_name, list, BuiltIn, Entry};
