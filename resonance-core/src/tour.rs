@@ -75,7 +75,56 @@ fn free(sys: &mut BuiltIn, seconds: f64) -> Result<Arc<Trajectory>> {
         .free_response_on(Sampling::until(seconds))
 }
 
+/// A released angle: `coordinate` set to `angle` (rad), then the free response.
+fn released(
+    sys: &mut BuiltIn,
+    coordinate: &str,
+    angle: f64,
+    seconds: f64,
+) -> Result<Arc<Trajectory>> {
+    sys.as_system_mut().set_coordinate(coordinate, angle)?;
+    free(sys, seconds)
+}
+
 const RUNS: &[Run] = &[
+    Run {
+        system: "book-on-cup",
+        what: "released from 0.1 rad, 3 s",
+        run: |sys| released(sys, "book_angle", 0.1, 3.0),
+        columns: &["book_angle", "book_angle_vel"],
+        draw_at: 0.0,
+    },
+    Run {
+        system: "torsional-pendulum",
+        what: "released from 0.5 rad (I = 2, C = 1, K = 8), 8 s",
+        run: |sys| released(sys, "torsion_angle", 0.5, 8.0),
+        columns: &["torsion_angle", "torsion_angle_vel"],
+        draw_at: 0.0,
+    },
+    Run {
+        system: "compound-pendulum",
+        what: "released from 0.2 rad, 5 s",
+        run: |sys| released(sys, "angle", 0.2, 5.0),
+        columns: &["angle", "angle_vel"],
+        draw_at: 0.0,
+    },
+    Run {
+        system: "simple-pendulum",
+        what: "released from 0.3 rad, 6 s",
+        run: |sys| released(sys, "angle", 0.3, 6.0),
+        columns: &["angle", "angle_vel"],
+        draw_at: 0.0,
+    },
+    Run {
+        system: "clock-pendulum",
+        what: "released from 10° with 0.2 N s/m damping, 5 s",
+        run: |sys| {
+            sys.as_system_mut().set_constant("viscous_damping", 0.2)?;
+            released(sys, "angle", 10f64.to_radians(), 5.0)
+        },
+        columns: &["angle", "bob_sway"],
+        draw_at: 0.0,
+    },
     Run {
         system: "clock-pendulum-nonlinear",
         what: "released from 60° with joint friction 0.1, 5 s",
@@ -118,6 +167,30 @@ const RUNS: &[Run] = &[
         draw_at: 4.3,
     },
     Run {
+        system: "quarter-car",
+        what: "a road of 0.05 m bumps every 10 m at 7.5 m/s, from −0.05 m, 6 s",
+        run: |sys| {
+            let BuiltIn::SingleDoF(s) = sys else {
+                unreachable!("one degree of freedom")
+            };
+            let speed = s.constant("travel_speed")?;
+            let road = Harmonic::from(Sine {
+                amplitude: 0.05,
+                frequency: 2.0 * std::f64::consts::PI * speed / 10.0,
+            });
+            s.base_displacing_response_on(&[road], ForcingOptions::new(6.0))
+        },
+        columns: &["car_vertical_position", "road_height"],
+        draw_at: 4.0,
+    },
+    Run {
+        system: "ball-channel-pendulum",
+        what: "linearized, from θ = 10°, φ = −10°, 5 s",
+        run: |sys| free(sys, 5.0),
+        columns: &["theta", "phi"],
+        draw_at: 0.0,
+    },
+    Run {
         system: "ball-channel-pendulum-nonlinear",
         what: "from θ = 30°, φ = −30°, 5 s",
         run: |sys| {
@@ -156,6 +229,13 @@ const RUNS: &[Run] = &[
         columns: &["phi", "delta"],
         draw_at: 0.5,
     },
+    Run {
+        system: "automobile-lateral",
+        what: "its own steering input, 8° at π/8 rad/s, 10 s",
+        run: |sys| sys.own_input_response(10.0),
+        columns: &["y", "psi", "deltaf"],
+        draw_at: 4.0,
+    },
 ];
 
 /// Draws every built-in system at an instructive state and plots the time history of an
@@ -178,8 +258,9 @@ pub fn write(dir: impl AsRef<Path>) -> Result<TourReport> {
     })?;
     let mut stops = Vec::new();
     for entry in systems::list() {
-        let run = RUNS.iter().find(|r| r.system == entry.name);
-        let Some(run) = run else { continue };
+        let Some(run) = RUNS.iter().find(|r| r.system == entry.name) else {
+            unreachable!("the tour has a run for every built-in system")
+        };
         let mut sys = entry.build();
         let trajectory = (run.run)(&mut sys)?;
         let drawing = dir.join(format!("{}.png", entry.name));

@@ -1,10 +1,25 @@
-//! The configuration drawings of the built-in systems.
+//! The configuration drawings of the built-in systems: the mass-spring-damper and the
+//! building here, the others by kind in the submodules.
 
 use crate::binding::drawing_by_name;
 use crate::error::Result;
 use crate::plot::canvas::Color;
 use crate::plot::drawing::ConfigurationDrawing;
 use crate::system::System;
+
+mod ball_channel;
+mod base;
+mod book_on_cup;
+mod pendulums;
+mod vehicles;
+
+pub use ball_channel::draw_ball_channel_pendulum;
+pub use base::{draw_base_excitation, draw_quarter_car};
+pub use book_on_cup::draw_book_on_cup;
+pub use pendulums::{
+    draw_clock_pendulum, draw_compound_pendulum, draw_simple_pendulum, draw_torsional_pendulum,
+};
+pub use vehicles::{draw_automobile_lateral, draw_bicycle};
 
 /// Attaches the mass-spring-damper drawing (the original's, repaired): a wall on the left, a
 /// spring (10 zig-zags, 0.25 m wide, as the original) above a damper, both to a 1 m block
@@ -42,14 +57,20 @@ pub fn draw_mass_spring_damper<S: System>(sys: &mut S) -> Result<()> {
 }
 
 /// Attaches the four-story building drawing (the original's): the floors' lateral motion
-/// magnified 20 times, slabs 3 m wide and 0.5 m thick, blue walls, hatched ground and the
-/// time.
+/// magnified 20 times, slabs 3 m wide and 0.5 m thick, blue walls, hatched ground that
+/// moves with `displacing_function` under ground motion, and the time.
 pub fn draw_four_story_building<S: System>(sys: &mut S) -> Result<()> {
     sys.set_configuration_drawing(drawing_by_name(
-        ["x1", "x2", "x3", "x4", "time"],
-        |[x1, x2, x3, x4, t], canvas| {
+        ["x1", "x2", "x3", "x4", "displacing_function", "time"],
+        |[x1, x2, x3, x4, ground, t], canvas| {
             let scale = 20.0;
-            let x = [0.0, x1 * scale, x2 * scale, x3 * scale, x4 * scale];
+            let x = [
+                ground * scale,
+                x1 * scale,
+                x2 * scale,
+                x3 * scale,
+                x4 * scale,
+            ];
             for i in 0..4 {
                 let floor = x[i + 1];
                 canvas.rectangle((floor, 2.75 + 3.0 * i as f64), 3.0, 0.5, 0.0);
@@ -59,12 +80,12 @@ pub fn draw_four_story_building<S: System>(sys: &mut S) -> Result<()> {
                     .polyline((0..5).map(|i| (side + x[i], 3.0 * i as f64)))
                     .color(Color::BLUE);
             }
-            canvas.ground((-3.0, 0.0), (3.0, 0.0), 0.3);
+            canvas.ground((x[0] - 3.0, 0.0), (x[0] + 3.0, 0.0), 0.3);
             canvas.text((-4.0, 13.0), format!("Time = {:0.3} s", *t));
             canvas
                 .xlim(-5.0, 5.0)
                 .ylim(-0.8, 14.0)
-                .xlabel("Distance [m]")
+                .xlabel("Distance, lateral motion magnified 20× [m]")
                 .ylabel("Height [m]")
                 .title("Lateral Motion Magnified by 20X");
         },

@@ -29,18 +29,30 @@ pub(crate) enum Kind {
 
 type DrawFn = Arc<dyn Fn(&[Arg<'_>], &mut Canvas) + Send + Sync>;
 
+/// Response columns a drawing may read although they are not names of the system: the
+/// base motion of base-excited systems (the quarter car's is `road_height`) and the
+/// forcing. They read the drawn trajectory's column, and 0 where it has none (the current
+/// state, or a response without that input), so one drawing shows a base at rest or
+/// moving.
+pub const RESPONSE_COLUMNS: [&str; 3] = ["displacing_function", "forcing_function", "road_height"];
+
 /// A system's drawing function and its argument kinds (its slots are kept beside it in
 /// the model, so they follow removals like every other function's).
 #[derive(Clone)]
 pub(crate) struct Drawing {
     kinds: Vec<Kind>,
+    /// For each argument, the response column it reads instead of its slot.
+    columns: Vec<Option<&'static str>>,
     func: DrawFn,
 }
 
-fn resolve(p: &Parameters, arguments: &[String]) -> Result<(Vec<Slot>, Vec<Kind>)> {
+type Resolved = (Vec<Slot>, Vec<Kind>, Vec<Option<&'static str>>);
+
+fn resolve(p: &Parameters, arguments: &[String]) -> Result<Resolved> {
     let context = format!("the {DRAWING}");
     let mut slots = Vec::with_capacity(arguments.len());
     let mut kinds = Vec::with_capacity(arguments.len());
+    let mut columns = Vec::with_capacity(arguments.len());
     for name in arguments {
         let name = name.as_str();
         let (base, kind, suffix) = if let Some(b) = name.strip_suffix("__hist") {
@@ -50,8 +62,17 @@ fn resolve(p: &Parameters, arguments: &[String]) -> Result<(Vec<Slot>, Vec<Kind>
         } else {
             (name, Kind::Now, "")
         };
+        let column = RESPONSE_COLUMNS.iter().find(|c| **c == base).copied();
         match p.resolve(&context, &[base]) {
-            Ok(s) => slots.push(s[0]),
+            Ok(s) => {
+                slots.push(s[0]);
+                columns.push(None);
+            }
+            // The slot is a placeholder: the value comes from the trajectory's column.
+            Err(_) if column.is_some() => {
+                slots.push(Slot::Time);
+                columns.push(column);
+            }
             Err(Error::UnknownName {
                 context,
                 suggestion,
@@ -71,7 +92,7 @@ fn resolve(p: &Parameters, arguments: &[String]) -> Result<(Vec<Slot>, Vec<Kind>
         }
         kinds.push(kind);
     }
-    Ok((slots, kinds))
+    Ok((slots, kinds, columns))
 }
 
 /// Where the values of a drawing come from.
@@ -104,7 +125,9 @@ fn draw(model: &Model, source: Source<'_>) -> Result<Canvas> {
             let m = p.values(Group::Measurement);
             let values: Vec<f64> = slots
                 .iter()
-                .map(|&s| match s {
+                .zip(&drawing.columns)
+                .map(|(&s, column)| match s {
+                    _ if column.is_some() => 0.0,
                     Slot::Constant(i) => constants[i],
                     Slot::Coordinate(i) => q[i],
                     Slot::Speed(i) => u[i],
@@ -122,9 +145,14 @@ fn draw(model: &Model, source: Source<'_>) -> Result<Canvas> {
             (drawing.func)(&args, &mut canvas);
         }
         Source::Sample(trajectory, k) => {
+            let zeros = vec![0.0; trajectory.len()];
             let series: Vec<&[f64]> = slots
                 .iter()
-                .map(|&s| {
+                .zip(&drawing.columns)
+                .map(|(&s, column)| {
+                    if let Some(column) = column {
+                        return Ok(trajectory.column(column).unwrap_or(&zeros));
+                    }
                     Ok(match s {
                         Slot::Constant(i) => std::slice::from_ref(&constants[i]),
                         Slot::Time => trajectory.time(),
@@ -206,8 +234,8 @@ fn sample_at(trajectory: &Trajectory, time: f64) -> Result<usize> {
 /// ```
 pub trait ConfigurationDrawing: System {
     /// Attaches the drawing function `f`, called with the named `arguments` (constants,
-    /// coordinates, speeds, measurements, `time`, and `X__hist` / `X__futr` series of any
-    /// of those) and a fresh [`Canvas`]. Names are resolved now, once; an unknown name is
+    /// coordinates, speeds, measurements, `time`, the [`RESPONSE_COLUMNS`], and `X__hist` /
+    /// `X__futr` series of any of those) and a fresh [`Canvas`]. Names are resolved now, once; an unknown name is
     /// refused with the closest one suggested. Replaces an earlier drawing.
     fn set_configuration_drawing<const N: usize, F>(&mut self, f: ByName<N, F>) -> Result<()>
     where
@@ -216,9 +244,10 @@ pub trait ConfigurationDrawing: System {
     {
         let (arguments, f) = f.into_parts();
         let model = self.model_mut();
-        let (slots, kinds) = resolve(model.parameters(), &arguments)?;
+        let (slots, kinds, columns) = resolve(model.parameters(), &arguments)?;
         let drawing = Drawing {
             kinds,
+            columns,
             func: Arc::new(move |args: &[Arg<'_>], canvas: &mut Canvas| {
                 let a: [Arg<'_>; N] = std::array::from_fn(|i| args[i]);
                 f(a, canvas)

@@ -56,7 +56,7 @@ mod time_history;
 
 pub use arg::Arg;
 pub use canvas::{Canvas, Color, ShapeRef, MAX_SPRING_ZIGZAGS, MAX_TEXT_SIZE};
-pub use drawing::ConfigurationDrawing;
+pub use drawing::{ConfigurationDrawing, RESPONSE_COLUMNS};
 pub(crate) use drawing::{Drawing, DRAWING};
 pub use geometry::{centered_rectangle, spring, CenteredRectangle};
 

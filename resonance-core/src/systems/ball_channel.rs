@@ -1,9 +1,52 @@
 use num_dual::DualNum;
 
+use nalgebra::{dmatrix, DMatrix};
+
 use crate::binding::{by_name, ByName};
 use crate::error::Result;
+use crate::linear::{LinearSystem, MultiDoFLinearSystem};
 use crate::nonlinear::{MassMatrixEquations, MultiDoFNonLinearSystem, NonLinearSystem};
 use crate::system::System;
+
+/// The ball in a channel on a pendulum by small angles (the original's linear
+/// `BallChannelPendulumSystem`, with the equations its notebooks give it): the constants,
+/// coordinates, speeds and measurements of [`ball_channel_pendulum_nonlinear`], and
+///
+/// ```text
+///   M = [[mp l² + mb r², −mb r²], [−mb r², mb r²]],  C = 0,
+///   K = [[g l mp, g mb r], [g mb r, g mb r]]
+/// ```
+///
+/// (the exact linearization of the nonlinear equations at θ = φ = 0), with undamped
+/// natural frequencies 5.43672938835891 and 11.79200358538593 rad/s.
+///
+/// ```
+/// # extern crate resonance_core as resonance;
+/// use resonance::prelude::*;
+/// let sys = resonance::systems::ball_channel_pendulum();
+/// let w = sys.undamped_modes()?.frequencies;
+/// assert!((w[0] - 5.43672938835891).abs() < 1e-12);
+/// # Ok::<(), resonance::Error>(())
+/// ```
+pub fn ball_channel_pendulum() -> MultiDoFLinearSystem {
+    build_linear().expect("the built-in defaults are valid")
+}
+
+fn build_linear() -> Result<MultiDoFLinearSystem> {
+    let mut sys = MultiDoFLinearSystem::named("BallChannelPendulumSystem");
+    add_names(&mut sys)?;
+    sys.set_canonical_matrices(by_name(["mp", "mb", "r", "l", "g"], |[mp, mb, r, l, g]| {
+        let r2 = r * r;
+        (
+            dmatrix![mp * l * l + mb * r2, -mb * r2; -mb * r2, mb * r2],
+            DMatrix::zeros(2, 2),
+            dmatrix![g * l * mp, g * mb * r; g * mb * r, g * mb * r],
+        )
+    }))?;
+    add_measurements(&mut sys)?;
+    crate::plot::builtin::draw_ball_channel_pendulum(&mut sys)?;
+    Ok(sys)
+}
 
 /// The Lagrange equations of the ball in a channel on a pendulum (as the original derives them):
 /// `M(phi) [alpha', beta'] = -rest`, written once for any number type.
@@ -30,12 +73,25 @@ impl MassMatrixEquations<8, 2> for BallChannelEquations {
     }
 }
 
-/// A ball rolling (without rotational inertia) in a circular channel of radius `r`
+/// A ball sliding (without rotational inertia) in a circular channel of radius `r`
 /// 0.1 m at the end of a pendulum of length `l` 0.2 m (the original's nonlinear
 /// `BallChannelPendulumSystem`, which had no equations): pendulum mass `mp` 0.012 kg,
 /// ball mass `mb` 0.0035 kg, `g` 9.81 m/s². Coordinates `theta` +10° (the pendulum)
 /// and `phi` −10° (the ball relative to the channel), speeds `alpha` and `beta`;
-/// measurements `pend_x`, `pend_y`, `ball_x`, `ball_y`, `trough_x`, `trough_y`.
+/// measurements `pend_x`, `pend_y`, `ball_x`, `ball_y`, `trough_x`, `trough_y` (m).
+///
+/// ```text
+///        \__o__/   channel of radius r, ball mb at phi in it
+///           |       pivot at height l
+///           |\
+///           | \  pendulum l, mass mp at theta
+///          -+--O
+/// ```
+///
+/// The original has no equations; these are Lagrange's from its notebook's energies:
+/// `M(φ) [θ'', φ'']ᵀ = −rest`, `M = [[mp l² + mb r², −mb r² cos φ], [−mb r² cos φ, mb r²]]`,
+/// `rest = [mb r² sin φ φ'² + g l mp sin θ + g mb r sin(θ+φ) − g mb r sin θ,
+/// g mb r sin(θ+φ)]`.
 ///
 /// ```
 /// # extern crate resonance_core as resonance;
@@ -54,24 +110,36 @@ pub fn ball_channel_pendulum_nonlinear() -> MultiDoFNonLinearSystem {
 
 fn build() -> Result<MultiDoFNonLinearSystem> {
     let mut sys = MultiDoFNonLinearSystem::named("BallChannelPendulumSystem");
-    for (name, value, unit) in [
-        ("mp", 0.012, "kg"),
-        ("mb", 0.0035, "kg"),
-        ("r", 0.1, "m"),
-        ("l", 0.2, "m"),
-        ("g", 9.81, "m/s^2"),
-    ] {
-        sys.add_constant(name, value)?;
-        sys.set_unit(name, unit)?;
-    }
-    sys.add_coordinate_with_speed("theta", 10.0_f64.to_radians(), "alpha", 0.0)?;
-    sys.add_coordinate_with_speed("phi", -10.0_f64.to_radians(), "beta", 0.0)?;
-    sys.set_unit("theta", "rad")?;
-    sys.set_unit("phi", "rad")?;
+    add_names(&mut sys)?;
     sys.set_differentiable_mass_matrix_equations(ByName::new(
         ["mp", "mb", "r", "l", "g", "theta", "phi", "beta"],
         BallChannelEquations,
     ))?;
+    add_measurements(&mut sys)?;
+    crate::plot::builtin::draw_ball_channel_pendulum(&mut sys)?;
+    Ok(sys)
+}
+
+/// The constants, coordinates and speeds both ball-channel systems have.
+fn add_names<S: System>(sys: &mut S) -> Result<()> {
+    super::add_constants(
+        sys,
+        &[
+            ("mp", 0.012, "kg"),
+            ("mb", 0.0035, "kg"),
+            ("r", 0.1, "m"),
+            ("l", 0.2, "m"),
+            ("g", 9.81, "m/s^2"),
+        ],
+    )?;
+    sys.add_coordinate_with_speed("theta", 10.0_f64.to_radians(), "alpha", 0.0)?;
+    sys.add_coordinate_with_speed("phi", -10.0_f64.to_radians(), "beta", 0.0)?;
+    sys.set_unit("theta", "rad")?;
+    sys.set_unit("phi", "rad")
+}
+
+/// The positions of the pendulum bob, the ball and the channel's centre (m).
+fn add_measurements<S: System>(sys: &mut S) -> Result<()> {
     sys.add_measurement("pend_x", by_name(["l", "theta"], |[l, t]| l * t.sin()))?;
     sys.add_measurement("pend_y", by_name(["l", "theta"], |[l, t]| l - l * t.cos()))?;
     sys.add_measurement(
@@ -96,5 +164,5 @@ fn build() -> Result<MultiDoFNonLinearSystem> {
     ] {
         sys.set_unit(name, "m")?;
     }
-    Ok(sys)
+    Ok(())
 }

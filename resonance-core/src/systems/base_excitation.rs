@@ -15,6 +15,7 @@ use crate::linear::SingleDoFLinearSystem;
 ///      y ^ ==========  base
 /// ```
 ///
+/// `m x'' + c (x' − y') + k (x − y) = 0` for the base motion y (`displacing_function`).
 /// The base responses (`sinusoidal_base_displacing_response`, ...) work in every damping
 /// regime, the default undamped one included:
 ///
@@ -31,5 +32,7 @@ pub fn base_excitation() -> SingleDoFLinearSystem {
 }
 
 fn build() -> Result<SingleDoFLinearSystem> {
-    super::mass_spring_damper::mass_on_spring_and_damper("BaseExcitationSystem")
+    let mut sys = super::mass_spring_damper::mass_on_spring_and_damper("BaseExcitationSystem")?;
+    crate::plot::builtin::draw_base_excitation(&mut sys)?;
+    Ok(sys)
 }

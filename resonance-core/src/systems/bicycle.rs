@@ -200,11 +200,22 @@ pub fn benchmark_par_to_canonical(p: &BenchmarkParameters) -> BenchmarkMatrices 
 }
 
 /// The Whipple bicycle of the Meijaard et al. (2007) benchmark, linearized about upright
-/// straight running at speed `v` (the original's `BicycleSystem`): constants `v` 4.6 m/s,
-/// `g` 9.81 m/s² and the 25 benchmark parameters (`w`, `c`, `lam`, `rR`, `mR`, `IRxx`,
-/// ..., `IFyy`), coordinates roll `phi` and steer `delta` (0 rad), speeds `phidot`
-/// 0.5 rad/s and `deltadot` 0; `M = M`, `C = v C1`, `K = g K0 + v² K2`, which are not
-/// symmetric, so use `damped_modes()`.
+/// straight running at speed `v` (the original's `BicycleSystem`): constants, in the
+/// original's order, `v` 4.6 m/s, `w`, `c`, `lam`, `g` 9.81 m/s² and the other 22
+/// benchmark parameters (`rR`, `mR`, `IRxx`, ..., `IFyy`; no `IRzz` or `IFzz`, which
+/// equal the xx ones), coordinates roll `phi` and steer `delta` (0 rad), speeds
+/// `phidot` 0.5 rad/s and `deltadot` 0; `M = M`, `C = v C1`, `K = g K0 + v² K2`, which
+/// are not symmetric, so use `damped_modes()`. Stable between the weave speed 4.292382
+/// m/s and the capsize speed 6.024262 m/s.
+///
+/// ```text
+///    rear view          top view
+///       O  rider          ___/  front wheel steered by delta
+///       |  rolled by phi  |
+///      /|\              |  frame, wheelbase w
+///     //                 |
+///    ===== ground        |  rear wheel
+/// ```
 ///
 /// ```
 /// # extern crate resonance_core as resonance;
@@ -220,12 +231,15 @@ pub fn bicycle() -> MultiDoFLinearSystem {
 
 fn build() -> Result<MultiDoFLinearSystem> {
     let mut sys = MultiDoFLinearSystem::named("BicycleSystem");
+    // The original's order: v, then w, c and lam, then g, then the other 22.
     sys.add_constant("v", 4.6)?;
     sys.set_unit("v", "m/s")?;
-    sys.add_constant("g", 9.81)?;
-    sys.set_unit("g", "m/s^2")?;
     let defaults = BenchmarkParameters::default().to_array();
-    for ((name, value), unit) in NAMES.iter().zip(defaults).zip(UNITS) {
+    for (k, ((name, value), unit)) in NAMES.iter().zip(defaults).zip(UNITS).enumerate() {
+        if k == 3 {
+            sys.add_constant("g", 9.81)?;
+            sys.set_unit("g", "m/s^2")?;
+        }
         sys.add_constant(name, value)?;
         sys.set_unit(name, unit)?;
     }
@@ -243,5 +257,6 @@ fn build() -> Result<MultiDoFLinearSystem> {
         let b = benchmark_par_to_canonical(&BenchmarkParameters::from_array(&p));
         (b.m, b.c1 * v, b.k0 * g + b.k2 * (v * v))
     }))?;
+    crate::plot::builtin::draw_bicycle(&mut sys)?;
     Ok(sys)
 }

@@ -6,8 +6,29 @@ use crate::linear::{LinearSystem, MultiDoFLinearSystem};
 use crate::system::System;
 
 /// A four-story building as a shear-frame chain: floor masses `m1..m4` 4000 kg, story
-/// stiffnesses `k1..k4` 5000 N/m, no damping, floor displacements `x1..x4` starting at
-/// 0.001, 0.010, 0.020, 0.025 m (the original's `FourStoryBuildingSystem`).
+/// stiffnesses `k1..k4` 5000 N/m, no damping, floor displacements `x1..x4` (m, absolute)
+/// and speeds `v1..v4` (the original's `FourStoryBuildingSystem`).
+///
+/// It starts displaced, as the original does: x = 0.001, 0.010, 0.020, 0.025 m, so a
+/// forced or ground-shaken run "from rest" needs [`at_rest()`](crate::System::at_rest)
+/// first.
+///
+/// ```text
+///     |====|  x4, m4
+///     |    |  k4
+///     |====|  x3, m3
+///     |    |  k3
+///     |====|  x2, m2
+///     |    |  k2
+///     |====|  x1, m1
+///     |    |  k1
+///    ///////  ground
+/// ```
+///
+/// `M = diag(m1..m4)`, `C = 0`, `K` the chain's tridiagonal
+/// `[[k1+k2, −k2, 0, 0], [−k2, k2+k3, −k3, 0], [0, −k3, k3+k4, −k4], [0, 0, −k4, k4]]`;
+/// undamped natural frequencies 0.38828912943221683, 1.1180339887498947,
+/// 1.7129274486000057 and 2.101216578032223 rad/s.
 ///
 /// ```
 /// # extern crate resonance_core as resonance;

@@ -2,8 +2,84 @@ use num_dual::DualNum;
 
 use crate::binding::{by_name, ByName};
 use crate::error::Result;
+use crate::linear::{SingleDoFLinear, SingleDoFLinearSystem};
 use crate::nonlinear::{MassMatrixEquations, NonLinearSystem, SingleDoFNonLinearSystem};
 use crate::system::System;
+
+/// A clock's pendulum swinging by small angles (the original's linear
+/// `ClockPendulumSystem`): a rod of `rod_mass` 0.1 kg and `rod_length` L 0.2799 m carrying
+/// a disc bob of `bob_mass` 0.1 kg and `bob_radius` 0.03 m, with `viscous_damping` c 0
+/// N s/m at the bob and `acc_due_to_gravity` 9.81 m/s². Coordinate `angle` 0 rad, speed
+/// `angle_vel` 0 rad/s; measurements `bob_height` = −L cos(angle) and `bob_sway` =
+/// L sin(angle) (m).
+///
+/// ```text
+///     --o--  pivot
+///       |    rod, m_r and L
+///       |
+///      (O)   disc bob, m_b and r
+/// ```
+///
+/// `I θ'' + c L² θ' + g L (m_b + m_r / 2) θ = 0` with `I = m_r L² / 3 + m_b r² / 2 +
+/// m_b L²`: period 1.002776152425384 s at the defaults.
+///
+/// ```
+/// # extern crate resonance_core as resonance;
+/// use resonance::prelude::*;
+/// let clock = resonance::systems::clock_pendulum();
+/// assert!((clock.period()? - 1.002776152425384).abs() < 1e-14);
+/// # Ok::<(), resonance::Error>(())
+/// ```
+pub fn clock_pendulum() -> SingleDoFLinearSystem {
+    build_linear().expect("the built-in defaults are valid")
+}
+
+fn build_linear() -> Result<SingleDoFLinearSystem> {
+    let mut sys = SingleDoFLinearSystem::named("ClockPendulumSystem");
+    super::add_constants(
+        &mut sys,
+        &[
+            ("bob_mass", 0.1, "kg"),
+            ("bob_radius", 0.03, "m"),
+            ("rod_mass", 0.1, "kg"),
+            ("rod_length", 0.2799, "m"),
+            ("viscous_damping", 0.0, "N s/m"),
+            ("acc_due_to_gravity", 9.81, "m/s^2"),
+        ],
+    )?;
+    super::add_angle(&mut sys, "angle", "angle_vel")?;
+    sys.set_canonical_coefficients(by_name(
+        [
+            "bob_mass",
+            "bob_radius",
+            "rod_mass",
+            "rod_length",
+            "viscous_damping",
+            "acc_due_to_gravity",
+        ],
+        |[mb, r, mr, l, c, g]| {
+            let inertia = mr * l * l / 3.0 + mb * r * r / 2.0 + mb * l * l;
+            (inertia, c * l * l, g * l * (mb + mr / 2.0))
+        },
+    ))?;
+    add_bob_position(&mut sys)?;
+    crate::plot::builtin::draw_clock_pendulum(&mut sys)?;
+    Ok(sys)
+}
+
+/// The measurements `bob_height` and `bob_sway` (m) both clocks have.
+fn add_bob_position<S: System>(sys: &mut S) -> Result<()> {
+    sys.add_measurement(
+        "bob_height",
+        by_name(["rod_length", "angle"], |[l, a]| -l * a.cos()),
+    )?;
+    sys.add_measurement(
+        "bob_sway",
+        by_name(["rod_length", "angle"], |[l, a]| l * a.sin()),
+    )?;
+    sys.set_unit("bob_height", "m")?;
+    sys.set_unit("bob_sway", "m")
+}
 
 /// The clock pendulum's equation `I angle'' = -g L (m_b + m_r/2) sin(angle)`, written
 /// once for any number type so that its linearization is exact.
@@ -19,14 +95,16 @@ impl MassMatrixEquations<6, 1> for ClockEquations {
     }
 }
 
-/// The nonlinear clock pendulum with Coulomb friction in its joint (the original's
-/// nonlinear `ClockPendulumSystem`): a rod of `rod_mass` 0.1 kg and `rod_length`
+/// The clock pendulum at any angle, with Coulomb friction in its joint (the original's
+/// nonlinear `ClockPendulumSystem`; [`clock_pendulum`] is its linearization): a rod of `rod_mass` 0.1 kg and `rod_length`
 /// 0.2799 m carrying a disc bob of `bob_mass` 0.1 kg and `bob_radius` 0.03 m, under
 /// `acc_due_to_gravity` 9.81 m/s². The joint is clamped with `joint_clamp_force` 1 N on
 /// a `joint_friction_radius` of 0.03 m with `coeff_of_friction` 0, giving a friction
 /// torque of `2/3 R mu F_N` that sticks and slips (declared, not `sign(angle_vel)`).
 /// Coordinate `angle` 0 rad, speed `angle_vel` 0 rad/s; measurements `bob_height`,
 /// `bob_sway`, `kinetic_energy`, `potential_energy`, `total_energy`.
+///
+/// `I θ'' = −g L (m_b + m_r / 2) sin θ − T_f` with `I` as in [`clock_pendulum`].
 ///
 /// ```
 /// # extern crate resonance_core as resonance;
@@ -81,14 +159,7 @@ fn build() -> Result<SingleDoFNonLinearSystem> {
         "angle_vel",
         by_name(names, |[r, mu, n]| 2.0 / 3.0 * r * mu * n),
     )?;
-    sys.add_measurement(
-        "bob_height",
-        by_name(["rod_length", "angle"], |[l, a]| -l * a.cos()),
-    )?;
-    sys.add_measurement(
-        "bob_sway",
-        by_name(["rod_length", "angle"], |[l, a]| l * a.sin()),
-    )?;
+    add_bob_position(&mut sys)?;
     let names = [
         "bob_mass",
         "bob_radius",
@@ -123,13 +194,12 @@ fn build() -> Result<SingleDoFNonLinearSystem> {
         by_name(["kinetic_energy", "potential_energy"], |[k, p]| k + p),
     )?;
     for (name, unit) in [
-        ("bob_height", "m"),
-        ("bob_sway", "m"),
         ("kinetic_energy", "J"),
         ("potential_energy", "J"),
         ("total_energy", "J"),
     ] {
         sys.set_unit(name, unit)?;
     }
+    crate::plot::builtin::draw_clock_pendulum(&mut sys)?;
     Ok(sys)
 }

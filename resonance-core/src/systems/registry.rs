@@ -88,6 +88,46 @@ macro_rules! entry {
 /// Every built-in system, in the course's order (as `list()` returns them).
 static ENTRIES: &[Entry] = &[
     entry!(
+        "book-on-cup",
+        "BookOnCupSystem",
+        false,
+        SingleDoF,
+        super::book_on_cup,
+        "a book rocking without slipping on a cup"
+    ),
+    entry!(
+        "torsional-pendulum",
+        "TorsionalPendulumSystem",
+        false,
+        SingleDoF,
+        super::torsional_pendulum,
+        "a disc twisting on a torsion wire, with damping"
+    ),
+    entry!(
+        "compound-pendulum",
+        "CompoundPendulumSystem",
+        false,
+        SingleDoF,
+        super::compound_pendulum,
+        "a rigid rod swinging about a joint, by small angles"
+    ),
+    entry!(
+        "simple-pendulum",
+        "SimplePendulumSystem",
+        false,
+        SingleDoF,
+        super::simple_pendulum,
+        "a point mass on a massless rod, by small angles"
+    ),
+    entry!(
+        "clock-pendulum",
+        "ClockPendulumSystem",
+        false,
+        SingleDoF,
+        super::clock_pendulum,
+        "a clock's rod-and-bob pendulum by small angles, with viscous damping"
+    ),
+    entry!(
         "clock-pendulum-nonlinear",
         "ClockPendulumSystem",
         false,
@@ -112,12 +152,28 @@ static ENTRIES: &[Entry] = &[
         "a mass on a spring and a damper riding on a moving base"
     ),
     entry!(
+        "quarter-car",
+        "SimpleQuarterCarSystem",
+        false,
+        SingleDoF,
+        super::quarter_car,
+        "a quarter car on its suspension, driven over a road"
+    ),
+    entry!(
+        "ball-channel-pendulum",
+        "BallChannelPendulumSystem",
+        false,
+        ManyDoF,
+        super::ball_channel_pendulum,
+        "a ball in a circular channel at the end of a pendulum, by small angles"
+    ),
+    entry!(
         "ball-channel-pendulum-nonlinear",
         "BallChannelPendulumSystem",
         false,
         NonLinear,
         super::ball_channel_pendulum_nonlinear,
-        "a ball rolling in a circular channel at the end of a pendulum, at any angles"
+        "a ball in a circular channel at the end of a pendulum, at any angles"
     ),
     entry!(
         "four-story-building",
@@ -134,6 +190,14 @@ static ENTRIES: &[Entry] = &[
         ManyDoF,
         super::bicycle,
         "the Whipple bicycle's lean and steer, linearized about upright running (Meijaard 2007)"
+    ),
+    entry!(
+        "automobile-lateral",
+        "AutomobileLateralSystem",
+        true,
+        ManyDoF,
+        super::automobile_lateral,
+        "a car's lateral and yaw motion at 20 m/s, with its own steering input"
     ),
 ];
 
