@@ -18,7 +18,7 @@
 //! | `ball-channel-pendulum-nonlinear` | from θ = 30°, φ = −30°, 5 s | 0 s |
 //! | `four-story-building` | from rest, the ground moving 0.01 sin(1.1 t) m, 60 s | 57 s |
 //! | `bicycle` | at 4.6 m/s, pushed to 0.5 rad/s roll rate, 5 s | 0.5 s |
-//! | `automobile-lateral` | its own steering input, 8° at π/8 rad/s, 10 s | 4 s |
+//! | `automobile-lateral` | its own steering input, 8° at π/8 rad/s, 10 s | 2 s |
 
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -234,7 +234,7 @@ const RUNS: &[Run] = &[
         what: "its own steering input, 8° at π/8 rad/s, 10 s",
         run: |sys| sys.own_input_response(10.0),
         columns: &["y", "psi", "deltaf"],
-        draw_at: 4.0,
+        draw_at: 2.0,
     },
 ];
 

@@ -13,3 +13,4 @@ mod one_model;
 #[cfg(feature = "plot")]
 mod plots;
 mod system_model;
+mod systems;

@@ -24,7 +24,7 @@ use crate::system::System;
 /// # extern crate resonance_core as resonance;
 /// use resonance::prelude::*;
 /// let sys = resonance::systems::ball_channel_pendulum();
-/// let w = sys.undamped_modes()?.frequencies;
+/// let w = sys.undamped_modes()?.frequencies().to_vec();
 /// assert!((w[0] - 5.43672938835891).abs() < 1e-12);
 /// # Ok::<(), resonance::Error>(())
 /// ```

@@ -70,7 +70,11 @@ pub fn draw_base_excitation<S: System>(sys: &mut S) -> Result<()> {
             canvas
                 .xlim(-1.3, 1.3)
                 .ylim(-1.0, 3.7)
-                .ylabel(format!("Height, motion magnified {scale}× [m]"))
+                .ylabel(if scale > 1.0 {
+                    format!("Height, motion magnified {scale}× [m]")
+                } else {
+                    "Height [m]".to_string()
+                })
                 .title("Base excitation");
         },
     ))
@@ -109,25 +113,30 @@ pub fn draw_quarter_car<S: System>(sys: &mut S) -> Result<()> {
                 canvas.polyline(ahead).width(3.0).color(Color::GRAY);
             } else {
                 canvas
-                    .line((lat - 2.5, *road), (lat + 2.5, *road))
+                    .line((lat - 6.5, *road), (lat + 6.5, *road))
                     .width(3.0);
             }
             let body = 0.3 + x;
-            canvas.circle((lat, road + 0.04), 0.04).fill(Color::BLACK);
-            canvas.spring((lat - 0.15, road + 0.08), (lat - 0.15, body), 0.12, 4);
-            canvas.damper((lat + 0.15, road + 0.08), (lat + 0.15, body), 0.1);
+            canvas
+                .line((lat - 0.3, *road), (lat + 0.3, *road))
+                .width(6.0);
+            canvas.spring((lat - 0.15, *road), (lat - 0.15, body), 0.12, 4);
+            canvas.damper((lat + 0.15, *road), (lat + 0.15, body), 0.1);
             canvas
                 .rectangle((lat, body + 0.08), 1.0, 0.16, 0.0)
                 .fill(Color::BLUE);
             canvas.text(
-                (lat - 1.9, 0.52),
+                (lat - 5.7, 0.52),
                 format!(
                     "t = {:.2} s, travel speed {} m/s, road {:.3} m",
-                    *t, *u, *road
+                    *t,
+                    *u,
+                    // Rounded first, so that a tiny negative height does not print -0.000.
+                    (road * 1000.0).round() / 1000.0 + 0.0
                 ),
             );
             canvas
-                .xlim(lat - 2.0, lat + 2.0)
+                .xlim(lat - 6.0, lat + 6.0)
                 .ylim(-0.1, 0.6)
                 .equal_aspect(false)
                 .xlabel("Distance travelled [m]")

@@ -108,6 +108,8 @@ pub fn draw_torsional_pendulum<S: System>(sys: &mut S) -> Result<()> {
         canvas
             .xlim(-1.3, 1.3)
             .ylim(-1.3, 1.35)
+            .xlabel("x [disc radii]")
+            .ylabel("y [disc radii]")
             .title("Torsional pendulum, seen from above");
     }))
 }

@@ -58,7 +58,7 @@ pub fn draw_bicycle<S: System>(sys: &mut S) -> Result<()> {
             canvas
                 .xlim(-0.9, 2.7)
                 .ylim(-0.45, 1.9)
-                .xlabel("[m]")
+                .xlabel("Sideways [m]")
                 .ylabel("Height [m]")
                 .title("Bicycle: rear view and top view");
         },
