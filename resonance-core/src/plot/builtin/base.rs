@@ -19,7 +19,7 @@ fn extent(series: &[Arg<'_>]) -> f64 {
 /// The magnification (1, 2 or 5 times a power of ten, at least 1) that shows motion of
 /// `extent` as about `room` in the drawing; the same for every frame of a motion.
 pub(crate) fn magnification(extent: f64, room: f64) -> f64 {
-    if !(extent > 0.0) || extent >= room {
+    if extent.is_nan() || extent <= 0.0 || extent >= room {
         return 1.0;
     }
     let raw = room / extent;
