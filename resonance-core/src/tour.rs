@@ -1,7 +1,7 @@
 //! The tour: every built-in system drawn at an instructive state, with the time history
 //! of an instructive run, written into one folder (`cargo run --release --example tour`).
 //!
-//! The runs, one per system of [`systems::list`](crate::systems::list):
+//! The runs, one per system of [`crate::systems::list`]:
 //!
 //! | system | run | drawn at |
 //! |---|---|---|
