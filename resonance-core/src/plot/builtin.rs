@@ -85,7 +85,7 @@ pub fn draw_four_story_building<S: System>(sys: &mut S) -> Result<()> {
             canvas
                 .xlim(-5.0, 5.0)
                 .ylim(-0.8, 14.0)
-                .xlabel("Distance, lateral motion magnified 20× [m]")
+                .xlabel("Distance [m]")
                 .ylabel("Height [m]")
                 .title("Lateral Motion Magnified by 20X");
         },
