@@ -851,7 +851,176 @@ pub enum Error {
         end: f64,
     },
 
+    // --- Measured data ---
+    /// A CSV source without a header line.
+    #[error("{source_name} is empty: a time series CSV needs a header line (for example `time,x`) and one row of numbers per sample")]
+    CsvEmpty {
+        /// The file (`'data.csv'`) or `the CSV text`.
+        source_name: String,
+    },
+
+    /// A CSV source without the time column asked for.
+    #[error("{source_name} has no column '{time}'{}; its columns are: {}; name the time column '{time}' in the header, or give its name with read_csv_with_time", did_you_mean(.suggestion), list_or_none(.columns))]
+    CsvNoTimeColumn {
+        /// The file or `the CSV text`.
+        source_name: String,
+        /// The time column's name that was looked for.
+        time: String,
+        /// The closest column name, if one is close.
+        suggestion: Option<String>,
+        /// The header's column names.
+        columns: Vec<String>,
+    },
+
+    /// A CSV time column in another unit than seconds.
+    #[error("the time column of {source_name} is in '{unit}', but times are read in seconds; convert the column to seconds and head it `time [s]` (or `time`)")]
+    CsvTimeUnit {
+        /// The file or `the CSV text`.
+        source_name: String,
+        /// The unit in the header.
+        unit: String,
+    },
+
+    /// A CSV header with a repeated column name.
+    #[error(
+        "{source_name} has two columns named '{name}'; give each column its own name in the header"
+    )]
+    CsvDuplicateColumn {
+        /// The file or `the CSV text`.
+        source_name: String,
+        /// The repeated name.
+        name: String,
+    },
+
+    /// A CSV row with more or fewer fields than the header.
+    #[error("line {line} of {source_name} has {}, but the header has {expected} ({}); give every row one value per column", count(.got, "field", "fields"), resonance_sym::names::list(.header))]
+    CsvRagged {
+        /// The file or `the CSV text`.
+        source_name: String,
+        /// The 1-based line number.
+        line: u64,
+        /// The fields on that line.
+        got: usize,
+        /// The header's number of columns.
+        expected: usize,
+        /// The header's column names.
+        header: Vec<String>,
+    },
+
+    /// A CSV cell that is not a finite number.
+    #[error("line {line} of {source_name}, column '{column}', holds '{text}', which {}", if *.finite_only { "is not a finite number; remove the row or fill in the measurement" } else { "is not a number; give a plain number in every cell (a decimal point, not a comma, and no unit)" })]
+    CsvNotANumber {
+        /// The file or `the CSV text`.
+        source_name: String,
+        /// The 1-based line number.
+        line: u64,
+        /// The column's name.
+        column: String,
+        /// The cell's text.
+        text: String,
+        /// Whether it parsed, but as NaN or infinity.
+        finite_only: bool,
+    },
+
+    /// A CSV file that is not valid CSV text (invalid UTF-8, an unclosed quote).
+    #[error("line {line} of {source_name} cannot be read as CSV: {reason}")]
+    CsvMalformed {
+        /// The file or `the CSV text`.
+        source_name: String,
+        /// The 1-based line number.
+        line: u64,
+        /// What the CSV reader reported.
+        reason: String,
+    },
+
+    /// Sample times that do not increase.
+    #[error("{where_} is {} s, which is not after the time before it, {} s; sample times must increase from one sample to the next (sort the rows, or remove the repeated sample)", num(*time), num(*previous))]
+    TimeNotIncreasing {
+        /// Where: `the time on line 5 of 'data.csv'` or `sample time 4`.
+        where_: String,
+        /// The time there.
+        time: f64,
+        /// The time before it.
+        previous: f64,
+    },
+
+    /// A signal whose length differs from its time index.
+    #[error("the signal has {}, but there are {}; give one value per sample time", count(.signal, "value", "values"), count(.time, "sample time", "sample times"))]
+    SignalLength {
+        /// The number of sample times.
+        time: usize,
+        /// The number of values.
+        signal: usize,
+    },
+
+    /// Samples that are not evenly spaced where a constant sample rate is needed.
+    #[error("the samples are not evenly spaced: the step before sample {index} is {} s, but the mean step is {} s; {what} needs a constant sample rate, so resample the signal (for example with Trajectory::value_at) first", num(*step), num(*expected))]
+    UnevenSampling {
+        /// What needed it ("the spectrum").
+        what: &'static str,
+        /// The 0-based sample after the uneven step.
+        index: usize,
+        /// That step, in seconds.
+        step: f64,
+        /// The mean step, in seconds.
+        expected: f64,
+    },
+
+    /// A signal with too few features (crossings, peaks, samples) for an estimate.
+    #[error("{what} needs at least {needed} {feature}, and the signal has {found}; {hint}")]
+    TooFewFeatures {
+        /// The estimate ("estimate_period").
+        what: &'static str,
+        /// The features counted ("downward zero crossings").
+        feature: &'static str,
+        /// How many were found.
+        found: usize,
+        /// How many are needed.
+        needed: usize,
+        /// What to do.
+        hint: &'static str,
+    },
+
+    /// A least-squares fit that did not reach a minimum.
+    #[error("the {what} fit did not converge: {why}")]
+    FitFailed {
+        /// Which fit ("damped sinusoid").
+        what: &'static str,
+        /// What went wrong and what to try.
+        why: String,
+    },
+
+    /// A frequency response without a half-power point on one side of its peak.
+    #[error("the frequency response has no {side} half-power point: {why}")]
+    NoHalfPower {
+        /// "lower" or "upper".
+        side: &'static str,
+        /// Why, and how to fix it.
+        why: String,
+    },
+
+    /// A count argument out of range (Fourier terms, samples per period).
+    #[error("the argument `{argument}` is {value}, but it must be {requirement}")]
+    BadCount {
+        /// The argument.
+        argument: &'static str,
+        /// Its value.
+        value: usize,
+        /// What it must be.
+        requirement: &'static str,
+    },
+
     // --- I/O ---
+    /// Reading a file failed.
+    #[error("could not read {path}: {source}; check the path (a relative path starts from the directory the program runs in)")]
+    ReadFile {
+        /// The file.
+        path: String,
+        /// Why.
+        #[source]
+        source: std::io::Error,
+    },
+
     /// Writing a file failed.
     #[error("could not write {path}: {source}")]
     Io {

@@ -32,10 +32,12 @@ mod binding;
 pub mod derived;
 pub mod error;
 pub mod linear;
+pub mod measured;
 pub mod model;
 pub mod nonlinear;
 pub mod parameters;
 pub mod plot;
+mod printed;
 mod regime;
 mod response;
 pub mod sampling;
@@ -79,6 +81,8 @@ pub mod prelude {
     #[cfg(feature = "plot")]
     pub use crate::plot::{BodePlot, FrequencyResponsePlot, ModeShapePlot, TimeHistoryPlot};
     pub use crate::plot::{Canvas, Color, ConfigurationDrawing};
+    #[cfg(feature = "plot")]
+    pub use crate::plot::{FrequencyUnit, XyPlot};
     pub use crate::Error;
     pub use crate::{by_name, drawing_by_name, ByName, Model, Table};
     pub use crate::{

@@ -138,6 +138,161 @@ impl Trajectory {
     }
 }
 
+impl Trajectory {
+    /// Sets the unit of column `name` (`None` for none): for data read from a file
+    /// whose header gave no units.
+    pub fn set_unit(&mut self, name: &str, unit: Option<&str>) -> Result<()> {
+        self.find(name)?;
+        if let Some(c) = self.columns.iter_mut().find(|c| c.name == name) {
+            c.unit = unit.map(str::to_string);
+        }
+        Ok(())
+    }
+
+    /// The value of column `name` at time `t` (seconds), linearly interpolated between
+    /// the samples around it (the sample's own value at a sample time); a time outside
+    /// the trajectory's span is refused.
+    ///
+    /// ```
+    /// # extern crate resonance_core as resonance;
+    /// use resonance::prelude::*;
+    /// let mut sys = resonance::systems::mass_spring_damper();
+    /// sys.set_coordinate("position", 0.1)?;
+    /// let t = sys.free_response(5.0)?; // x = 0.1 cos(10 t)
+    /// assert_eq!(t.value_at("position", 1.0)?, t.column("position")?[100]);
+    /// assert!((t.value_at("position", 1.005)? - 0.1 * 10.05f64.cos()).abs() < 2e-5);
+    /// assert!(t.value_at("position", 6.0).is_err());
+    /// # Ok::<(), resonance::Error>(())
+    /// ```
+    pub fn value_at(&self, name: &str, t: f64) -> Result<f64> {
+        let values = &self.find(name)?.values;
+        let time = &self.time;
+        let (Some(&start), Some(&end)) = (time.first(), time.last()) else {
+            return Err(Error::NoTrajectory);
+        };
+        if !(t >= start && t <= end) {
+            return Err(Error::TimeOutsideTrajectory {
+                time: t,
+                start,
+                end,
+            });
+        }
+        let i = time.partition_point(|&s| s < t);
+        if time[i] == t {
+            return Ok(values[i]);
+        }
+        let (t0, t1) = (time[i - 1], time[i]);
+        let w = (t - t0) / (t1 - t0);
+        Ok(values[i - 1] + w * (values[i] - values[i - 1]))
+    }
+
+    /// The largest magnitude of column `name`, `max |x|`.
+    ///
+    /// ```
+    /// # extern crate resonance_core as resonance;
+    /// use resonance::Trajectory;
+    /// let mut t = Trajectory::new(vec![0.0, 0.5, 1.0]);
+    /// t.push_column("x", Some("m"), vec![0.2, -0.7, 0.4])?;
+    /// assert_eq!(t.max_abs("x")?, 0.7);
+    /// assert_eq!(t.time_of_max_abs("x")?, 0.5);
+    /// # Ok::<(), resonance::Error>(())
+    /// ```
+    pub fn max_abs(&self, name: &str) -> Result<f64> {
+        let i = self.index_of_max_abs(name)?;
+        Ok(self.find(name)?.values[i].abs())
+    }
+
+    /// The time (seconds) of the largest magnitude of column `name` (the first, if several
+    /// tie).
+    pub fn time_of_max_abs(&self, name: &str) -> Result<f64> {
+        Ok(self.time[self.index_of_max_abs(name)?])
+    }
+
+    fn index_of_max_abs(&self, name: &str) -> Result<usize> {
+        let values = &self.find(name)?.values;
+        (0..values.len())
+            .reduce(|b, i| {
+                if values[i].abs() > values[b].abs() {
+                    i
+                } else {
+                    b
+                }
+            })
+            .ok_or(Error::NoTrajectory)
+    }
+}
+
+/// Rows shown at each end of a long printed trajectory.
+const PRINTED_ENDS: usize = 5;
+
+/// A table like pandas prints: the time and every column with its unit, the first and
+/// last five rows of a long trajectory, and its size.
+///
+/// ```
+/// # extern crate resonance_core as resonance;
+/// use resonance::Trajectory;
+/// let mut t = Trajectory::new(vec![0.0, 0.01, 0.02]);
+/// t.push_column("x", Some("m"), vec![0.1, 0.0995, 4.5e-19])?;
+/// assert_eq!(
+///     t.to_string(),
+///     "time [s]     x [m]\n    0.00  0.100000\n    0.01  0.099500\n    0.02         0\n[3 rows x 1 column]\n"
+/// );
+/// # Ok::<(), resonance::Error>(())
+/// ```
+impl std::fmt::Display for Trajectory {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        use crate::printed::{decimals_for, fixed, largest, write_columns};
+        let n = self.time.len();
+        let shown: Vec<usize> = if n > 2 * PRINTED_ENDS {
+            (0..PRINTED_ENDS).chain(n - PRINTED_ENDS..n).collect()
+        } else {
+            (0..n).collect()
+        };
+        let mut headers = vec!["time [s]".to_string()];
+        headers.extend(self.columns.iter().map(|c| match &c.unit {
+            Some(u) => format!("{} [{u}]", c.name),
+            None => c.name.clone(),
+        }));
+        // Times with the fewest decimals (at most 9) that print every shown one exactly.
+        let time_decimals: usize = (0..=9usize)
+            .find(|&d| {
+                shown.iter().all(|&i| {
+                    let t = self.time[i];
+                    let scale = 10f64.powi(d as i32);
+                    ((t * scale).round() / scale - t).abs() <= 1e-9 * t.abs().max(1e-300)
+                })
+            })
+            .unwrap_or(9);
+        let formats: Vec<(usize, f64)> = self
+            .columns
+            .iter()
+            .map(|c| {
+                let big = largest(c.values.iter().copied());
+                (decimals_for(big, 6), big)
+            })
+            .collect();
+        let mut rows: Vec<Vec<String>> = Vec::with_capacity(shown.len() + 1);
+        for (k, &i) in shown.iter().enumerate() {
+            if k == PRINTED_ENDS && n > 2 * PRINTED_ENDS {
+                rows.push(vec!["...".to_string(); headers.len()]);
+            }
+            let mut row = vec![format!("{:.time_decimals$}", self.time[i])];
+            for (c, &(d, big)) in self.columns.iter().zip(&formats) {
+                row.push(fixed(c.values[i], d, big));
+            }
+            rows.push(row);
+        }
+        write_columns(f, &headers, &rows)?;
+        let columns = self.columns.len();
+        writeln!(
+            f,
+            "[{} x {}]",
+            crate::error::count(&n, "row", "rows"),
+            crate::error::count(&columns, "column", "columns")
+        )
+    }
+}
+
 /// CSV with a `time,<columns...>` header.
 impl Table for Trajectory {
     fn header(&self) -> Vec<String> {

@@ -80,6 +80,14 @@ impl FrequencyResponse {
         self.frequencies.is_empty()
     }
 
+    /// The forcing frequencies in Hz.
+    pub fn frequencies_hz(&self) -> Vec<f64> {
+        self.frequencies
+            .iter()
+            .map(|w| w / (2.0 * std::f64::consts::PI))
+            .collect()
+    }
+
     /// The phase lags in degrees, from 0 to 180.
     pub fn phases_in_degrees(&self) -> Vec<f64> {
         self.phases.iter().map(|p| p.to_degrees()).collect()

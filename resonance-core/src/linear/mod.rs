@@ -14,7 +14,7 @@
 //!   input as a small linear system `z' = S z`) and `augmented` (the exact response of the
 //!   state augmented with the generators, ground motion).
 //! - Frequency domain and modes: `receptance` ([`Receptance`]) and `modal` (undamped and
-//!   damped modes, superposition).
+//!   damped modes, superposition); `mode_table` prints them ([`ModeTable`]).
 //!
 //! [`DampingRegime`] lives below this layer, since the error type names it too.
 
@@ -28,6 +28,7 @@ mod generator;
 mod harmonic;
 mod inputs;
 mod modal;
+mod mode_table;
 mod multi;
 mod receptance;
 mod single;
@@ -42,6 +43,7 @@ pub use free::free_response;
 pub(crate) use free::free_response_of;
 pub use frequency::{AmplitudePhase, FrequencyPoint, FrequencyResponse};
 pub(crate) use harmonic::non_negative_frequency;
+pub(crate) use harmonic::positive_frequency;
 pub use harmonic::{
     base_forcing, fourier_harmonics, sdof_forced, Cosine, ForcedMotion, ForcingOptions, Fourier,
     Harmonic, Sine, Sinusoid, DISPLACING_COLUMN, FORCING_COLUMN,
@@ -50,6 +52,7 @@ pub use inputs::Forcing;
 #[cfg(feature = "plot")]
 pub(crate) use modal::undamped_modes as modal_undamped;
 pub use modal::{DampedMode, DampedModes, Stability, UndampedModes, STABILITY_TOLERANCE};
+pub use mode_table::ModeTable;
 pub use multi::MultiDoFLinearSystem;
 pub use receptance::Receptance;
 pub use single::{CanonicalCoefficients, SingleDoFLinear, SingleDoFLinearSystem};

@@ -307,6 +307,16 @@ impl DampedMode {
         self.eigenvalue.im.abs()
     }
 
+    /// The natural frequency `|lambda| / 2 pi` in Hz.
+    pub fn natural_frequency_hz(&self) -> f64 {
+        self.natural_frequency() / (2.0 * std::f64::consts::PI)
+    }
+
+    /// The damped frequency `|Im lambda| / 2 pi` in Hz.
+    pub fn damped_frequency_hz(&self) -> f64 {
+        self.damped_frequency() / (2.0 * std::f64::consts::PI)
+    }
+
     /// The damping ratio `-Re(lambda) / |lambda|`, or `None` for lambda = 0. Negative for
     /// a growing oscillation; for a real eigenvalue it is 1 (decaying) or -1 (growing).
     pub fn damping_ratio(&self) -> Option<f64> {
@@ -687,59 +697,6 @@ impl Table for DampedModes {
                 m.damped_frequency(),
                 m.damping_ratio().unwrap_or(f64::NAN),
             ])?;
-        }
-        Ok(())
-    }
-}
-
-impl std::fmt::Display for UndampedModes {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        writeln!(
-            f,
-            "mode  w [rad/s]     f [Hz]        shape ({})",
-            self.coordinates.join(", ")
-        )?;
-        for (j, w) in self.frequencies.iter().enumerate() {
-            write!(
-                f,
-                "{:<5} {w:<13.6} {:<13.6}",
-                j + 1,
-                w / (2.0 * std::f64::consts::PI)
-            )?;
-            for x in self.shapes.column(j).iter() {
-                write!(f, " {x:+.6e}")?;
-            }
-            writeln!(f)?;
-        }
-        Ok(())
-    }
-}
-
-/// A table: one line per mode with lambda, |lambda|, zeta and the stability.
-impl std::fmt::Display for DampedModes {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        writeln!(
-            f,
-            "mode  eigenvalue [1/s]            |lambda| [rad/s]  zeta       stability"
-        )?;
-        for (j, m) in self.modes.iter().enumerate() {
-            let l = m.eigenvalue;
-            let zeta = m
-                .damping_ratio()
-                .map_or_else(|| "-".to_string(), |z| format!("{z:.6}"));
-            let eigenvalue = format!(
-                "{:.6} {} {:.6}i",
-                l.re,
-                if l.im < 0.0 { '-' } else { '+' },
-                l.im.abs()
-            );
-            writeln!(
-                f,
-                "{:<5} {eigenvalue:<27} {:<17.6} {zeta:<10} {}",
-                j + 1,
-                m.natural_frequency(),
-                m.stability()
-            )?;
         }
         Ok(())
     }

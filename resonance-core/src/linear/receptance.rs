@@ -102,6 +102,14 @@ impl Receptance {
         &self.frequencies
     }
 
+    /// The frequencies in Hz.
+    pub fn frequencies_hz(&self) -> Vec<f64> {
+        self.frequencies()
+            .iter()
+            .map(|w| w / (2.0 * std::f64::consts::PI))
+            .collect()
+    }
+
     /// The coordinate names, which index the rows (outputs) and columns (inputs).
     pub fn coordinates(&self) -> &[String] {
         &self.coordinates

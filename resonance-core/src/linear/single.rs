@@ -204,6 +204,19 @@ pub trait SingleDoFLinear: LinearSystem {
         Ok((k / m).sqrt())
     }
 
+    /// The undamped natural frequency `fn = wn / 2 pi` in Hz.
+    ///
+    /// ```
+    /// # extern crate resonance_core as resonance;
+    /// use resonance::prelude::*;
+    /// let sys = resonance::systems::mass_spring_damper(); // 1 kg, 100 N/m: 10 rad/s
+    /// assert_eq!(sys.natural_frequency_hz()?, 10.0 / (2.0 * PI));
+    /// # Ok::<(), resonance::Error>(())
+    /// ```
+    fn natural_frequency_hz(&self) -> Result<f64> {
+        Ok(self.natural_frequency()? / (2.0 * PI))
+    }
+
     /// The damping ratio `zeta = c / (2 sqrt(k m))`.
     fn damping_ratio(&self) -> Result<f64> {
         let (m, c, k) = self.canonical_coefficients()?.as_tuple();
@@ -226,6 +239,36 @@ pub trait SingleDoFLinear: LinearSystem {
             return Ok(d.sqrt());
         }
         Err(no_period(regime))
+    }
+
+    /// The damped natural frequency `fd = wd / 2 pi` in Hz, the reciprocal of the
+    /// [`period`](SingleDoFLinear::period).
+    fn damped_natural_frequency_hz(&self) -> Result<f64> {
+        Ok(self.damped_natural_frequency()? / (2.0 * PI))
+    }
+
+    /// The half-power points of the displacement frequency response: the grid
+    /// `frequencies` (rad/s) brackets the peak and the edges, which are then located on
+    /// the exact response by golden-section search and root finding (see
+    /// [`half_power_bandwidth`](crate::measured::half_power_bandwidth)).
+    ///
+    /// ```
+    /// # extern crate resonance_core as resonance;
+    /// use resonance::prelude::*;
+    /// let mut sys = resonance::systems::mass_spring_damper(); // wn = 10 rad/s
+    /// sys.set_constant("damping", 1.0)?; // zeta = 0.05
+    /// let w: Vec<f64> = (1..100).map(|i| 0.2 * i as f64).collect();
+    /// let h = sys.half_power_bandwidth(&w)?;
+    /// assert!((h.damping_ratio() - 0.05).abs() < 1e-12);
+    /// assert!((h.approximate_damping_ratio() - 0.05).abs() < 1e-3); // (w2 - w1) / 2 wp
+    /// # Ok::<(), resonance::Error>(())
+    /// ```
+    fn half_power_bandwidth(&self, frequencies: &[f64]) -> Result<crate::measured::HalfPower> {
+        let (m, c, k) = self.canonical_coefficients()?.as_tuple();
+        crate::measured::half_power_bandwidth(
+            |w| Ok(sdof_frequency_response(m, c, k, &[w], 1.0)?.amplitudes[0]),
+            frequencies,
+        )
     }
 
     /// The period `2 pi / wd` of the free oscillation, in seconds.

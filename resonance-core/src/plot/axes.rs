@@ -253,10 +253,17 @@ pub(crate) fn nice_ticks((lo, hi): (f64, f64), max: usize) -> Vec<f64> {
         .collect()
 }
 
-/// Ticks for an angle axis in degrees: multiples of 45, 90, 180, ... degrees, at most 9.
+/// Ticks for an angle axis in degrees: multiples of 15, 30, 45, 90, 180, ... degrees,
+/// the finest step that gives at most 10 (so 0 to 180 is labelled every 30 degrees).
 pub(crate) fn degree_ticks((lo, hi): (f64, f64)) -> Vec<f64> {
-    let mut step = 45.0;
-    while (hi - lo) / step > 8.0 && step < 1e12 {
+    let mut step = 15.0;
+    for s in [15.0, 30.0, 45.0] {
+        step = s;
+        if (hi - lo) / s <= 10.0 {
+            break;
+        }
+    }
+    while (hi - lo) / step > 10.0 && step < 1e12 {
         step *= 2.0;
     }
     let first = (lo / step).ceil() as i64;
@@ -491,6 +498,22 @@ pub(crate) struct VLine {
     pub label: Option<String>,
 }
 
+/// Points drawn as markers only (measured data in a scatter plot).
+pub(crate) struct Points {
+    pub points: Vec<(f64, f64)>,
+    pub color: RGBColor,
+    /// Its legend entry.
+    pub label: Option<String>,
+}
+
+/// What a panel draws over its axes, in this order: vertical lines, points, curves.
+#[derive(Default)]
+pub(crate) struct Layers<'a> {
+    pub vlines: &'a [VLine],
+    pub curves: &'a [Curve],
+    pub points: &'a [Points],
+}
+
 /// Draws one chart: axes with their ticks, then the vertical lines, then the curves.
 pub(crate) fn panel<DB: DrawingBackend>(
     area: &plotters::drawing::DrawingArea<DB, plotters::coord::Shift>,
@@ -501,7 +524,30 @@ pub(crate) fn panel<DB: DrawingBackend>(
     caption: Option<&str>,
     bitmap: bool,
 ) -> Result<()> {
+    let layers = Layers {
+        vlines,
+        curves,
+        points: &[],
+    };
+    panel_of(area, x, y, &layers, caption, bitmap)
+}
+
+/// Draws one chart: axes with their ticks, then the layers, then a legend of every
+/// labelled curve and set of points.
+pub(crate) fn panel_of<DB: DrawingBackend>(
+    area: &plotters::drawing::DrawingArea<DB, plotters::coord::Shift>,
+    x: &AxisSpec,
+    y: &AxisSpec,
+    layers: &Layers,
+    caption: Option<&str>,
+    bitmap: bool,
+) -> Result<()> {
     use crate::plot::output::fail;
+    let Layers {
+        vlines,
+        curves,
+        points,
+    } = *layers;
 
     use plotters::style::text_anchor::{HPos, Pos, VPos};
     let mut builder = ChartBuilder::on(area);
@@ -553,6 +599,23 @@ pub(crate) fn panel<DB: DrawingBackend>(
                 .map_err(fail)?;
         }
     }
+    for set in points {
+        chart
+            .draw_series(
+                set.points
+                    .iter()
+                    .map(|&p| Circle::new(p, 3, set.color.filled())),
+            )
+            .map_err(fail)?;
+        if let Some(label) = &set.label {
+            let color = set.color;
+            chart
+                .draw_series(std::iter::empty::<Circle<(f64, f64), i32>>())
+                .map_err(fail)?
+                .label(label.clone())
+                .legend(move |(x, y)| Circle::new((x + 12, y), 4, color.filled()));
+        }
+    }
     for curve in curves {
         draw_curve(&mut chart, &curve.points, curve.color, 2.0, bitmap)?;
         if let Some(label) = &curve.label {
@@ -577,7 +640,7 @@ pub(crate) fn panel<DB: DrawingBackend>(
                 .map_err(fail)?;
         }
     }
-    if curves.iter().any(|c| c.label.is_some()) {
+    if curves.iter().any(|c| c.label.is_some()) || points.iter().any(|p| p.label.is_some()) {
         chart
             .configure_series_labels()
             .position(SeriesLabelPosition::UpperRight)
@@ -642,12 +705,17 @@ mod tests {
         assert_eq!(t.len(), expected.len());
         assert!(t.iter().zip(expected).all(|(a, b)| (a - b).abs() < 1e-15));
         assert_eq!(
-            degree_ticks((-5.0, 185.0)),
-            vec![0.0, 45.0, 90.0, 135.0, 180.0]
+            degree_ticks((-9.0, 189.0)),
+            vec![0.0, 30.0, 60.0, 90.0, 120.0, 150.0, 180.0]
         );
         assert_eq!(
             degree_ticks((-400.0, 10.0)),
-            vec![-360.0, -270.0, -180.0, -90.0, 0.0]
+            vec![-360.0, -315.0, -270.0, -225.0, -180.0, -135.0, -90.0, -45.0, 0.0]
+        );
+        assert_eq!(degree_ticks((-95.0, 5.0)).len(), 7); // every 15 degrees
+        assert_eq!(
+            degree_ticks((-1000.0, 0.0)),
+            vec![-900.0, -720.0, -540.0, -360.0, -180.0, 0.0]
         );
         assert_eq!(nice_ticks((0.0, 180.0), 8), vec![0.0, 50.0, 100.0, 150.0]);
         assert_eq!(nice_ticks((1.0, 1.0), 8), vec![1.0]);

@@ -10,6 +10,35 @@ use crate::model::Model;
 use crate::plot::axes::{self, title_font, AxisSpec, Curve, VLine, CURVE, CURVE2};
 use crate::plot::output::{fail, picture_methods, Draw, DEFAULT_SIZE};
 
+/// The unit of a plot's frequency axis. Frequencies are given in rad/s either way;
+/// [`Hertz`](FrequencyUnit::Hertz) draws them divided by 2π and says so on the axis.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum FrequencyUnit {
+    /// Angular frequency ω in rad/s (the default, as the original).
+    #[default]
+    RadiansPerSecond,
+    /// Frequency f = ω / 2π in Hz.
+    Hertz,
+}
+
+impl FrequencyUnit {
+    /// The value on the axis of `w` rad/s.
+    fn of(self, w: f64) -> f64 {
+        match self {
+            FrequencyUnit::RadiansPerSecond => w,
+            FrequencyUnit::Hertz => w / std::f64::consts::TAU,
+        }
+    }
+
+    /// The symbol and unit: `ω [rad/s]` or `f [Hz]`.
+    fn axis(self) -> &'static str {
+        match self {
+            FrequencyUnit::RadiansPerSecond => "ω [rad/s]",
+            FrequencyUnit::Hertz => "f [Hz]",
+        }
+    }
+}
+
 /// The original's frequency-response plot: the steady-state amplitude (linear or log
 /// scale) above the phase lag in degrees, against the forcing frequency in rad/s, with a
 /// vertical line at each natural frequency.
@@ -39,6 +68,7 @@ pub struct FrequencyResponsePlot {
     natural: Vec<f64>,
     log: bool,
     amplitude_label: String,
+    unit: FrequencyUnit,
     title: Option<String>,
     size: (u32, u32),
 }
@@ -69,6 +99,7 @@ impl FrequencyResponsePlot {
             natural: Vec::new(),
             log: false,
             amplitude_label: "Coordinate Amplitude".to_string(),
+            unit: FrequencyUnit::default(),
             title: None,
             size: DEFAULT_SIZE,
         })
@@ -115,25 +146,59 @@ impl FrequencyResponsePlot {
         self.amplitude_label = label.into();
         self
     }
+
+    /// The unit of the frequency axis and of the natural-frequency labels (default
+    /// rad/s); the data stay in rad/s.
+    ///
+    /// ```
+    /// # extern crate resonance_core as resonance;
+    /// use resonance::plot::{FrequencyResponsePlot, FrequencyUnit};
+    /// use resonance::prelude::*;
+    /// let mut sys = resonance::systems::mass_spring_damper();
+    /// sys.set_constant("damping", 2.0)?;
+    /// let w: Vec<f64> = (0..200).map(|i| 0.15 * i as f64).collect();
+    /// let svg = FrequencyResponsePlot::from_response(&sys.frequency_response(&w, 1.0)?)?
+    ///     .natural_frequencies(vec![sys.natural_frequency()?])
+    ///     .frequency_unit(FrequencyUnit::Hertz)
+    ///     .to_svg()?;
+    /// assert!(svg.contains("Forcing Frequency, f [Hz]") && svg.contains("fₙ = 1.592 Hz"));
+    /// # Ok::<(), resonance::Error>(())
+    /// ```
+    pub fn frequency_unit(mut self, unit: FrequencyUnit) -> Self {
+        self.unit = unit;
+        self
+    }
 }
 
 picture_methods!(FrequencyResponsePlot, builder);
 
-fn natural_lines(natural: &[f64], to_axis: impl Fn(f64) -> f64, labels: bool) -> Vec<VLine> {
+fn natural_lines(
+    natural: &[f64],
+    unit: FrequencyUnit,
+    to_axis: impl Fn(f64) -> f64,
+    labels: bool,
+) -> Vec<VLine> {
     let many = natural.len() > 1;
+    let (symbol, suffix) = match unit {
+        FrequencyUnit::RadiansPerSecond => ("ω", "rad/s"),
+        FrequencyUnit::Hertz => ("f", "Hz"),
+    };
     natural
         .iter()
         .enumerate()
         .filter(|(_, w)| w.is_finite() && **w > 0.0)
-        .map(|(i, &w)| VLine {
-            x: to_axis(w),
-            label: labels.then(|| {
-                if many {
-                    format!("ω{} = {}", subscript(i + 1), axes::short_number(w))
-                } else {
-                    format!("ωₙ = {} rad/s", axes::short_number(w))
-                }
-            }),
+        .map(|(i, &w)| {
+            let value = axes::short_number(unit.of(w));
+            VLine {
+                x: to_axis(unit.of(w)),
+                label: labels.then(|| {
+                    if many {
+                        format!("{symbol}{} = {value}", subscript(i + 1))
+                    } else {
+                        format!("{symbol}ₙ = {value} {suffix}")
+                    }
+                }),
+            }
         })
         .collect()
 }
@@ -184,9 +249,10 @@ impl Draw for FrequencyResponsePlot {
         let area = titled(root, &self.title)?;
         let (_, h) = area.dim_in_pixel();
         let (top, bottom) = area.split_vertically((h as i32 - 60) / 2);
-        let f = &self.frequencies;
+        let unit = self.unit;
+        let f: Vec<f64> = self.frequencies.iter().map(|&w| unit.of(w)).collect();
         let x_range = axes::extent(f.iter().copied()).unwrap_or((0.0, 1.0));
-        let x = AxisSpec::linear(x_range, Some("Forcing Frequency, ω [rad/s]".to_string()));
+        let x = AxisSpec::linear(x_range, Some(format!("Forcing Frequency, {}", unit.axis())));
         let (y, amplitude): (AxisSpec, Vec<f64>) = if self.log {
             let logs: Vec<f64> = self.amplitude.iter().map(|a| a.log10()).collect();
             let e = axes::extent(logs.iter().copied()).unwrap_or((0.0, 1.0));
@@ -212,7 +278,7 @@ impl Draw for FrequencyResponsePlot {
             &AxisSpec::linear(x_range, None).unlabelled(),
             &y,
             &[curve(&amplitude, CURVE)],
-            &natural_lines(&self.natural, |w| w, true),
+            &natural_lines(&self.natural, unit, |w| w, true),
             None,
             bitmap,
         )?;
@@ -224,7 +290,7 @@ impl Draw for FrequencyResponsePlot {
             &x,
             &y,
             &[curve(&degrees, CURVE2)],
-            &natural_lines(&self.natural, |w| w, false),
+            &natural_lines(&self.natural, unit, |w| w, false),
             None,
             bitmap,
         )
@@ -257,6 +323,7 @@ pub struct BodePlot {
     phase_degrees: Vec<f64>,
     natural: Vec<f64>,
     magnitude_label: String,
+    unit: FrequencyUnit,
     title: Option<String>,
     size: (u32, u32),
 }
@@ -327,6 +394,7 @@ impl BodePlot {
             frequencies,
             natural: Vec::new(),
             magnitude_label: "Magnitude [dB]".to_string(),
+            unit: FrequencyUnit::default(),
             title: None,
             size: DEFAULT_SIZE,
         })
@@ -369,6 +437,13 @@ impl BodePlot {
         self.magnitude_label = label.into();
         self
     }
+
+    /// The unit of the frequency axis and of the natural-frequency labels (default
+    /// rad/s); the data stay in rad/s.
+    pub fn frequency_unit(mut self, unit: FrequencyUnit) -> Self {
+        self.unit = unit;
+        self
+    }
 }
 
 picture_methods!(BodePlot, builder);
@@ -382,9 +457,14 @@ impl Draw for BodePlot {
         let area = titled(root, &self.title)?;
         let (_, h) = area.dim_in_pixel();
         let (top, bottom) = area.split_vertically((h as i32 - 60) / 2);
-        let logf: Vec<f64> = self.frequencies.iter().map(|f| f.log10()).collect();
+        let unit = self.unit;
+        let logf: Vec<f64> = self
+            .frequencies
+            .iter()
+            .map(|&w| unit.of(w).log10())
+            .collect();
         let e = axes::extent(logf.iter().copied()).unwrap_or((0.0, 1.0));
-        let x = AxisSpec::log10(e, Some("Frequency, ω [rad/s]".to_string()));
+        let x = AxisSpec::log10(e, Some(format!("Frequency, {}", unit.axis())));
         let curve = |ys: &[f64], color| Curve {
             points: logf.iter().copied().zip(ys.iter().copied()).collect(),
             color,
@@ -403,7 +483,7 @@ impl Draw for BodePlot {
             &x_top,
             &y,
             &[curve(&self.decibels, CURVE)],
-            &natural_lines(&self.natural, f64::log10, true),
+            &natural_lines(&self.natural, unit, f64::log10, true),
             None,
             bitmap,
         )?;
@@ -417,7 +497,7 @@ impl Draw for BodePlot {
             &x,
             &y,
             &[curve(&self.phase_degrees, CURVE2)],
-            &natural_lines(&self.natural, f64::log10, false),
+            &natural_lines(&self.natural, unit, f64::log10, false),
             None,
             bitmap,
         )

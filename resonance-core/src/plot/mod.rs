@@ -27,6 +27,8 @@
 //!   builds the original's default one.
 //! - [`BodePlot`]: magnitude in dB and phase of one receptance entry on a log frequency axis.
 //! - [`ModeShapePlot`]: one panel per mode.
+//! - [`XyPlot`]: measured points and fitted curves, phase portraits
+//!   ([`Trajectory::phase_portrait`](crate::Trajectory::phase_portrait)), any y against x.
 
 // Without the feature the links above name items that are not compiled.
 #![cfg_attr(not(feature = "plot"), allow(rustdoc::broken_intra_doc_links))]
@@ -53,6 +55,8 @@ mod modes;
 mod output;
 #[cfg(feature = "plot")]
 mod time_history;
+#[cfg(feature = "plot")]
+mod xy;
 
 pub use arg::Arg;
 pub use canvas::{Canvas, Color, ShapeRef, MAX_SPRING_ZIGZAGS, MAX_TEXT_SIZE};
@@ -61,10 +65,12 @@ pub(crate) use drawing::{Drawing, DRAWING};
 pub use geometry::{centered_rectangle, spring, CenteredRectangle};
 
 #[cfg(feature = "plot")]
-pub use frequency::{BodePlot, FrequencyResponsePlot};
+pub use frequency::{BodePlot, FrequencyResponsePlot, FrequencyUnit};
 #[cfg(feature = "plot")]
 pub use modes::ModeShapePlot;
 #[cfg(feature = "plot")]
 pub use output::{ImageFormat, DEFAULT_SIZE};
 #[cfg(feature = "plot")]
 pub use time_history::TimeHistoryPlot;
+#[cfg(feature = "plot")]
+pub use xy::{SeriesStyle, XyPlot};

@@ -29,6 +29,7 @@ pub struct ModeShapePlot {
     natural: Vec<f64>,
     names: Vec<String>,
     grounded: bool,
+    top_down: bool,
     title: Option<String>,
     size: (u32, u32),
 }
@@ -70,6 +71,7 @@ impl ModeShapePlot {
             shapes,
             natural: Vec::new(),
             grounded: false,
+            top_down: false,
             title: None,
             size: ((260 * m + 120).clamp(600, 3000), 600),
         })
@@ -118,6 +120,28 @@ impl ModeShapePlot {
         self.grounded = grounded;
         self
     }
+
+    /// Whether to draw the first coordinate at the top and the rest below it, as a
+    /// hanging chain of pendulums is drawn (with [`grounded`](Self::grounded), the fixed
+    /// pivot is at the top). Default false: the first coordinate at the bottom, as a
+    /// building's floors.
+    ///
+    /// ```
+    /// # extern crate resonance_core as resonance;
+    /// use resonance::plot::ModeShapePlot;
+    /// // A double pendulum of equal masses and lengths: shapes (1, √2) and (1, -√2).
+    /// let r = 2f64.sqrt();
+    /// ModeShapePlot::new(vec![vec![1.0, r], vec![1.0, -r]])?
+    ///     .coordinate_names(vec!["θ1".into(), "θ2".into()])
+    ///     .grounded(true)
+    ///     .top_down(true)
+    ///     .save(std::env::temp_dir().join("resonance-doc-pendulum-modes.png"))?;
+    /// # Ok::<(), resonance::Error>(())
+    /// ```
+    pub fn top_down(mut self, top_down: bool) -> Self {
+        self.top_down = top_down;
+        self
+    }
 }
 
 picture_methods!(ModeShapePlot, builder);
@@ -137,6 +161,19 @@ impl UndampedModes {
     /// ```
     pub fn plot(&self, path: impl AsRef<std::path::Path>) -> Result<()> {
         ModeShapePlot::from_modes(self)?.save(path)
+    }
+}
+
+impl ModeShapePlot {
+    /// The height in the panel of coordinate `i` (1-based; 0 is the ground): `i` from the
+    /// bottom, or from the top when drawn top-down, within the same range.
+    fn height(&self, i: usize) -> f64 {
+        let n = self.shapes[0].len();
+        match (self.top_down, self.grounded) {
+            (false, _) => i as f64,
+            (true, true) => (n - i) as f64,
+            (true, false) => (n + 1 - i) as f64,
+        }
     }
 }
 
@@ -201,32 +238,49 @@ impl Draw for ModeShapePlot {
             let shape = normalized(shape);
             let mut points: Vec<(f64, f64)> = Vec::new();
             if self.grounded {
-                points.push((0.0, 0.0));
+                points.push((0.0, self.height(0)));
             }
-            points.extend(shape.iter().enumerate().map(|(i, &v)| (v, (i + 1) as f64)));
+            points.extend(
+                shape
+                    .iter()
+                    .enumerate()
+                    .map(|(i, &v)| (v, self.height(i + 1))),
+            );
             let x = AxisSpec {
                 bold: vec![-1.0, -0.5, 0.0, 0.5, 1.0],
                 ..AxisSpec::linear((-1.25, 1.25), Some("Relative amplitude".to_string()))
             };
-            let mut ticks: Vec<f64> = (1..=n).map(|i| i as f64).collect();
+            let mut ticks: Vec<f64> = (1..=n).map(|i| self.height(i)).collect();
             if self.grounded {
-                ticks.insert(0, 0.0);
+                ticks.insert(0, self.height(0));
             }
+            ticks.sort_by(f64::total_cmp);
             let y = AxisSpec {
                 bold: ticks,
                 labels: j == 0,
                 ..AxisSpec::linear(y_range, None)
             };
             let caption = match self.natural.get(j) {
-                Some(wn) => format!("Mode {}: {} rad/s", j + 1, axes::short_number(*wn)),
+                Some(wn) => format!(
+                    "Mode {}: {} rad/s ({} Hz)",
+                    j + 1,
+                    axes::short_number(*wn),
+                    axes::short_number(wn / std::f64::consts::TAU)
+                ),
                 None => format!("Mode {}", j + 1),
             };
             let names = names.clone();
             let grounded = self.grounded;
+            let top_down = self.top_down;
             let labelled = LabelledAxis {
                 spec: y,
                 names: move |v: f64| {
-                    let i = v.round() as usize;
+                    let level = v.round() as usize;
+                    let i = match (top_down, grounded) {
+                        (false, _) => level,
+                        (true, true) => n - level,
+                        (true, false) => n + 1 - level,
+                    };
                     if grounded && i == 0 {
                         "ground".to_string()
                     } else {

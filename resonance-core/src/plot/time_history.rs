@@ -6,7 +6,8 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use crate::error::{Error, Result};
-use crate::plot::axes::{self, title_font, AxisSpec, Curve, CURVE};
+use crate::nonlinear::EventRecord;
+use crate::plot::axes::{self, title_font, AxisSpec, Curve, VLine, CURVE};
 use crate::plot::output::{picture_methods, Draw};
 use crate::trajectory::Trajectory;
 
@@ -36,6 +37,8 @@ pub struct TimeHistoryPlot<'a> {
     title: Option<String>,
     overlay: bool,
     size: (u32, u32),
+    labels: Vec<(String, String)>,
+    marks: Vec<(f64, Option<String>)>,
 }
 
 /// Pixels per panel in the default height.
@@ -74,6 +77,8 @@ impl<'a> TimeHistoryPlot<'a> {
             title: None,
             overlay: false,
             size: (1000, (PANEL_HEIGHT * n + 110).clamp(420, 2400)),
+            labels: Vec::new(),
+            marks: Vec::new(),
         })
     }
 
@@ -91,6 +96,74 @@ impl<'a> TimeHistoryPlot<'a> {
         }
         self.overlay = overlay;
         self
+    }
+
+    /// The legend entry of `column` in an [`overlay`](Self::overlay) plot, instead of
+    /// its name (`"measured"`, `"model"`); the column must be one of the plotted ones.
+    pub fn label(mut self, column: &str, label: impl Into<String>) -> Self {
+        self.labels.push((column.to_string(), label.into()));
+        self
+    }
+
+    /// Marks the time `t` (seconds) with a vertical line across every panel, labelled
+    /// `label` at the foot of the first panel (none if empty).
+    pub fn mark_time(mut self, t: f64, label: &str) -> Self {
+        self.marks
+            .push((t, (!label.is_empty()).then(|| label.to_string())));
+        self
+    }
+
+    /// Marks the times of logged events (see `NonLinearSystem::events`): where a run
+    /// stopped, a ball bounced or friction stuck. Each event name is labelled at its
+    /// first occurrence.
+    ///
+    /// ```
+    /// # extern crate resonance_core as resonance;
+    /// use resonance::prelude::*;
+    /// let mut ball = SingleDoFNonLinearSystem::new();
+    /// ball.add_constant("g", 9.81)?;
+    /// ball.add_coordinate_with_speed("h", 1.0, "v", 0.0)?;
+    /// ball.set_equations(by_name(["v", "g"], |[v, g]| [v, -g]))?;
+    /// let bounce = EventAction::reflect("v", 0.8);
+    /// ball.add_event("bounce", by_name(["h"], |[h]| h), Crossing::Falling, bounce)?;
+    /// let t = ball.free_response(2.0)?;
+    /// t.time_history(&["h", "v"])?
+    ///     .events(ball.events())
+    ///     .save(std::env::temp_dir().join("resonance-doc-events.png"))?;
+    /// # Ok::<(), resonance::Error>(())
+    /// ```
+    pub fn events(mut self, events: &[EventRecord]) -> Self {
+        let mut named: Vec<&str> = Vec::new();
+        for e in events {
+            let first = !named.contains(&e.name.as_str());
+            if first {
+                named.push(&e.name);
+            }
+            let label = first.then(|| format!("{} at {} s", e.name, axes::short_number(e.time)));
+            self.marks.push((e.time, label));
+        }
+        self
+    }
+
+    /// The marks as vertical lines, the labelled ones first (labels stack upwards in
+    /// that order); `labels` false leaves the labels out.
+    fn vlines(&self, labels: bool) -> Vec<VLine> {
+        let mut lines: Vec<VLine> = self
+            .marks
+            .iter()
+            .filter(|(_, l)| l.is_some())
+            .map(|(t, l)| VLine {
+                x: *t,
+                label: if labels { l.clone() } else { None },
+            })
+            .collect();
+        lines.extend(
+            self.marks
+                .iter()
+                .filter(|(_, l)| l.is_none())
+                .map(|(t, _)| VLine { x: *t, label: None }),
+        );
+        lines
     }
 
     /// Sets the picture size in pixels (width, height), each from 100 to 10000. The
@@ -137,16 +210,23 @@ impl TimeHistoryPlot<'_> {
                 points: axes::decimate(time, &c.values, (w as usize).max(100)),
                 color: axes::PALETTE[i % axes::PALETTE.len()],
                 markers: time.len() == 1, // a lone sample shows as a dot
-                label: Some(if shared {
-                    c.name.clone()
-                } else {
-                    axes::with_unit(&c.name, c.unit.as_deref())
-                }),
+                label: Some(
+                    match self
+                        .labels
+                        .iter()
+                        .rev()
+                        .find(|(column, _)| *column == c.name)
+                    {
+                        Some((_, chosen)) => chosen.clone(),
+                        None if shared => c.name.clone(),
+                        None => axes::with_unit(&c.name, c.unit.as_deref()),
+                    },
+                ),
             })
             .collect();
         let x = AxisSpec::linear(t_range, Some("Time [s]".to_string()));
         let y = AxisSpec::linear(y_range, (!y_desc.is_empty()).then_some(y_desc));
-        axes::panel(area, &x, &y, &curves, &[], None, bitmap)
+        axes::panel(area, &x, &y, &curves, &self.vlines(true), None, bitmap)
     }
 }
 
@@ -155,11 +235,38 @@ impl Draw for TimeHistoryPlot<'_> {
         self.size
     }
 
+    fn check(&self) -> Result<()> {
+        let names: Vec<String> = self
+            .columns
+            .iter()
+            .map(|&c| self.trajectory.columns()[c].name.clone())
+            .collect();
+        for (column, _) in &self.labels {
+            if !names.contains(column) {
+                return Err(Error::UnknownColumn {
+                    name: column.clone(),
+                    suggestion: resonance_sym::names::closest(
+                        column,
+                        names.iter().map(String::as_str),
+                    )
+                    .map(str::to_string),
+                    available: names,
+                });
+            }
+        }
+        for (t, _) in &self.marks {
+            crate::error::finite(|| "a marked time".to_string(), *t)?;
+        }
+        Ok(())
+    }
+
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>, bitmap: bool) -> Result<()> {
         use crate::plot::output::fail;
         let time = self.trajectory.time();
+        // Marked times after the last sample (where a run stopped) widen the axis.
+        let marked = self.marks.iter().map(|(t, _)| *t);
         let t_range = axes::padded(
-            axes::extent(time.iter().copied()).unwrap_or((0.0, 1.0)),
+            axes::extent(time.iter().copied().chain(marked)).unwrap_or((0.0, 1.0)),
             0.0,
         );
         let area = match &self.title {
@@ -215,7 +322,7 @@ impl Draw for TimeHistoryPlot<'_> {
                 markers: time.len() == 1,
                 label: None,
             };
-            axes::panel(&this, &x, &y, &[curve], &[], None, bitmap)?;
+            axes::panel(&this, &x, &y, &[curve], &self.vlines(p == 0), None, bitmap)?;
         }
         Ok(())
     }
