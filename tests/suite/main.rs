@@ -6,6 +6,7 @@
 mod derived;
 mod forced;
 mod linear_free_response;
+mod measured;
 mod modal;
 mod model_proptest;
 mod nonlinear;

@@ -429,26 +429,30 @@ fn superposition_refuses_defective_modes() {
 
 #[test]
 fn modes_print_as_tables() {
+    // Fixed point with 6 significant digits for the largest entry of each column, the
+    // frequencies in rad/s and Hz, rounding noise as 0 (the building's mode 2 has a node
+    // at the third floor).
     let mut bike = bicycle();
     bike.set_constant("v", 5.0).unwrap();
-    let text = bike.damped_modes().unwrap().to_string();
-    let lines: Vec<&str> = text.lines().collect();
     assert_eq!(
-        lines[0],
-        "mode  eigenvalue [1/s]            |lambda| [rad/s]  zeta       stability"
+        bike.damped_modes().unwrap().to_string(),
+        "\
+mode   eigenvalue [1/s]  |λ| [rad/s]   f [Hz]         ζ  stability
+   1       -0.3229 + 0i       0.3229  0.05139  1.000000     stable
+   2  -0.7753 + 4.4649i       4.5317  0.72124  0.171093     stable
+   3  -0.7753 - 4.4649i       4.5317  0.72124  0.171093     stable
+   4      -14.0784 + 0i      14.0784  2.24065  1.000000     stable
+"
     );
     assert_eq!(
-        lines[1],
-        "1     -0.322866 + 0.000000i       0.322866          1.000000   stable"
-    );
-    assert_eq!(
-        lines[3],
-        "3     -0.775342 - 4.464868i       4.531688          0.171093   stable"
-    );
-    let text = four_story_building().undamped_modes().unwrap().to_string();
-    assert_eq!(
-        text.lines().nth(1).unwrap(),
-        "1     0.388289      0.061798      +3.605209e-3 +6.775576e-3 +9.128709e-3 +1.038079e-2"
+        four_story_building().undamped_modes().unwrap().to_string(),
+        "\
+mode  ω [rad/s]    f [Hz]          x1          x2          x3          x4
+   1    0.38829  0.061798   0.0036052   0.0067756   0.0091287   0.0103808
+   2    1.11803  0.177941   0.0091287   0.0091287           0  -0.0091287
+   3    1.71293  0.272621   0.0103808  -0.0036052  -0.0091287   0.0067756
+   4    2.10122  0.334419  -0.0067756   0.0103808  -0.0091287   0.0036052
+"
     );
 }
 
