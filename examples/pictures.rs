@@ -1,8 +1,9 @@
 //! The pictures of the README and the guide (docs/images): a time history, a frequency response, a Bode plot of a
 //! building receptance, mode shapes and configuration drawings.
 //!
-//! Run with `cargo run --release --example pictures` (writes into `docs/images/`), or give
-//! another folder: `cargo run --release --example pictures -- /tmp/pictures`.
+//! Run with `cargo run --release --example pictures` (writes into `docs/images/`, and the
+//! measured-data file of the guide into `docs/data/`), or give other folders:
+//! `cargo run --release --example pictures -- /tmp/pictures /tmp/data`.
 
 use std::f64::consts::PI;
 
@@ -130,6 +131,48 @@ fn main() -> Result<(), resonance::Error> {
         .configuration_drawing_at(0.8)?
         .set_size(600, 520)
         .save(out.join("pendulum.png"))?;
+
+    // 7. "Measured" data for the guide: a pendulum's free decay, wn = 2 pi 0.8 rad/s and
+    // zeta = 0.03, read by a rate sensor with a 0.01 rad offset and 0.003 rad of noise
+    // (seeded), 10 s at 50 Hz; then the damped-sinusoid fit over the data.
+    let data_dir = std::path::PathBuf::from(
+        std::env::args()
+            .nth(2)
+            .unwrap_or_else(|| "docs/data".to_string()),
+    );
+    std::fs::create_dir_all(&data_dir).map_err(|source| resonance::Error::Io {
+        path: data_dir.display().to_string(),
+        source,
+    })?;
+    let decay = resonance::measured::DampedSinusoid {
+        amplitude: 0.2,
+        natural_frequency: 2.0 * PI * 0.8,
+        damping_ratio: 0.03,
+        phase: 0.0,
+        offset: 0.01,
+        start: 0.0,
+    };
+    let time: Vec<f64> = (0..=500).map(|i| i as f64 / 50.0).collect();
+    let mut angle: Vec<f64> = time.iter().map(|&t| decay.value(t)).collect();
+    resonance::measured::Noise::seeded(8).add_gaussian(&mut angle, 0.003)?;
+    let mut measured = Trajectory::new(time);
+    measured.push_column("angle", Some("rad"), angle)?;
+    measured.write_csv(data_dir.join("pendulum_decay.csv"))?;
+    let (t, x) = (measured.time(), measured.column("angle")?);
+    resonance::measured::fit_damped_sinusoid(t, x)?
+        .plot(t, x)
+        .y_label("angle [rad]")
+        .title("Pendulum decay: measured and fitted")
+        .size(900, 500)
+        .save(out.join("measured_fit.png"))?;
+    let mut msd = resonance::systems::mass_spring_damper();
+    msd.set_constant("damping", 1.0)?;
+    msd.set_coordinate("position", 0.1)?;
+    msd.free_response(6.0)?
+        .phase_portrait("position", "velocity")?
+        .title("Phase portrait of the mass-spring-damper")
+        .size(700, 600)
+        .save(out.join("phase_portrait.png"))?;
 
     println!("wrote the pictures into {}", out.display());
     Ok(())

@@ -160,7 +160,8 @@ impl Trajectory {
     /// sys.set_coordinate("position", 0.1)?;
     /// let t = sys.free_response(5.0)?; // x = 0.1 cos(10 t)
     /// assert_eq!(t.value_at("position", 1.0)?, t.column("position")?[100]);
-    /// assert!((t.value_at("position", 1.005)? - 0.1 * 10.05f64.cos()).abs() < 2e-5);
+    /// // Linear interpolation is within dt² max|x''| / 8 = 1.25e-4 m of the curve.
+    /// assert!((t.value_at("position", 1.005)? - 0.1 * 10.05f64.cos()).abs() < 1.25e-4);
     /// assert!(t.value_at("position", 6.0).is_err());
     /// # Ok::<(), resonance::Error>(())
     /// ```

@@ -109,7 +109,10 @@ fn estimate_period_is_first_order() {
             let period = 0.5 + 0.0373 * k as f64;
             let crossings = (10.0 / period).floor() - 1.0;
             let e = estimate_period(&t, &decay(&t, period)).unwrap() - period;
-            assert!(e.abs() < 1.0 / rate / (crossings - 1.0), "{rate} {period}: {e}");
+            assert!(
+                e.abs() < 1.0 / rate / (crossings - 1.0),
+                "{rate} {period}: {e}"
+            );
         }
     }
     let e = |t: &[f64], x: &[f64], p: f64| estimate_period(t, x).unwrap() - p;
@@ -139,8 +142,9 @@ fn logarithmic_decrement_is_third_order_in_zeta() {
     assert!(coarse < 1e-7, "{coarse}");
     let p = order(coarse, fine, 4.0);
     assert!((2.7..3.5).contains(&p), "order {p}");
-    let period_error =
-        |t: &[f64], x: &[f64], period: f64| logarithmic_decrement(t, x).unwrap().damped_period - period;
+    let period_error = |t: &[f64], x: &[f64], period: f64| {
+        logarithmic_decrement(t, x).unwrap().damped_period - period
+    };
     let p = order(worst(100.0, period_error), worst(400.0, period_error), 4.0);
     assert!((1.6..2.4).contains(&p), "order {p}");
 }
@@ -196,7 +200,10 @@ fn truth() -> DampedSinusoid {
 }
 
 fn samples(model: &DampedSinusoid, rate: f64, seconds: f64) -> (Vec<f64>, Vec<f64>) {
-    let t: Vec<f64> = grid(rate, seconds).iter().map(|t| t + model.start).collect();
+    let t: Vec<f64> = grid(rate, seconds)
+        .iter()
+        .map(|t| t + model.start)
+        .collect();
     let x = t.iter().map(|&t| model.value(t)).collect();
     (t, x)
 }
@@ -208,8 +215,14 @@ fn noise_free_fit_recovers_the_parameters_to_1e_9() -> R {
     let fit = fit_damped_sinusoid(&t, &x)?;
     let p = fit.parameters;
     assert!((p.amplitude - exact.amplitude).abs() < 1e-9, "{p:?}");
-    assert!((p.natural_frequency - exact.natural_frequency).abs() < 1e-9, "{p:?}");
-    assert!((p.damping_ratio - exact.damping_ratio).abs() < 1e-9, "{p:?}");
+    assert!(
+        (p.natural_frequency - exact.natural_frequency).abs() < 1e-9,
+        "{p:?}"
+    );
+    assert!(
+        (p.damping_ratio - exact.damping_ratio).abs() < 1e-9,
+        "{p:?}"
+    );
     assert!((p.phase - exact.phase).abs() < 1e-9, "{p:?}");
     assert!((p.offset - exact.offset).abs() < 1e-9, "{p:?}");
     assert_eq!(p.start, 0.5);
@@ -228,7 +241,13 @@ fn noise_free_fit_recovers_the_parameters_to_1e_9() -> R {
 
 /// The five parameters in the order of the covariance matrix.
 fn values(p: &DampedSinusoid) -> [f64; 5] {
-    [p.amplitude, p.natural_frequency, p.damping_ratio, p.phase, p.offset]
+    [
+        p.amplitude,
+        p.natural_frequency,
+        p.damping_ratio,
+        p.phase,
+        p.offset,
+    ]
 }
 
 #[test]
@@ -238,13 +257,31 @@ fn noisy_fit_is_within_three_standard_errors() -> R {
     Noise::seeded(2024).add_gaussian(&mut x, 0.005)?;
     let fit = fit_damped_sinusoid(&t, &x)?;
     let e = fit.standard_errors;
-    let se = [e.amplitude, e.natural_frequency, e.damping_ratio, e.phase, e.offset];
-    for (k, (got, want)) in values(&fit.parameters).iter().zip(values(&exact)).enumerate() {
-        assert!((got - want).abs() < 3.0 * se[k], "parameter {k}: {got} vs {want} ± {}", se[k]);
+    let se = [
+        e.amplitude,
+        e.natural_frequency,
+        e.damping_ratio,
+        e.phase,
+        e.offset,
+    ];
+    for (k, (got, want)) in values(&fit.parameters)
+        .iter()
+        .zip(values(&exact))
+        .enumerate()
+    {
+        assert!(
+            (got - want).abs() < 3.0 * se[k],
+            "parameter {k}: {got} vs {want} ± {}",
+            se[k]
+        );
         assert!((fit.covariance[(k, k)].sqrt() - se[k]).abs() <= 1e-15 * se[k]);
     }
     // The rms residual estimates the noise.
-    assert!((fit.rms_residual - 0.005).abs() < 0.0005, "{}", fit.rms_residual);
+    assert!(
+        (fit.rms_residual - 0.005).abs() < 0.0005,
+        "{}",
+        fit.rms_residual
+    );
     Ok(())
 }
 
@@ -260,14 +297,27 @@ fn one_sigma_coverage_over_200_seeds() -> R {
         Noise::seeded(seed).add_gaussian(&mut x, 0.01)?;
         let fit = fit_damped_sinusoid(&t, &x)?;
         let e = fit.standard_errors;
-        let se = [e.amplitude, e.natural_frequency, e.damping_ratio, e.phase, e.offset];
-        for (k, (got, want)) in values(&fit.parameters).iter().zip(values(&exact)).enumerate() {
+        let se = [
+            e.amplitude,
+            e.natural_frequency,
+            e.damping_ratio,
+            e.phase,
+            e.offset,
+        ];
+        for (k, (got, want)) in values(&fit.parameters)
+            .iter()
+            .zip(values(&exact))
+            .enumerate()
+        {
             inside[k] += usize::from((got - want).abs() <= se[k]);
         }
     }
     for (k, n) in inside.iter().enumerate() {
         let coverage = *n as f64 / 200.0;
-        assert!((0.60..=0.76).contains(&coverage), "parameter {k}: {coverage}");
+        assert!(
+            (0.60..=0.76).contains(&coverage),
+            "parameter {k}: {coverage}"
+        );
     }
     Ok(())
 }
@@ -302,14 +352,20 @@ fn half_power_damping_ratio_to_1e_9() -> R {
         let w: Vec<f64> = (1..300).map(|i| 0.1 * i as f64).collect();
         let h = sys.half_power_bandwidth(&w)?;
         assert!((h.damping_ratio() - zeta).abs() < 1e-9, "{zeta}: {h:?}");
-        assert!((h.natural_frequency() - wn).abs() < 1e-9 * wn, "{zeta}: {h:?}");
+        assert!(
+            (h.natural_frequency() - wn).abs() < 1e-9 * wn,
+            "{zeta}: {h:?}"
+        );
         // The peak is at wn sqrt(1 - 2 zeta^2) with amplitude 1 / (2 zeta sqrt(1 - zeta^2) k).
         let peak = 1.0 / (2.0 * zeta * (1.0 - zeta * zeta).sqrt() * wn * wn);
         assert!((h.peak_amplitude - peak).abs() < 1e-12 * peak);
         assert!((h.peak_frequency - wn * (1.0 - 2.0 * zeta * zeta).sqrt()).abs() < 1e-6);
         // The textbook estimate is good to first order only.
         let approx = h.approximate_damping_ratio();
-        assert!((approx - zeta).abs() < 2.0 * zeta * zeta, "{zeta}: {approx}");
+        assert!(
+            (approx - zeta).abs() < 2.0 * zeta * zeta,
+            "{zeta}: {approx}"
+        );
         assert!((h.bandwidth_hz() - h.bandwidth() / TAU).abs() < 1e-15);
     }
     Ok(())
@@ -353,11 +409,17 @@ fn spectrum_of_whole_periods_peaks_at_the_right_bin() -> R {
     let s = Spectrum::of(&t, &x)?;
     assert_eq!(s.len(), 65);
     let (w, a) = s.peak().unwrap();
-    assert!((w - TAU * 5.0).abs() < 1e-9 && (a - 0.7).abs() < 1e-9, "{w} {a}");
+    assert!(
+        (w - TAU * 5.0).abs() < 1e-9 && (a - 0.7).abs() < 1e-9,
+        "{w} {a}"
+    );
     assert!((s.frequencies_hz()[10] - 5.0).abs() < 1e-12);
     assert!((s.phases[10] - 0.4).abs() < 1e-9, "{}", s.phases[10]);
     assert!((s.amplitudes[0] - 0.2).abs() < 1e-12);
-    let leak = (1..65).filter(|&k| k != 10).map(|k| s.amplitudes[k]).fold(0.0, f64::max);
+    let leak = (1..65)
+        .filter(|&k| k != 10)
+        .map(|k| s.amplitudes[k])
+        .fold(0.0, f64::max);
     assert!(leak < 1e-12, "{leak}");
     assert!((s.frequencies[64] - PI * 64.0).abs() < 1e-9); // Nyquist, pi / dt
     let mut uneven = t.clone();
@@ -378,7 +440,11 @@ fn fourier_coefficients_of_jumps_and_of_harmonics() -> R {
     let period = TAU / w;
     let saw = Fourier::of_function(|t| (t / period).rem_euclid(1.0) - 0.5, w, 8)?;
     for n in 1..=8 {
-        assert!((saw.b[n - 1] + 1.0 / (n as f64 * PI)).abs() < 1e-9, "b{n} {}", saw.b[n - 1]);
+        assert!(
+            (saw.b[n - 1] + 1.0 / (n as f64 * PI)).abs() < 1e-9,
+            "b{n} {}",
+            saw.b[n - 1]
+        );
         assert!(saw.a[n - 1].abs() < 1e-9, "a{n} {}", saw.a[n - 1]);
     }
     assert!(saw.a0.abs() < 1e-9);
@@ -394,8 +460,16 @@ fn fourier_coefficients_of_jumps_and_of_harmonics() -> R {
     let from_closure = sys.periodic_forcing_response(series, 3.0)?;
     let by_hand: [Harmonic; 3] = [
         Harmonic::constant(1.0),
-        Cosine { amplitude: 2.0, frequency: w }.into(),
-        Sine { amplitude: -0.5, frequency: 3.0 * w }.into(),
+        Cosine {
+            amplitude: 2.0,
+            frequency: w,
+        }
+        .into(),
+        Sine {
+            amplitude: -0.5,
+            frequency: 3.0 * w,
+        }
+        .into(),
     ];
     let exact = sys.harmonic_forcing_response(&by_hand, 3.0)?;
     let diff = resonance_testing::compare::max_diff(
@@ -429,7 +503,10 @@ fn noise_is_seeded_and_gaussian() -> R {
     let mean = a.iter().sum::<f64>() / n as f64;
     let sd = (a.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (n - 1) as f64).sqrt();
     assert!(mean.abs() < 4.0 * 0.5 / (n as f64).sqrt(), "{mean}"); // 4 standard errors
-    assert!((sd - 0.5).abs() < 4.0 * 0.5 / (2.0 * n as f64).sqrt(), "{sd}");
+    assert!(
+        (sd - 0.5).abs() < 4.0 * 0.5 / (2.0 * n as f64).sqrt(),
+        "{sd}"
+    );
     // The fraction within one standard deviation is 68.27 %.
     let inside = a.iter().filter(|x| x.abs() <= 0.5).count() as f64 / n as f64;
     assert!((inside - 0.6827).abs() < 0.006, "{inside}");
@@ -446,7 +523,11 @@ fn noise_is_seeded_and_gaussian() -> R {
 fn csv_round_trip_is_bit_for_bit() -> R {
     let mut t = Trajectory::new(vec![0.0, 0.1 + 0.2, 1.0 / 3.0, 1e300]);
     t.push_column("x", None, vec![-0.0, 5e-324, f64::MAX, -1.0 / 7.0])?;
-    t.push_column("v", None, vec![f64::MIN_POSITIVE, 1e-300, 2.0f64.sqrt(), PI])?;
+    t.push_column(
+        "v",
+        None,
+        vec![f64::MIN_POSITIVE, 1e-300, 2.0f64.sqrt(), PI],
+    )?;
     let back = Trajectory::from_csv_str(&t.to_csv_string()?, "time")?;
     assert_eq!(back, t);
     let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
@@ -470,7 +551,9 @@ fn csv_round_trip_is_bit_for_bit() -> R {
 }
 
 fn csv_error(text: &str) -> String {
-    Trajectory::from_csv_str(text, "time").unwrap_err().to_string()
+    Trajectory::from_csv_str(text, "time")
+        .unwrap_err()
+        .to_string()
 }
 
 #[test]
@@ -536,7 +619,13 @@ fn csv_with_units_comments_and_another_time_column() -> R {
     assert_eq!(data.unit("omega")?, Some("rad/s"));
     assert_eq!(data.column("omega")?, &[0.5, 0.48]);
     let e = read_csv(&path).unwrap_err().to_string();
-    assert!(e.starts_with(&format!("'{}' has no column 'time'; its columns are: t, omega, note", path.display())), "{e}");
+    assert!(
+        e.starts_with(&format!(
+            "'{}' has no column 'time'; its columns are: t, omega, note",
+            path.display()
+        )),
+        "{e}"
+    );
     Ok(())
 }
 
@@ -612,7 +701,10 @@ fn frequencies_in_hz() -> R {
     let mut sys = mass_spring_damper();
     sys.set_constant("damping", 2.0)?;
     assert_eq!(sys.natural_frequency_hz()?, 10.0 / TAU);
-    assert_eq!(sys.damped_natural_frequency_hz()?, sys.damped_natural_frequency()? / TAU);
+    assert_eq!(
+        sys.damped_natural_frequency_hz()?,
+        sys.damped_natural_frequency()? / TAU
+    );
     assert!((sys.damped_natural_frequency_hz()? * sys.period()? - 1.0).abs() < 1e-15);
     let r = sys.frequency_response(&[0.0, TAU, 20.0], 1.0)?;
     assert_eq!(r.frequencies_hz(), vec![0.0, 1.0, 20.0 / TAU]);

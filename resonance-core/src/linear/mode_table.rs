@@ -17,7 +17,7 @@ use crate::printed::{decimals_for, fixed, largest, write_columns};
 /// let modes = resonance::systems::four_story_building().undamped_modes()?;
 /// let table = modes.table().largest_to_one(true).to_string();
 /// assert_eq!(table.lines().next(), Some("mode  ω [rad/s]    f [Hz]        x1        x2        x3        x4"));
-/// assert_eq!(table.lines().nth(1), Some("   1   0.388289  0.061798  0.347296  0.652704  0.879385  1.000000"));
+/// assert_eq!(table.lines().nth(1), Some("   1    0.38829  0.061798   0.34730   0.65270   0.87939   1.00000"));
 /// # Ok::<(), resonance::Error>(())
 /// ```
 #[derive(Clone, Copy, Debug)]

@@ -172,7 +172,7 @@ impl FrequencyResponse {
     /// use resonance::prelude::*;
     /// let mut sys = resonance::systems::mass_spring_damper(); // wn = 10 rad/s
     /// sys.set_constant("damping", 0.4)?; // zeta = 0.02
-    /// let w: Vec<f64> = (0..400).map(|i| 5.0 + 0.025 * i as f64).collect();
+    /// let w: Vec<f64> = (0..800).map(|i| 5.0 + 0.0125 * i as f64).collect();
     /// let h = sys.frequency_response(&w, 1.0)?.half_power_bandwidth()?;
     /// assert!((h.damping_ratio() - 0.02).abs() < 1e-6);
     /// # Ok::<(), resonance::Error>(())

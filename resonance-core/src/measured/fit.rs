@@ -15,7 +15,7 @@
 
 use std::f64::consts::PI;
 
-use nalgebra::{DMatrix, DVector, Matrix5, Vector5};
+use nalgebra::{DMatrix, Matrix3, Matrix5, Vector3, Vector5};
 
 use super::peaks::logarithmic_decrement;
 use super::period::crossing_period;
@@ -206,50 +206,65 @@ fn check(time: &[f64], signal: &[f64]) -> Result<()> {
     signal::at_least("the damped-sinusoid fit", signal.len(), 6)
 }
 
-/// The model and its Jacobian in `p = (a, b, σ, ωd, c)`.
+/// The model and its Jacobian in `p = (a, b, σ, ωd, c)`. The normal equations are
+/// accumulated row by row (5 x 5), never as an n x 5 matrix.
 struct Model<'a> {
     tau: Vec<f64>,
     y: &'a [f64],
 }
 
 impl Model<'_> {
-    fn residuals(&self, p: &Vector5<f64>) -> DVector<f64> {
-        DVector::from_iterator(
-            self.tau.len(),
-            self.tau.iter().zip(self.y).map(|(&t, &y)| {
-                let (s, c) = (p[3] * t).sin_cos();
-                (-p[2] * t).exp() * (p[0] * c + p[1] * s) + p[4] - y
-            }),
-        )
+    /// Half the sum of squared residuals.
+    fn cost(&self, p: &Vector5<f64>) -> f64 {
+        let mut sum = 0.0;
+        for (&t, &y) in self.tau.iter().zip(self.y) {
+            let (s, c) = (p[3] * t).sin_cos();
+            let r = (-p[2] * t).exp() * (p[0] * c + p[1] * s) + p[4] - y;
+            sum += r * r;
+        }
+        0.5 * sum
     }
 
-    fn jacobian(&self, p: &Vector5<f64>) -> DMatrix<f64> {
-        let mut j = DMatrix::zeros(self.tau.len(), 5);
-        for (i, &t) in self.tau.iter().enumerate() {
+    /// `(Jᵀ J, Jᵀ r, cost)` at `p`.
+    fn normal_equations(&self, p: &Vector5<f64>) -> (Matrix5<f64>, Vector5<f64>, f64) {
+        let mut h = [[0.0f64; 5]; 5];
+        let mut g = [0.0f64; 5];
+        let mut sum = 0.0;
+        for (&t, &y) in self.tau.iter().zip(self.y) {
             let e = (-p[2] * t).exp();
             let (s, c) = (p[3] * t).sin_cos();
-            j[(i, 0)] = e * c;
-            j[(i, 1)] = e * s;
-            j[(i, 2)] = -t * e * (p[0] * c + p[1] * s);
-            j[(i, 3)] = t * e * (p[1] * c - p[0] * s);
-            j[(i, 4)] = 1.0;
+            let oscillation = p[0] * c + p[1] * s;
+            let r = e * oscillation + p[4] - y;
+            let j = [
+                e * c,
+                e * s,
+                -t * e * oscillation,
+                t * e * (p[1] * c - p[0] * s),
+                1.0,
+            ];
+            for a in 0..5 {
+                g[a] += j[a] * r;
+                for b in a..5 {
+                    h[a][b] += j[a] * j[b];
+                }
+            }
+            sum += r * r;
         }
-        j
+        let h = Matrix5::from_fn(|a, b| if a <= b { h[a][b] } else { h[b][a] });
+        (h, Vector5::from_column_slice(&g), 0.5 * sum)
     }
 
     /// `a`, `b`, `c` by linear least squares for fixed σ and ωd.
     fn linear_part(&self, sigma: f64, wd: f64) -> Option<Vector5<f64>> {
-        let n = self.tau.len();
-        let basis = DMatrix::from_fn(n, 3, |i, k| {
-            let t = self.tau[i];
-            match k {
-                0 => (-sigma * t).exp() * (wd * t).cos(),
-                1 => (-sigma * t).exp() * (wd * t).sin(),
-                _ => 1.0,
-            }
-        });
-        let y = DVector::from_column_slice(self.y);
-        let coefficients = basis.svd(true, true).solve(&y, 1e-14).ok()?;
+        let mut h = Matrix3::zeros();
+        let mut g = Vector3::zeros();
+        for (&t, &y) in self.tau.iter().zip(self.y) {
+            let e = (-sigma * t).exp();
+            let basis = Vector3::new(e * (wd * t).cos(), e * (wd * t).sin(), 1.0);
+            h += basis * basis.transpose();
+            g += basis * y;
+        }
+        let coefficients = h.lu().solve(&g)?;
         Some(Vector5::new(
             coefficients[0],
             coefficients[1],
@@ -288,11 +303,9 @@ fn fit_from(time: &[f64], signal: &[f64], sigma: f64, wd: f64) -> Result<DampedS
             "the best fit does not oscillate (its damped frequency is 0)".to_string(),
         ));
     }
-    let r = model.residuals(&p);
-    let j = model.jacobian(&p);
+    let (h, _, cost) = model.normal_equations(&p);
     let n = signal.len();
-    let s2 = r.norm_squared() / (n - 5) as f64;
-    let h: Matrix5<f64> = (j.transpose() * &j).fixed_view::<5, 5>(0, 0).into_owned();
+    let s2 = 2.0 * cost / (n - 5) as f64;
     let inverse = h.try_inverse().filter(|m| m.iter().all(|x| x.is_finite())).ok_or_else(|| {
         failed("the parameters are not all determined by the data (the record is too short, or the signal has no decay or offset to tell apart); record more cycles".to_string())
     })?;
@@ -328,22 +341,19 @@ fn fit_from(time: &[f64], signal: &[f64], sigma: f64, wd: f64) -> Result<DampedS
             offset: se(4),
         },
         covariance: DMatrix::from_fn(5, 5, |r, c| covariance[(r, c)]),
-        rms_residual: (r.norm_squared() / n as f64).sqrt(),
+        rms_residual: (2.0 * cost / n as f64).sqrt(),
         iterations,
     })
 }
 
 /// Minimizes `|r(p)|² / 2` from `p`; `None` if it has not settled after
-/// [`MAX_ITERATIONS`]. Settled means a step below 1e-14 of the parameters, or no step
-/// that lowers the cost even with a huge damping factor (the minimum to rounding).
+/// [`MAX_ITERATIONS`]. Settled means a step below 1e-14 of the parameters, a step that
+/// lowers the cost by less than 1e-14 of it, or no step that lowers the cost even with a
+/// huge damping factor (the minimum, to rounding).
 fn levenberg_marquardt(model: &Model, p: &mut Vector5<f64>) -> Option<(Vector5<f64>, usize)> {
-    let mut r = model.residuals(p);
-    let mut cost = 0.5 * r.norm_squared();
     let mut lambda = 1e-3;
     for iteration in 1..=MAX_ITERATIONS {
-        let j = model.jacobian(p);
-        let h: Matrix5<f64> = (j.transpose() * &j).fixed_view::<5, 5>(0, 0).into_owned();
-        let g: Vector5<f64> = (j.transpose() * &r).fixed_rows::<5>(0).into_owned();
+        let (h, g, cost) = model.normal_equations(p);
         let diagonal = Vector5::from_fn(|k, _| h[(k, k)].max(1e-300));
         let mut nu = 2.0;
         loop {
@@ -363,8 +373,7 @@ fn levenberg_marquardt(model: &Model, p: &mut Vector5<f64>) -> Option<(Vector5<f
                 }
             };
             let trial = *p + step;
-            let r_trial = model.residuals(&trial);
-            let cost_trial = 0.5 * r_trial.norm_squared();
+            let cost_trial = model.cost(&trial);
             let predicted = 0.5 * step.dot(&(diagonal.component_mul(&step) * lambda - g));
             if cost_trial.is_finite() && cost_trial < cost && predicted > 0.0 {
                 let rho = (cost - cost_trial) / predicted;
@@ -373,10 +382,9 @@ fn levenberg_marquardt(model: &Model, p: &mut Vector5<f64>) -> Option<(Vector5<f
                     .iter()
                     .zip(p.iter())
                     .all(|(d, x)| d.abs() <= 1e-14 * x.abs().max(1e-300));
+                let settled = cost - cost_trial <= 1e-14 * cost;
                 *p = trial;
-                r = r_trial;
-                cost = cost_trial;
-                if small || cost == 0.0 {
+                if small || settled || cost_trial == 0.0 {
                     return Some((*p, iteration));
                 }
                 break;

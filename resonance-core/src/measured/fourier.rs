@@ -8,8 +8,8 @@ use crate::error::{finite, Error, Result};
 use crate::linear::{positive_frequency, Fourier};
 
 /// Samples of a closure per period: the midpoint rule on this many points is exact for
-/// every harmonic below half of it, and a jump in the function costs an error of order
-/// 1 / SAMPLES² in each coefficient.
+/// every harmonic below half of it, and a jump in the function costs coefficient n an
+/// error of about n / SAMPLES² times the jump's height.
 const SAMPLES: usize = 1 << 16;
 
 impl Fourier {
@@ -20,8 +20,8 @@ impl Fourier {
     ///
     /// The integrals use the midpoint rule on 65536 points per period (or 8 per
     /// period of the highest harmonic, if more), computed by one FFT: exact to rounding
-    /// for a function made of those harmonics, and within about 1e-9 for one with jumps
-    /// (a square wave, a sawtooth).
+    /// for a function made of those harmonics; a jump (a square wave, a sawtooth) costs
+    /// coefficient n about `n × 1.2e-10` times the jump's height.
     ///
     /// ```
     /// # extern crate resonance_core as resonance;
@@ -30,7 +30,7 @@ impl Fourier {
     /// let w = 2.0;
     /// let square = Fourier::of_function(|t| if (w * t).sin() >= 0.0 { 1.0 } else { -1.0 }, w, 5)?;
     /// assert!((square.b[0] - 4.0 / PI).abs() < 1e-9 && square.b[1].abs() < 1e-9);
-    /// assert!((square.b[2] - 4.0 / (3.0 * PI)).abs() < 1e-9);
+    /// assert!((square.b[2] - 4.0 / (3.0 * PI)).abs() < 2e-9); // jumps of 2: 3 × 2.4e-10 × 2
     /// let mut sys = resonance::systems::mass_spring_damper();
     /// let t = sys.periodic_forcing_response(square, 5.0)?;
     /// assert!((t.column("forcing_function")?[10] - 1.0).abs() < 0.2);

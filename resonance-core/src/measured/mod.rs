@@ -56,4 +56,3 @@ pub use noise::Noise;
 pub use peaks::{find_peaks, logarithmic_decrement, LogDecrement, Peak};
 pub use period::{estimate_period, estimate_period_interpolated};
 pub use spectrum::Spectrum;
-

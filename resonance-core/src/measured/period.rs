@@ -48,9 +48,9 @@ pub fn estimate_period(time: &[f64], signal: &[f64]) -> Result<f64> {
 /// The mean time between downward zero crossings, each located by linear interpolation
 /// between the two samples around it, in seconds.
 ///
-/// The error is second order in the sample interval `dt`: a crossing is off by about
-/// `|x''/x'| dt² / 8` (for a damped oscillation `x''/x' = -2 ζ ωn` there, and 0 for an
-/// undamped one, which makes it third order).
+/// The error is second order in the sample interval `dt`: a crossing is off by at most
+/// about `|x''/x'| dt² / 8` (at a zero of a damped oscillation `x''/x' = -2 ζ ωn`; 0 for
+/// an undamped one, which makes it third order), so the period by that over `n - 1`.
 ///
 /// ```
 /// # extern crate resonance_core as resonance;
@@ -58,7 +58,8 @@ pub fn estimate_period(time: &[f64], signal: &[f64]) -> Result<f64> {
 /// let t: Vec<f64> = (0..501).map(|i| i as f64 / 100.0).collect();
 /// let x: Vec<f64> = t.iter().map(|t| (-0.5 * t).exp() * (7.0 * t).sin()).collect();
 /// let period = 2.0 * std::f64::consts::PI / 7.0;
-/// assert!((estimate_period_interpolated(&t, &x)? - period).abs() < 1e-6);
+/// // |x''/x'| = 1 1/s at the crossings, dt = 0.01 s, 5 crossings: within 1e-4 / 32.
+/// assert!((estimate_period_interpolated(&t, &x)? - period).abs() < 3.2e-6);
 /// # Ok::<(), resonance::Error>(())
 /// ```
 pub fn estimate_period_interpolated(time: &[f64], signal: &[f64]) -> Result<f64> {

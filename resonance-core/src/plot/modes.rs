@@ -123,7 +123,7 @@ impl ModeShapePlot {
 
     /// Whether to draw the first coordinate at the top and the rest below it, as a
     /// hanging chain of pendulums is drawn (with [`grounded`](Self::grounded), the fixed
-    /// pivot is at the top). Default false: the first coordinate at the bottom, as a
+    /// pivot is at the top, labelled `pivot`). Default false: the first coordinate at the bottom, as a
     /// building's floors.
     ///
     /// ```
@@ -282,7 +282,8 @@ impl Draw for ModeShapePlot {
                         (true, false) => n + 1 - level,
                     };
                     if grounded && i == 0 {
-                        "ground".to_string()
+                        // A chain drawn top-down hangs from its pivot.
+                        if top_down { "pivot" } else { "ground" }.to_string()
                     } else {
                         names.get(i.wrapping_sub(1)).cloned().unwrap_or_default()
                     }

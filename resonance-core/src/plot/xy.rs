@@ -265,7 +265,7 @@ impl DampedSinusoidFit {
             .collect();
         let fitted: Vec<f64> = fine.iter().map(|&t| p.value(t)).collect();
         let label = format!(
-            "fit: ωn = {} rad/s ({} Hz), ζ = {}",
+            "fit: ωₙ = {} rad/s ({} Hz), ζ = {}",
             axes::short_number(p.natural_frequency),
             axes::short_number(p.natural_frequency_hz()),
             axes::short_number(p.damping_ratio)
