@@ -391,7 +391,7 @@ fn half_power_refusals() -> R {
         light.half_power_bandwidth(&narrow).unwrap_err().to_string(),
         "the frequency response has no lower half-power point: the amplitude stays above the peak's over √2 (0.3535710695887391) down to the start of the grid at 9.995 rad/s; extend the grid to lower frequencies (or the damping is too high for a half-power point on that side)"
     );
-    let e = half_power_bandwidth(|w| Ok(w), &[1.0, 0.5, 2.0]).unwrap_err();
+    let e = half_power_bandwidth(Ok, &[1.0, 0.5, 2.0]).unwrap_err();
     assert_eq!(e.to_string(), "the argument `frequencies[1]` is 0.5 rad/s, but it must be above the frequency before it (the grid must increase)");
     Ok(())
 }

@@ -128,8 +128,8 @@ fn coefficients(
     FftPlanner::new().plan_fft_forward(m).process(&mut buffer);
     let scale = 2.0 / m as f64;
     let (mut a, mut b) = (Vec::with_capacity(terms), Vec::with_capacity(terms));
-    for n in 1..=terms {
-        let x = buffer[n] * shift(n);
+    for (n, &value) in buffer.iter().enumerate().skip(1).take(terms) {
+        let x = value * shift(n);
         a.push(scale * x.re);
         b.push(-scale * x.im);
     }
