@@ -239,6 +239,18 @@ fn noise_free_fit_recovers_the_parameters_to_1e_9() -> R {
     Ok(())
 }
 
+/// The standard errors in the order of the covariance matrix.
+fn standard_errors(fit: &resonance::measured::DampedSinusoidFit) -> [f64; 5] {
+    let e = fit.standard_errors;
+    [
+        e.amplitude,
+        e.natural_frequency,
+        e.damping_ratio,
+        e.phase,
+        e.offset,
+    ]
+}
+
 /// The five parameters in the order of the covariance matrix.
 fn values(p: &DampedSinusoid) -> [f64; 5] {
     [
@@ -256,14 +268,7 @@ fn noisy_fit_is_within_three_standard_errors() -> R {
     let (t, mut x) = samples(&exact, 100.0, 8.0);
     Noise::seeded(2024).add_gaussian(&mut x, 0.005)?;
     let fit = fit_damped_sinusoid(&t, &x)?;
-    let e = fit.standard_errors;
-    let se = [
-        e.amplitude,
-        e.natural_frequency,
-        e.damping_ratio,
-        e.phase,
-        e.offset,
-    ];
+    let se = standard_errors(&fit);
     for (k, (got, want)) in values(&fit.parameters)
         .iter()
         .zip(values(&exact))
@@ -296,14 +301,7 @@ fn one_sigma_coverage_over_200_seeds() -> R {
         let mut x = clean.clone();
         Noise::seeded(seed).add_gaussian(&mut x, 0.01)?;
         let fit = fit_damped_sinusoid(&t, &x)?;
-        let e = fit.standard_errors;
-        let se = [
-            e.amplitude,
-            e.natural_frequency,
-            e.damping_ratio,
-            e.phase,
-            e.offset,
-        ];
+        let se = standard_errors(&fit);
         for (k, (got, want)) in values(&fit.parameters)
             .iter()
             .zip(values(&exact))
@@ -753,6 +751,48 @@ mode  ω [rad/s]   f [Hz]        x1       x2        x3
    2    14.1421  2.25079   1.00000        0  -1.00000
    3    18.4776  2.94080  -0.70711  1.00000  -0.70711
 "
+    );
+    Ok(())
+}
+
+// --- Pictures of data -------------------------------------------------------------------
+
+#[cfg(feature = "plot")]
+#[test]
+fn data_pictures_are_labelled_with_units() -> R {
+    use resonance::plot::{BodePlot, FrequencyUnit, XyPlot};
+    let mut sys = mass_spring_damper();
+    sys.set_constant("damping", 1.0)?;
+    sys.set_coordinate("position", 0.1)?;
+    let t = sys.free_response(3.0)?;
+    let svg = t.phase_portrait("position", "velocity")?.to_svg()?;
+    for label in ["position [m]", "velocity [m/s]", "start"] {
+        assert!(svg.contains(label), "{label}");
+    }
+    let fit = fit_damped_sinusoid(t.time(), t.column("position")?)?;
+    let svg = fit.plot(t.time(), t.column("position")?).to_svg()?;
+    assert!(
+        svg.contains("fit: ωₙ = 10 rad/s (1.592 Hz), ζ = 0.05"),
+        "legend"
+    );
+    assert!(svg.contains("measured") && svg.contains("Time [s]"));
+    let w: Vec<f64> = (1..300).map(|i| 0.1 * i as f64).collect();
+    let h: Vec<nalgebra::Complex<f64>> = w
+        .iter()
+        .map(|&w| nalgebra::Complex::new(100.0 - w * w, w).inv())
+        .collect();
+    let svg = BodePlot::new(w, h)?
+        .natural_frequencies(vec![10.0])
+        .frequency_unit(FrequencyUnit::Hertz)
+        .to_svg()?;
+    assert!(svg.contains("Frequency, f [Hz]") && svg.contains("fₙ = 1.592 Hz"));
+    assert_eq!(
+        XyPlot::new().to_svg().unwrap_err().to_string(),
+        "cannot draw the x-y plot: it has no series; add one with points(x, y, label) or line(x, y, label)"
+    );
+    assert_eq!(
+        XyPlot::new().points(&[1.0, 2.0], &[1.0], "measured").to_svg().unwrap_err().to_string(),
+        "cannot draw the x-y plot: the series 'measured' has 2 x values and 1 y value; give one y for each x, at least one"
     );
     Ok(())
 }

@@ -604,8 +604,8 @@ fn mode_shape_plot() {
         .grounded(true);
     let texts = svg_texts(&plot.to_svg().unwrap());
     for label in [
-        "Mode 1: 0.765 rad/s",
-        "Mode 2: 1.848 rad/s",
+        "Mode 1: 0.765 rad/s (0.1218 Hz)",
+        "Mode 2: 1.848 rad/s (0.2941 Hz)",
         "x1",
         "x2",
         "ground",
