@@ -32,8 +32,9 @@ impl Fourier {
     /// assert!((square.b[0] - 4.0 / PI).abs() < 1e-9 && square.b[1].abs() < 1e-9);
     /// assert!((square.b[2] - 4.0 / (3.0 * PI)).abs() < 2e-9); // jumps of 2: 3 × 2.4e-10 × 2
     /// let mut sys = resonance::systems::mass_spring_damper();
-    /// let t = sys.periodic_forcing_response(square, 5.0)?;
-    /// assert!((t.column("forcing_function")?[10] - 1.0).abs() < 0.2);
+    /// let t = sys.periodic_forcing_response(square.clone(), 5.0)?;
+    /// // The force is the 5-term series (harmonics 1, 3 and 5): 0.707 N at t = 0.1 s.
+    /// assert!((t.column("forcing_function")?[10] - square.value(0.1)).abs() < 1e-12);
     /// # Ok::<(), resonance::Error>(())
     /// ```
     pub fn of_function(f: impl Fn(f64) -> f64, frequency: f64, terms: usize) -> Result<Fourier> {
