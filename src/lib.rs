@@ -84,4 +84,6 @@ pub mod guide {
     pub struct Guide12;
     #[doc = include_str!("../docs/guide/13-built-in-systems.md")]
     pub struct Guide13;
+    #[doc = include_str!("../docs/guide/15-measured-data.md")]
+    pub struct Guide15;
 }
