@@ -12,4 +12,4 @@ pub mod systems;
 
 pub use compare::{max_abs, max_diff, relative_error};
 pub use rk4::State;
-pub use systems::{building_state, forced_building, msd, tutorial_msd, BUILDING_STATE};
+pub use systems::{building_state, chain, forced_building, msd, tutorial_msd, BUILDING_STATE};

@@ -8,7 +8,8 @@
 //! matrix exponential is computed per distinct step length, so a uniform grid costs one.
 //! When no closure is held and every event falls on a sample, the samples between events
 //! are read out in blocks of precomputed transitions (`exact::transition_readout`), a
-//! vectorized product instead of one matrix-vector step per sample.
+//! vectorized product instead of one matrix-vector step per sample, or for large systems
+//! stepped in strides of matrix products in bounded memory (`stepped`).
 
 use std::collections::HashMap;
 use std::sync::Arc;
@@ -16,7 +17,8 @@ use std::sync::Arc;
 use nalgebra::{DMatrix, DVector};
 
 use super::canonical::CanonicalMatrices;
-use super::exact::Blocked;
+use super::expm::expm;
+use super::stepped::{Strategy, Transition};
 use super::generator::{integrate_twice, realize, Generator, Hold};
 use super::inputs::{closure_slots, interpolate, Forcing, Kind};
 use super::system::LinearSystem;
@@ -129,8 +131,23 @@ pub fn forced_response<S: LinearSystem + ?Sized>(
     if forcing.is_empty() {
         return Err(Error::NoForcing);
     }
+    forced_response_with(sys, forcing, sampling, Strategy::Automatic)
+}
+
+/// [`forced_response`] by the propagation `strategy`, for comparing the routes (`Modal`
+/// steps as `Automatic`).
+#[doc(hidden)]
+pub fn forced_response_with<S: LinearSystem + ?Sized>(
+    sys: &S,
+    forcing: &[(&str, Forcing)],
+    sampling: Sampling,
+    strategy: Strategy,
+) -> Result<Trajectory> {
+    if forcing.is_empty() {
+        return Err(Error::NoForcing);
+    }
     let list: Vec<(&str, &Forcing)> = forcing.iter().map(|(c, f)| (*c, f)).collect();
-    respond(sys.model(), &list, None, sampling)
+    respond(sys.model(), &list, None, sampling, strategy)
 }
 
 /// The exact response of a linear system to ground motion (and to any `forcing` on its
@@ -143,7 +160,7 @@ pub fn ground_excitation_response<S: LinearSystem + ?Sized>(
     sampling: Sampling,
 ) -> Result<Trajectory> {
     let list: Vec<(&str, &Forcing)> = forcing.iter().map(|(c, f)| (*c, f)).collect();
-    respond(sys.model(), &list, Some(ground), sampling)
+    respond(sys.model(), &list, Some(ground), sampling, Strategy::Automatic)
 }
 
 /// Attaches `forcing` to `coordinate` of a linear model (see [`LinearSystem::add_forcing`]).
@@ -189,7 +206,7 @@ pub(crate) fn respond_attached(
         return Err(Error::NoForcing);
     }
     let list: Vec<(&str, &Forcing)> = attached.iter().map(|(c, f)| (c.as_str(), f)).collect();
-    let trajectory = respond(model, &list, ground, sampling)?;
+    let trajectory = respond(model, &list, ground, sampling, Strategy::Automatic)?;
     Ok(model.keep(trajectory))
 }
 
@@ -307,7 +324,7 @@ impl<'a> Transitions<'a> {
                 let i = match self.index.get(&key) {
                     Some(&i) => i,
                     None => {
-                        let phi = (self.a * h).exp();
+                        let phi = expm(&(self.a * h));
                         self.cache.push(phi.transpose().as_slice().to_vec());
                         self.index.insert(key, self.cache.len() - 1);
                         self.cache.len() - 1
@@ -419,6 +436,7 @@ fn respond(
     forcing: &[(&str, &Forcing)],
     ground: Option<&GroundMotion>,
     sampling: Sampling,
+    strategy: Strategy,
 ) -> Result<Trajectory> {
     let p = model.parameters();
     let n = p.count(Group::Coordinate);
@@ -451,7 +469,7 @@ fn respond(
     let subdivisions = refine_for_closures(&aug, &span, p, subdivisions)?;
     let grid = step_grid(&span, subdivisions, &aug);
     let outputs = if aug.holds.is_empty() && grid.len() == span.times.len() {
-        blocked_readout(&aug, w, &span)
+        blocked_readout(&aug, w, &span, strategy)
     } else {
         step_by_step(&aug, w, &span, &grid, subdivisions, p)?
     };
@@ -812,7 +830,12 @@ fn step_grid(span: &Span, subdivisions: usize, aug: &Augmented<'_>) -> Vec<(f64,
 /// between events the augmented system is autonomous on a uniform grid, so every output
 /// is a readout of one blocked transition (see `exact::transition_readout`), restarted
 /// from the exact state after each event.
-fn blocked_readout(aug: &Augmented<'_>, mut w: Vec<f64>, span: &Span) -> Outputs {
+fn blocked_readout(
+    aug: &Augmented<'_>,
+    mut w: Vec<f64>,
+    span: &Span,
+    strategy: Strategy,
+) -> Outputs {
     let (n, size, samples, tol) = (aug.n, aug.a_aug.ncols(), span.times.len(), span.tol);
     let f = aug.forced.len();
     let g = usize::from(aug.ground);
@@ -831,7 +854,7 @@ fn blocked_readout(aug: &Augmented<'_>, mut w: Vec<f64>, span: &Span) -> Outputs
             readout[(3 * n + f, c)] = d;
         }
     }
-    let blocked = Blocked::new(&aug.a_aug, &readout, span.h_out, samples);
+    let blocked = Transition::new(&aug.a_aug, &readout, span.h_out, samples, strategy);
     let mut outputs: Vec<Vec<f64>> = (0..readout.nrows())
         .map(|_| Vec::with_capacity(samples))
         .collect();

@@ -57,8 +57,15 @@ impl CanonicalMatrices {
             }
         }
         if n > 1 {
-            let sv = mass.singular_values();
-            let rcond = sv.min() / sv.max();
+            // A diagonal M (lumped masses, the usual many-DoF model) has its diagonal as
+            // singular values: no O(n³) decomposition for a chain of a thousand masses.
+            let rcond = match diagonal(&mass) {
+                Some(d) => d.min() / d.max(),
+                None => {
+                    let sv = mass.singular_values();
+                    sv.min() / sv.max()
+                }
+            };
             if rcond.is_nan() || rcond < MIN_MASS_RCOND {
                 return Err(Error::SingularMass { rcond });
             }
@@ -77,6 +84,11 @@ impl CanonicalMatrices {
 
     /// The state matrix A of x' = A x for the state (coordinates, speeds).
     pub fn state_matrix(&self) -> DMatrix<f64> {
+        if let Some(d) = diagonal(&self.mass) {
+            // M⁻¹ scales rows: exact, and O(n²) instead of two O(n³) solves.
+            let scaled = |m: &DMatrix<f64>| DMatrix::from_fn(m.nrows(), m.ncols(), |i, j| m[(i, j)] / d[i]);
+            return exact::state_matrix(&scaled(&self.stiffness), &scaled(&self.damping));
+        }
         let lu = self.mass.clone().lu();
         // M was checked to be well conditioned, so the solves succeed.
         let minv_k = lu
@@ -93,10 +105,24 @@ impl CanonicalMatrices {
     /// M⁻¹ (M was checked to be well conditioned, so the inverse exists).
     pub(crate) fn mass_inverse(&self) -> DMatrix<f64> {
         let n = self.dof();
+        if let Some(d) = diagonal(&self.mass) {
+            return DMatrix::from_diagonal(&d.map(|m| 1.0 / m));
+        }
         self.mass
             .clone()
             .lu()
             .try_inverse()
             .unwrap_or_else(|| DMatrix::zeros(n, n))
     }
+}
+
+/// The diagonal of `m` if every entry off it is zero (the entries' magnitudes, which for
+/// a checked mass matrix are the positive masses).
+fn diagonal(m: &DMatrix<f64>) -> Option<nalgebra::DVector<f64>> {
+    let n = m.nrows();
+    let off_diagonal_zero = m
+        .column_iter()
+        .enumerate()
+        .all(|(j, column)| column.iter().enumerate().all(|(i, &v)| i == j || v == 0.0));
+    (off_diagonal_zero && m.ncols() == n).then(|| m.diagonal().abs())
 }

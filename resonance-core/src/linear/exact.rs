@@ -1,7 +1,12 @@
 //! Exact free responses: closed forms for one degree of freedom, the matrix exponential
-//! for many. Nothing here integrates numerically.
+//! for many ([`expm`]; [`Strategy`] for how large systems are stepped). Nothing here
+//! integrates numerically.
 
 use nalgebra::{DMatrix, DVector};
+
+use super::stepped::{blocked_length, Transition};
+pub use super::expm::expm;
+pub use super::stepped::Strategy;
 
 /// Below this |d| tau^2 the cos/sin (or cosh/sinh) pair is summed as a power series, which
 /// stays accurate as the damped frequency goes to zero (near critical damping).
@@ -151,11 +156,14 @@ const TILE: usize = 16;
 /// time: one history per row of the readout `R` (the states themselves, accelerations,
 /// forces: anything linear in the state, computed in the same pass).
 ///
-/// The matrices `R e^(A j h)`, j < 64, are computed once and stored along time, so a
-/// block of 64 samples is a product of contiguous coefficient rows with the block's first
-/// state, summed in registers sixteen samples at a time; each block's first state is
-/// `e^(A 64 h)` times the previous one, so rounding is carried from block to block, never
-/// from sample to sample.
+/// For small systems the matrices `R e^(A j h)`, j < 64, are computed once and stored
+/// along time, so a block of 64 samples is a product of contiguous coefficient rows with
+/// the block's first state, summed in registers sixteen samples at a time; each block's
+/// first state is `e^(A 64 h)` times the previous one, so rounding is carried from block
+/// to block, never from sample to sample. Fewer samples per block are stored as the
+/// system grows, and past a few state-size matrices' worth the samples are stepped one
+/// transition `e^(A h)` at a time, in strides (see [`Strategy`]): memory stays a few
+/// state-size matrices plus the output, whatever the size and duration.
 ///
 /// ```
 /// # extern crate resonance_core as resonance;
@@ -173,6 +181,18 @@ pub fn transition_readout(
     x0: &DVector<f64>,
     times: &[f64],
 ) -> Vec<Vec<f64>> {
+    transition_readout_with(a, readout, x0, times, Strategy::Automatic)
+}
+
+/// [`transition_readout`] by the propagation `strategy` (`Modal` steps as `Automatic`).
+#[doc(hidden)]
+pub fn transition_readout_with(
+    a: &DMatrix<f64>,
+    readout: &DMatrix<f64>,
+    x0: &DVector<f64>,
+    times: &[f64],
+    strategy: Strategy,
+) -> Vec<Vec<f64>> {
     let n = times.len();
     let h = if n > 1 {
         (times[n - 1] - times[0]) / (n - 1) as f64
@@ -183,7 +203,7 @@ pub fn transition_readout(
         .map(|_| Vec::with_capacity(n))
         .collect();
     let x0: Vec<f64> = x0.iter().copied().collect();
-    Blocked::new(a, readout, h, n).run(&x0, &mut outputs, n);
+    Transition::new(a, readout, h, n, strategy).run(&x0, &mut outputs, n);
     outputs
 }
 
@@ -205,7 +225,7 @@ impl Blocked {
     /// Transitions for runs of up to `samples` samples (blocks are no longer than that).
     pub(crate) fn new(a: &DMatrix<f64>, readout: &DMatrix<f64>, h: f64, samples: usize) -> Self {
         let (s, m) = (a.nrows(), readout.nrows());
-        let block = BLOCK.min(samples).max(1);
+        let block = blocked_length(s, m, samples, BLOCK);
         let tiles = block.div_ceil(TILE);
         let panel = s * TILE;
         let mut coefficients = vec![0.0; m * tiles * panel];

@@ -6,7 +6,9 @@
 //!   ([`SingleDoFLinearSystem`] with [`SingleDoFLinear`], what only one DoF has, and
 //!   [`MultiDoFLinearSystem`]).
 //! - `free`: the generic exact [`free_response`]; [`exact`]: its closed forms and the
-//!   matrix-exponential propagation.
+//!   matrix-exponential propagation; `expm` (the matrix exponential at any size) and
+//!   `stepped` (which propagation a response takes, and strided stepping for large
+//!   systems, in bounded memory).
 //! - One DoF forced by sinusoids: `harmonic` (sums of sinusoids in closed form, every
 //!   regime, resonances through the divided differences of `divided`) and [`frequency`]
 //!   (frequency response, transmissibility, magnification).
@@ -22,6 +24,7 @@ mod augmented;
 mod canonical;
 mod divided;
 pub mod exact;
+mod expm;
 mod free;
 pub mod frequency;
 mod generator;
@@ -31,14 +34,19 @@ mod modal;
 mod multi;
 mod receptance;
 mod single;
+mod stepped;
 mod system;
 
 pub use crate::regime::{DampingRegime, CRITICAL_TOLERANCE};
+#[doc(hidden)]
+pub use augmented::forced_response_with;
 pub use augmented::{
     forced_response, ground_excitation_response, GroundMotion, HOLD_POINTS_PER_PERIOD,
 };
 pub use canonical::{CanonicalMatrices, MIN_MASS_RCOND};
 pub use free::free_response;
+#[doc(hidden)]
+pub use free::free_response_with;
 pub(crate) use free::free_response_of;
 pub use frequency::{AmplitudePhase, FrequencyPoint, FrequencyResponse};
 pub(crate) use harmonic::non_negative_frequency;

@@ -21,6 +21,7 @@
 use nalgebra::{Complex, DMatrix, DVector, Schur};
 
 use super::canonical::CanonicalMatrices;
+use super::exact;
 use crate::error::{Error, Result};
 use crate::model::Model;
 use crate::parameters::Group;
@@ -65,12 +66,19 @@ impl UndampedModes {
             .cholesky()
             .ok_or(Error::MassNotPositiveDefinite)?
             .l();
-        let y = l
-            .solve_lower_triangular(&m.stiffness)
-            .ok_or(Error::MassNotPositiveDefinite)?;
-        let kt = l
-            .solve_lower_triangular(&y.transpose())
-            .ok_or(Error::MassNotPositiveDefinite)?;
+        let kt = match lumped(&l) {
+            // A diagonal L scales rows and columns: O(n²) instead of two O(n³) solves.
+            Some(d) => DMatrix::from_fn(m.dof(), m.dof(), |i, j| {
+                m.stiffness[(i, j)] / (d[i] * d[j])
+            }),
+            None => {
+                let y = l
+                    .solve_lower_triangular(&m.stiffness)
+                    .ok_or(Error::MassNotPositiveDefinite)?;
+                l.solve_lower_triangular(&y.transpose())
+                    .ok_or(Error::MassNotPositiveDefinite)?
+            }
+        };
         let kt = (&kt + kt.transpose()) * 0.5;
         let eigen = nalgebra::SymmetricEigen::try_new(kt, f64::EPSILON, 10_000).ok_or(
             Error::NoConvergence {
@@ -92,10 +100,13 @@ impl UndampedModes {
             frequencies.push(w2.max(0.0).sqrt());
         }
         let v = DMatrix::from_fn(m.dof(), m.dof(), |r, c| eigen.eigenvectors[(r, order[c])]);
-        let mut shapes = l
-            .transpose()
-            .solve_upper_triangular(&v)
-            .ok_or(Error::MassNotPositiveDefinite)?;
+        let mut shapes = match lumped(&l) {
+            Some(d) => DMatrix::from_fn(m.dof(), m.dof(), |r, c| v[(r, c)] / d[r]),
+            None => l
+                .transpose()
+                .solve_upper_triangular(&v)
+                .ok_or(Error::MassNotPositiveDefinite)?,
+        };
         for mut column in shapes.column_iter_mut() {
             let big = column
                 .iter()
@@ -222,6 +233,65 @@ impl UndampedModes {
         }
         Ok((q, u))
     }
+}
+
+/// The diagonal of a lower-triangular `l` with nothing below it (the Cholesky factor of
+/// lumped masses).
+fn lumped(l: &DMatrix<f64>) -> Option<Vec<f64>> {
+    let n = l.nrows();
+    let diagonal = (0..n).all(|j| ((j + 1)..n).all(|i| l[(i, j)] == 0.0));
+    diagonal.then(|| (0..n).map(|i| l[(i, i)]).collect())
+}
+
+/// Off-diagonal entries of `Uᵀ C U` below this fraction of its largest entry count as
+/// zero: the damping is proportional and the undamped modes decouple it.
+const PROPORTIONAL_TOLERANCE: f64 = 1e-10;
+
+/// The free response of a system with symmetric M (positive definite), K and C whose
+/// damping the undamped modes decouple (`Uᵀ C U` diagonal: no damping, Rayleigh damping,
+/// any C = M f(M⁻¹K)), by superposing each mode's closed form (every regime, exact) on
+/// `times` from `(x0, v0)` at the first: coordinates, speeds and accelerations, one history
+/// per coordinate. `None` when the modes do not decouple the system.
+///
+/// The cost is one symmetric eigenproblem of size n, then three products of the n x n
+/// shapes with the n x samples modal histories.
+pub(crate) fn proportional_free(
+    m: &CanonicalMatrices,
+    x0: &[f64],
+    v0: &[f64],
+    times: &[f64],
+) -> Option<[Vec<Vec<f64>>; 3]> {
+    check_symmetric("damping", &m.damping).ok()?;
+    let modes = UndampedModes::of(m, Vec::new()).ok()?;
+    let u = &modes.shapes;
+    let modal_damping = u.transpose() * (&m.damping * u);
+    let n = m.dof();
+    let largest = modal_damping.amax();
+    for j in 0..n {
+        for i in 0..n {
+            if i != j && modal_damping[(i, j)].abs() > PROPORTIONAL_TOLERANCE * largest {
+                return None;
+            }
+        }
+    }
+    let q0 = u.tr_mul(&(&m.mass * DVector::from_column_slice(x0)));
+    let dq0 = u.tr_mul(&(&m.mass * DVector::from_column_slice(v0)));
+    let samples = times.len();
+    // One quantity at a time (modal histories, then their sum), so only a third of the
+    // output is held twice.
+    let quantity = |which: usize| -> Vec<Vec<f64>> {
+        let mut modal = DMatrix::zeros(samples, n);
+        for (j, &w) in modes.frequencies.iter().enumerate() {
+            let histories = exact::sdof_free(1.0, modal_damping[(j, j)], w * w, q0[j], dq0[j], times);
+            modal.column_mut(j).copy_from_slice(&histories[which]);
+        }
+        let physical = modal * u.transpose();
+        physical
+            .column_iter()
+            .map(|column| column.iter().copied().collect())
+            .collect()
+    };
+    Some([quantity(0), quantity(1), quantity(2)])
 }
 
 fn check_state(x0: &[f64], v0: &[f64], n: usize) -> Result<()> {
