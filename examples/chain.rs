@@ -30,13 +30,14 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let columns = trajectory.columns().len() + 1;
     let output = (columns * samples * 8) as f64;
     let bound = 3.0 * output + 8.0 * (2.0 * n as f64).powi(2) * 8.0;
-    let tip = trajectory.column(&format!("x{n}"))?;
+    let last = |name: &str| trajectory.column(name).map(|x| x[samples - 1]);
     println!(
         "n = {n}, case {case}: {samples} samples x {columns} columns in {seconds:.3} s; \
-         output {:.1} MB, memory bound {:.1} MB; tip at 10 s: {:.12e} m",
+         output {:.1} MB, memory bound {:.1} MB; at 10 s x1 = {:.12e} m, tip = {:.12e} m",
         output / 1e6,
         bound / 1e6,
-        tip[samples - 1]
+        last("x1")?,
+        last(&format!("x{n}"))?,
     );
     Ok(())
 }

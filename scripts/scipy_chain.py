@@ -49,7 +49,7 @@ def main():
     print(
         f"n = {n}, case {case}: {end - start:.3f} s "
         f"(expm {expm_done - start:.3f} s, {samples - 1} steps {end - expm_done:.3f} s); "
-        f"tip at 10 s: {states[-1, n - 1]:.12e} m"
+        f"at 10 s x1 = {states[-1, 0]:.12e} m, tip = {states[-1, n - 1]:.12e} m"
     )
 
 

@@ -3,6 +3,7 @@
 //! (a fixed-step RK4, the reference systems, error measures) live in the unpublished
 //! `resonance-testing` crate, shared with the benchmarks.
 
+mod chain;
 mod derived;
 mod forced;
 mod linear_free_response;

@@ -854,8 +854,9 @@ fn blocked_readout(
             readout[(3 * n + f, c)] = d;
         }
     }
-    let blocked = Transition::new(&aug.a_aug, &readout, span.h_out, samples, strategy);
-    let mut outputs: Vec<Vec<f64>> = (0..readout.nrows())
+    let rows = readout.nrows();
+    let blocked = Transition::new(aug.a_aug.clone(), readout, span.h_out, samples, strategy);
+    let mut outputs: Vec<Vec<f64>> = (0..rows)
         .map(|_| Vec::with_capacity(samples))
         .collect();
     let (mut start, mut pending) = (0, 0);

@@ -181,14 +181,15 @@ pub fn transition_readout(
     x0: &DVector<f64>,
     times: &[f64],
 ) -> Vec<Vec<f64>> {
-    transition_readout_with(a, readout, x0, times, Strategy::Automatic)
+    transition_readout_with(a.clone(), readout.clone(), x0, times, Strategy::Automatic)
 }
 
-/// [`transition_readout`] by the propagation `strategy` (`Modal` steps as `Automatic`).
+/// [`transition_readout`] by the propagation `strategy` (`Modal` steps as `Automatic`),
+/// taking `a` and `readout` so that large ones are freed before the exponential.
 #[doc(hidden)]
 pub fn transition_readout_with(
-    a: &DMatrix<f64>,
-    readout: &DMatrix<f64>,
+    a: DMatrix<f64>,
+    readout: DMatrix<f64>,
     x0: &DVector<f64>,
     times: &[f64],
     strategy: Strategy,

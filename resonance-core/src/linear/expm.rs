@@ -40,6 +40,11 @@ const THETA: f64 = 1.09;
 /// assert!((e[(36, n + 36)] - (w * t).sin() / w).abs() < 1e-13);
 /// ```
 pub fn expm(x: &DMatrix<f64>) -> DMatrix<f64> {
+    exp_of(x.clone())
+}
+
+/// [`expm`] of a matrix it may overwrite (one state-size matrix fewer held at once).
+pub(crate) fn exp_of(x: DMatrix<f64>) -> DMatrix<f64> {
     if x.nrows() < LARGE {
         x.exp()
     } else {
@@ -48,7 +53,7 @@ pub fn expm(x: &DMatrix<f64>) -> DMatrix<f64> {
 }
 
 /// The Taylor route for large matrices: balance, scale, series, square, unbalance.
-fn balanced_taylor(x: &DMatrix<f64>) -> DMatrix<f64> {
+fn balanced_taylor(x: DMatrix<f64>) -> DMatrix<f64> {
     let (mut b, d) = balance(x);
     let norm = one_norm(&b);
     let squarings = if norm > THETA && norm.is_finite() {
@@ -111,9 +116,8 @@ fn taylor(y: &DMatrix<f64>) -> DMatrix<f64> {
 /// `B = D⁻¹ X D` with D diagonal of powers of two chosen so that each row and column of
 /// B have similar off-diagonal sums (Parlett and Reinsch, as LAPACK's `gebal` without
 /// permutations); returns B and D's diagonal.
-fn balance(x: &DMatrix<f64>) -> (DMatrix<f64>, Vec<f64>) {
-    let s = x.nrows();
-    let mut b = x.clone();
+fn balance(mut b: DMatrix<f64>) -> (DMatrix<f64>, Vec<f64>) {
+    let s = b.nrows();
     let mut d = vec![1.0; s];
     for _sweep in 0..100 {
         let mut converged = true;
@@ -178,7 +182,7 @@ mod tests {
         for h in [0.001, 0.01, 0.1] {
             let x = &a * h;
             let reference = x.exp();
-            let ours = balanced_taylor(&x);
+            let ours = balanced_taylor(x.clone());
             let scale = reference.amax();
             assert!(
                 (&ours - &reference).amax() < 1e-13 * scale,
@@ -191,11 +195,11 @@ mod tests {
     #[test]
     fn balancing_is_an_exact_similarity_that_lowers_the_norm() {
         let x = DMatrix::from_row_slice(3, 3, &[1.0, 1e4, 0.0, 1e-4, 2.0, 1e3, 0.0, 1e-3, 3.0]);
-        let (b, d) = balance(&x);
+        let (b, d) = balance(x.clone());
         assert!(one_norm(&b) < 0.1 * one_norm(&x));
         for i in 0..3 {
             for j in 0..3 {
-                assert_eq!(b[(i, j)] * d[j] / d[i], x[(i, j)]);
+                assert_eq!(b[(i, j)] * d[i] / d[j], x[(i, j)]);
             }
         }
     }

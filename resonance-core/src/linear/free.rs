@@ -100,9 +100,8 @@ fn free_response_by(model: &Model, sampling: Sampling, strategy: Strategy) -> Re
             readout
                 .view_mut((2 * n, 0), (n, 2 * n))
                 .copy_from(&a.rows(n, n));
-            let mut states =
-                exact::transition_readout_with(&a, &readout, &start, &times, strategy);
-            drop((a, readout));
+            drop(matrices);
+            let mut states = exact::transition_readout_with(a, readout, &start, &times, strategy);
             let accelerations = states.split_off(2 * n);
             let speeds = states.split_off(n);
             StateHistory {

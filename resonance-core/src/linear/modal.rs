@@ -262,6 +262,12 @@ pub(crate) fn proportional_free(
     times: &[f64],
 ) -> Option<[Vec<Vec<f64>>; 3]> {
     check_symmetric("damping", &m.damping).ok()?;
+    // Caughey and O'Kelly: the modes decouple C exactly when C M⁻¹ K = K M⁻¹ C, i.e. for
+    // symmetric matrices when C M⁻¹ K is symmetric; checked first, in one product,
+    // before the eigenproblem.
+    let product = &m.damping * (m.mass_inverse() * &m.stiffness);
+    check_symmetric("damping", &product).ok()?;
+    drop(product);
     let modes = UndampedModes::of(m, Vec::new()).ok()?;
     let u = &modes.shapes;
     let modal_damping = u.transpose() * (&m.damping * u);

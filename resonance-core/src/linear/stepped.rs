@@ -19,7 +19,7 @@
 use nalgebra::{DMatrix, DMatrixView, DMatrixViewMut, DVector, DVectorViewMut, Dyn, MatrixViewMut};
 
 use super::exact::Blocked;
-use super::expm::expm;
+use super::expm::exp_of;
 
 /// How an exact response is propagated. `Automatic` chooses by size; the others are for
 /// comparing the routes in tests and benchmarks.
@@ -62,9 +62,10 @@ pub(crate) enum Transition {
 impl Transition {
     /// The propagation of x' = a x read out by `readout`, for runs of up to `samples`
     /// samples `h` apart. `Modal` is decided by the caller and steps like `Automatic`.
+    /// Takes `a` and `readout` so that large ones are freed before the exponential.
     pub(crate) fn new(
-        a: &DMatrix<f64>,
-        readout: &DMatrix<f64>,
+        a: DMatrix<f64>,
+        readout: DMatrix<f64>,
         h: f64,
         samples: usize,
         strategy: Strategy,
@@ -77,7 +78,7 @@ impl Transition {
             }
         };
         if blocked {
-            Transition::Blocked(Blocked::new(a, readout, h, samples))
+            Transition::Blocked(Blocked::new(&a, &readout, h, samples))
         } else {
             Transition::Strided(Strided::new(a, readout, h, samples))
         }
@@ -126,9 +127,14 @@ pub(crate) struct Strided {
 
 impl Strided {
     /// The transitions of step `h` for runs of up to `samples` samples.
-    pub(crate) fn new(a: &DMatrix<f64>, readout: &DMatrix<f64>, h: f64, samples: usize) -> Self {
+    pub(crate) fn new(a: DMatrix<f64>, readout: DMatrix<f64>, h: f64, samples: usize) -> Self {
         let s = a.nrows();
-        let step = expm(&(a * h));
+        let copied = (0..readout.nrows().min(s))
+            .take_while(|&r| (0..s).all(|c| readout[(r, c)] == f64::from(u8::from(r == c))))
+            .count();
+        let rest = readout.rows(copied, readout.nrows() - copied).into_owned();
+        drop(readout);
+        let step = exp_of(a * h);
         // b = 2^p minimizing p squarings (each ~ s matrix-vector products' work) plus
         // samples / b sequential matrix-vector products.
         let cost = |p: u32| p as f64 * s as f64 + MATVEC_COST * samples as f64 / 2f64.powi(p as i32);
@@ -139,11 +145,8 @@ impl Strided {
             product.gemm(1.0, &leap, &leap, 0.0);
             std::mem::swap(&mut leap, &mut product);
         }
+        drop(product);
         let stride = 1 << p;
-        let copied = (0..readout.nrows().min(s))
-            .take_while(|&r| (0..s).all(|c| readout[(r, c)] == f64::from(u8::from(r == c))))
-            .count();
-        let rest = readout.rows(copied, readout.nrows() - copied).into_owned();
         let per_sample = s + rest.nrows();
         let chunk = (CHUNK_BUDGET.max(s * s) / per_sample.max(1))
             .max(32 * stride)
@@ -220,5 +223,46 @@ impl Strided {
             done += count;
         }
         state
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every sample of strided runs of any length (within a stride, across strides and
+    /// chunks, restarted from the returned state) equals the exponential applied directly.
+    #[test]
+    fn strided_runs_match_the_exponential_at_every_sample() {
+        let a = DMatrix::from_row_slice(2, 2, &[0.0, 1.0, -4.0, -0.01]);
+        let readout = DMatrix::from_row_slice(3, 2, &[1.0, 0.0, 0.0, 1.0, -4.0, -0.01]);
+        let x0 = DVector::from_vec(vec![1.0, 0.5]);
+        let h = 0.05;
+        for samples in [1, 2, 3, 7, 8, 9, 63, 64, 65, 300, 200_000] {
+            let strided = Strided::new(a.clone(), readout.clone(), h, samples);
+            assert_eq!(strided.copied, 2);
+            let mut outputs = vec![Vec::new(); 3];
+            // Two runs back to back, as between two events.
+            let first = samples / 3;
+            let state = strided.run(x0.as_slice(), &mut outputs, first);
+            let end = strided.run(&state, &mut outputs, samples - first);
+            for history in &outputs {
+                assert_eq!(history.len(), samples);
+            }
+            let check = |k: usize| {
+                let y = &readout * ((&a * (k as f64 * h)).exp() * &x0);
+                for (r, history) in outputs.iter().enumerate() {
+                    let err = (history[k] - y[r]).abs();
+                    assert!(err < 1e-12, "samples {samples}, k = {k}, row {r}: {err}");
+                }
+            };
+            let step = (samples / 500).max(1);
+            (0..samples).step_by(step).for_each(check);
+            check(samples - 1);
+            let past = (&a * (samples as f64 * h)).exp() * &x0;
+            assert!((end[0] - past[0]).abs() < 1e-12 && (end[1] - past[1]).abs() < 1e-12);
+        }
+        // More samples than one chunk holds at this size: several chunks were run.
+        assert!(Strided::new(a, readout, h, 200_000).chunk < 200_000);
     }
 }
