@@ -8,6 +8,9 @@ use resonance::prelude::*;
 use resonance::systems::{bicycle, four_story_building};
 use resonance_testing::{chain, forced_building};
 
+/// Forces on named coordinates.
+type Pushes = Vec<(&'static str, Forcing)>;
+
 /// Samples compared against a slower reference.
 const SAMPLING: Sampling = Sampling {
     initial_time: 0.0,
@@ -101,7 +104,11 @@ fn the_large_system_routes_match_the_blocked_readout_on_the_building_and_the_bic
     bike.set_constant("v", 5.0).unwrap();
     let sampling = Sampling::until(12.0).starting_at(0.5).at_rate(100.0);
     let cases: [(&str, MultiDoFLinearSystem, &[Strategy]); 2] = [
-        ("building", four_story_building(), &[Strategy::Stepped, Strategy::Modal]),
+        (
+            "building",
+            four_story_building(),
+            &[Strategy::Stepped, Strategy::Modal],
+        ),
         ("bicycle", bike, &[Strategy::Stepped]),
     ];
     for (name, sys, routes) in cases {
@@ -116,12 +123,19 @@ fn the_large_system_routes_match_the_blocked_readout_on_the_building_and_the_bic
     let building = forced_building();
     let mut bike = bicycle();
     bike.set_constant("v", 5.0).unwrap();
-    let pushes: [(&str, MultiDoFLinearSystem, Vec<(&str, Forcing)>); 2] = [
+    let pushes: [(&str, MultiDoFLinearSystem, Pushes); 2] = [
         (
             "building",
             building.clone(),
             vec![
-                ("x4", Sine { amplitude: 100.0, frequency: 2.0 }.into()),
+                (
+                    "x4",
+                    Sine {
+                        amplitude: 100.0,
+                        frequency: 2.0,
+                    }
+                    .into(),
+                ),
                 ("x1", Forcing::step(50.0, 3.0)),
                 ("x2", Forcing::impulse(20.0, 7.5)),
             ],
@@ -131,7 +145,14 @@ fn the_large_system_routes_match_the_blocked_readout_on_the_building_and_the_bic
             bike,
             vec![
                 ("delta", Forcing::step(0.5, 2.0)),
-                ("phi", Cosine { amplitude: 1.0, frequency: 3.0 }.into()),
+                (
+                    "phi",
+                    Cosine {
+                        amplitude: 1.0,
+                        frequency: 3.0,
+                    }
+                    .into(),
+                ),
             ],
         ),
     ];
@@ -149,7 +170,14 @@ fn a_forced_large_chain_steps_the_same_response_as_the_blocked_readout() {
     let sys = chain(40, 0.01, 10.0);
     let forcing = [
         ("x40", Forcing::step(1.0, 0.25)),
-        ("x20", Sine { amplitude: 2.0, frequency: 30.0 }.into()),
+        (
+            "x20",
+            Sine {
+                amplitude: 2.0,
+                frequency: 30.0,
+            }
+            .into(),
+        ),
     ];
     let blocked = forced_response_with(&sys, &forcing, SAMPLING, Strategy::Blocked).unwrap();
     let automatic = forced_response_with(&sys, &forcing, SAMPLING, Strategy::Automatic).unwrap();

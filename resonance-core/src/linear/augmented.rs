@@ -18,9 +18,9 @@ use nalgebra::{DMatrix, DVector};
 
 use super::canonical::CanonicalMatrices;
 use super::expm::expm;
-use super::stepped::{Strategy, Transition};
 use super::generator::{integrate_twice, realize, Generator, Hold};
 use super::inputs::{closure_slots, interpolate, Forcing, Kind};
+use super::stepped::{Strategy, Transition};
 use super::system::LinearSystem;
 use crate::error::{finite, Error, Result};
 use crate::model::{Attached, Model, Role};
@@ -160,7 +160,13 @@ pub fn ground_excitation_response<S: LinearSystem + ?Sized>(
     sampling: Sampling,
 ) -> Result<Trajectory> {
     let list: Vec<(&str, &Forcing)> = forcing.iter().map(|(c, f)| (*c, f)).collect();
-    respond(sys.model(), &list, Some(ground), sampling, Strategy::Automatic)
+    respond(
+        sys.model(),
+        &list,
+        Some(ground),
+        sampling,
+        Strategy::Automatic,
+    )
 }
 
 /// Attaches `forcing` to `coordinate` of a linear model (see [`LinearSystem::add_forcing`]).
@@ -856,9 +862,7 @@ fn blocked_readout(
     }
     let rows = readout.nrows();
     let blocked = Transition::new(aug.a_aug.clone(), readout, span.h_out, samples, strategy);
-    let mut outputs: Vec<Vec<f64>> = (0..rows)
-        .map(|_| Vec::with_capacity(samples))
-        .collect();
+    let mut outputs: Vec<Vec<f64>> = (0..rows).map(|_| Vec::with_capacity(samples)).collect();
     let (mut start, mut pending) = (0, 0);
     while start < samples {
         while pending < aug.events.len() && aug.events[pending].0 <= span.times[start] + tol {

@@ -86,7 +86,8 @@ impl CanonicalMatrices {
     pub fn state_matrix(&self) -> DMatrix<f64> {
         if let Some(d) = diagonal(&self.mass) {
             // M⁻¹ scales rows: exact, and O(n²) instead of two O(n³) solves.
-            let scaled = |m: &DMatrix<f64>| DMatrix::from_fn(m.nrows(), m.ncols(), |i, j| m[(i, j)] / d[i]);
+            let scaled =
+                |m: &DMatrix<f64>| DMatrix::from_fn(m.nrows(), m.ncols(), |i, j| m[(i, j)] / d[i]);
             return exact::state_matrix(&scaled(&self.stiffness), &scaled(&self.damping));
         }
         let lu = self.mass.clone().lu();

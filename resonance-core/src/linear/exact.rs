@@ -4,9 +4,9 @@
 
 use nalgebra::{DMatrix, DVector};
 
-use super::stepped::{blocked_length, Transition};
 pub use super::expm::expm;
 pub use super::stepped::Strategy;
+use super::stepped::{blocked_length, Transition};
 
 /// Below this |d| tau^2 the cos/sin (or cosh/sinh) pair is summed as a power series, which
 /// stays accurate as the damped frequency goes to zero (near critical damping).

@@ -45,9 +45,9 @@ pub use augmented::{
 };
 pub use canonical::{CanonicalMatrices, MIN_MASS_RCOND};
 pub use free::free_response;
+pub(crate) use free::free_response_of;
 #[doc(hidden)]
 pub use free::free_response_with;
-pub(crate) use free::free_response_of;
 pub use frequency::{AmplitudePhase, FrequencyPoint, FrequencyResponse};
 pub(crate) use harmonic::non_negative_frequency;
 pub use harmonic::{

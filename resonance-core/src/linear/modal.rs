@@ -68,9 +68,9 @@ impl UndampedModes {
             .l();
         let kt = match lumped(&l) {
             // A diagonal L scales rows and columns: O(n²) instead of two O(n³) solves.
-            Some(d) => DMatrix::from_fn(m.dof(), m.dof(), |i, j| {
-                m.stiffness[(i, j)] / (d[i] * d[j])
-            }),
+            Some(d) => {
+                DMatrix::from_fn(m.dof(), m.dof(), |i, j| m.stiffness[(i, j)] / (d[i] * d[j]))
+            }
             None => {
                 let y = l
                     .solve_lower_triangular(&m.stiffness)
@@ -288,7 +288,8 @@ pub(crate) fn proportional_free(
     let quantity = |which: usize| -> Vec<Vec<f64>> {
         let mut modal = DMatrix::zeros(samples, n);
         for (j, &w) in modes.frequencies.iter().enumerate() {
-            let histories = exact::sdof_free(1.0, modal_damping[(j, j)], w * w, q0[j], dq0[j], times);
+            let histories =
+                exact::sdof_free(1.0, modal_damping[(j, j)], w * w, q0[j], dq0[j], times);
             modal.column_mut(j).copy_from_slice(&histories[which]);
         }
         let physical = modal * u.transpose();

@@ -137,8 +137,11 @@ impl Strided {
         let step = exp_of(a * h);
         // b = 2^p minimizing p squarings (each ~ s matrix-vector products' work) plus
         // samples / b sequential matrix-vector products.
-        let cost = |p: u32| p as f64 * s as f64 + MATVEC_COST * samples as f64 / 2f64.powi(p as i32);
-        let p = (0..=6).min_by(|&x, &y| cost(x).total_cmp(&cost(y))).unwrap_or(0);
+        let cost =
+            |p: u32| p as f64 * s as f64 + MATVEC_COST * samples as f64 / 2f64.powi(p as i32);
+        let p = (0..=6)
+            .min_by(|&x, &y| cost(x).total_cmp(&cost(y)))
+            .unwrap_or(0);
         let mut leap = step.clone();
         let mut product = DMatrix::zeros(s, s);
         for _ in 0..p {
@@ -191,8 +194,7 @@ impl Strided {
             for j in 1..b {
                 let (before, after) = phases.split_at_mut(j * phase_len);
                 let previous = DMatrixView::from_slice(&before[(j - 1) * phase_len..], s, groups);
-                let mut next =
-                    DMatrixViewMut::from_slice(&mut after[..phase_len], s, groups);
+                let mut next = DMatrixViewMut::from_slice(&mut after[..phase_len], s, groups);
                 next.gemm(1.0, &self.step, &previous, 0.0);
             }
             let at = |t: usize| ((t % b) * groups + t / b) * s;
@@ -206,13 +208,14 @@ impl Strided {
                 rest.resize(m * width, 0.0);
                 for j in 0..b {
                     let x = DMatrixView::from_slice(&phases[j * phase_len..], s, groups);
-                    let mut y = MatrixViewMut::<f64, Dyn, Dyn, Dyn, Dyn>::from_slice_with_strides_generic(
-                        &mut rest[j..],
-                        Dyn(m),
-                        Dyn(groups),
-                        Dyn(width),
-                        Dyn(b),
-                    );
+                    let mut y =
+                        MatrixViewMut::<f64, Dyn, Dyn, Dyn, Dyn>::from_slice_with_strides_generic(
+                            &mut rest[j..],
+                            Dyn(m),
+                            Dyn(groups),
+                            Dyn(width),
+                            Dyn(b),
+                        );
                     y.gemm(1.0, &self.rest, &x, 0.0);
                 }
                 for (r, history) in outputs[self.copied..].iter_mut().enumerate() {
