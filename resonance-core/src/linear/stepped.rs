@@ -50,7 +50,7 @@ const SHORTEST_BLOCK: usize = 16;
 const MATVEC_COST: f64 = 16.0;
 
 /// Doubles the stepping buffers may hold per chunk of samples, at least.
-const CHUNK_BUDGET: usize = 1 << 18;
+const CHUNK_BUDGET: usize = 1 << 17;
 
 /// The propagation of one response: the blocked readout or the strided stepping, with
 /// the same interface.
@@ -152,7 +152,7 @@ impl Strided {
         let stride = 1 << p;
         let per_sample = s + rest.nrows();
         let chunk = (CHUNK_BUDGET.max(s * s) / per_sample.max(1))
-            .max(32 * stride)
+            .max(8 * stride)
             .div_ceil(stride)
             * stride;
         Self {
