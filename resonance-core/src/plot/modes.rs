@@ -322,12 +322,23 @@ impl<F: Fn(f64) -> String> LabelledAxis<F> {
         bitmap: bool,
     ) -> Result<()> {
         let y = &self.spec;
+        // Captions cannot wrap: in narrow panels (four modes side by side) the font shrinks
+        // so that a caption with both units stays inside its own panel.
+        let label_area = if y.labels { 100 } else { 0 };
+        let width = f64::from(area.dim_in_pixel().0.saturating_sub(label_area + 15));
+        let chars = caption.chars().count().max(1) as f64;
+        let caption_px = axes::DESC_PX.min(2.0 * width / chars).max(10.0);
         let mut chart = ChartBuilder::on(area)
             .margin_top(10)
             .margin_right(15)
-            .caption(caption, axes::desc_font())
+            .caption(
+                caption,
+                (crate::plot::output::FONT, caption_px)
+                    .into_font()
+                    .color(&BLACK),
+            )
             .x_label_area_size(60)
-            .y_label_area_size(if y.labels { 100 } else { 0 })
+            .y_label_area_size(label_area)
             .build_cartesian_2d(x.ranged(), y.ranged())
             .map_err(fail)?;
         let xf = |v: &f64| axes::short_number(*v);
