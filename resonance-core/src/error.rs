@@ -851,6 +851,22 @@ pub enum Error {
         end: f64,
     },
 
+    /// An animation file name whose extension is not an animation format we write.
+    #[error("cannot tell which animation format to write for '{path}': the file name must end in .gif (an image that plays anywhere) or .html (a player with play, pause, a time slider and speed control)")]
+    UnknownAnimationFormat {
+        /// The file name.
+        path: String,
+    },
+
+    /// A GIF asked to play faster than 50 frames per second.
+    #[error("a GIF cannot play {} frames per second: its delays are whole hundredths of a second and browsers slow down delays shorter than 2/100 s, so a GIF plays at most 50 frames per second; {hint}", crate::error::num(*fps))]
+    GifFrameRate {
+        /// The frame rate asked for (the fastest, for uneven frames), in frames per second.
+        fps: f64,
+        /// What to do instead.
+        hint: String,
+    },
+
     // --- I/O ---
     /// Writing a file failed.
     #[error("could not write {path}: {source}")]

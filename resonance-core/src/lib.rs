@@ -76,9 +76,12 @@ pub mod prelude {
         Crossing, EventAction, Method, MultiDoFNonLinearSystem, NonLinearSystem,
         SingleDoFNonLinearSystem, Solver,
     };
+    pub use crate::plot::Phasor;
     #[cfg(feature = "plot")]
     pub use crate::plot::{BodePlot, FrequencyResponsePlot, ModeShapePlot, TimeHistoryPlot};
     pub use crate::plot::{Canvas, Color, ConfigurationDrawing};
+    #[cfg(feature = "plot")]
+    pub use crate::plot::{ConfigurationAnimation, PhasorAnimation};
     pub use crate::Error;
     pub use crate::{by_name, drawing_by_name, ByName, Model, Table};
     pub use crate::{
@@ -86,6 +89,7 @@ pub mod prelude {
         SingleDoFLinear, SingleDoFLinearSystem, System, Trajectory,
     };
     pub use crate::{Cosine, ForcingOptions, Fourier, FrequencyResponse, Harmonic, Sine, Sinusoid};
+    pub use nalgebra::Complex;
     pub use nalgebra::{dmatrix, dvector, DMatrix, DVector};
     pub use resonance_sym::{Expr, Lagrange, Scope};
     pub use std::f64::consts::PI;

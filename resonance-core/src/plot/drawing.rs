@@ -75,18 +75,59 @@ fn resolve(p: &Parameters, arguments: &[String]) -> Result<(Vec<Slot>, Vec<Kind>
 }
 
 /// Where the values of a drawing come from.
-enum Source<'t> {
+pub(crate) enum Source<'t> {
     /// The system's current constants, coordinates, speeds and measurements, at time 0.
     Now,
     /// Sample `index` of a trajectory.
     Sample(&'t Trajectory, usize),
+    /// A trajectory at a time between its samples (an animation frame): values linearly
+    /// interpolated; `__hist` is the samples before the time and the interpolated value,
+    /// `__futr` the interpolated value and the samples after it.
+    At(&'t Trajectory, f64),
+}
+
+/// Where `time` falls in the sample times `t` (increasing, `time` within them): the exact
+/// sample, or the sample after it with the weight of that sample in the interpolation.
+pub(crate) fn locate(t: &[f64], time: f64) -> Result<usize, (usize, f64)> {
+    let after = t.partition_point(|&s| s < time).min(t.len() - 1);
+    let slack = 1e-9 * (t[t.len() - 1] - t[0]).abs().max(1e-300);
+    if (t[after] - time).abs() <= slack {
+        Ok(after)
+    } else if after > 0 && (time - t[after - 1]).abs() <= slack {
+        Ok(after - 1)
+    } else if after == 0 {
+        Ok(0)
+    } else {
+        Err((after, (time - t[after - 1]) / (t[after] - t[after - 1])))
+    }
 }
 
 fn name_of(p: &Parameters, group: Group, i: usize) -> String {
     p.names(group).nth(i).unwrap_or_default().to_string()
 }
 
-fn draw(model: &Model, source: Source<'_>) -> Result<Canvas> {
+/// Each argument's column of `trajectory` (a constant as its one value in `constants`).
+fn columns<'t>(
+    p: &Parameters,
+    constants: &'t [f64],
+    slots: &[Slot],
+    trajectory: &'t Trajectory,
+) -> Result<Vec<&'t [f64]>> {
+    slots
+        .iter()
+        .map(|&s| {
+            Ok(match s {
+                Slot::Constant(i) => std::slice::from_ref(&constants[i]),
+                Slot::Time => trajectory.time(),
+                Slot::Coordinate(i) => trajectory.column(&name_of(p, Group::Coordinate, i))?,
+                Slot::Speed(i) => trajectory.column(&name_of(p, Group::Speed, i))?,
+                Slot::Measurement(i) => trajectory.column(&name_of(p, Group::Measurement, i))?,
+            })
+        })
+        .collect()
+}
+
+pub(crate) fn draw(model: &Model, source: Source<'_>) -> Result<Canvas> {
     let Some(Attached {
         role: Role::Drawing(drawing),
         slots,
@@ -121,23 +162,44 @@ fn draw(model: &Model, source: Source<'_>) -> Result<Canvas> {
                 .collect();
             (drawing.func)(&args, &mut canvas);
         }
-        Source::Sample(trajectory, k) => {
-            let series: Vec<&[f64]> = slots
+        Source::At(trajectory, time) => {
+            let (after, w) = match locate(trajectory.time(), time) {
+                Ok(k) => return draw(model, Source::Sample(trajectory, k)),
+                Err(between) => between,
+            };
+            let series = columns(p, &constants, slots, trajectory)?;
+            // The interpolated value, and the series it ends or starts, owned per argument.
+            let parts: Vec<(f64, Vec<f64>)> = series
                 .iter()
-                .map(|&s| {
-                    Ok(match s {
-                        Slot::Constant(i) => std::slice::from_ref(&constants[i]),
-                        Slot::Time => trajectory.time(),
-                        Slot::Coordinate(i) => {
-                            trajectory.column(&name_of(p, Group::Coordinate, i))?
-                        }
-                        Slot::Speed(i) => trajectory.column(&name_of(p, Group::Speed, i))?,
-                        Slot::Measurement(i) => {
-                            trajectory.column(&name_of(p, Group::Measurement, i))?
-                        }
-                    })
+                .zip(&drawing.kinds)
+                .map(|(column, kind)| {
+                    if column.len() == 1 {
+                        return (column[0], Vec::new());
+                    }
+                    let v = column[after - 1] + w * (column[after] - column[after - 1]);
+                    let values = match kind {
+                        Kind::Now => vec![v],
+                        Kind::Hist => column[..after].iter().copied().chain([v]).collect(),
+                        Kind::Futr => [v]
+                            .into_iter()
+                            .chain(column[after..].iter().copied())
+                            .collect(),
+                    };
+                    (v, values)
                 })
-                .collect::<Result<_>>()?;
+                .collect();
+            let args: Vec<Arg<'_>> = parts
+                .iter()
+                .zip(&series)
+                .map(|((value, values), column)| Arg {
+                    value: *value,
+                    values: if column.len() == 1 { column } else { values },
+                })
+                .collect();
+            (drawing.func)(&args, &mut canvas);
+        }
+        Source::Sample(trajectory, k) => {
+            let series = columns(p, &constants, slots, trajectory)?;
             let args: Vec<Arg<'_>> = series
                 .iter()
                 .zip(&drawing.kinds)
@@ -266,6 +328,19 @@ pub trait ConfigurationDrawing: System {
         Self: Sized,
     {
         self.configuration_drawing()?.save(path)
+    }
+
+    /// An animation of the drawing over `trajectory` (a response of this system) at
+    /// `fps` frames per second, to save as an animated GIF or an HTML player; see
+    /// [`ConfigurationAnimation`](crate::plot::ConfigurationAnimation). Every frame is
+    /// drawn now, so a drawing that fails for some state is refused here, naming the frame.
+    #[cfg(feature = "plot")]
+    fn animate_configuration(
+        &self,
+        trajectory: &Trajectory,
+        fps: f64,
+    ) -> Result<crate::plot::ConfigurationAnimation> {
+        crate::plot::ConfigurationAnimation::new(self.model(), trajectory, fps)
     }
 
     /// Renders the drawing at `time` of the latest response to `path`.

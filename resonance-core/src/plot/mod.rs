@@ -27,11 +27,17 @@
 //!   builds the original's default one.
 //! - [`BodePlot`]: magnitude in dB and phase of one receptance entry on a log frequency axis.
 //! - [`ModeShapePlot`]: one panel per mode.
+//! - [`animation`]: [`ConfigurationAnimation`]
+//!   ([`ConfigurationDrawing::animate_configuration`]) and [`PhasorAnimation`] as animated
+//!   GIFs or self-contained HTML players; [`Phasor`] itself needs no feature.
+//! - With the `evcxr` feature, `evcxr_display` on every picture and animation, so they
+//!   show inline in a Rust Jupyter kernel.
 
 // Without the feature the links above name items that are not compiled.
 #![cfg_attr(not(feature = "plot"), allow(rustdoc::broken_intra_doc_links))]
 
 // The display list: always compiled.
+pub mod animation;
 mod arg;
 pub mod builtin;
 mod canvas;
@@ -45,6 +51,8 @@ pub(crate) mod axes;
 mod canvas_render;
 #[cfg(feature = "plot")]
 mod clip;
+#[cfg(all(feature = "plot", any(feature = "evcxr", test)))]
+mod evcxr;
 #[cfg(feature = "plot")]
 pub(crate) mod frequency;
 #[cfg(feature = "plot")]
@@ -54,6 +62,9 @@ mod output;
 #[cfg(feature = "plot")]
 mod time_history;
 
+pub use animation::Phasor;
+#[cfg(feature = "plot")]
+pub use animation::{AnimationFormat, ConfigurationAnimation, PhasorAnimation};
 pub use arg::Arg;
 pub use canvas::{Canvas, Color, ShapeRef, MAX_SPRING_ZIGZAGS, MAX_TEXT_SIZE};
 pub use drawing::ConfigurationDrawing;

@@ -110,43 +110,69 @@ pub(crate) fn to_rgb<D: Draw>(picture: &D) -> Result<Vec<u8>> {
     Ok(buffer)
 }
 
-/// The picture encoded as a PNG file: indexed colour when it has at most 256 colours
-/// (line drawings usually do, and are then several times smaller), RGB otherwise.
-pub(crate) fn to_png<D: Draw>(picture: &D) -> Result<Vec<u8>> {
-    let rgb = to_rgb(picture)?;
-    let (w, h) = picture.pixels();
+/// The exact palette of RGB pixels and each pixel's index in it, when they have at most
+/// `max` colours (at most 256); `None` when there are more.
+///
+/// Line drawings usually have few colours (anti-aliased text adds some greys), so PNG and
+/// GIF files can keep every pixel exactly; colours are numbered in order of appearance.
+pub(crate) fn exact_palette(rgb: &[u8], max: usize) -> Option<(Vec<[u8; 3]>, Vec<u8>)> {
     let mut palette: Vec<[u8; 3]> = Vec::new();
     let mut index = std::collections::HashMap::new();
     let mut indices = Vec::with_capacity(rgb.len() / 3);
+    // Most pixels repeat their left neighbour (background, fills), so look that up first.
+    let mut last: Option<([u8; 3], u8)> = None;
     for px in rgb.chunks_exact(3) {
         let c = [px[0], px[1], px[2]];
-        let i = *index.entry(c).or_insert_with(|| {
-            palette.push(c);
-            palette.len() - 1
-        });
-        if palette.len() > 256 {
-            break;
-        }
-        indices.push(i as u8);
+        let i = match last {
+            Some((l, i)) if l == c => i,
+            _ => {
+                let i = *index.entry(c).or_insert_with(|| {
+                    palette.push(c);
+                    palette.len() - 1
+                });
+                if palette.len() > max.min(256) {
+                    return None;
+                }
+                last = Some((c, i as u8));
+                i as u8
+            }
+        };
+        indices.push(i);
     }
+    Some((palette, indices))
+}
+
+/// RGB pixels (row by row, `size` in pixels) encoded as a PNG file: indexed colour when
+/// they have at most 256 colours (line drawings usually do, and are then several times
+/// smaller), RGB otherwise.
+pub(crate) fn png_from_rgb(rgb: &[u8], (w, h): (u32, u32)) -> Result<Vec<u8>> {
+    let indexed = exact_palette(rgb, 256);
     let mut bytes = Vec::new();
     {
         let mut encoder = png::Encoder::new(&mut bytes, w, h);
         encoder.set_depth(png::BitDepth::Eight);
         encoder.set_compression(png::Compression::Default);
-        let data = if palette.len() <= 256 {
-            encoder.set_color(png::ColorType::Indexed);
-            encoder.set_palette(palette.concat());
-            &indices
-        } else {
-            encoder.set_color(png::ColorType::Rgb);
-            &rgb
+        let data = match &indexed {
+            Some((palette, indices)) => {
+                encoder.set_color(png::ColorType::Indexed);
+                encoder.set_palette(palette.concat());
+                indices
+            }
+            None => {
+                encoder.set_color(png::ColorType::Rgb);
+                rgb
+            }
         };
         let mut writer = encoder.write_header().map_err(fail)?;
         writer.write_image_data(data).map_err(fail)?;
         writer.finish().map_err(fail)?;
     }
     Ok(bytes)
+}
+
+/// The picture encoded as a PNG file (see [`png_from_rgb`]).
+pub(crate) fn to_png<D: Draw>(picture: &D) -> Result<Vec<u8>> {
+    png_from_rgb(&to_rgb(picture)?, picture.pixels())
 }
 
 /// The picture as SVG text.
@@ -212,6 +238,12 @@ macro_rules! picture_methods {
             /// The picture as SVG text.
             pub fn to_svg(&self) -> $crate::Result<String> {
                 $crate::plot::output::to_svg(self)
+            }
+
+            /// Shows the picture inline in a Rust Jupyter kernel (evcxr), as PNG.
+            #[cfg(feature = "evcxr")]
+            pub fn evcxr_display(&self) {
+                print!("{}", $crate::plot::evcxr::png(self.to_png()));
             }
         }
     };
