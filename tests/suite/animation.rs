@@ -522,3 +522,135 @@ fn phasor_animations_refuse_what_cannot_be_drawn() {
         .to_string();
     assert!(e.contains("phasor 0 at t = 1 s"), "{e}");
 }
+
+/// The Chromium to drive: `RESONANCE_CHROMIUM`, or `chromium` / `chromium-browser` on PATH.
+fn chromium() -> Option<PathBuf> {
+    if let Some(path) = std::env::var_os("RESONANCE_CHROMIUM") {
+        return Some(PathBuf::from(path));
+    }
+    let path = std::env::var_os("PATH")?;
+    std::env::split_paths(&path)
+        .flat_map(|dir| ["chromium", "chromium-browser"].map(|name| dir.join(name)))
+        .find(|p| p.is_file())
+}
+
+/// The test page: the player embedded, then a script that moves the slider, reads what
+/// the player shows, plays for 500 ms and pauses, and writes it all into `#result`.
+const TEST_SCRIPT: &str = r#"<pre id="result">not run</pre>
+<script>
+window.addEventListener("load", function () {
+  var root = document.querySelector(".resonance-player");
+  var q = function (c) { return root.querySelector("." + c); };
+  var read = function () {
+    var src = q("rp-frame").src;
+    return root.getAttribute("data-frame") + "|" + q("rp-time").textContent + "|" +
+      q("rp-index").textContent + "|" + src.length + "|" + src.slice(-24) + "|" + q("rp-play").textContent;
+  };
+  var out = ["start " + read()];
+  var slider = q("rp-slider");
+  slider.value = "7";
+  slider.dispatchEvent(new Event("input"));
+  out.push("slider " + read());
+  q("rp-play").click();
+  out.push("playing " + read());
+  setTimeout(function () {
+    q("rp-play").click();
+    out.push("paused " + read());
+    document.getElementById("result").textContent = out.join("\n");
+    console.log("resonance player test done");
+  }, 500);
+});
+</script>
+"#;
+
+#[test]
+fn the_html_player_moves_its_slider_and_plays_in_headless_chromium() {
+    let mandatory = std::env::var("RESONANCE_BROWSER_TESTS").as_deref() == Ok("1");
+    let Some(browser) = chromium() else {
+        assert!(
+            !mandatory,
+            "RESONANCE_BROWSER_TESTS=1 but no chromium on PATH (install it, e.g. apt-get install -y chromium, or set RESONANCE_CHROMIUM)"
+        );
+        eprintln!("skipped: the HTML player's browser test needs chromium on PATH (or RESONANCE_CHROMIUM); set RESONANCE_BROWSER_TESTS=1 to make it mandatory");
+        return;
+    };
+    let mut sys = released_msd();
+    let t = sys.free_response(1.0).unwrap();
+    let a = sys.animate_configuration(&t, 30.0).unwrap().size(200, 150);
+    let fragment = a.to_html_fragment().unwrap();
+    let frames = html_frames(&fragment);
+    let page = temp("player-test.html");
+    std::fs::write(
+        &page,
+        format!("<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>player test</title></head><body>\n{fragment}{TEST_SCRIPT}</body></html>\n"),
+    )
+    .unwrap();
+    let profile = temp("chromium-profile");
+    std::fs::create_dir_all(&profile).unwrap();
+    let output = std::process::Command::new(&browser)
+        .args([
+            "--headless",
+            "--no-sandbox",
+            "--disable-gpu",
+            "--no-first-run",
+            "--disable-background-networking",
+            "--disable-component-update",
+            "--disable-sync",
+        ])
+        .arg(format!("--user-data-dir={}", profile.display()))
+        .args([
+            "--enable-logging=stderr",
+            "--v=0",
+            "--virtual-time-budget=10000",
+            "--dump-dom",
+        ])
+        .arg(format!("file://{}", page.display()))
+        .output()
+        .expect("chromium runs");
+    let dom = String::from_utf8_lossy(&output.stdout);
+    let log = String::from_utf8_lossy(&output.stderr);
+    assert!(output.status.success(), "chromium failed: {log}");
+    let result = dom
+        .split("<pre id=\"result\">")
+        .nth(1)
+        .and_then(|s| s.split("</pre>").next())
+        .unwrap_or_else(|| panic!("no #result in the DOM: {dom}"));
+    let lines: Vec<Vec<&str>> = result.lines().map(|l| l.split('|').collect()).collect();
+    assert_eq!(lines.len(), 4, "{result}\n{log}");
+    // The data URI shown ends like frame k's.
+    let uri_end = |k: usize| {
+        let uri = format!(
+            "data:image/png;base64,{}",
+            base64::engine::general_purpose::STANDARD.encode(&frames[k])
+        );
+        (uri.len().to_string(), uri[uri.len() - 24..].to_string())
+    };
+    let check = |line: &[&str], label: &str, k: usize, play: &str| {
+        assert_eq!(line[0], format!("{label} {k}"), "{result}");
+        assert_eq!(line[1], format!("t = {:.3} s", k as f64 / 30.0), "{result}");
+        assert_eq!(line[2], format!("frame {} of 31", k + 1), "{result}");
+        assert_eq!(
+            (line[3].to_string(), line[4].to_string()),
+            uri_end(k),
+            "{result}"
+        );
+        assert_eq!(line[5], play, "{result}");
+    };
+    check(&lines[0], "start", 0, "Play");
+    check(&lines[1], "slider", 7, "Play");
+    check(&lines[2], "playing", 7, "Pause");
+    // 500 ms at 30 fps moves about 15 frames on from frame 7.
+    let k: usize = lines[3][0].trim_start_matches("paused ").parse().unwrap();
+    assert!((18..=25).contains(&k), "{result}");
+    check(&lines[3], "paused", k, "Play");
+    assert!(
+        log.contains("resonance player test done"),
+        "the console is read: {log}"
+    );
+    for line in log.lines() {
+        assert!(
+            !(line.contains("CONSOLE") && (line.contains("Error") || line.contains("Uncaught"))),
+            "a console error: {line}"
+        );
+    }
+}

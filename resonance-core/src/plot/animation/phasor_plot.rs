@@ -31,7 +31,7 @@ const SET1: [RGBColor; 10] = [
 ];
 
 /// Width of the tick-label area left of both panels, so that their real axes line up.
-const Y_AREA: u32 = 80;
+const Y_AREA: u32 = 100;
 
 /// The animation of rotating phasors, as in the course's phasor demonstrations: above,
 /// the s-plane with each phasor as a thick vector, a dot at its tip, a thin line from the
@@ -315,6 +315,7 @@ impl Draw for PhasorFrame<'_> {
         // The s-plane.
         let mut chart = ChartBuilder::on(&top)
             .margin_top(12)
+            .margin_left(8)
             .margin_right(20)
             .x_label_area_size(8)
             .y_label_area_size(Y_AREA)
@@ -358,11 +359,14 @@ impl Draw for PhasorFrame<'_> {
         }
         let time = format!("t = {:.3} s", t[i]);
         chart
-            .draw_series(std::iter::once(Text::new(
-                time,
-                (re.0, im.1),
-                label_font().pos(Pos::new(HPos::Left, VPos::Top)),
-            )))
+            .draw_series(std::iter::once(
+                EmptyElement::at((re.1, im.1))
+                    + Text::new(
+                        time,
+                        (-8, 6),
+                        label_font().pos(Pos::new(HPos::Right, VPos::Top)),
+                    ),
+            ))
             .map_err(fail)?;
 
         // The real parts against time, running downwards.
@@ -372,6 +376,7 @@ impl Draw for PhasorFrame<'_> {
         };
         let mut chart = ChartBuilder::on(&bottom)
             .margin_top(6)
+            .margin_left(8)
             .margin_right(20)
             .margin_bottom(6)
             .x_label_area_size(60)

@@ -72,11 +72,11 @@ pub(crate) fn to_fragment(
 <style>{STYLE}</style>
 <img class="rp-frame" width="{w}" height="{h}" alt="{title}">
 <div class="rp-controls">
-<button type="button" class="rp-first" title="First frame" aria-label="First frame">&#x23EE;</button>
+<button type="button" class="rp-first" title="First frame" aria-label="First frame">|&#x25C0;</button>
 <button type="button" class="rp-prev" title="Previous frame" aria-label="Previous frame">&#x25C0;</button>
 <button type="button" class="rp-play" aria-pressed="false">Play</button>
 <button type="button" class="rp-next" title="Next frame" aria-label="Next frame">&#x25B6;</button>
-<button type="button" class="rp-last" title="Last frame" aria-label="Last frame">&#x23ED;</button>
+<button type="button" class="rp-last" title="Last frame" aria-label="Last frame">&#x25B6;|</button>
 <input type="range" class="rp-slider" min="0" max="{max}" step="1" value="0" aria-label="Time">
 <span class="rp-time"></span>
 <span class="rp-index"></span>
