@@ -429,7 +429,7 @@ fn a_phasor_animation_plays_at_its_times_stretched() {
     assert_eq!(gif.shown.len(), 51);
     // The original waited time_stretch/dt ms (25 ms here); the frames are 0.04 s apart.
     assert!(gif.delays.iter().all(|&d| d == 4), "{:?}", gif.delays);
-    let slow = PhasorAnimation::new(&t, &[p.clone()])
+    let slow = PhasorAnimation::new(&t, std::slice::from_ref(&p))
         .unwrap()
         .size(300, 360)
         .time_stretch(2.5);
@@ -437,7 +437,7 @@ fn a_phasor_animation_plays_at_its_times_stretched() {
         .delays
         .iter()
         .all(|&d| d == 10));
-    let once = PhasorAnimation::new(&t, &[p.clone()])
+    let once = PhasorAnimation::new(&t, std::slice::from_ref(&p))
         .unwrap()
         .size(300, 360)
         .repeat(false)
@@ -446,7 +446,7 @@ fn a_phasor_animation_plays_at_its_times_stretched() {
     assert_eq!(gif.repeat, gif::Repeat::Finite(0));
     assert_eq!(gif.delays[50], 24);
     // Too fast for a GIF: 0.04 s frames stretched by 0.25 are 100 per second.
-    let e = PhasorAnimation::new(&t, &[p.clone()])
+    let e = PhasorAnimation::new(&t, std::slice::from_ref(&p))
         .unwrap()
         .time_stretch(0.25)
         .to_gif()
@@ -457,7 +457,7 @@ fn a_phasor_animation_plays_at_its_times_stretched() {
         "{e}"
     );
     // The HTML player plays it, with the frame times shown.
-    let html = PhasorAnimation::new(&t, &[p.clone()])
+    let html = PhasorAnimation::new(&t, std::slice::from_ref(&p))
         .unwrap()
         .size(300, 360)
         .time_stretch(0.25)
@@ -483,7 +483,7 @@ fn phasor_animations_refuse_what_cannot_be_drawn() {
     let p = Phasor::new(Complex::new(1.0, 0.0)).with_frequency(1.0);
     let t = [0.0, 0.1, 0.1];
     assert_eq!(
-        PhasorAnimation::new(&t, &[p.clone()]).err().unwrap().to_string(),
+        PhasorAnimation::new(&t, std::slice::from_ref(&p)).err().unwrap().to_string(),
         "cannot draw the phasor animation: the times of the phasor animation must increase, but time 2 (0.1 s) is not after time 1 (0.1 s)"
     );
     assert!(PhasorAnimation::new(&[0.0, 1.0], &[])
@@ -497,14 +497,14 @@ fn phasor_animations_refuse_what_cannot_be_drawn() {
         .unwrap()
         .to_string()
         .contains("initial real part of phasor 0"));
-    let a = PhasorAnimation::new(&[0.0, 1.0], &[p.clone()])
+    let a = PhasorAnimation::new(&[0.0, 1.0], std::slice::from_ref(&p))
         .unwrap()
         .re_range(1.0, -1.0);
     assert_eq!(
         a.to_gif().unwrap_err().to_string(),
         "cannot draw the phasor animation: re_range(1, -1) must increase; give the lower limit first"
     );
-    let e = PhasorAnimation::new(&[0.0, 1.0], &[p.clone()])
+    let e = PhasorAnimation::new(&[0.0, 1.0], std::slice::from_ref(&p))
         .unwrap()
         .time_stretch(0.0)
         .to_html()

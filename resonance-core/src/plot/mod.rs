@@ -27,7 +27,7 @@
 //!   builds the original's default one.
 //! - [`BodePlot`]: magnitude in dB and phase of one receptance entry on a log frequency axis.
 //! - [`ModeShapePlot`]: one panel per mode.
-//! - [`animation`]: [`ConfigurationAnimation`]
+//! - [`animation`], animations: [`ConfigurationAnimation`]
 //!   ([`ConfigurationDrawing::animate_configuration`]) and [`PhasorAnimation`] as animated
 //!   GIFs or self-contained HTML players; [`Phasor`] itself needs no feature.
 //! - With the `evcxr` feature, `evcxr_display` on every picture and animation, so they
