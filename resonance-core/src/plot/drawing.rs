@@ -83,6 +83,7 @@ pub(crate) enum Source<'t> {
     /// A trajectory at a time between its samples (an animation frame): values linearly
     /// interpolated; `__hist` is the samples before the time and the interpolated value,
     /// `__futr` the interpolated value and the samples after it.
+    #[cfg_attr(not(feature = "plot"), allow(dead_code))]
     At(&'t Trajectory, f64),
 }
 
