@@ -61,7 +61,7 @@ pub use expr::{Expr, Func, Node};
 pub use lagrange::{EquationsOfMotion, Lagrange, Linearization, Term};
 pub use number::Number;
 pub use parse::Scope;
-pub use print::latex_matrix;
+pub use print::{latex_matrix, textbook_matrix, Textbook};
 
 /// The README section's examples run as doc tests, so the text cannot go stale.
 #[cfg(doctest)]

@@ -14,7 +14,25 @@ use crate::number::Number;
 enum Style {
     Text,
     Unicode,
-    Latex,
+    Latex(Names),
+}
+
+/// How LaTeX writes names: as [`Expr::to_latex`] always has, or as a textbook does.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Names {
+    Plain,
+    Textbook(Textbook),
+}
+
+/// The options of the textbook LaTeX ([`Expr::to_textbook_latex`]): speeds and
+/// accelerations as the dotted coordinate (`\dot{\theta}`, `\ddot{\theta}`), Greek names as
+/// symbols, trailing digits as subscripts (`q_{1}`), names of several letters in italics
+/// (`\mathit{mp}`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Textbook {
+    /// Writes a speed by its declared name (`\omega`, its derivative `\dot{\omega}`)
+    /// instead of the dotted coordinate.
+    pub keep_speed_names: bool,
 }
 
 // Precedence of what was printed, and of what a context needs.
@@ -62,8 +80,57 @@ impl Expr {
     /// # Ok::<(), resonance::sym::Error>(())
     /// ```
     pub fn to_latex(&self) -> String {
-        print(self, Style::Latex, 0)
+        print(self, Style::Latex(Names::Plain), 0)
     }
+
+    /// LaTeX as a textbook writes it (see [`Textbook`]): a speed `omega` of `theta` is
+    /// `\dot{\theta}`, a constant `T0` is `T_{0}`, `mp` is `\mathit{mp}`.
+    ///
+    /// ```
+    /// # mod resonance { pub mod sym { pub use resonance_sym::*; } }
+    /// use resonance::sym::{Scope, Textbook};
+    /// let mut s = Scope::new();
+    /// s.constants(["mp", "l", "T0"])?;
+    /// s.coordinate_with_speed("theta", "omega")?;
+    /// let e = s.parse("mp*l^2*omega' + T0*omega")?;
+    /// assert_eq!(e.to_textbook_latex(Textbook::default()),
+    ///     r"l^{2} \mathit{mp} \ddot{\theta} + T_{0} \dot{\theta}");
+    /// let named = Textbook { keep_speed_names: true };
+    /// assert_eq!(e.to_textbook_latex(named), r"l^{2} \mathit{mp} \dot{\omega} + T_{0} \omega");
+    /// # Ok::<(), resonance::sym::Error>(())
+    /// ```
+    pub fn to_textbook_latex(&self, options: Textbook) -> String {
+        print(self, Style::Latex(Names::Textbook(options)), 0)
+    }
+}
+
+/// A matrix of expressions in textbook LaTeX (see [`Expr::to_textbook_latex`]), as a
+/// `bmatrix`: the bracketed matrices of vibrations textbooks.
+///
+/// ```
+/// # mod resonance { pub mod sym { pub use resonance_sym::*; } }
+/// use resonance::sym::{textbook_matrix, Scope, Textbook};
+/// let mut s = Scope::new();
+/// s.constants(["m1", "k"])?;
+/// let m = [vec![s.parse("m1")?, s.parse("0")?], vec![s.parse("0")?, s.parse("k")?]];
+/// assert_eq!(textbook_matrix(&m, Textbook::default()),
+///     r"\begin{bmatrix} m_{1} & 0 \\ 0 & k \end{bmatrix}");
+/// # Ok::<(), resonance::sym::Error>(())
+/// ```
+pub fn textbook_matrix(rows: &[Vec<Expr>], options: Textbook) -> String {
+    let body: Vec<String> = rows
+        .iter()
+        .map(|row| {
+            row.iter()
+                .map(|e| e.to_textbook_latex(options))
+                .collect::<Vec<_>>()
+                .join(" & ")
+        })
+        .collect();
+    format!(
+        "\\begin{{bmatrix}} {} \\end{{bmatrix}}",
+        body.join(" \\\\ ")
+    )
 }
 
 /// A matrix of expressions (such as a mass matrix from [`Expr::hessian`]) as a LaTeX
@@ -165,10 +232,14 @@ fn name_in(name: &str, style: Style) -> String {
             }
             out
         }
-        Style::Latex => {
+        Style::Latex(names) => {
+            let font = match names {
+                Names::Plain => "mathrm",
+                Names::Textbook(_) => "mathit",
+            };
             let mut out = match greek {
                 Some((n, _)) => format!("\\{n}"),
-                None if base.len() > 1 => format!("\\mathrm{{{}}}", base.replace('_', "\\_")),
+                None if base.len() > 1 => format!("\\{font}{{{}}}", base.replace('_', "\\_")),
                 None => base.to_string(),
             };
             if !sub.is_empty() {
@@ -202,8 +273,14 @@ fn superscript(text: &str) -> Option<String> {
 }
 
 fn coordinate(name: &str, speed: Option<&str>, order: u8, style: Style) -> String {
+    let dotted = matches!(
+        style,
+        Style::Latex(Names::Textbook(Textbook {
+            keep_speed_names: false
+        }))
+    );
     let (base, extra) = match speed {
-        Some(s) if order >= 1 => (s, order - 1),
+        Some(s) if order >= 1 && !dotted => (s, order - 1),
         _ => (name, order),
     };
     match style {
@@ -221,7 +298,7 @@ fn coordinate(name: &str, speed: Option<&str>, order: u8, style: Style) -> Strin
             out.insert(first, mark);
             out
         }
-        Style::Latex => {
+        Style::Latex(_) => {
             let (b, sub) = split_subscript(base);
             let b = name_in(b, style);
             let decorated = match extra {
@@ -249,7 +326,7 @@ fn number(n: Number, style: Style) -> (String, u8) {
     };
     match n {
         Number::Rational(p, 1) => (signed(text), if p < 0 { UNARY } else { ATOM }),
-        Number::Rational(p, q) if style == Style::Latex => {
+        Number::Rational(p, q) if matches!(style, Style::Latex(_)) => {
             let sign = if p < 0 { "-" } else { "" };
             (
                 format!("{sign}\\frac{{{}}}{{{q}}}", p.unsigned_abs()),
@@ -258,7 +335,7 @@ fn number(n: Number, style: Style) -> (String, u8) {
         }
         Number::Rational(..) => (signed(text), PRODUCT),
         Number::Float(x) => {
-            let text = if style == Style::Latex {
+            let text = if matches!(style, Style::Latex(_)) {
                 latex_float(&text)
             } else {
                 text
@@ -278,7 +355,7 @@ fn latex_float(text: &str) -> String {
 fn wrap(text: String, prec: u8, need: u8, style: Style) -> String {
     if prec >= need {
         text
-    } else if style == Style::Latex {
+    } else if matches!(style, Style::Latex(_)) {
         format!("\\left({text}\\right)")
     } else {
         format!("({text})")
@@ -298,7 +375,7 @@ fn print_prec(e: &Expr, style: Style) -> (String, u8) {
             match style {
                 Style::Text => "pi",
                 Style::Unicode => "π",
-                Style::Latex => "\\pi",
+                Style::Latex(_) => "\\pi",
             }
             .to_string(),
             ATOM,
@@ -317,7 +394,7 @@ fn print_prec(e: &Expr, style: Style) -> (String, u8) {
         Node::Atan2(y, x) => {
             let (y, x) = (print(y, style, 0), print(x, style, 0));
             let text = match style {
-                Style::Latex => format!("\\operatorname{{atan2}}\\left({y}, {x}\\right)"),
+                Style::Latex(_) => format!("\\operatorname{{atan2}}\\left({y}, {x}\\right)"),
                 _ => format!("atan2({y}, {x})"),
             };
             (text, ATOM)
@@ -360,7 +437,7 @@ fn print_function(f: Func, x: &Expr, style: Style, power: Option<String>) -> Str
             };
             body
         }
-        Style::Latex => {
+        Style::Latex(_) => {
             let arg = print(x, style, 0);
             let p = power.unwrap_or_default();
             match f {
@@ -391,7 +468,7 @@ fn print_power(base: &Expr, exp: &Expr, style: Style) -> (String, u8) {
                         format!("√({arg})")
                     }
                 }
-                Style::Latex => format!("\\sqrt{{{arg}}}"),
+                Style::Latex(_) => format!("\\sqrt{{{arg}}}"),
             },
             ATOM,
         );
@@ -415,7 +492,7 @@ fn print_power(base: &Expr, exp: &Expr, style: Style) -> (String, u8) {
                 None => (format!("{b}^{}", print(exp, style, ATOM)), POWER),
             }
         }
-        Style::Latex => {
+        Style::Latex(_) => {
             let x = print(exp, style, 0);
             match base.node() {
                 Node::Function(f, arg) if integer.is_some() && *f != Func::Exp => (
@@ -469,7 +546,7 @@ fn print_product(e: &Expr, style: Style) -> (String, u8) {
         let sep = match style {
             Style::Text => "*",
             Style::Unicode => "·",
-            Style::Latex => " ",
+            Style::Latex(_) => " ",
         };
         let parts: Vec<String> = items
             .iter()
@@ -480,7 +557,7 @@ fn print_product(e: &Expr, style: Style) -> (String, u8) {
     let minus = if style == Style::Unicode { "−" } else { "-" };
     let (body, prec) = if den.is_empty() {
         join(&num)
-    } else if style == Style::Latex {
+    } else if matches!(style, Style::Latex(_)) {
         let n = if num.is_empty() {
             "1".to_string()
         } else {

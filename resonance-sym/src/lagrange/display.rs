@@ -6,6 +6,7 @@ use std::fmt;
 use super::equations::EquationsOfMotion;
 use super::linearization::Linearization;
 use crate::expr::Expr;
+use crate::print::{textbook_matrix, Textbook};
 
 impl EquationsOfMotion {
     /// M and f in Unicode, as aligned rows (`M = [ … ]`, then `f = [ … ]`).
@@ -52,6 +53,44 @@ impl EquationsOfMotion {
     }
 }
 
+impl EquationsOfMotion {
+    /// `M(q) q̈ = f(q, q̇, t)` as a textbook writes it ([`Textbook`]): bracketed M, the
+    /// dotted accelerations, and the forcing collected in a column like M.
+    ///
+    /// ```
+    /// # mod resonance { pub mod sym { pub use resonance_sym::*; } }
+    /// use resonance::sym::{Lagrange, Scope, Textbook};
+    /// let mut s = Scope::new();
+    /// s.constants(["m", "k"])?;
+    /// s.coordinate_with_speed("x1", "v1")?;
+    /// let mut lm = Lagrange::new(&s)?;
+    /// lm.kinetic_energy("m*v1^2/2")?.potential_energy("k*x1^2/2")?;
+    /// assert_eq!(lm.equations_of_motion()?.to_textbook_latex(Textbook::default()),
+    ///     concat!(r"\begin{bmatrix} m \end{bmatrix} \begin{bmatrix} \ddot{x}_{1} \end{bmatrix}",
+    ///         r" = \begin{bmatrix} -k x_{1} \end{bmatrix}"));
+    /// # Ok::<(), resonance::sym::Error>(())
+    /// ```
+    pub fn to_textbook_latex(&self, options: Textbook) -> String {
+        let accelerations: Vec<Vec<Expr>> = self
+            .speeds
+            .iter()
+            .filter_map(|u| u.dt().ok())
+            .map(|a| vec![a])
+            .collect();
+        format!(
+            "{} {} = {}",
+            textbook_matrix(&self.mass, options),
+            textbook_matrix(&accelerations, options),
+            textbook_matrix(&column(&self.forcing), options)
+        )
+    }
+}
+
+/// A vector as a one-column matrix.
+fn column(entries: &[Expr]) -> Vec<Vec<Expr>> {
+    entries.iter().map(|e| vec![e.clone()]).collect()
+}
+
 impl fmt::Display for EquationsOfMotion {
     /// One line per equation: `row of M · q̈ = f`.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
@@ -76,6 +115,64 @@ impl Linearization {
             crate::latex_matrix(&self.stiffness),
             crate::latex_matrix(&f)
         )
+    }
+}
+
+impl Linearization {
+    /// `M q̈ + C q̇ + K q = F(t)` as a textbook writes it ([`Textbook`]): each matrix
+    /// bracketed, times the (dotted) coordinates, the forcing collected in a column like M
+    /// and K; a zero damping matrix is left out, and a coordinate whose operating value
+    /// is not zero is written as its deviation (`\delta\theta`).
+    ///
+    /// ```
+    /// # mod resonance { pub mod sym { pub use resonance_sym::*; } }
+    /// use resonance::sym::{Lagrange, Scope, Textbook};
+    /// let mut s = Scope::new();
+    /// s.constants(["m", "g", "l", "T0", "w"])?;
+    /// s.coordinate_with_speed("theta", "omega")?;
+    /// let mut lm = Lagrange::new(&s)?;
+    /// lm.kinetic_energy("m*l^2*omega^2/2")?.potential_energy("-m*g*l*cos(theta)")?;
+    /// lm.generalized_force("theta", "T0*cos(w*time)")?;
+    /// let lin = lm.equations_of_motion()?.linearize(&[])?;
+    /// assert_eq!(lin.to_textbook_latex(Textbook::default()),
+    ///     concat!(r"\begin{bmatrix} l^{2} m \end{bmatrix} \begin{bmatrix} \ddot{\theta} \end{bmatrix}",
+    ///         r" + \begin{bmatrix} g l m \end{bmatrix} \begin{bmatrix} \theta \end{bmatrix}",
+    ///         r" = \begin{bmatrix} T_{0} \cos\left(w t\right) \end{bmatrix}"));
+    /// # Ok::<(), resonance::sym::Error>(())
+    /// ```
+    pub fn to_textbook_latex(&self, options: Textbook) -> String {
+        let deviation = |k: usize, v: &Expr| {
+            let moved = self.operating_point().get(k).is_some_and(|(_, x)| !x.is_zero());
+            let v = v.to_textbook_latex(options);
+            if moved {
+                format!("\\delta {v}")
+            } else {
+                v
+            }
+        };
+        let vector = |order: usize| -> String {
+            let rows: Vec<String> = self
+                .coordinates()
+                .iter()
+                .enumerate()
+                .map(|(k, q)| {
+                    let mut v = q.clone();
+                    for _ in 0..order {
+                        v = v.dt().unwrap_or(v);
+                    }
+                    deviation(k, &v)
+                })
+                .collect();
+            format!("\\begin{{bmatrix}} {} \\end{{bmatrix}}", rows.join(" \\\\ "))
+        };
+        let mut left = format!("{} {}", textbook_matrix(&self.mass, options), vector(2));
+        if self.damping.iter().flatten().any(|e| !e.is_zero()) {
+            left.push_str(&format!(" + {} {}", textbook_matrix(&self.damping, options), vector(1)));
+        }
+        if self.stiffness.iter().flatten().any(|e| !e.is_zero()) {
+            left.push_str(&format!(" + {} {}", textbook_matrix(&self.stiffness, options), vector(0)));
+        }
+        format!("{left} = {}", textbook_matrix(&column(&self.forcing), options))
     }
 }
 
