@@ -871,6 +871,50 @@ pub enum Error {
         end: f64,
     },
 
+    // --- Model files ---
+    /// A model file that breaks the format, or whose names or expressions are wrong: the
+    /// place in the file and what to change.
+    #[error("{file}:{line}:{column}: {message}")]
+    ModelFile {
+        /// The file, as given.
+        file: String,
+        /// 1-based line.
+        line: usize,
+        /// 1-based column, in characters.
+        column: usize,
+        /// What is wrong there and how to fix it.
+        message: String,
+    },
+
+    /// A model file that could not be read.
+    #[error("could not read the model file {path}: {source}")]
+    ModelFileRead {
+        /// The file.
+        path: String,
+        /// Why.
+        #[source]
+        source: std::io::Error,
+    },
+
+    /// An error of the system a model file describes (an operating point that is not an
+    /// equilibrium, a value refused), with the file named.
+    #[error("{file}: {error}")]
+    InModelFile {
+        /// The file.
+        file: String,
+        /// The error.
+        error: Box<Error>,
+    },
+
+    /// An n-link pendulum of no links, or of more than the generator writes.
+    #[error("an n-link pendulum needs 1 to {max} links, but {n} were asked for")]
+    LinkCount {
+        /// The number asked for.
+        n: usize,
+        /// The most the generator writes.
+        max: usize,
+    },
+
     // --- I/O ---
     /// Writing a file failed.
     #[error("could not write {path}: {source}")]

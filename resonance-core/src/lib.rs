@@ -33,6 +33,8 @@ pub mod derived;
 pub mod error;
 pub mod linear;
 pub mod model;
+#[cfg(feature = "model-files")]
+pub mod model_file;
 pub mod nonlinear;
 pub mod parameters;
 pub mod plot;
