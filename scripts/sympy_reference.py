@@ -12,8 +12,17 @@ Generalized forces Q_k and Rayleigh's dissipation R enter LagrangesMethod as for
 points P_k whose velocity is q_k' N.x: the generalized force of (Q_k - dR/du_k) N.x on
 P_k is exactly Q_k - dR/du_k on coordinate k.
 
+It also writes tests/fixtures/models_sympy.json: for each shipped model file (models/*.toml),
+at random states the mass matrix and forcing at the file's constants, and at the file's
+operating point (the coordinates' values, every speed 0) the linearized M, C, K, the constant
+forces left there (zero at an equilibrium) and the time-dependent forcing F(t) at a few
+times: what `resonance derive --json` gives.
+
 Run from the repository root: python3 scripts/sympy_reference.py  (SymPy 1.14 used)
 """
+
+import glob
+import tomllib
 
 import json
 import random
@@ -214,11 +223,95 @@ def reference(system, rng):
     return out
 
 
+def lagranges_method(model):
+    """LagrangesMethod of a model file's energies, with its symbols."""
+    q = [dynamicsymbols(c["name"]) for c in model["coordinates"]]
+    u = [qi.diff(t) for qi in q]
+    consts = [sp.Symbol(c["name"]) for c in model["constants"]]
+    names = {c["name"]: s for c, s in zip(model["constants"], consts)}
+    names.update({c["name"]: qi for c, qi in zip(model["coordinates"], q)})
+    names.update({c["speed"]: ui for c, ui in zip(model["coordinates"], u)})
+    names.update({"time": t, "t": t, "ln": sp.log, "abs": sp.Abs, "sign": sp.sign})
+    parse = lambda text: sp.sympify(text.replace("^", "**"), locals=names)
+    kinetic, potential = parse(model["kinetic"]), parse(model["potential"])
+    dissipation = parse(model.get("dissipation", "0"))
+    forces = model.get("forces", {})
+    frame = ReferenceFrame("N")
+    forcelist = []
+    for k, (c, uk) in enumerate(zip(model["coordinates"], u)):
+        force = -dissipation.diff(uk)
+        if c["name"] in forces:
+            force += parse(forces[c["name"]])
+        if force != 0:
+            point = Point(f"P{k}")
+            point.set_vel(frame, uk * frame.x)
+            forcelist.append((point, force * frame.x))
+    lm = LagrangesMethod(kinetic - potential, q, forcelist=forcelist or None, frame=frame)
+    lm.form_lagranges_equations()
+    return lm, q, u, consts
+
+
+def model_reference(path, rng):
+    with open(path, "rb") as f:
+        model = tomllib.load(f)
+    lm, q, u, consts = lagranges_method(model)
+    values = dict(zip(consts, [c["value"] for c in model["constants"]]))
+    mass, forcing = lm.mass_matrix.subs(values), lm.forcing.subs(values)
+    n = len(q)
+    cases = []
+    for _ in range(3):
+        qv = [rng.uniform(-1.0, 1.0) for _ in q]
+        uv = [rng.uniform(-1.5, 1.5) for _ in q]
+        tv = rng.uniform(0.0, 3.0)
+        state = dict(zip(u, uv))
+        state.update(zip(q, qv))
+        state[t] = tv
+        cases.append(
+            {
+                "coordinates": qv,
+                "speeds": uv,
+                "time": tv,
+                "mass_matrix": matrix(mass.subs(state)),
+                "forcing": [num(f) for f in forcing.subs(state)],
+            }
+        )
+    q0 = [c["value"] for c in model["coordinates"]]
+    op = dict(zip([ui.diff(t) for ui in u], [0] * n))
+    op.update(zip(u, [0] * n))
+    op.update(zip(q, q0))
+    m_lin, a_lin, _, _ = lm.linearize(q_ind=q, qd_ind=u, op_point=op, A_and_B=False)
+    m_lin, a_lin = m_lin.subs(values).subs(t, 0), a_lin.subs(values).subs(t, 0)
+    f_op = forcing.subs(op)
+    residual = [sum(a for a in sp.Add.make_args(sp.expand(f)) if not a.has(t)) for f in f_op]
+    times = [0.0, 0.37, 1.3]
+    return {
+        "file": path,
+        "constants": [c["name"] for c in model["constants"]],
+        "coordinates": [c["name"] for c in model["coordinates"]],
+        "speeds": [c["speed"] for c in model["coordinates"]],
+        "cases": cases,
+        "about": q0,
+        "M": matrix(m_lin[n:, n:]),
+        "C": matrix(-a_lin[n:, n:]),
+        "K": matrix(-a_lin[n:, :n]),
+        "residual": [num(r) for r in residual],
+        "F": [
+            {"time": tv, "values": [num((f - r).subs(t, tv)) for f, r in zip(f_op, residual)]}
+            for tv in times
+        ],
+    }
+
+
 def main():
     rng = random.Random(20261213)
     fixtures = {"sympy": sp.__version__, "systems": [reference(s, rng) for s in SYSTEMS]}
     with open("tests/fixtures/lagrange_sympy.json", "w") as f:
         json.dump(fixtures, f, indent=1)
+        f.write("\n")
+    rng = random.Random(20260721)
+    models = [model_reference(p, rng) for p in sorted(glob.glob("models/*.toml"))]
+    with open("tests/fixtures/models_sympy.json", "w") as f:
+        json.dump({"sympy": sp.__version__, "models": models}, f, indent=1)
         f.write("\n")
 
 

@@ -7,6 +7,8 @@ mod derived;
 mod forced;
 mod linear_free_response;
 mod modal;
+#[cfg(feature = "model-files")]
+mod model_files;
 mod model_proptest;
 mod nonlinear;
 mod one_model;

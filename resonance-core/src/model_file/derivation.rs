@@ -256,7 +256,7 @@ impl Derivation {
         ] {
             let cells: Vec<Vec<String>> = m
                 .iter()
-                .map(|row| row.iter().map(|x| num(*x)).collect())
+                .map(|row| row.iter().map(|x| x.to_string()).collect())
                 .collect();
             write_rows(&mut out, name, &cells);
         }

@@ -248,7 +248,7 @@ impl ModelFile {
     /// model.set("m", 2.0)?;
     /// assert_eq!(model.constants()[0].value, 2.0);
     /// assert_eq!(model.set("mass", 2.0).unwrap_err().to_string(),
-    ///     "unknown name 'mass' in the model file x.toml; did you mean 'm'?; \
+    ///     "unknown name 'mass' in the model file x.toml (did you mean 'm'?); \
     ///      the system has: m, x, v");
     /// # Ok::<(), resonance::Error>(())
     /// ```
