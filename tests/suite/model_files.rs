@@ -69,13 +69,20 @@ fn every_shipped_model_derives_as_sympy_does() {
     let fixtures: Value = serde_json::from_str(&text).unwrap();
     let models = fixtures["models"].as_array().unwrap();
     let shipped = std::fs::read_dir(format!("{ROOT}/models")).unwrap().count();
-    assert_eq!(models.len(), shipped, "every shipped model has its SymPy reference");
+    assert_eq!(
+        models.len(),
+        shipped,
+        "every shipped model has its SymPy reference"
+    );
     for reference in models {
         let file = reference["file"].as_str().unwrap();
         let model = ModelFile::read(format!("{ROOT}/{file}")).unwrap();
         let k = numbers(&reference["K"]);
         let residual = numbers(&reference["residual"]);
-        let scale = k.iter().chain(&numbers(&reference["M"])).fold(1.0_f64, |s, x| s.max(x.abs()));
+        let scale = k
+            .iter()
+            .chain(&numbers(&reference["M"]))
+            .fold(1.0_f64, |s, x| s.max(x.abs()));
         let equilibrium = residual.iter().all(|r| r.abs() <= 1e-12 * scale);
         let options = DeriveOptions {
             about: Vec::new(),
@@ -97,20 +104,36 @@ fn every_shipped_model_derives_as_sympy_does() {
             values.push(case["time"].as_f64().unwrap());
             let m = eval_all(&scope, &vars, &mass, &values);
             let f = eval_all(&scope, &vars, &forcing, &values);
-            assert!(relative_error(&m, &numbers(&case["mass_matrix"])) < 1e-12, "{file}: M {m:?}");
-            assert!(relative_error(&f, &numbers(&case["forcing"])) < 1e-12, "{file}: f {f:?}");
+            assert!(
+                relative_error(&m, &numbers(&case["mass_matrix"])) < 1e-12,
+                "{file}: M {m:?}"
+            );
+            assert!(
+                relative_error(&f, &numbers(&case["forcing"])) < 1e-12,
+                "{file}: f {f:?}"
+            );
         }
         let about = &json["linear"]["about"];
-        assert_eq!(about.as_object().unwrap().len(), 2 * model.coordinates().len());
+        assert_eq!(
+            about.as_object().unwrap().len(),
+            2 * model.coordinates().len()
+        );
         for (q, value) in model.coordinates().iter().zip(numbers(&reference["about"])) {
             assert_eq!(about[&q.name].as_f64(), Some(value), "{file}");
-            assert_eq!(about[&q.speed].as_f64(), Some(0.0), "{file}: speeds at rest");
+            assert_eq!(
+                about[&q.speed].as_f64(),
+                Some(0.0),
+                "{file}: speeds at rest"
+            );
         }
         for key in ["M", "C", "K"] {
             let ours = numbers(&json["linear"][key]);
             let theirs = numbers(&reference[key]);
             let err = relative_error(&ours, &theirs);
-            assert!(err < 1e-12, "{file}: {key} {ours:?} vs {theirs:?} ({err:e})");
+            assert!(
+                err < 1e-12,
+                "{file}: {key} {ours:?} vs {theirs:?} ({err:e})"
+            );
         }
         let f_text = strings(&json["linear"]["F"]);
         for at in reference["F"].as_array().unwrap() {
@@ -119,7 +142,10 @@ fn every_shipped_model_derives_as_sympy_does() {
             *values.last_mut().unwrap() = time;
             let ours = eval_all(&scope, &vars, &f_text, &values);
             let theirs = numbers(&at["values"]);
-            assert!(relative_error(&ours, &theirs) < 1e-12, "{file}: F({time}) {ours:?} vs {theirs:?}");
+            assert!(
+                relative_error(&ours, &theirs) < 1e-12,
+                "{file}: F({time}) {ours:?} vs {theirs:?}"
+            );
         }
     }
 }
@@ -142,19 +168,40 @@ fn the_pendulums_linearize_to_their_built_in_twins() {
         let c = builtin.canonical_coefficients().unwrap();
         assert_eq!(d.linear.mass, [[c.mass]], "{file}");
         assert_eq!(d.linear.damping, [[c.damping]], "{file}");
-        assert!(relative_error(&[d.linear.stiffness[0][0]], &[c.stiffness]) < 1e-15, "{file}");
+        assert!(
+            relative_error(&[d.linear.stiffness[0][0]], &[c.stiffness]) < 1e-15,
+            "{file}"
+        );
     }
     // The file's constants are the built-ins' defaults.
     let simple = resonance::systems::simple_pendulum();
     let model = read("simple-pendulum");
-    for (ours, theirs) in [("m", "pendulum_mass"), ("l", "pendulum_length"), ("g", "acc_due_to_gravity")] {
-        let value = model.constants().iter().find(|c| c.name == ours).unwrap().value;
+    for (ours, theirs) in [
+        ("m", "pendulum_mass"),
+        ("l", "pendulum_length"),
+        ("g", "acc_due_to_gravity"),
+    ] {
+        let value = model
+            .constants()
+            .iter()
+            .find(|c| c.name == ours)
+            .unwrap()
+            .value;
         assert_eq!(value, simple.constant(theirs).unwrap(), "{ours}");
     }
     let compound = resonance::systems::compound_pendulum();
     let model = read("compound-pendulum");
-    for (ours, theirs) in [("m", "pendulum_mass"), ("I", "inertia_about_joint"), ("d", "joint_to_mass_center")] {
-        let value = model.constants().iter().find(|c| c.name == ours).unwrap().value;
+    for (ours, theirs) in [
+        ("m", "pendulum_mass"),
+        ("I", "inertia_about_joint"),
+        ("d", "joint_to_mass_center"),
+    ] {
+        let value = model
+            .constants()
+            .iter()
+            .find(|c| c.name == ours)
+            .unwrap()
+            .value;
         assert_eq!(value, compound.constant(theirs).unwrap(), "{ours}");
     }
 }
@@ -170,8 +217,18 @@ fn the_book_on_a_cup_linearizes_to_its_built_in_twin_times_the_mass() {
     assert!(relative_error(&[d.linear.mass[0][0] / m], &[c.mass]) < 1e-14);
     assert!(relative_error(&[d.linear.stiffness[0][0] / m], &[c.stiffness]) < 1e-14);
     assert_eq!(d.linear.damping, [[0.0]]);
-    for (ours, theirs) in [("d", "thickness"), ("l", "length"), ("r", "radius"), ("m", "mass")] {
-        let value = model.constants().iter().find(|c| c.name == ours).unwrap().value;
+    for (ours, theirs) in [
+        ("d", "thickness"),
+        ("l", "length"),
+        ("r", "radius"),
+        ("m", "mass"),
+    ] {
+        let value = model
+            .constants()
+            .iter()
+            .find(|c| c.name == ours)
+            .unwrap()
+            .value;
         assert_eq!(value, builtin.constant(theirs).unwrap(), "{ours}");
     }
     // Nonlinear: the rolling contact's r² θ² ω²/2 is in the mass matrix away from rest.
@@ -192,10 +249,14 @@ fn the_ball_channel_pendulum_linearizes_to_its_built_in_twin_and_moves_like_it()
     let mut reference = resonance::systems::ball_channel_pendulum_nonlinear();
     let mut derived = model.system().unwrap();
     for name in ["theta", "phi"] {
-        derived.set_coordinate(name, reference.coordinate(name).unwrap()).unwrap();
+        derived
+            .set_coordinate(name, reference.coordinate(name).unwrap())
+            .unwrap();
     }
     for name in ["alpha", "beta"] {
-        derived.set_speed(name, reference.speed(name).unwrap()).unwrap();
+        derived
+            .set_speed(name, reference.speed(name).unwrap())
+            .unwrap();
     }
     let a = derived.free_response(2.0).unwrap();
     let b = reference.free_response(2.0).unwrap();
@@ -211,7 +272,10 @@ fn the_n_link_pendulum_linearizes_to_the_closed_form() {
     let d = derive(&model, &[]);
     // Unit masses and lengths at rest: M_ij = number of bobs at or below link max(i, j),
     // K = diag(3, 2, 1) g.
-    assert_eq!(d.linear.mass, [[3.0, 2.0, 1.0], [2.0, 2.0, 1.0], [1.0, 1.0, 1.0]]);
+    assert_eq!(
+        d.linear.mass,
+        [[3.0, 2.0, 1.0], [2.0, 2.0, 1.0], [1.0, 1.0, 1.0]]
+    );
     let g = 9.81;
     let k: Vec<f64> = d.linear.stiffness.iter().flatten().copied().collect();
     let exact = [3.0 * g, 0.0, 0.0, 0.0, 2.0 * g, 0.0, 0.0, 0.0, g];
@@ -416,7 +480,12 @@ fn latex_of_the_sprung_pendulum_is_a_textbook_s() {
     let named = d.to_latex(Textbook {
         keep_speed_names: true,
     });
-    assert!(named.contains(r"\begin{bmatrix} \dot{\omega} \end{bmatrix} = \begin{bmatrix} -c \omega - k \theta"), "{named}");
+    assert!(
+        named.contains(
+            r"\begin{bmatrix} \dot{\omega} \end{bmatrix} = \begin{bmatrix} -c \omega - k \theta"
+        ),
+        "{named}"
+    );
 }
 
 #[test]
@@ -439,7 +508,10 @@ fn latex_of_the_double_pendulum_has_subscripts_and_of_the_ball_channel_italics()
     );
     // Away from zero the coordinates are deviations.
     let d = derive(&read("spring-pendulum"), &[]);
-    assert!(d.linearization().to_textbook_latex(Textbook::default()).contains(r"\begin{bmatrix} \delta \ddot{r} \\ \ddot{\theta} \end{bmatrix}"));
+    assert!(d
+        .linearization()
+        .to_textbook_latex(Textbook::default())
+        .contains(r"\begin{bmatrix} \delta \ddot{r} \\ \ddot{\theta} \end{bmatrix}"));
 }
 
 #[test]

@@ -138,7 +138,12 @@ impl ModelFile {
                 .iter()
                 .map(|row| row.iter().map(Expr::to_string).collect())
                 .collect(),
-            forcing: self.equations.forcing().iter().map(Expr::to_string).collect(),
+            forcing: self
+                .equations
+                .forcing()
+                .iter()
+                .map(Expr::to_string)
+                .collect(),
             equilibrium,
             linear: LinearPart {
                 about: About(point),
@@ -260,7 +265,12 @@ impl Derivation {
                 .collect();
             write_rows(&mut out, name, &cells);
         }
-        let f: Vec<Vec<String>> = self.linear.forcing.iter().map(|f| vec![f.clone()]).collect();
+        let f: Vec<Vec<String>> = self
+            .linear
+            .forcing
+            .iter()
+            .map(|f| vec![f.clone()])
+            .collect();
         write_rows(&mut out, "F", &f);
         out
     }

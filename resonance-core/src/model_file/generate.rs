@@ -34,10 +34,16 @@ pub fn n_link_pendulum(n: usize) -> Result<String> {
     );
     out.push_str("constants = [\n");
     for i in 1..=n {
-        let _ = writeln!(out, "  {{ name = \"m{i}\", value = 1.0, unit = \"kg\", doc = \"mass of bob {i}\" }},");
+        let _ = writeln!(
+            out,
+            "  {{ name = \"m{i}\", value = 1.0, unit = \"kg\", doc = \"mass of bob {i}\" }},"
+        );
     }
     for i in 1..=n {
-        let _ = writeln!(out, "  {{ name = \"l{i}\", value = 1.0, unit = \"m\", doc = \"length of link {i}\" }},");
+        let _ = writeln!(
+            out,
+            "  {{ name = \"l{i}\", value = 1.0, unit = \"m\", doc = \"length of link {i}\" }},"
+        );
     }
     out.push_str("  { name = \"g\", value = 9.81, unit = \"m/s^2\" },\n]\n");
     out.push_str("coordinates = [\n");
@@ -66,8 +72,16 @@ pub fn n_link_pendulum(n: usize) -> Result<String> {
     for i in 1..=n {
         let x: Vec<String> = (1..=i).map(|j| format!("l{j}*sin(q{j})")).collect();
         let y: Vec<String> = (1..=i).map(|j| format!("l{j}*cos(q{j})")).collect();
-        let _ = writeln!(out, "  {{ name = \"x{i}\", expr = \"{}\", unit = \"m\" }},", x.join(" + "));
-        let _ = writeln!(out, "  {{ name = \"y{i}\", expr = \"-({})\", unit = \"m\" }},", y.join(" + "));
+        let _ = writeln!(
+            out,
+            "  {{ name = \"x{i}\", expr = \"{}\", unit = \"m\" }},",
+            x.join(" + ")
+        );
+        let _ = writeln!(
+            out,
+            "  {{ name = \"y{i}\", expr = \"-({})\", unit = \"m\" }},",
+            y.join(" + ")
+        );
     }
     out.push_str("]\n");
     Ok(out)

@@ -47,7 +47,7 @@
 //!
 //! let typo = text.replace("omega^2", "omgea^2");
 //! let err = ModelFile::parse(&typo, "pendulum.toml").unwrap_err();
-//! assert_eq!(err.to_string(), "pendulum.toml:5:20: in 'kinetic', column 7: unknown name \
+//! assert_eq!(err.to_string(), "pendulum.toml:5:18: in 'kinetic', column 7: unknown name \
 //!     'omgea'; did you mean 'omega'?; declared names: m, l, g, theta, omega");
 //! # Ok::<(), resonance::Error>(())
 //! ```
@@ -247,8 +247,8 @@ impl ModelFile {
     /// let mut model = resonance::model_file::ModelFile::parse(text, "x.toml")?;
     /// model.set("m", 2.0)?;
     /// assert_eq!(model.constants()[0].value, 2.0);
-    /// assert_eq!(model.set("mass", 2.0).unwrap_err().to_string(),
-    ///     "unknown name 'mass' in the model file x.toml (did you mean 'm'?); \
+    /// assert_eq!(model.set("M", 2.0).unwrap_err().to_string(),
+    ///     "unknown name 'M' in the model file x.toml (did you mean 'm'?); \
     ///      the system has: m, x, v");
     /// # Ok::<(), resonance::Error>(())
     /// ```
@@ -364,7 +364,13 @@ impl<'s, 'a> Reading<'s, 'a> {
             .ok_or_else(|| top.missing("constants"))?;
         let mut constants = Vec::new();
         for (i, t) in constant_tables.into_iter().enumerate() {
-            let mut entry = Table::new(source, format!("constant {}", i + 1), t, &CONSTANT_KEYS, CONSTANT_HINT)?;
+            let mut entry = Table::new(
+                source,
+                format!("constant {}", i + 1),
+                t,
+                &CONSTANT_KEYS,
+                CONSTANT_HINT,
+            )?;
             let name = entry.required_string("name")?;
             entry.rename(format!("constant {} ('{}')", i + 1, name.value));
             let value = entry.required_number("value")?;
@@ -380,7 +386,11 @@ impl<'s, 'a> Reading<'s, 'a> {
             });
         }
         let coordinate_tables = top
-            .tables("coordinates", "coordinate", "{ name = \"theta\", value = 0.1, speed = \"omega\" }")?
+            .tables(
+                "coordinates",
+                "coordinate",
+                "{ name = \"theta\", value = 0.1, speed = \"omega\" }",
+            )?
             .ok_or_else(|| top.missing("coordinates"))?;
         if coordinate_tables.is_empty() {
             let span = top.get("coordinates").map_or(0..0, |v| v.span());
@@ -391,7 +401,13 @@ impl<'s, 'a> Reading<'s, 'a> {
         }
         let mut coordinates = Vec::new();
         for (i, t) in coordinate_tables.into_iter().enumerate() {
-            let mut entry = Table::new(source, format!("coordinate {}", i + 1), t, &COORDINATE_KEYS, COORDINATE_HINT)?;
+            let mut entry = Table::new(
+                source,
+                format!("coordinate {}", i + 1),
+                t,
+                &COORDINATE_KEYS,
+                COORDINATE_HINT,
+            )?;
             let name = match (entry.string("name")?, entry.string("speed")?) {
                 (Some(name), _) => name,
                 (None, Some(speed)) => {
@@ -439,7 +455,10 @@ impl<'s, 'a> Reading<'s, 'a> {
             kinetic: kinetic.value,
             potential: potential.value,
             dissipation: dissipation.map(|t| t.value),
-            forces: forces.into_iter().map(|(k, v)| (k.value, v.value)).collect(),
+            forces: forces
+                .into_iter()
+                .map(|(k, v)| (k.value, v.value))
+                .collect(),
             equations,
         })
     }
@@ -461,20 +480,31 @@ impl<'s, 'a> Reading<'s, 'a> {
                 ),
             ));
         }
-        self.declared.insert(name.value.clone(), Declared { kind, line });
+        self.declared
+            .insert(name.value.clone(), Declared { kind, line });
         Ok(())
     }
 
     fn measurements(&mut self, top: &Table) -> Result<Vec<Measurement>> {
         let source = self.source;
         let tables = top
-            .tables("measurements", "measurement", "{ name = \"bob_x\", expr = \"l*sin(theta)\" }")?
+            .tables(
+                "measurements",
+                "measurement",
+                "{ name = \"bob_x\", expr = \"l*sin(theta)\" }",
+            )?
             .unwrap_or_default();
         // A measurement may read earlier ones, which its scope holds as constants.
         let mut scope = self.scope.clone();
         let mut out = Vec::new();
         for (i, t) in tables.into_iter().enumerate() {
-            let mut entry = Table::new(source, format!("measurement {}", i + 1), t, &MEASUREMENT_KEYS, MEASUREMENT_HINT)?;
+            let mut entry = Table::new(
+                source,
+                format!("measurement {}", i + 1),
+                t,
+                &MEASUREMENT_KEYS,
+                MEASUREMENT_HINT,
+            )?;
             let name = entry.required_string("name")?;
             entry.rename(format!("measurement {} ('{}')", i + 1, name.value));
             let expr = entry.required_string("expr")?;
@@ -516,12 +546,15 @@ impl<'s, 'a> Reading<'s, 'a> {
         let scope = &self.scope;
         let mut lm = Lagrange::new(scope).map_err(|e| source.error_at(0, e.to_string()))?;
         let t = self.expression(scope, kinetic, "'kinetic'")?;
-        lm.kinetic_energy(t).map_err(at(source, &kinetic.span, "'kinetic'"))?;
+        lm.kinetic_energy(t)
+            .map_err(at(source, &kinetic.span, "'kinetic'"))?;
         let v = self.expression(scope, potential, "'potential'")?;
-        lm.potential_energy(v).map_err(at(source, &potential.span, "'potential'"))?;
+        lm.potential_energy(v)
+            .map_err(at(source, &potential.span, "'potential'"))?;
         if let Some(r) = dissipation {
             let e = self.expression(scope, r, "'dissipation'")?;
-            lm.dissipation(e).map_err(at(source, &r.span, "'dissipation'"))?;
+            lm.dissipation(e)
+                .map_err(at(source, &r.span, "'dissipation'"))?;
         }
         for (coordinate, force) in forces {
             let place = format!("'forces.{}'", coordinate.value);

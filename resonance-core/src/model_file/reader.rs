@@ -44,7 +44,12 @@ impl Source<'_> {
 
     /// The byte offset in the file of character `column` (1-based) of the string value
     /// `value` written at `span`, when the file holds it verbatim (no escapes).
-    pub(super) fn offset_in_string(&self, span: &Range<usize>, value: &str, column: usize) -> Option<usize> {
+    pub(super) fn offset_in_string(
+        &self,
+        span: &Range<usize>,
+        value: &str,
+        column: usize,
+    ) -> Option<usize> {
         let raw = self.text.get(span.clone())?;
         let start = raw.find(value)?;
         let inside = value
@@ -124,10 +129,13 @@ impl<'s, 'a, 'i> Table<'s, 'a, 'i> {
     }
 
     pub(super) fn get(&self, key: &str) -> Option<&'s Spanned<DeValue<'i>>> {
-        self.table.iter().find(|(k, _)| {
-            let k: &str = k.get_ref();
-            k == key
-        }).map(|(_, v)| v)
+        self.table
+            .iter()
+            .find(|(k, _)| {
+                let k: &str = k.get_ref();
+                k == key
+            })
+            .map(|(_, v)| v)
     }
 
     /// The error that `key` is missing.
@@ -180,7 +188,9 @@ impl<'s, 'a, 'i> Table<'s, 'a, 'i> {
                 let digits = i.as_str().replace('_', "");
                 let digits = digits.trim_start_matches("0x").trim_start_matches("0o");
                 let digits = digits.trim_start_matches("0b");
-                i64::from_str_radix(digits, i.radix()).ok().map(|n| n as f64)
+                i64::from_str_radix(digits, i.radix())
+                    .ok()
+                    .map(|n| n as f64)
             }
             DeValue::Float(x) => x.as_str().replace('_', "").parse::<f64>().ok(),
             _ => return Err(self.wrong_type(key, value, "a number")),

@@ -142,7 +142,10 @@ impl Linearization {
     /// ```
     pub fn to_textbook_latex(&self, options: Textbook) -> String {
         let deviation = |k: usize, v: &Expr| {
-            let moved = self.operating_point().get(k).is_some_and(|(_, x)| !x.is_zero());
+            let moved = self
+                .operating_point()
+                .get(k)
+                .is_some_and(|(_, x)| !x.is_zero());
             let v = v.to_textbook_latex(options);
             if moved {
                 format!("\\delta {v}")
@@ -163,16 +166,30 @@ impl Linearization {
                     deviation(k, &v)
                 })
                 .collect();
-            format!("\\begin{{bmatrix}} {} \\end{{bmatrix}}", rows.join(" \\\\ "))
+            format!(
+                "\\begin{{bmatrix}} {} \\end{{bmatrix}}",
+                rows.join(" \\\\ ")
+            )
         };
         let mut left = format!("{} {}", textbook_matrix(&self.mass, options), vector(2));
         if self.damping.iter().flatten().any(|e| !e.is_zero()) {
-            left.push_str(&format!(" + {} {}", textbook_matrix(&self.damping, options), vector(1)));
+            left.push_str(&format!(
+                " + {} {}",
+                textbook_matrix(&self.damping, options),
+                vector(1)
+            ));
         }
         if self.stiffness.iter().flatten().any(|e| !e.is_zero()) {
-            left.push_str(&format!(" + {} {}", textbook_matrix(&self.stiffness, options), vector(0)));
+            left.push_str(&format!(
+                " + {} {}",
+                textbook_matrix(&self.stiffness, options),
+                vector(0)
+            ));
         }
-        format!("{left} = {}", textbook_matrix(&column(&self.forcing), options))
+        format!(
+            "{left} = {}",
+            textbook_matrix(&column(&self.forcing), options)
+        )
     }
 }
 
