@@ -84,4 +84,7 @@ pub mod guide {
     pub struct Guide12;
     #[doc = include_str!("../docs/guide/13-built-in-systems.md")]
     pub struct Guide13;
+    #[cfg(feature = "model-files")]
+    #[doc = include_str!("../docs/guide/17-model-files.md")]
+    pub struct Guide17;
 }

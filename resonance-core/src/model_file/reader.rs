@@ -67,6 +67,9 @@ pub(super) struct Text {
     pub(super) span: Range<usize>,
 }
 
+/// A table of an array, with its span.
+pub(super) type Entry<'s, 'i> = (&'s DeTable<'i>, Range<usize>);
+
 /// One table of the file (the model, or an entry of an array) being read: what it is
 /// called in messages, its keys, and the keys it may have.
 pub(super) struct Table<'s, 'a, 'i> {
@@ -219,7 +222,7 @@ impl<'s, 'a, 'i> Table<'s, 'a, 'i> {
         key: &str,
         entry: &str,
         example: &str,
-    ) -> Result<Option<Vec<(&'s DeTable<'i>, Range<usize>)>>> {
+    ) -> Result<Option<Vec<Entry<'s, 'i>>>> {
         let Some(value) = self.get(key) else {
             return Ok(None);
         };
