@@ -86,4 +86,7 @@ pub mod guide {
     pub struct Guide13;
     #[doc = include_str!("../docs/guide/15-measured-data.md")]
     pub struct Guide15;
+    #[cfg(feature = "model-files")]
+    #[doc = include_str!("../docs/guide/17-model-files.md")]
+    pub struct Guide17;
 }

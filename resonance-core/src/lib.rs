@@ -34,6 +34,8 @@ pub mod error;
 pub mod linear;
 pub mod measured;
 pub mod model;
+#[cfg(feature = "model-files")]
+pub mod model_file;
 pub mod nonlinear;
 pub mod parameters;
 pub mod plot;

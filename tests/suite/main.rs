@@ -11,6 +11,8 @@ mod forced;
 mod linear_free_response;
 mod measured;
 mod modal;
+#[cfg(feature = "model-files")]
+mod model_files;
 mod model_proptest;
 mod nonlinear;
 mod one_model;
