@@ -1,0 +1,8 @@
+//! One module per subcommand, each with a `run` taking its parsed arguments.
+
+pub mod frequency_response;
+pub mod list;
+pub mod modes;
+pub mod show;
+pub mod simulate;
+pub mod tour;

@@ -1,0 +1,47 @@
+//! `resonance`: the command-line tool. List, inspect, simulate, plot, animate and analyse
+//! every built-in system without writing Rust; the interface (subcommands, flags, CSV
+//! columns, JSON keys, exit codes) is a contract that scripts rely on.
+//!
+//! - `cli`: the clap definitions and help; `args` and `spec`: the value syntaxes
+//!   (`NAME=VALUE`, frequency lists, input SPECs).
+//! - `load`: SYSTEM and its `--set`s to a ready system; `commands/`: one module per
+//!   subcommand; `animate`: the configuration animations.
+//! - `output`: CSV, text and the progress spinner; `failure`: what an error prints.
+//!
+//! Exit codes: 0 success, 2 a usage error (clap's), 1 a model or numerical error.
+
+mod animate;
+mod args;
+mod cli;
+mod commands;
+mod failure;
+mod load;
+mod output;
+mod spec;
+
+use std::process::ExitCode;
+
+use clap::Parser;
+
+use cli::{Cli, Command};
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let outcome = match &cli.command {
+        Command::List(args) => commands::list::run(args),
+        Command::Show(args) => commands::show::run(args),
+        Command::Simulate(args) => commands::simulate::run(args),
+        Command::FrequencyResponse(args) => commands::frequency_response::run(args),
+        Command::Modes(args) => commands::modes::run(args),
+        Command::Tour(args) => commands::tour::run(args),
+    };
+    match outcome {
+        Ok(()) => ExitCode::SUCCESS,
+        // The reader of stdout (`| head`) has all it wanted.
+        Err(failure) if failure.is_broken_pipe() => ExitCode::SUCCESS,
+        Err(failure) => {
+            eprintln!("{failure}");
+            ExitCode::FAILURE
+        }
+    }
+}
