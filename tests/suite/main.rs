@@ -3,6 +3,8 @@
 //! (a fixed-step RK4, the reference systems, error measures) live in the unpublished
 //! `resonance-testing` crate, shared with the benchmarks.
 
+#[cfg(feature = "cli")]
+mod cli;
 mod derived;
 mod forced;
 mod linear_free_response;

@@ -23,8 +23,9 @@ pub fn assignment(text: &str) -> Result<Assignment, String> {
             "'{text}' has no name before '='; write NAME=VALUE, for example damping=2"
         ));
     }
-    let value = number(value.trim())
-        .map_err(|why| format!("the value of '{name}' {why}; write NAME=VALUE, for example {name}=2"))?;
+    let value = number(value.trim()).map_err(|why| {
+        format!("the value of '{name}' {why}; write NAME=VALUE, for example {name}=2")
+    })?;
     Ok(Assignment {
         name: name.to_string(),
         value,
@@ -106,6 +107,8 @@ mod tests {
         assert!(frequencies("0:1").unwrap_err().contains("three"));
         assert!(frequencies("0:1:1").unwrap_err().contains("at least 2"));
         assert!(frequencies("0:1:x").unwrap_err().contains("whole number"));
-        assert!(frequencies("1,,2").unwrap_err().contains("position 2 is missing"));
+        assert!(frequencies("1,,2")
+            .unwrap_err()
+            .contains("position 2 is missing"));
     }
 }

@@ -90,15 +90,30 @@ pub struct SimulateArgs {
     pub system: SystemArgs,
 
     /// How long to simulate, in seconds.
-    #[arg(long, value_name = "S", default_value_t = 10.0, allow_negative_numbers = true)]
+    #[arg(
+        long,
+        value_name = "S",
+        default_value_t = 10.0,
+        allow_negative_numbers = true
+    )]
     pub duration: f64,
 
     /// When the run starts (the initial values hold then), in seconds.
-    #[arg(long, value_name = "T0", default_value_t = 0.0, allow_negative_numbers = true)]
+    #[arg(
+        long,
+        value_name = "T0",
+        default_value_t = 0.0,
+        allow_negative_numbers = true
+    )]
     pub initial_time: f64,
 
     /// Samples per second.
-    #[arg(long, value_name = "HZ", default_value_t = 100.0, allow_negative_numbers = true)]
+    #[arg(
+        long,
+        value_name = "HZ",
+        default_value_t = 100.0,
+        allow_negative_numbers = true
+    )]
     pub sample_rate: f64,
 
     /// A force on a coordinate (repeatable): `sinusoid(amplitude=A, frequency=W)` is
@@ -149,7 +164,12 @@ pub struct FrequencyResponseArgs {
     pub system: SystemArgs,
 
     /// The amplitude of the force F cos(w t), in N (or N·m on an angle).
-    #[arg(long, value_name = "F", default_value_t = 1.0, allow_negative_numbers = true)]
+    #[arg(
+        long,
+        value_name = "F",
+        default_value_t = 1.0,
+        allow_negative_numbers = true
+    )]
     pub amplitude: f64,
 
     /// The forcing frequencies in rad/s: a list `W1,W2,..` or `START:STOP:N` (N evenly

@@ -34,6 +34,12 @@ impl Failure {
         self
     }
 
+    /// The same failure with `todo` as what to do, unless it says what to do already.
+    pub fn or_todo(mut self, todo: impl FnOnce() -> String) -> Self {
+        self.todo.get_or_insert_with(todo);
+        self
+    }
+
     /// Whether stdout was closed by its reader, so the tool should stop quietly.
     pub fn is_broken_pipe(&self) -> bool {
         self.broken_pipe

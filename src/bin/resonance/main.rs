@@ -25,6 +25,30 @@ use clap::Parser;
 
 use cli::{Cli, Command};
 
+/// Where to look when a library message is all there is to say: the flags and the
+/// system's names and values.
+fn advice(command: &Command) -> String {
+    let (name, system) = match command {
+        Command::List(_) => return "run `resonance list --help` for its flags".to_string(),
+        Command::Tour(_) => {
+            return "the tour runs the built-in systems at their defaults, so this is a bug in resonance: please report it with this message".to_string()
+        }
+        Command::Show(a) => ("show", &a.system),
+        Command::Simulate(a) => ("simulate", &a.system),
+        Command::FrequencyResponse(a) => ("frequency-response", &a.system),
+        Command::Modes(a) => ("modes", &a.system),
+    };
+    let changed = if system.sets.is_empty() {
+        ""
+    } else {
+        ", and change the values given with --set"
+    };
+    format!(
+        "run `resonance show {}` for its names and values and `resonance {name} --help` for the flags{changed}",
+        system.system
+    )
+}
+
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let outcome = match &cli.command {
@@ -34,7 +58,8 @@ fn main() -> ExitCode {
         Command::FrequencyResponse(args) => commands::frequency_response::run(args),
         Command::Modes(args) => commands::modes::run(args),
         Command::Tour(args) => commands::tour::run(args),
-    };
+    }
+    .map_err(|failure| failure.or_todo(|| advice(&cli.command)));
     match outcome {
         Ok(()) => ExitCode::SUCCESS,
         // The reader of stdout (`| head`) has all it wanted.

@@ -261,9 +261,12 @@ impl Value {
                 .collect::<Result<_, _>>()
                 .map(Value::List);
         }
-        number(text)
-            .map(Value::Number)
-            .map_err(|why| format!("the value of {key} in {kind}(...) {why}; for example {}", example(kind)))
+        number(text).map(Value::Number).map_err(|why| {
+            format!(
+                "the value of {key} in {kind}(...) {why}; for example {}",
+                example(kind)
+            )
+        })
     }
 
     fn number(self) -> f64 {
@@ -309,8 +312,14 @@ mod tests {
             amplitude: 2.0,
             frequency: 8.5,
         };
-        assert_eq!(spec("sinusoid(amplitude=2, frequency=8.5)").unwrap(), expected);
-        assert_eq!(spec(" sinusoid( frequency = 8.5 ,amplitude=2 ) ").unwrap(), expected);
+        assert_eq!(
+            spec("sinusoid(amplitude=2, frequency=8.5)").unwrap(),
+            expected
+        );
+        assert_eq!(
+            spec(" sinusoid( frequency = 8.5 ,amplitude=2 ) ").unwrap(),
+            expected
+        );
         let h = expected.force_harmonics().unwrap();
         assert_eq!((h[0].cosine, h[0].sine, h[0].frequency), (2.0, 0.0, 8.5));
         let h = expected.base_harmonics().unwrap();
@@ -341,7 +350,12 @@ mod tests {
     fn coordinates_before_the_spec() {
         let i = input("x4:sinusoid(amplitude=1, frequency=2)").unwrap();
         assert_eq!(i.coordinate.as_deref(), Some("x4"));
-        assert_eq!(input("sinusoid(amplitude=1, frequency=2)").unwrap().coordinate, None);
+        assert_eq!(
+            input("sinusoid(amplitude=1, frequency=2)")
+                .unwrap()
+                .coordinate,
+            None
+        );
         assert!(input(":sinusoid(amplitude=1, frequency=2)")
             .unwrap_err()
             .contains("nothing before ':'"));
@@ -355,10 +369,19 @@ mod tests {
             "unknown key 'amplitde' in sinusoid(...) (did you mean 'amplitude'?); the keys of sinusoid are: amplitude, frequency"
         );
         let e = spec("sinusiod(amplitude=1, frequency=2)").unwrap_err();
-        assert!(e.starts_with("unknown input kind 'sinusiod' (did you mean 'sinusoid'?)"), "{e}");
-        assert!(spec("sinusoid(amplitude=1)").unwrap_err().contains("needs frequency="));
-        assert!(spec("fourier(a0=1)").unwrap_err().contains("needs frequency=W"));
-        assert!(spec("fourier(frequency=1)").unwrap_err().contains("needs a0="));
+        assert!(
+            e.starts_with("unknown input kind 'sinusiod' (did you mean 'sinusoid'?)"),
+            "{e}"
+        );
+        assert!(spec("sinusoid(amplitude=1)")
+            .unwrap_err()
+            .contains("needs frequency="));
+        assert!(spec("fourier(a0=1)")
+            .unwrap_err()
+            .contains("needs frequency=W"));
+        assert!(spec("fourier(frequency=1)")
+            .unwrap_err()
+            .contains("needs a0="));
         assert!(spec("sinusoid(amplitude=1, amplitude=2, frequency=1)")
             .unwrap_err()
             .contains("given twice"));
@@ -368,7 +391,9 @@ mod tests {
         assert!(spec("fourier(a0=0, a=[1,x], frequency=1)")
             .unwrap_err()
             .contains("element 2 of a"));
-        assert!(spec("sinusoid(amplitude=1, frequency=2").unwrap_err().contains("')'"));
+        assert!(spec("sinusoid(amplitude=1, frequency=2")
+            .unwrap_err()
+            .contains("')'"));
         assert!(spec("sinusoid").unwrap_err().contains("KIND(KEY=VALUE"));
         assert!(spec("sinusoid(amplitude, frequency=2)")
             .unwrap_err()

@@ -116,8 +116,10 @@ fn sweep(args: &FrequencyResponseArgs, largest: f64, name: &str) -> Outcome<Vec<
                 "give the frequencies with --frequencies, for example --frequencies 0:20:200",
             ));
         }
-        let step = 5.0 * largest / (DEFAULT_POINTS - 1) as f64;
-        return Ok((0..DEFAULT_POINTS).map(|i| step * i as f64).collect());
+        let last = (DEFAULT_POINTS - 1) as f64;
+        return Ok((0..DEFAULT_POINTS)
+            .map(|i| 5.0 * largest * i as f64 / last)
+            .collect());
     };
     if let Some((i, w)) = given
         .0

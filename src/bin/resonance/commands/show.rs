@@ -26,8 +26,8 @@ pub fn run(args: &ShowArgs) -> Outcome {
         None => None,
     };
     let text = if args.json {
-        let mut text = serde_json::to_string_pretty(&json(&sys, canonical.as_ref()))
-            .unwrap_or_default();
+        let mut text =
+            serde_json::to_string_pretty(&json(&sys, canonical.as_ref())).unwrap_or_default();
         text.push('\n');
         text
     } else {
@@ -54,9 +54,8 @@ fn json(sys: &BuiltIn, canonical: Option<&CanonicalMatrices>) -> Value {
         object.insert(key.into(), Value::Object(values));
     }
     object.insert("units".into(), Value::Object(units));
-    let canonical = canonical.map(|m| {
-        json!({"M": rows(&m.mass), "C": rows(&m.damping), "K": rows(&m.stiffness)})
-    });
+    let canonical = canonical
+        .map(|m| json!({"M": rows(&m.mass), "C": rows(&m.damping), "K": rows(&m.stiffness)}));
     object.insert("canonical".into(), canonical.unwrap_or(Value::Null));
     Value::Object(object)
 }

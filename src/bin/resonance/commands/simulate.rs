@@ -26,7 +26,10 @@ const MOVING_BASE: &[&str] = &["base-excitation", "quarter-car", "four-story-bui
 pub fn run(args: &SimulateArgs) -> Outcome {
     if !(args.duration >= 0.0 && args.duration.is_finite()) {
         return Err(Failure::new(
-            format!("--duration is {} s, but it must be a finite number of seconds, zero or more", args.duration),
+            format!(
+                "--duration is {} s, but it must be a finite number of seconds, zero or more",
+                args.duration
+            ),
             "give how long to simulate, for example --duration 5",
         ));
     }
@@ -70,14 +73,18 @@ fn respond(
             .filter(|n| MOVING_BASE.contains(n))
             .collect();
         return Err(Failure::new(
-            format!("'{name}' has no moving base for --base to move (only {} have one)", resonance::sym::names::list(with_base)),
+            format!(
+                "'{name}' has no moving base for --base to move (only {} have one)",
+                resonance::sym::names::list(with_base)
+            ),
             "push a coordinate with --forcing instead, or pick one of those systems",
         ));
     }
     if args.own_input && !sys.has_own_input() {
         // Refused by the library, which names the systems that have an input of their own.
-        sys.own_input_response(sampling)
-            .map_err(|e| Failure::from(e).todo("leave out --own-input, or give an input with --forcing"))?;
+        sys.own_input_response(sampling).map_err(|e| {
+            Failure::from(e).todo("leave out --own-input, or give an input with --forcing")
+        })?;
     }
     let label = if args.base.is_some() {
         "base motion"
@@ -167,7 +174,9 @@ fn check_only_coordinate(input: &Input, coordinate: &str) -> Outcome {
     match &input.coordinate {
         Some(c) if c != coordinate => {
             let e = Error::unknown_name(c, "--forcing (the coordinate pushed)", [coordinate]);
-            Err(Failure::from(e).todo(format!("write {coordinate}:SPEC, or leave out the coordinate: the system has only one")))
+            Err(Failure::from(e).todo(format!(
+                "write {coordinate}:SPEC, or leave out the coordinate: the system has only one"
+            )))
         }
         _ => Ok(()),
     }

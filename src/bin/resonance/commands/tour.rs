@@ -7,17 +7,27 @@ use std::path::Path;
 use resonance::tour::TourReport;
 
 use crate::cli::TourArgs;
-use crate::failure::Outcome;
+use crate::failure::{Failure, Outcome};
 use crate::output;
 
 /// Writes the tour into `--out` and lists what it wrote.
 pub fn run(args: &TourArgs) -> Outcome {
     let dir = &args.out;
-    let report = output::busy("drawing the tour", || resonance::tour::write(dir))?;
+    let writable = |e: resonance::Error| match e {
+        resonance::Error::Io { .. } => Failure::from(e).todo(format!(
+            "check that {} can be created and written to, or give another folder with --out",
+            dir.display()
+        )),
+        e => Failure::from(e),
+    };
+    let report =
+        output::busy("drawing the tour", || resonance::tour::write(dir)).map_err(writable)?;
     let index = dir.join("index.html");
-    std::fs::write(&index, page(&report, dir)).map_err(|source| resonance::Error::Io {
-        path: index.display().to_string(),
-        source,
+    std::fs::write(&index, page(&report, dir)).map_err(|source| {
+        writable(resonance::Error::Io {
+            path: index.display().to_string(),
+            source,
+        })
     })?;
     let mut lines: Vec<String> = report
         .stops

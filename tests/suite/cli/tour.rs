@@ -1,0 +1,34 @@
+//! `resonance tour`: the library's tour and an index page that shows every picture.
+
+use super::{png_size, run_ok, temp};
+
+#[test]
+fn the_tour_writes_every_stop_and_an_index_showing_them() {
+    let dir = temp("tour");
+    let (out, _) = run_ok(&["tour", "--out", dir.to_str().unwrap()]);
+    let index = std::fs::read_to_string(dir.join("index.html")).unwrap();
+    let report_lines: Vec<&str> = out.lines().collect();
+    assert!(report_lines.last().unwrap().contains("index.html"), "{out}");
+    let mut stops = 0;
+    for entry in resonance::systems::list() {
+        let drawing = dir.join(format!("{}.png", entry.name));
+        if !drawing.exists() {
+            continue; // a system the tour has no run for yet
+        }
+        stops += 1;
+        let history = format!("{}-time-history.png", entry.name);
+        assert!(
+            index.contains(&format!("src=\"{}.png\"", entry.name)),
+            "{}",
+            entry.name
+        );
+        assert!(index.contains(&format!("src=\"{history}\"")), "{history}");
+        let (w, h) = png_size(&dir.join(&history));
+        assert!(w >= 400 && h >= 300, "{history}: {w}x{h}");
+        assert!(out
+            .lines()
+            .any(|l| l.starts_with(&format!("{}  ", entry.name))));
+    }
+    assert!(stops >= 6, "only {stops} systems were toured");
+    assert!(index.starts_with("<!DOCTYPE html>") && index.trim_end().ends_with("</html>"));
+}
