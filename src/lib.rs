@@ -82,4 +82,6 @@ pub mod guide {
     pub struct Guide11;
     #[doc = include_str!("../docs/guide/12-benchmarks.md")]
     pub struct Guide12;
+    #[doc = include_str!("../docs/guide/16-command-line.md")]
+    pub struct Guide16;
 }

@@ -37,10 +37,14 @@ pub struct Input {
     pub spec: Spec,
 }
 
-/// The kinds of SPEC and their keys, required ones first.
-const KINDS: &[(&str, &[&str], usize)] = &[
-    ("sinusoid", &["amplitude", "frequency"], 2),
-    ("fourier", &["a0", "a", "b", "frequency"], 1),
+/// The kinds of SPEC, their keys, and which keys must be given.
+const KINDS: &[(&str, &[&str], &[bool])] = &[
+    ("sinusoid", &["amplitude", "frequency"], &[true, true]),
+    (
+        "fourier",
+        &["a0", "a", "b", "frequency"],
+        &[true, false, false, true],
+    ),
 ];
 
 /// How to write each kind, for messages.
@@ -192,40 +196,35 @@ pub fn spec(text: &str) -> Result<Spec, String> {
         }
         values[slot] = Some(Value::parse(kind, key, value.trim())?);
     }
-    if let Some(missing) = (0..required).find(|&i| values[i].is_none()) {
+    if let Some(missing) = (0..keys.len()).find(|&i| required[i] && values[i].is_none()) {
         return Err(format!(
             "{kind}(...) needs {}=..., which is missing; for example {}",
             keys[missing],
             example(kind)
         ));
     }
+    // Every required key is present, and lists are lists (`Value::parse`).
     let mut take = |i: usize| values[i].take();
+    let number = |v: Option<Value>| match v {
+        Some(Value::Number(x)) => x,
+        _ => 0.0,
+    };
+    let list = |v: Option<Value>| match v {
+        Some(Value::List(x)) => x,
+        _ => Vec::new(),
+    };
     Ok(match kind {
         "sinusoid" => Spec::Sinusoid {
-            amplitude: take(0).map_or(0.0, Value::number),
-            frequency: take(1).map_or(0.0, Value::number),
+            amplitude: number(take(0)),
+            frequency: number(take(1)),
         },
         _ => Spec::Fourier(Fourier {
-            a0: take(0).map_or(0.0, Value::number),
-            a: take(1).map_or_else(Vec::new, Value::list),
-            b: take(2).map_or_else(Vec::new, Value::list),
-            frequency: take(3).map_or(f64::NAN, Value::number),
+            a0: number(take(0)),
+            a: list(take(1)),
+            b: list(take(2)),
+            frequency: number(take(3)),
         }),
-    }
-    .checked(kind)?)
-}
-
-impl Spec {
-    /// Refuses a Fourier series without its fundamental frequency.
-    fn checked(self, kind: &str) -> Result<Self, String> {
-        match &self {
-            Spec::Fourier(f) if f.frequency.is_nan() => Err(format!(
-                "{kind}(...) needs frequency=W, the fundamental in rad/s, which is missing; for example {}",
-                example(kind)
-            )),
-            _ => Ok(self),
-        }
-    }
+    })
 }
 
 /// A key's value: a number, or a list `[x, y, ..]` for a Fourier series' `a` and `b`.
@@ -267,20 +266,6 @@ impl Value {
                 example(kind)
             )
         })
-    }
-
-    fn number(self) -> f64 {
-        match self {
-            Value::Number(x) => x,
-            Value::List(_) => f64::NAN,
-        }
-    }
-
-    fn list(self) -> Vec<f64> {
-        match self {
-            Value::List(v) => v,
-            Value::Number(x) => vec![x],
-        }
     }
 }
 
@@ -378,7 +363,7 @@ mod tests {
             .contains("needs frequency="));
         assert!(spec("fourier(a0=1)")
             .unwrap_err()
-            .contains("needs frequency=W"));
+            .contains("needs frequency=..., which is missing"));
         assert!(spec("fourier(frequency=1)")
             .unwrap_err()
             .contains("needs a0="));

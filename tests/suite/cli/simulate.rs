@@ -73,7 +73,7 @@ fn defaults_are_ten_seconds_at_100_hz_and_csv_files_are_written() {
 #[test]
 fn a_sinusoidal_force_is_a_cosine() {
     // Undamped, from rest, under A cos(W t): x = A / (k - m W²) (cos W t - cos wn t).
-    let (m, k, a, w) = (2.0, 50.0, 3.0, 7.0);
+    let (m, k, a, w): (f64, f64, f64, f64) = (2.0, 50.0, 3.0, 7.0);
     let (out, _) = run_ok(&[
         "simulate",
         "mass-spring-damper",
@@ -98,7 +98,7 @@ fn a_sinusoidal_force_is_a_cosine() {
         ]
     );
     let (time, x) = (column(&csv, "time"), column(&csv, "position"));
-    let wn = (k / m as f64).sqrt();
+    let wn = (k / m).sqrt();
     let amplitude = a / (k - m * w * w);
     let error = worst(&time, &x, amplitude.abs(), |t| {
         amplitude * ((w * t).cos() - (wn * t).cos())

@@ -183,7 +183,10 @@ fn plot(
         Some(u) => format!("{output} amplitude [{u}]"),
         None => format!("{output} amplitude"),
     };
-    let input = args.input.as_deref().unwrap_or(output);
+    let on = args
+        .input
+        .as_deref()
+        .map_or(String::new(), |input| format!(" on {input}"));
     FrequencyResponsePlot::new(
         pick(&response.frequencies),
         pick(&response.amplitudes),
@@ -192,7 +195,7 @@ fn plot(
     .natural_frequencies(natural)
     .amplitude_label(label)
     .title(format!(
-        "{}: {output} under {} cos(ωt) on {input}",
+        "{}: {output} under the force {} cos(ωt){on}",
         sys.name(),
         args.amplitude
     ))
