@@ -82,6 +82,8 @@ pub mod guide {
     pub struct Guide11;
     #[doc = include_str!("../docs/guide/12-benchmarks.md")]
     pub struct Guide12;
+    #[doc = include_str!("../docs/guide/13-built-in-systems.md")]
+    pub struct Guide13;
     #[doc = include_str!("../docs/guide/16-command-line.md")]
     pub struct Guide16;
 }

@@ -15,3 +15,4 @@ mod one_model;
 #[cfg(feature = "plot")]
 mod plots;
 mod system_model;
+mod systems;
