@@ -251,6 +251,26 @@ const RUNS: &[Run] = &[
 /// # Ok::<(), resonance::Error>(())
 /// ```
 pub fn write(dir: impl AsRef<Path>) -> Result<TourReport> {
+    write_with(dir, |_, _, _| Ok(()))
+}
+
+/// [`write`], calling `each(system, trajectory, stop)` after each stop is drawn with the
+/// system as its run set it up and the run's trajectory, so that a tool adds files of its
+/// own (the command line's animations) without running anything twice.
+///
+/// ```no_run
+/// # extern crate resonance_core as resonance;
+/// let mut samples = 0;
+/// resonance::tour::write_with("target/tour", |_system, trajectory, _stop| {
+///     samples += trajectory.len();
+///     Ok(())
+/// })?;
+/// # Ok::<(), resonance::Error>(())
+/// ```
+pub fn write_with(
+    dir: impl AsRef<Path>,
+    mut each: impl FnMut(&BuiltIn, &Trajectory, &TourStop) -> Result<()>,
+) -> Result<TourReport> {
     let dir = dir.as_ref();
     std::fs::create_dir_all(dir).map_err(|source| Error::Io {
         path: dir.display().to_string(),
@@ -274,12 +294,14 @@ pub fn write(dir: impl AsRef<Path>) -> Result<TourReport> {
             .time_history(run.columns)?
             .title(format!("{}: {}", entry.name, run.what))
             .save(&time_history)?;
-        stops.push(TourStop {
+        let stop = TourStop {
             system: entry.name,
             run: run.what,
             drawing,
             time_history,
-        });
+        };
+        each(&sys, &trajectory, &stop)?;
+        stops.push(stop);
     }
     Ok(TourReport { stops })
 }

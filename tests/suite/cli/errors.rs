@@ -101,7 +101,7 @@ fn simulation_mistakes_are_model_errors() {
     model_error(&with(&["--sample-rate", "0"]), "sample rate");
     model_error(
         &with(&["--base", "sinusoid(amplitude=1, frequency=2)"]),
-        "'mass-spring-damper' has no moving base for --base to move (only base-excitation, four-story-building",
+        "'mass-spring-damper' has no moving base for --base to move (only base-excitation, quarter-car, four-story-building have one)",
     );
     model_error(&with(&["--own-input"]), "has no input of its own");
     model_error(

@@ -2,7 +2,7 @@
 //! follows --initial-time, --duration and --sample-rate, and every SPEC kind, as a force
 //! and as a base motion, matches its closed form.
 
-use resonance::linear::GroundMotion;
+use resonance::linear::{GroundMotion, Harmonic};
 use resonance::prelude::*;
 use resonance::systems::{self, BuiltIn};
 
@@ -356,4 +356,60 @@ fn plots_are_written_as_png_and_svg() {
     let text = std::fs::read_to_string(&svg).unwrap();
     assert!(text.contains("x1 [m]") && text.contains("x4 [m]") && !text.contains("x2 [m]"));
     assert!(text.contains("four-story-building: free response"));
+}
+
+#[test]
+fn own_inputs_and_road_profiles_are_the_librarys() {
+    let grid = Sampling::until(1.0).at_rate(20.0);
+    let (out, _) = run_ok(&[
+        "simulate",
+        "automobile-lateral",
+        "--own-input",
+        "--duration",
+        "1",
+        "--sample-rate",
+        "20",
+    ]);
+    let mut car = systems::by_name("automobile-lateral").unwrap();
+    let t = car.own_input_response(grid).unwrap();
+    assert_eq!(out, t.to_csv_string().unwrap());
+
+    // Without --own-input a force replaces the steering, it does not add to it.
+    let (out, _) = run_ok(&[
+        "simulate",
+        "automobile-lateral",
+        "--forcing",
+        "y:sinusoid(amplitude=500, frequency=1)",
+        "--duration",
+        "1",
+        "--sample-rate",
+        "20",
+    ]);
+    let BuiltIn::ManyDoF(mut car) = systems::by_name("automobile-lateral").unwrap() else {
+        unreachable!()
+    };
+    car.clear_forcing();
+    car.add_forcing("y", Cosine { amplitude: 500.0, frequency: 1.0 }.into())
+        .unwrap();
+    assert_eq!(out, car.forced_response_on(grid).unwrap().to_csv_string().unwrap());
+
+    // The quarter car over a road 0.05 sin(W t).
+    let (out, _) = run_ok(&[
+        "simulate",
+        "quarter-car",
+        "--base",
+        "sinusoid(amplitude=0.05, frequency=4.7)",
+        "--duration",
+        "1",
+        "--sample-rate",
+        "20",
+    ]);
+    let BuiltIn::SingleDoF(mut car) = systems::by_name("quarter-car").unwrap() else {
+        unreachable!()
+    };
+    let road = Harmonic::from(Sine { amplitude: 0.05, frequency: 4.7 });
+    let t = car
+        .base_displacing_response_on(&[road], ForcingOptions::new(grid))
+        .unwrap();
+    assert_eq!(out, t.to_csv_string().unwrap());
 }

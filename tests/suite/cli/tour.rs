@@ -9,13 +9,9 @@ fn the_tour_writes_every_stop_and_an_index_showing_them() {
     let index = std::fs::read_to_string(dir.join("index.html")).unwrap();
     let report_lines: Vec<&str> = out.lines().collect();
     assert!(report_lines.last().unwrap().contains("index.html"), "{out}");
-    let mut stops = 0;
     for entry in resonance::systems::list() {
         let drawing = dir.join(format!("{}.png", entry.name));
-        if !drawing.exists() {
-            continue; // a system the tour has no run for yet
-        }
-        stops += 1;
+        assert!(drawing.exists(), "{}", drawing.display());
         let history = format!("{}-time-history.png", entry.name);
         assert!(
             index.contains(&format!("src=\"{}.png\"", entry.name)),
@@ -29,6 +25,5 @@ fn the_tour_writes_every_stop_and_an_index_showing_them() {
             .lines()
             .any(|l| l.starts_with(&format!("{}  ", entry.name))));
     }
-    assert!(stops >= 6, "only {stops} systems were toured");
     assert!(index.starts_with("<!DOCTYPE html>") && index.trim_end().ends_with("</html>"));
 }
