@@ -254,7 +254,7 @@ pub fn write(dir: impl AsRef<Path>) -> Result<TourReport> {
     write_with(dir, |_, _, _| Ok(()))
 }
 
-/// [`write`], calling `each(system, trajectory, stop)` after each stop is drawn with the
+/// [`write()`], calling `each(system, trajectory, stop)` after each stop is drawn with the
 /// system as its run set it up and the run's trajectory, so that a tool adds files of its
 /// own (the command line's animations) without running anything twice.
 ///

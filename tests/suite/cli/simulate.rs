@@ -389,9 +389,22 @@ fn own_inputs_and_road_profiles_are_the_librarys() {
         unreachable!()
     };
     car.clear_forcing();
-    car.add_forcing("y", Cosine { amplitude: 500.0, frequency: 1.0 }.into())
-        .unwrap();
-    assert_eq!(out, car.forced_response_on(grid).unwrap().to_csv_string().unwrap());
+    car.add_forcing(
+        "y",
+        Cosine {
+            amplitude: 500.0,
+            frequency: 1.0,
+        }
+        .into(),
+    )
+    .unwrap();
+    assert_eq!(
+        out,
+        car.forced_response_on(grid)
+            .unwrap()
+            .to_csv_string()
+            .unwrap()
+    );
 
     // The quarter car over a road 0.05 sin(W t).
     let (out, _) = run_ok(&[
@@ -407,7 +420,10 @@ fn own_inputs_and_road_profiles_are_the_librarys() {
     let BuiltIn::SingleDoF(mut car) = systems::by_name("quarter-car").unwrap() else {
         unreachable!()
     };
-    let road = Harmonic::from(Sine { amplitude: 0.05, frequency: 4.7 });
+    let road = Harmonic::from(Sine {
+        amplitude: 0.05,
+        frequency: 4.7,
+    });
     let t = car
         .base_displacing_response_on(&[road], ForcingOptions::new(grid))
         .unwrap();
