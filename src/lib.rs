@@ -84,6 +84,8 @@ pub mod guide {
     pub struct Guide12;
     #[doc = include_str!("../docs/guide/13-built-in-systems.md")]
     pub struct Guide13;
+    #[doc = include_str!("../docs/guide/15-measured-data.md")]
+    pub struct Guide15;
     #[doc = include_str!("../docs/guide/16-command-line.md")]
     pub struct Guide16;
 }

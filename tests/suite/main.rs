@@ -8,6 +8,7 @@ mod cli;
 mod derived;
 mod forced;
 mod linear_free_response;
+mod measured;
 mod modal;
 mod model_proptest;
 mod nonlinear;
