@@ -80,9 +80,11 @@ pub mod prelude {
         Crossing, EventAction, Method, MultiDoFNonLinearSystem, NonLinearSystem,
         SingleDoFNonLinearSystem, Solver,
     };
+    pub use crate::plot::Phasor;
     #[cfg(feature = "plot")]
     pub use crate::plot::{BodePlot, FrequencyResponsePlot, ModeShapePlot, TimeHistoryPlot};
     pub use crate::plot::{Canvas, Color, ConfigurationDrawing};
+    pub use crate::plot::{ConfigurationAnimation, PhasorAnimation};
     #[cfg(feature = "plot")]
     pub use crate::plot::{FrequencyUnit, XyPlot};
     pub use crate::Error;
@@ -92,6 +94,7 @@ pub mod prelude {
         SingleDoFLinear, SingleDoFLinearSystem, System, Trajectory,
     };
     pub use crate::{Cosine, ForcingOptions, Fourier, FrequencyResponse, Harmonic, Sine, Sinusoid};
+    pub use nalgebra::Complex;
     pub use nalgebra::{dmatrix, dvector, DMatrix, DVector};
     pub use resonance_sym::{Expr, Lagrange, Scope};
     pub use std::f64::consts::PI;

@@ -3,8 +3,11 @@
 //! (a fixed-step RK4, the reference systems, error measures) live in the unpublished
 //! `resonance-testing` crate, shared with the benchmarks.
 
+#[cfg(feature = "plot")]
+mod animation;
 #[cfg(feature = "cli")]
 mod cli;
+mod chain;
 mod derived;
 mod forced;
 mod linear_free_response;

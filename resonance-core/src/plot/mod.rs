@@ -29,11 +29,17 @@
 //! - [`ModeShapePlot`]: one panel per mode.
 //! - [`XyPlot`]: measured points and fitted curves, phase portraits
 //!   ([`Trajectory::phase_portrait`](crate::Trajectory::phase_portrait)), any y against x.
+//! - [`animation`], animations: [`ConfigurationAnimation`]
+//!   ([`ConfigurationDrawing::animate_configuration`]) and [`PhasorAnimation`] as animated
+//!   GIFs or self-contained HTML players; [`Phasor`] itself needs no feature.
+//! - With the `evcxr` feature, `evcxr_display` on every picture and animation, so they
+//!   show inline in a Rust Jupyter kernel.
 
 // Without the feature the links above name items that are not compiled.
 #![cfg_attr(not(feature = "plot"), allow(rustdoc::broken_intra_doc_links))]
 
 // The display list: always compiled.
+pub mod animation;
 mod arg;
 pub mod builtin;
 mod canvas;
@@ -47,6 +53,8 @@ pub(crate) mod axes;
 mod canvas_render;
 #[cfg(feature = "plot")]
 mod clip;
+#[cfg(all(feature = "plot", any(feature = "evcxr", test)))]
+mod evcxr;
 #[cfg(feature = "plot")]
 pub(crate) mod frequency;
 #[cfg(feature = "plot")]
@@ -58,6 +66,9 @@ mod time_history;
 #[cfg(feature = "plot")]
 mod xy;
 
+pub use animation::Phasor;
+#[cfg(feature = "plot")]
+pub use animation::{AnimationFormat, ConfigurationAnimation, PhasorAnimation};
 pub use arg::Arg;
 pub use canvas::{Canvas, Color, ShapeRef, MAX_SPRING_ZIGZAGS, MAX_TEXT_SIZE};
 pub use drawing::{ConfigurationDrawing, RESPONSE_COLUMNS};
