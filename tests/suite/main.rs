@@ -5,9 +5,9 @@
 
 #[cfg(feature = "plot")]
 mod animation;
+mod chain;
 #[cfg(feature = "cli")]
 mod cli;
-mod chain;
 mod derived;
 mod forced;
 mod linear_free_response;

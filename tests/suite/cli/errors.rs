@@ -145,6 +145,20 @@ fn simulation_mistakes_are_model_errors() {
         "nonlinear",
     );
     model_error(&with(&["--plot", "x.jpg"]), ".png");
+    model_error(&with(&["--animate", "x.mp4", "--duration", "0.1"]), "x.mp4");
+    model_error(
+        &[
+            "simulate",
+            "bicycle",
+            "--animate",
+            "b.gif",
+            "--fps",
+            "0",
+            "--duration",
+            "0.1",
+        ],
+        "0",
+    );
     let picture = temp("c.png");
     let picture = picture.to_str().unwrap();
     model_error(

@@ -429,3 +429,27 @@ fn own_inputs_and_road_profiles_are_the_librarys() {
         .unwrap();
     assert_eq!(out, t.to_csv_string().unwrap());
 }
+
+#[test]
+fn animations_are_written_as_gif_and_html() {
+    let gif = temp("msd.gif");
+    let html = temp("msd.html");
+    for (path, fps) in [(&gif, "10"), (&html, "5")] {
+        let (out, _) = run_ok(&[
+            "simulate",
+            "mass-spring-damper",
+            "--set",
+            "position=0.1",
+            "--duration",
+            "1",
+            "--animate",
+            path.to_str().unwrap(),
+            "--fps",
+            fps,
+        ]);
+        assert!(out.is_empty(), "--animate alone writes no CSV");
+    }
+    assert!(std::fs::read(&gif).unwrap().starts_with(b"GIF89a"));
+    let page = std::fs::read_to_string(&html).unwrap();
+    assert!(page.contains("<html") && page.contains("</html>"));
+}

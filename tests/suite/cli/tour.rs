@@ -12,6 +12,14 @@ fn the_tour_writes_every_stop_and_an_index_showing_them() {
     for entry in resonance::systems::list() {
         let drawing = dir.join(format!("{}.png", entry.name));
         assert!(drawing.exists(), "{}", drawing.display());
+        let gif = std::fs::read(dir.join(format!("{}.gif", entry.name))).unwrap();
+        assert!(gif.starts_with(b"GIF89a"), "{}.gif", entry.name);
+        assert_eq!((gif[6], gif[8]), (144, 44), "400x300 frames"); // little-endian 400, 300
+        assert!(
+            index.contains(&format!("src=\"{}.gif\"", entry.name)),
+            "{}",
+            entry.name
+        );
         let history = format!("{}-time-history.png", entry.name);
         assert!(
             index.contains(&format!("src=\"{}.png\"", entry.name)),

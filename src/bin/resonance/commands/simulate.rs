@@ -43,7 +43,7 @@ pub fn run(args: &SimulateArgs) -> Outcome {
         plot(&sys, &trajectory, args, what, path)?;
     }
     if let Some(path) = &args.animate {
-        animate::configuration(&sys, &trajectory, path, args.fps)?;
+        animate::configuration(&sys, &trajectory, path, args.fps, None)?;
     }
     match &args.csv {
         Some(path) => output::csv(trajectory.as_ref(), path),
