@@ -86,6 +86,8 @@ pub mod guide {
     pub struct Guide13;
     #[doc = include_str!("../docs/guide/15-measured-data.md")]
     pub struct Guide15;
+    #[doc = include_str!("../docs/guide/16-command-line.md")]
+    pub struct Guide16;
     #[cfg(feature = "model-files")]
     #[doc = include_str!("../docs/guide/17-model-files.md")]
     pub struct Guide17;

@@ -6,6 +6,8 @@
 #[cfg(feature = "plot")]
 mod animation;
 mod chain;
+#[cfg(feature = "cli")]
+mod cli;
 mod derived;
 mod forced;
 mod linear_free_response;
