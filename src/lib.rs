@@ -33,6 +33,51 @@ pub use resonance_sym as sym;
 
 pub use resonance_core::*;
 
+/// Turns an inline module of constants, coordinates, speeds and plain functions into a
+/// compiled system whose functions' parameters bind by name; see the guide's chapter
+/// "The #[system] macro" and [`args!`].
+///
+/// ```
+/// #[resonance::system]
+/// mod spring {
+///     #[constant(unit = "kg")] const mass: f64 = 1.0;
+///     #[constant(unit = "N/m")] const stiffness: f64 = 100.0;
+///     #[coordinate(unit = "m", speed = velocity)] const position: f64 = 0.1;
+///     #[speed(unit = "m/s")] const velocity: f64 = 0.0;
+///     #[canonical_coefficients]
+///     fn coefficients(stiffness: f64, mass: f64) -> (f64, f64, f64) { (mass, 0.0, stiffness) }
+/// }
+/// use resonance::prelude::*;
+/// let mut sys = spring::Spring::default();
+/// sys.set_mass(4.0)?;
+/// assert_eq!(sys.natural_frequency()?, 5.0);
+/// # Ok::<(), resonance::Error>(())
+/// ```
+pub use resonance_macros::system;
+
+/// A closure whose parameter names say what it reads, for every method that attaches a
+/// function: `args!(|mass, stiffness| (mass, 0.0, stiffness))` is
+/// `by_name(["mass", "stiffness"], |[mass, stiffness]| (mass, 0.0, stiffness))`, so the
+/// names cannot be written in another order than the values. A drawing closure puts the
+/// canvas after a `;`: `args!(|position, position__hist; canvas| ...)`.
+///
+/// ```
+/// use resonance::prelude::*;
+/// use resonance::args;
+/// let mut sys = SingleDoFLinearSystem::new();
+/// sys.add_constant("mass", 2.0)?;
+/// sys.add_constant("stiffness", 8.0)?;
+/// sys.add_coordinate_with_speed("x", 1.0, "v", 0.0)?;
+/// sys.set_canonical_coefficients(args!(|stiffness, mass| (mass, 0.0, stiffness)))?;
+/// assert_eq!(sys.natural_frequency()?, 2.0);
+/// sys.set_configuration_drawing(args!(|x, x__hist; canvas| {
+///     canvas.rectangle((*x, 0.0), 1.0, 1.0, 0.0);
+///     assert_eq!(x__hist.values().last(), Some(&*x));
+/// }))?;
+/// # Ok::<(), resonance::Error>(())
+/// ```
+pub use resonance_macros::args;
+
 #[doc(inline)]
 pub use resonance_sym::{EquationsOfMotion, Expr, Lagrange, Program, Scope, Term};
 

@@ -216,6 +216,15 @@ pub enum Error {
         why: String,
     },
 
+    /// A name declared in a `#[system]` definition was to be removed.
+    #[error("'{name}' is declared in the #[system] definition of {system}, so it cannot be removed: its accessors and functions read it; change its value with set_{name}, or take it out of the definition")]
+    DeclaredName {
+        /// The name.
+        name: String,
+        /// The system's type name.
+        system: String,
+    },
+
     // --- Sampling and trajectories ---
     /// The final time is before the initial time.
     #[error("the final time {final_time} s is before the initial time {initial_time} s; give a final time at or after the initial time")]

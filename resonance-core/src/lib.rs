@@ -28,10 +28,17 @@
 
 #![warn(missing_docs)]
 
+// The `#[system]` macro names everything through `::resonance::__private`; this makes that
+// path work inside this crate too.
+extern crate self as resonance;
+
 mod binding;
 pub mod derived;
 pub mod error;
 pub mod linear;
+#[doc(hidden)]
+#[path = "macro_support.rs"]
+pub mod __private;
 pub mod model;
 pub mod nonlinear;
 pub mod parameters;
