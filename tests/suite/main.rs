@@ -12,4 +12,5 @@ mod nonlinear;
 mod one_model;
 #[cfg(feature = "plot")]
 mod plots;
+mod system_macro;
 mod system_model;
