@@ -13,14 +13,11 @@ fn main() -> Result<(), Error> {
     pendulum.add_constant("l", 1.0)?;
     pendulum.add_coordinate_with_speed("theta", 90.0_f64.to_radians(), "omega", 0.0)?;
     pendulum.set_unit("theta", "rad")?;
-    pendulum.set_equations(by_name(
-        ["g", "l", "theta", "omega"],
-        |[g, l, theta, omega]| [omega, -g / l * theta.sin()],
-    ))?;
+    pendulum.set_equations(args!(|g, l, theta, omega| [omega, -g / l * theta.sin()]))?;
     // Log each return to the release side: omega falls through zero once a period.
     pendulum.add_event(
         "back",
-        by_name(["omega"], |[w]| w),
+        args!(|omega| omega),
         Crossing::Falling,
         EventAction::record(),
     )?;

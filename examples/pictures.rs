@@ -69,7 +69,7 @@ fn main() -> Result<(), resonance::Error> {
     let m = building.canonical_matrices()?;
     let damping = 0.02 / modes.frequencies()[0] * &m.stiffness;
     let mut damped = building.clone();
-    damped.set_canonical_matrices(by_name([], move |_: [f64; 0]| {
+    damped.set_canonical_matrices(args!(move || {
         (m.mass.clone(), damping.clone(), m.stiffness.clone())
     }))?;
     let w: Vec<f64> = (0..600)
@@ -87,10 +87,10 @@ fn main() -> Result<(), resonance::Error> {
     pendulum.add_constant("g", 9.81)?;
     pendulum.add_coordinate_with_speed("theta", 0.4, "omega", 0.0)?;
     pendulum.set_unit("theta", "rad")?;
-    pendulum.set_canonical_coefficients(by_name(["l", "g"], |[l, g]| (l * l, 0.1, g * l)))?;
-    pendulum.set_configuration_drawing(drawing_by_name(
-        ["theta", "theta__hist", "l", "time"],
-        |[theta, history, l, t], canvas| {
+    pendulum.set_canonical_coefficients(args!(|l, g| (l * l, 0.1, g * l)))?;
+    pendulum.set_configuration_drawing(args!(
+        |theta, theta__hist, l, time; canvas| {
+            let (history, t) = (theta__hist, time);
             let bob = (l * theta.sin(), -l * theta.cos());
             canvas.ground((-0.6, 0.0), (0.6, 0.0), 0.08);
             canvas

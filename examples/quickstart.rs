@@ -19,11 +19,11 @@ fn main() -> Result<(), resonance::Error> {
     sys.set_unit("x", "m")?;
 
     // The coefficients of m v' + c v + k x = 0 from the constants, by name.
-    sys.set_canonical_coefficients(by_name(["m", "fn", "zeta"], |[m, fn_, zeta]| {
-        let wn = 2.0 * PI * fn_;
+    sys.set_canonical_coefficients(args!(|m, r#fn, zeta| {
+        let wn = 2.0 * PI * r#fn;
         (m, zeta * 2.0 * wn * m, m * wn * wn)
     }))?;
-    sys.add_measurement("KE", by_name(["m", "v"], |[m, v]| m * v * v / 2.0))?;
+    sys.add_measurement("KE", args!(|m, v| m * v * v / 2.0))?;
     sys.set_unit("KE", "J")?;
 
     println!("{sys}");

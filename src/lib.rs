@@ -86,6 +86,7 @@ pub use resonance_sym::{EquationsOfMotion, Expr, Lagrange, Program, Scope, Term}
 /// systems), the symbolic entry points, nalgebra's matrices and `PI`.
 pub mod prelude {
     pub use resonance_core::prelude::*;
+    pub use resonance_macros::{args, system};
 }
 
 /// The README's Rust examples, compiled and run as doc tests so they stay true.
@@ -127,4 +128,6 @@ pub mod guide {
     pub struct Guide11;
     #[doc = include_str!("../docs/guide/12-benchmarks.md")]
     pub struct Guide12;
+    #[doc = include_str!("../docs/guide/14-system-macro.md")]
+    pub struct Guide14;
 }

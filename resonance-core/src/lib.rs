@@ -32,13 +32,13 @@
 // path work inside this crate too.
 extern crate self as resonance;
 
+#[doc(hidden)]
+#[path = "macro_support.rs"]
+pub mod __private;
 mod binding;
 pub mod derived;
 pub mod error;
 pub mod linear;
-#[doc(hidden)]
-#[path = "macro_support.rs"]
-pub mod __private;
 pub mod model;
 pub mod nonlinear;
 pub mod parameters;

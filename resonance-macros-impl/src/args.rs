@@ -44,7 +44,10 @@ impl Parse for ByNameClosure {
                     input.parse::<Token![;]>()?;
                     canvas = Some(syn::Pat::parse_single(input)?);
                     input.parse::<Token![|]>().map_err(|e| {
-                        syn::Error::new(e.span(), "after the `;` comes one name for the canvas, then `|`")
+                        syn::Error::new(
+                            e.span(),
+                            "after the `;` comes one name for the canvas, then `|`",
+                        )
                     })?;
                     break;
                 }
@@ -117,6 +120,10 @@ mod tests {
         let e: ByNameClosure = syn::parse_quote!(|| 1.0);
         assert!(e.names().is_empty());
         let bad = syn::parse2::<ByNameClosure>(quote!(|m: f64| m));
-        assert!(bad.err().unwrap().to_string().starts_with("write the parameter 'm' without a type"));
+        assert!(bad
+            .err()
+            .unwrap()
+            .to_string()
+            .starts_with("write the parameter 'm' without a type"));
     }
 }

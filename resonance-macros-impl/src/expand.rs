@@ -58,7 +58,11 @@ pub fn expand(options: &Options, parsed: Parsed, checked: &Checked, valid: bool)
     let vis = &module.vis;
     let unsafety = &module.unsafety;
     let ident = &module.ident;
-    let items = module.content.as_ref().map(|(_, items)| items.as_slice()).unwrap_or(&[]);
+    let items = module
+        .content
+        .as_ref()
+        .map(|(_, items)| items.as_slice())
+        .unwrap_or(&[]);
     quote! {
         #(#attrs)*
         #vis #unsafety mod #ident {
@@ -175,7 +179,10 @@ fn defaults_checked(def: &Definition) -> TokenStream {
             let (value, message) = match action {
                 Action::Reflect { restitution, .. } => (
                     restitution,
-                    format!("the restitution of the event '{}' must be a number from 0 to 1", f.name),
+                    format!(
+                        "the restitution of the event '{}' must be a number from 0 to 1",
+                        f.name
+                    ),
                 ),
                 Action::Switch { value, constant } => (
                     value,
@@ -243,7 +250,11 @@ fn accessors(def: &Definition, checked: &Checked, p: &TokenStream) -> TokenStrea
             Group::Coordinate => "The initial value of the coordinate",
             Group::Speed => "The initial value of the speed",
         };
-        let unit = q.unit.as_ref().map(|u| format!(", in {u}")).unwrap_or_default();
+        let unit = q
+            .unit
+            .as_ref()
+            .map(|u| format!(", in {u}"))
+            .unwrap_or_default();
         let doc = q.doc.join(" ");
         let get_doc = format!(" {what} `{}`{unit}. {doc}", q.name);
         let set_doc = format!(
@@ -336,7 +347,9 @@ fn build(def: &Definition, checked: &Checked, p: &TokenStream, type_name: &str) 
     for m in def.measurements() {
         let (names, bound, call) = call(m, p);
         let name = &m.name;
-        body.extend(quote!(__model.add_measurement(#name, #p::by_name([#(#names),*], |#bound| #call))?;));
+        body.extend(
+            quote!(__model.add_measurement(#name, #p::by_name([#(#names),*], |#bound| #call))?;),
+        );
         if let Role::Measurement { unit: u } = &m.role {
             body.extend(unit(name, u));
         }
@@ -347,13 +360,17 @@ fn build(def: &Definition, checked: &Checked, p: &TokenStream, type_name: &str) 
         let by_name = quote!(#p::by_name([#(#names),*], |#bound| #call));
         let attach = match &f.role {
             Role::Measurement { .. } => continue,
-            Role::Coefficients => quote!(#p::SingleDoFLinear::set_canonical_coefficients(&mut __sys, #by_name)),
+            Role::Coefficients => {
+                quote!(#p::SingleDoFLinear::set_canonical_coefficients(&mut __sys, #by_name))
+            }
             Role::Matrices => quote!(#p::LinearSystem::set_canonical_matrices(
                 &mut __sys,
                 #p::by_name([#(#names),*], |#bound| #p::matrices(#call))
             )),
             Role::Equations => quote!(#p::NonLinearSystem::set_equations(&mut __sys, #by_name)),
-            Role::MassMatrix => quote!(#p::NonLinearSystem::set_mass_matrix_equations(&mut __sys, #by_name)),
+            Role::MassMatrix => {
+                quote!(#p::NonLinearSystem::set_mass_matrix_equations(&mut __sys, #by_name))
+            }
             Role::Forcing { coordinate } => {
                 let c = crate::parse::name_of(coordinate);
                 quote!(#p::LinearSystem::add_forcing(&mut __sys, #c, #p::Forcing::function(#by_name)))

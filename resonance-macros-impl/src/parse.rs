@@ -349,7 +349,8 @@ fn role_of(name: &str, attr: &Attribute) -> syn::Result<Role> {
                         unit = Some(meta.value()?.parse::<syn::LitStr>()?.value());
                         Ok(())
                     } else {
-                        Err(meta.error("unknown key in #[measurement]; the keys are: unit = \"...\""))
+                        Err(meta
+                            .error("unknown key in #[measurement]; the keys are: unit = \"...\""))
                     }
                 })?;
             }
@@ -456,4 +457,3 @@ fn parse_action(input: syn::parse::ParseStream<'_>) -> syn::Result<Action> {
         )),
     }
 }
-

@@ -91,13 +91,16 @@ pub fn check(role: &Role, output: Option<&Type>, dof: usize) -> Result<(), Strin
     };
     let fits = match role {
         Role::Coefficients => coefficients(ty),
-        Role::Matrices => matches!(tuple(ty), Some(e) if e.len() == 3 && e.iter().all(|t| square(t, dof))),
+        Role::Matrices => {
+            matches!(tuple(ty), Some(e) if e.len() == 3 && e.iter().all(|t| square(t, dof)))
+        }
         Role::Equations => vector(ty, 2 * dof),
         Role::MassMatrix => {
             matches!(tuple(ty), Some(e) if e.len() == 2 && square(e[0], dof) && vector(e[1], dof))
         }
         Role::Friction { .. } => {
-            is_f64(ty) || matches!(tuple(ty), Some(e) if e.len() == 2 && e.iter().all(|t| is_f64(t)))
+            is_f64(ty)
+                || matches!(tuple(ty), Some(e) if e.len() == 2 && e.iter().all(|t| is_f64(t)))
         }
         Role::Measurement { .. } | Role::Forcing { .. } | Role::Event { .. } => is_f64(ty),
         Role::Drawing => true,
@@ -108,7 +111,11 @@ pub fn check(role: &Role, output: Option<&Type>, dof: usize) -> Result<(), Strin
         Err(format!(
             "the {} must return {expected}; this returns `{}`",
             role.label(),
-            ty.to_token_stream().to_string().replace(" ;", ";").replace("[ ", "[").replace(" ]", "]")
+            ty.to_token_stream()
+                .to_string()
+                .replace(" ;", ";")
+                .replace("[ ", "[")
+                .replace(" ]", "]")
         ))
     }
 }
@@ -136,9 +143,16 @@ mod tests {
         assert!(check(&mm, Some(&ty("([[f64; 2]; 2], [f64; 2])")), 2).is_ok());
         assert!(check(&mm, Some(&ty("([[f64; 2]; 2], [f64; 3])")), 2).is_err());
         assert!(check(&Role::Coefficients, Some(&ty("(f64, f64, f64)")), 1).is_ok());
-        assert!(check(&Role::Coefficients, Some(&ty("resonance::CanonicalCoefficients")), 1).is_ok());
+        assert!(check(
+            &Role::Coefficients,
+            Some(&ty("resonance::CanonicalCoefficients")),
+            1
+        )
+        .is_ok());
         assert!(check(&Role::Coefficients, Some(&ty("f64")), 1).is_err());
-        assert!(check(&Role::Coefficients, None, 1).unwrap_err().starts_with("the canonical coefficients function must return"));
+        assert!(check(&Role::Coefficients, None, 1)
+            .unwrap_err()
+            .starts_with("the canonical coefficients function must return"));
         let m3 = "([[f64; 3]; 3], [[f64; 3]; 3], [[f64; 3]; 3])";
         assert!(check(&Role::Matrices, Some(&ty(m3)), 3).is_ok());
         assert!(check(&Role::Matrices, Some(&ty(m3)), 2).is_err());

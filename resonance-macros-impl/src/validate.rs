@@ -71,8 +71,15 @@ struct Declared {
 /// Runs every check, adding what fails to `errors`.
 pub fn validate(def: &Definition, errors: &mut Errors) -> Checked {
     let mut declared = Declared::default();
-    let declare = |declared: &mut Declared, errors: &mut Errors, name: &str, kind: Kind, span: Span| {
-        let Declared { kinds: declared, order } = declared;
+    let declare = |declared: &mut Declared,
+                   errors: &mut Errors,
+                   name: &str,
+                   kind: Kind,
+                   span: Span| {
+        let Declared {
+            kinds: declared,
+            order,
+        } = declared;
         if let Some((existing, _)) = declared.get(name) {
             errors.at(
                 span,
@@ -101,7 +108,13 @@ pub fn validate(def: &Definition, errors: &mut Errors) -> Checked {
                 ),
             );
         }
-        declare(&mut declared, errors, &q.name, Kind::Quantity(q.group), q.ident.span());
+        declare(
+            &mut declared,
+            errors,
+            &q.name,
+            Kind::Quantity(q.group),
+            q.ident.span(),
+        );
     }
     let speed_of = pair_speeds(def, errors);
     let dof = speed_of.len();
@@ -112,11 +125,20 @@ pub fn validate(def: &Definition, errors: &mut Errors) -> Checked {
         if let Err(e) = names::check_name(&m.name, "measurement") {
             errors.at(m.ident.span(), e);
         }
-        let varies = m.params.iter().any(|p| match declared.kinds.get(base(&p.name).0) {
-            Some((k, _)) => k.varies(),
-            None => p.name == "time",
-        });
-        declare(&mut declared, errors, &m.name, Kind::Measurement(i, varies), m.ident.span());
+        let varies = m
+            .params
+            .iter()
+            .any(|p| match declared.kinds.get(base(&p.name).0) {
+                Some((k, _)) => k.varies(),
+                None => p.name == "time",
+            });
+        declare(
+            &mut declared,
+            errors,
+            &m.name,
+            Kind::Measurement(i, varies),
+            m.ident.span(),
+        );
         measurements.push((m.name.clone(), varies));
     }
     let lookup = |name: &str| -> Option<Kind> {
@@ -273,7 +295,13 @@ fn base(name: &str) -> (&str, Option<&'static str>) {
 }
 
 /// The message for a parameter that binds to nothing.
-fn unknown(f: &Function, written: &str, name: &str, series: Option<&str>, order: &[String]) -> String {
+fn unknown(
+    f: &Function,
+    written: &str,
+    name: &str,
+    series: Option<&str>,
+    order: &[String],
+) -> String {
     let mut valid: Vec<&str> = order.iter().map(String::as_str).collect();
     valid.push("time");
     let suggestion = names::closest(name, valid.iter().copied())
@@ -375,7 +403,11 @@ fn pair_speeds(def: &Definition, errors: &mut Errors) -> Vec<Option<usize>> {
 /// The family from the one equations role; reports none, two, and a wrong count of
 /// coordinates.
 fn family(def: &Definition, dof: usize, errors: &mut Errors) -> Family {
-    let equations: Vec<&Function> = def.functions.iter().filter(|f| f.role.is_equations()).collect();
+    let equations: Vec<&Function> = def
+        .functions
+        .iter()
+        .filter(|f| f.role.is_equations())
+        .collect();
     if dof == 0 {
         errors.at(
             def.module.span(),
@@ -418,7 +450,12 @@ fn family(def: &Definition, dof: usize, errors: &mut Errors) -> Family {
 }
 
 /// The names that forcing, friction and events act on.
-fn check_targets(f: &Function, family: Family, lookup: &dyn Fn(&str) -> Option<Kind>, errors: &mut Errors) {
+fn check_targets(
+    f: &Function,
+    family: Family,
+    lookup: &dyn Fn(&str) -> Option<Kind>,
+    errors: &mut Errors,
+) {
     let linear = family != Family::NonLinear;
     let mut expect = |ident: &syn::Ident, group: Group| {
         let name = crate::parse::name_of(ident);

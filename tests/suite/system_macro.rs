@@ -37,7 +37,10 @@ fn parameters_bind_by_name_in_any_order() -> Result<(), Error> {
     assert!((sys.period()? - 2.0 * PI / 10.0).abs() < 1e-15);
     assert_eq!(sys.canonical_coefficients()?.as_tuple(), (1.0, 0.0, 100.0));
     // The module's functions stay callable.
-    assert_eq!(mass_spring_damper::coefficients(3.0, 1.0, 2.0), (1.0, 2.0, 3.0));
+    assert_eq!(
+        mass_spring_damper::coefficients(3.0, 1.0, 2.0),
+        (1.0, 2.0, 3.0)
+    );
     Ok(())
 }
 
@@ -45,7 +48,10 @@ fn parameters_bind_by_name_in_any_order() -> Result<(), Error> {
 #[test]
 fn accessors_and_dynamic_setters_share_one_value() -> Result<(), Error> {
     let mut sys = MassSpringDamper::default();
-    assert_eq!((sys.mass(), sys.stiffness(), sys.position()), (1.0, 100.0, 0.0));
+    assert_eq!(
+        (sys.mass(), sys.stiffness(), sys.position()),
+        (1.0, 100.0, 0.0)
+    );
     sys.set_mass(4.0)?;
     assert_eq!(sys.constant("mass")?, 4.0);
     assert_eq!(sys.natural_frequency()?, 5.0);
@@ -197,7 +203,12 @@ fn dynamic_pendulum() -> Result<SingleDoFNonLinearSystem, Error> {
     sys.add_coordinate_with_speed("theta", 0.5, "omega", 0.0)?;
     sys.set_equations(args!(|omega, theta, l, g| [omega, -g / l * theta.sin()]))?;
     sys.add_measurement("height", args!(|l, theta| -l * theta.cos()))?;
-    sys.add_event("upright", args!(|theta| theta), Crossing::Rising, EventAction::record())?;
+    sys.add_event(
+        "upright",
+        args!(|theta| theta),
+        Crossing::Rising,
+        EventAction::record(),
+    )?;
     Ok(sys)
 }
 
@@ -253,7 +264,13 @@ mod clock {
         acc_due_to_gravity: f64,
         angle: f64,
     ) -> ([[f64; 1]; 1], [f64; 1]) {
-        let (mb, rb, mr, l, g) = (bob_mass, bob_radius, rod_mass, rod_length, acc_due_to_gravity);
+        let (mb, rb, mr, l, g) = (
+            bob_mass,
+            bob_radius,
+            rod_mass,
+            rod_length,
+            acc_due_to_gravity,
+        );
         let inertia = mr * l * l / 3.0 + mb * rb * rb / 2.0 + mb * l * l;
         ([[inertia]], [-(g * l * (mb + mr / 2.0)) * angle.sin()])
     }
@@ -277,7 +294,10 @@ fn clock_pendulum_matches_the_built_in_bit_for_bit() -> Result<(), Error> {
         sys.set_coordinate("angle", 5.0_f64.to_radians())?;
         sys.set_constant("coeff_of_friction", 0.1)?;
     }
-    let (a, b) = (made.free_response_on(10.0.into())?, built_in.free_response_on(10.0.into())?);
+    let (a, b) = (
+        made.free_response_on(10.0.into())?,
+        built_in.free_response_on(10.0.into())?,
+    );
     for column in ["angle", "angle_acc", "angle_vel", "bob_height"] {
         assert_eq!(a.column(column)?, b.column(column)?, "{column}");
     }
@@ -328,7 +348,10 @@ fn many_coordinates_with_matrices_and_forcing() -> Result<(), Error> {
     let mut sys = two_masses::TwoMasses::default();
     let modes = sys.undamped_modes()?;
     let w = modes.frequencies();
-    assert!((w[0] - 10.0).abs() < 1e-12 && (w[1] - 300.0_f64.sqrt()).abs() < 1e-12, "{w:?}");
+    assert!(
+        (w[0] - 10.0).abs() < 1e-12 && (w[1] - 300.0_f64.sqrt()).abs() < 1e-12,
+        "{w:?}"
+    );
     assert_eq!(sys.forcing().len(), 1);
     // From rest under a steady 10 N on x1, by modes (1, 1) at 10 rad/s and (1, -1) at
     // sqrt(300) rad/s: x = 0.05 (1 - cos 10t) (1, 1) + (1/60) (1 - cos sqrt(300) t) (1, -1).

@@ -26,6 +26,7 @@ mod events;
 mod linearize;
 mod multi;
 mod ode;
+mod right_hand_side;
 mod rk4;
 mod run;
 mod single;
@@ -40,6 +41,7 @@ pub use multi::MultiDoFNonLinearSystem;
 /// The number trait generic equations are written over (from `num-dual`).
 pub use num_dual::DualNum;
 pub use ode::{integrate, Control, IntegrationStats, Method, OdeProblem, Solver, StepObserver};
+pub use right_hand_side::RightHandSide;
 pub use run::RunStats;
 pub use single::SingleDoFNonLinearSystem;
 pub use system::NonLinearSystem;

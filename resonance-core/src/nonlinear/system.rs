@@ -317,6 +317,12 @@ pub trait NonLinearSystem: System {
         Ok(dy)
     }
 
+    /// The equations as an [`OdeProblem`](super::OdeProblem) at the current constants, to
+    /// evaluate `y' = f(t, y)` at any time and state as a run does (friction left out).
+    fn right_hand_side(&self) -> Result<super::RightHandSide<'_>> {
+        super::RightHandSide::new(self.model())
+    }
+
     /// Finds an equilibrium (zero speeds, zero accelerations at `time = 0`) by Newton's
     /// method from the current coordinates; returns its coordinates.
     fn equilibrium(&self) -> Result<Vec<f64>> {
