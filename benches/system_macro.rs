@@ -15,6 +15,8 @@ use resonance::prelude::*;
 /// The derivatives of a chain of five links of length `l` with a point mass `m` at the
 /// end of each, under gravity `g`: M(theta) alpha = f(theta, omega), solved by Gaussian
 /// elimination (M is symmetric positive definite).
+// Index loops read as the formulas of the elimination.
+#[allow(clippy::needless_range_loop)]
 fn five_link(g: f64, m: f64, l: f64, theta: [f64; 5], omega: [f64; 5]) -> [f64; 10] {
     const N: usize = 5;
     let mut mass = [[0.0; N]; N];

@@ -21,11 +21,14 @@ pub fn read(model: &Model, slot: Slot) -> f64 {
     model.parameters().value_at(slot).unwrap_or(f64::NAN)
 }
 
+/// An `N x N` matrix written as a fixed-size array.
+type Square<const N: usize> = [[f64; N]; N];
+
 /// `(M, C, K)` written as fixed-size arrays, as the core's matrices.
 pub fn matrices<const N: usize>(
-    (m, c, k): ([[f64; N]; N], [[f64; N]; N], [[f64; N]; N]),
+    (m, c, k): (Square<N>, Square<N>, Square<N>),
 ) -> (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>) {
-    let matrix = |a: [[f64; N]; N]| DMatrix::from_fn(N, N, |i, j| a[i][j]);
+    let matrix = |a: Square<N>| DMatrix::from_fn(N, N, |i, j| a[i][j]);
     (matrix(m), matrix(c), matrix(k))
 }
 

@@ -69,6 +69,8 @@ impl Parse for ByNameClosure {
             }
         }
         let body = input.parse()?;
+        // A trailing comma, as rustfmt leaves after a long closure argument.
+        input.parse::<Option<Token![,]>>()?;
         Ok(Self {
             movability,
             names,

@@ -1,7 +1,7 @@
 //! The struct's name from the module's: `mass_spring_damper` becomes `MassSpringDamper`.
 
-/// `snake_case` (or any mix) in UpperCamelCase; a leading digit after an underscore keeps
-/// the underscore so the result stays an identifier.
+/// `snake_case` (or any mix) in UpperCamelCase; a leading digit (`_2dof`) keeps an
+/// underscore before it so the result stays an identifier.
 pub fn upper_camel(name: &str) -> String {
     let mut out = String::with_capacity(name.len());
     let mut upper = true;
@@ -9,7 +9,7 @@ pub fn upper_camel(name: &str) -> String {
         if c == '_' {
             upper = true;
         } else if upper {
-            if c.is_ascii_digit() && !out.is_empty() {
+            if c.is_ascii_digit() && out.is_empty() {
                 out.push('_');
             }
             out.extend(c.to_uppercase());
@@ -33,7 +33,8 @@ mod tests {
         assert_eq!(upper_camel("mass_spring_damper"), "MassSpringDamper");
         assert_eq!(upper_camel("clock"), "Clock");
         assert_eq!(upper_camel("five_link_2d"), "FiveLink2d");
-        assert_eq!(upper_camel("link_2"), "Link_2");
+        assert_eq!(upper_camel("link_2"), "Link2");
+        assert_eq!(upper_camel("_2dof"), "_2dof");
         assert_eq!(upper_camel("_"), "System");
     }
 }

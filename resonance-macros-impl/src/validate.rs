@@ -517,3 +517,76 @@ fn check_targets(
         _ => {}
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The messages for `body` inside a `#[system]` module.
+    fn messages(body: proc_macro2::TokenStream) -> Vec<String> {
+        let module: syn::ItemMod = syn::parse2(quote::quote!(mod sys { #body })).unwrap();
+        let mut errors = Errors::default();
+        let parsed = crate::parse::parse(module, &mut errors).unwrap();
+        validate(&parsed.definition, &mut errors);
+        errors.messages()
+    }
+
+    #[test]
+    fn a_valid_definition_has_no_errors() {
+        let found = messages(quote::quote! {
+            #[constant] const k: f64 = 1.0;
+            #[coordinate(speed = v)] const x: f64 = 0.0;
+            #[speed] const v: f64 = 0.0;
+            #[equations] fn f(k: f64, x: f64, v: f64, time: f64) -> [f64; 2] { [v, -k * x + time] }
+            #[measurement] fn e(k: f64, x: f64) -> f64 { k * x * x / 2.0 }
+            #[measurement] fn twice(e: f64) -> f64 { 2.0 * e }
+        });
+        assert!(found.is_empty(), "{found:?}");
+    }
+
+    #[test]
+    fn every_mistake_is_reported_together() {
+        let found = messages(quote::quote! {
+            #[constant] const mass: f64 = 1.0;
+            #[constant] const mass: f64 = 2.0;
+            #[coordinate(speed = velocity)] const position: f64 = 0.0;
+            #[speed] const velocity: f64 = 0.0;
+            #[speed] const spare: f64 = 0.0;
+            #[measurement] fn early(late: f64) -> f64 { late }
+            #[measurement] fn late(position: f64) -> f64 { position }
+            #[canonical_coefficients] fn c(mas: f64, position: f64) -> (f64, f64, f64) { (mas, 0.0, position) }
+        });
+        assert_eq!(
+            found,
+            [
+                "'mass' is already a constant of this system: names must be unique across constants, coordinates, speeds and measurements; rename one of them",
+                "the speed 'spare' has no coordinate: name it in its coordinate's attribute, #[coordinate(speed = spare)] (a speed is paired with its coordinate by name, never by order)",
+                "the measurement 'early' reads 'late', which is declared below it; a measurement reads only the measurements declared above it, so move 'late' up",
+                "unknown name 'mas' in the canonical coefficients function `c` (did you mean 'mass'?); a parameter binds by its name to one of: mass, position, velocity, spare, early, late, time",
+                "the canonical coefficients function `c` reads the coordinate 'position'; coefficients are constants (a coefficient that changes with the state makes the system nonlinear: use #[equations] or #[mass_matrix_equations])",
+            ]
+        );
+    }
+
+    #[test]
+    fn drawings_read_series_and_take_a_canvas() {
+        let found = messages(quote::quote! {
+            #[constant] const l: f64 = 1.0;
+            #[coordinate(speed = w)] const theta: f64 = 0.0;
+            #[speed] const w: f64 = 0.0;
+            #[equations] fn f(w: f64, theta: f64) -> [f64; 2] { [w, -theta] }
+            #[configuration_drawing] fn draw(theta__hist: &[f64], l: f64, canvas: &mut Canvas) {}
+            #[measurement] fn m(theta__hist: f64) -> f64 { theta__hist }
+            #[configuration_drawing] fn again(thet__futr: f64) {}
+        });
+        assert_eq!(found.len(), 4, "{found:?}");
+        assert!(found[0].starts_with(
+            "'theta__hist' is a series, which only a configuration drawing function reads"
+        ));
+        assert!(found[1].starts_with("`again` is a second configuration drawing function"));
+        assert!(
+            found[2].starts_with("the configuration drawing function `again` draws on a canvas")
+        );
+        assert!(found[3].contains("unknown name 'thet__futr' in the configuration drawing function `again` (did you mean 'theta__futr'?)"));
+    }
+}
