@@ -221,7 +221,12 @@ fn accessors(def: &Definition, checked: &Checked, p: &TokenStream) -> TokenStrea
     let mut out = TokenStream::new();
     let mut counts = [0usize; 2];
     let speeds: Vec<&Quantity> = def.group(Group::Speed).collect();
+    // A name declared twice is reported by the checks; its accessors are generated once.
+    let mut seen = std::collections::HashSet::new();
     for q in &def.quantities {
+        if !seen.insert(q.name.as_str()) {
+            continue;
+        }
         let slot = match q.group {
             Group::Constant => {
                 counts[0] += 1;
@@ -275,6 +280,9 @@ fn accessors(def: &Definition, checked: &Checked, p: &TokenStream) -> TokenStrea
         });
     }
     for (i, m) in def.measurements().enumerate() {
+        if !seen.insert(m.name.as_str()) {
+            continue;
+        }
         let ident = &m.ident;
         let unit = match &m.role {
             Role::Measurement { unit: Some(u) } => format!(", in {u}"),

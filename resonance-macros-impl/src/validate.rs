@@ -381,13 +381,20 @@ fn pair_speeds(def: &Definition, errors: &mut Errors) -> Vec<Option<usize>> {
             }
         }
     }
+    // Which coordinate a speed left over belongs to is clear when one of each is left.
+    let unclaimed = claimed.iter().filter(|c| c.is_none()).count();
+    let free: Vec<&str> = def
+        .group(Group::Coordinate)
+        .zip(&pairs)
+        .filter(|(_, p)| p.is_none())
+        .map(|(c, _)| c.name.as_str())
+        .collect();
     for (s, claimed) in def.group(Group::Speed).zip(&claimed) {
         if claimed.is_none() {
-            let free = def
-                .group(Group::Coordinate)
-                .find(|c| c.speed.is_none())
-                .map(|c| format!(" on '{}'", c.name))
-                .unwrap_or_default();
+            let free = match free.as_slice() {
+                [one] if unclaimed == 1 => format!(" on '{one}'"),
+                _ => String::new(),
+            };
             errors.at(
                 s.ident.span(),
                 format!(

@@ -1,6 +1,7 @@
-//! The compile errors of `#[system]` and `args!`, each checked against its `.stderr`, and
-//! crates that must compile without a warning; one trybuild run, in its own target
-//! directory.
+//! The compile errors of `#[system]` and `args!`, each checked against its `.stderr`; one
+//! trybuild run, in its own target directory. Only failures are compiled here (checked,
+//! not built), which keeps the run short; that macro systems compile without a warning
+//! is the `#![deny(warnings)]` of the root crate's `tests/suite/system_macro.rs`.
 //!
 //! The `.stderr` files are written for this machine's one toolchain, rustc 1.95.0. With
 //! another rustc the messages may differ in details that are not ours, so the test stops:
@@ -31,5 +32,4 @@ fn ui() {
     }
     let t = trybuild::TestCases::new();
     t.compile_fail("tests/ui/*.rs");
-    t.pass("tests/ui/pass/*.rs");
 }

@@ -1,6 +1,9 @@
 //! Systems written with `#[resonance::system]`, in a crate that depends only on
 //! `resonance`: their accessors, printed form and responses against closed forms, and
-//! against the same systems built with the dynamic API (bit for bit).
+//! against the same systems built with the dynamic API (bit for bit). Every warning is an
+//! error here, so raw identifiers, `__hist` names and the generated code stay lint-free
+//! in a student's crate.
+#![deny(warnings)]
 
 use resonance::args;
 use resonance::prelude::*;
@@ -209,6 +212,11 @@ fn dynamic_pendulum() -> Result<SingleDoFNonLinearSystem, Error> {
         Crossing::Rising,
         EventAction::record(),
     )?;
+    // A drawing closure reading a series, bound by its parameter names.
+    sys.set_configuration_drawing(args!(|theta, theta__hist, l; canvas| {
+        canvas.polyline(theta__hist.values().iter().map(|&a| (l * a.sin(), -l * a.cos())));
+        canvas.circle((l * theta.sin(), -l * theta.cos()), 0.05);
+    }))?;
     Ok(sys)
 }
 
