@@ -35,7 +35,7 @@ pub use resonance_core::*;
 
 /// Turns an inline module of constants, coordinates, speeds and plain functions into a
 /// compiled system whose functions' parameters bind by name; see the guide's chapter
-/// "The #[system] macro" and [`args!`].
+/// "The `#[system]` macro" and [`args!`].
 ///
 /// ```
 /// #[resonance::system]

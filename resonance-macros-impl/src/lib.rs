@@ -13,7 +13,7 @@
 //! 4. every error is collected ([`errors::Errors`]) and reported together, spanned on the
 //!    user's token, beside the expanded module, so no follow-on errors appear.
 //!
-//! [`args`] is the by-name closure macro of the dynamic API.
+//! [`mod@args`] is the by-name closure macro of the dynamic API.
 //!
 //! ```
 //! let item = quote::quote! {
@@ -67,7 +67,7 @@ pub fn system(attr: TokenStream, item: TokenStream) -> TokenStream {
     out
 }
 
-/// Expands `args!(|a, b| body)`: see [`args`].
+/// Expands `args!(|a, b| body)`: see [`mod@args`].
 pub fn args(input: TokenStream) -> TokenStream {
     match syn::parse2::<args::ByNameClosure>(input) {
         Ok(closure) => closure.expand(&syn::parse_quote!(::resonance)),
