@@ -78,3 +78,36 @@ pub fn remove_undeclared(model: &mut Model, declared: &[&str], name: &str) -> Re
     }
     model.remove(name)
 }
+
+#[cfg(test)]
+mod tests {
+    use crate::linear::SingleDoFLinear;
+    use crate::system::System;
+
+    /// The expansion's `::resonance::__private` paths resolve inside this crate too.
+    #[resonance_macros::system]
+    mod torsion {
+        #[constant(unit = "kg m^2")]
+        const inertia: f64 = 0.5;
+        #[constant(unit = "N m/rad")]
+        const stiffness: f64 = 50.0;
+        #[coordinate(unit = "rad", speed = rate)]
+        const angle: f64 = 0.1;
+        #[speed(unit = "rad/s")]
+        const rate: f64 = 0.0;
+        #[canonical_coefficients]
+        fn coefficients(stiffness: f64, inertia: f64) -> (f64, f64, f64) {
+            (inertia, 0.0, stiffness)
+        }
+    }
+
+    #[test]
+    fn a_macro_system_inside_the_core() -> crate::Result<()> {
+        let mut sys = torsion::Torsion::default();
+        assert_eq!(sys.natural_frequency()?, 10.0);
+        let t = sys.free_response(1.0)?;
+        assert!((t.column("angle")?[100] - 0.1 * 10.0_f64.cos()).abs() < 1e-12);
+        assert_eq!(sys.inertia(), 0.5);
+        Ok(())
+    }
+}
