@@ -167,6 +167,49 @@ mod clock {
     fn joint(joint_friction_radius: f64, coeff_of_friction: f64, joint_clamp_force: f64) -> f64 {
         2.0 / 3.0 * joint_friction_radius * coeff_of_friction * joint_clamp_force
     }
+
+    // The built-in's five measurements, so both runs compute the same columns.
+    #[measurement(unit = "m")]
+    fn bob_height(rod_length: f64, angle: f64) -> f64 {
+        -rod_length * angle.cos()
+    }
+
+    #[measurement(unit = "m")]
+    fn bob_sway(rod_length: f64, angle: f64) -> f64 {
+        rod_length * angle.sin()
+    }
+
+    #[measurement(unit = "J")]
+    fn kinetic_energy(
+        bob_mass: f64,
+        bob_radius: f64,
+        rod_mass: f64,
+        rod_length: f64,
+        angle_vel: f64,
+    ) -> f64 {
+        let (mb, r, mr, l, w) = (bob_mass, bob_radius, rod_mass, rod_length, angle_vel);
+        mr * (l * w / 2.0).powi(2) / 2.0
+            + (mr * l * l / 12.0) * w * w / 2.0
+            + mb * (l * w).powi(2) / 2.0
+            + (mb * r * r / 2.0) * w * w / 2.0
+    }
+
+    #[measurement(unit = "J")]
+    fn potential_energy(
+        bob_mass: f64,
+        rod_mass: f64,
+        rod_length: f64,
+        acc_due_to_gravity: f64,
+        angle: f64,
+    ) -> f64 {
+        let (mb, mr, l, g, a) = (bob_mass, rod_mass, rod_length, acc_due_to_gravity, angle);
+        mb * g * (l - l * a.cos()) + mr * g * (l / 2.0 - l / 2.0 * a.cos())
+    }
+
+    #[measurement(unit = "J")]
+    fn total_energy(kinetic_energy: f64, potential_energy: f64) -> f64 {
+        kinetic_energy + potential_energy
+    }
 }
 
 fn bench(c: &mut Criterion) {
