@@ -7,6 +7,10 @@
 //!   against the built-in dynamic one.
 //!
 //! `cargo bench -p resonance --bench system_macro -- --warm-up-time 1 --measurement-time 3`
+//!
+//! Wall times are noisy on a shared machine; for instruction counts, run the bench binary
+//! under `valgrind --tool=callgrind` with `RHS_COUNT=macro:N` or `RHS_COUNT=hand:N` (N
+//! evaluations and nothing else) and take the difference between two N.
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use resonance::nonlinear::OdeProblem;
@@ -212,7 +216,35 @@ mod clock {
     }
 }
 
+/// `RHS_COUNT=macro:N` or `hand:N`: N evaluations of one right-hand side, for callgrind.
+fn count_only() -> bool {
+    let Ok(spec) = std::env::var("RHS_COUNT") else {
+        return false;
+    };
+    let (which, n) = spec.split_once(':').expect("RHS_COUNT=macro:N or hand:N");
+    let n: usize = n.parse().expect("N is a count");
+    let sys = chain::Chain::default();
+    let made = sys.right_hand_side().unwrap();
+    let hand = HandWritten {
+        g: 9.81,
+        m: 0.5,
+        l: 0.2,
+    };
+    let problem: &dyn OdeProblem = if which == "macro" { &made } else { &hand };
+    let mut y = [0.5, 0.4, 0.3, 0.2, 0.1, 0.3, -0.2, 0.1, 0.4, -0.5];
+    let mut dy = [0.0; 10];
+    for _ in 0..n {
+        problem.rhs(0.0, black_box(&y), &mut dy);
+        y[9] = black_box(dy[9]).clamp(-1.0, 1.0);
+    }
+    println!("{which} {n}: {:?}", dy[9]);
+    true
+}
+
 fn bench(c: &mut Criterion) {
+    if count_only() {
+        return;
+    }
     let sys = chain::Chain::default();
     let made = sys.right_hand_side().unwrap();
     let hand = HandWritten {
