@@ -239,60 +239,11 @@ fn macro_and_dynamic_pendulums_agree_bit_for_bit() -> Result<(), Error> {
     Ok(())
 }
 
-/// The clock pendulum (mass matrix form and joint friction) against the built-in one.
-#[resonance::system(name = "ClockPendulumSystem")]
-mod clock {
-    #[constant(unit = "kg")]
-    const bob_mass: f64 = 0.1;
-    #[constant(unit = "m")]
-    const bob_radius: f64 = 0.03;
-    #[constant(unit = "kg")]
-    const rod_mass: f64 = 0.1;
-    #[constant(unit = "m")]
-    const rod_length: f64 = 0.2799;
-    #[constant(unit = "1")]
-    const coeff_of_friction: f64 = 0.0;
-    #[constant(unit = "m")]
-    const joint_friction_radius: f64 = 0.03;
-    #[constant(unit = "N")]
-    const joint_clamp_force: f64 = 1.0;
-    #[constant(unit = "m/s^2")]
-    const acc_due_to_gravity: f64 = 9.81;
-    #[coordinate(unit = "rad", speed = angle_vel)]
-    const angle: f64 = 0.0;
-    #[speed]
-    const angle_vel: f64 = 0.0;
-
-    #[mass_matrix_equations]
-    fn equations(
-        bob_mass: f64,
-        bob_radius: f64,
-        rod_mass: f64,
-        rod_length: f64,
-        acc_due_to_gravity: f64,
-        angle: f64,
-    ) -> ([[f64; 1]; 1], [f64; 1]) {
-        let (mb, rb, mr, l, g) = (
-            bob_mass,
-            bob_radius,
-            rod_mass,
-            rod_length,
-            acc_due_to_gravity,
-        );
-        let inertia = mr * l * l / 3.0 + mb * rb * rb / 2.0 + mb * l * l;
-        ([[inertia]], [-(g * l * (mb + mr / 2.0)) * angle.sin()])
-    }
-
-    #[friction(speed = angle_vel)]
-    fn joint(joint_friction_radius: f64, coeff_of_friction: f64, joint_clamp_force: f64) -> f64 {
-        2.0 / 3.0 * joint_friction_radius * coeff_of_friction * joint_clamp_force
-    }
-
-    #[measurement(unit = "m")]
-    fn bob_height(rod_length: f64, angle: f64) -> f64 {
-        -rod_length * angle.cos()
-    }
-}
+/// The clock pendulum (mass matrix form, joint friction, five measurements) against the
+/// built-in one.
+#[path = "../common/clock_system.rs"]
+mod clock_system;
+use clock_system::clock;
 
 #[test]
 fn clock_pendulum_matches_the_built_in_bit_for_bit() -> Result<(), Error> {
@@ -306,7 +257,8 @@ fn clock_pendulum_matches_the_built_in_bit_for_bit() -> Result<(), Error> {
         made.free_response_on(10.0.into())?,
         built_in.free_response_on(10.0.into())?,
     );
-    for column in ["angle", "angle_acc", "angle_vel", "bob_height"] {
+    assert_eq!(a.column_names(), b.column_names());
+    for column in a.column_names() {
         assert_eq!(a.column(column)?, b.column(column)?, "{column}");
     }
     assert_eq!(made.events().len(), built_in.events().len());
