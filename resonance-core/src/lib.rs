@@ -28,6 +28,13 @@
 
 #![warn(missing_docs)]
 
+// The `#[system]` macro names everything through `::resonance::__private`; this makes that
+// path work inside this crate too.
+extern crate self as resonance;
+
+#[doc(hidden)]
+#[path = "macro_support.rs"]
+pub mod __private;
 mod binding;
 pub mod derived;
 pub mod error;

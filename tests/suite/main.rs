@@ -20,5 +20,6 @@ mod nonlinear;
 mod one_model;
 #[cfg(feature = "plot")]
 mod plots;
+mod system_macro;
 mod system_model;
 mod systems;
