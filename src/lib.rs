@@ -86,4 +86,6 @@ pub mod guide {
     pub struct Guide13;
     #[doc = include_str!("../docs/guide/15-measured-data.md")]
     pub struct Guide15;
+    #[doc = include_str!("../docs/guide/19-examples.md")]
+    pub struct Guide19;
 }
