@@ -37,7 +37,12 @@ fn main() -> Outcome {
     ];
     closed.sort_by(f64::total_cmp);
     for (j, (w, c)) in modes.frequencies().iter().zip(closed).enumerate() {
-        check(&format!("mode {} from the characteristic quadratic [rad/s]", j + 1), *w, c, 1e-9)?;
+        check(
+            &format!("mode {} from the characteristic quadratic [rad/s]", j + 1),
+            *w,
+            c,
+            1e-9,
+        )?;
     }
 
     // Started in each mode shape (scaled to 5° at most), the motion stays in it: the ratio
@@ -62,16 +67,26 @@ fn main() -> Outcome {
             j + 1,
             w / (2.0 * PI)
         );
-        check(&format!("mode {} stays in its shape [rad]", j + 1), worst, 0.0, 1e-9)?;
+        check(
+            &format!("mode {} stays in its shape [rad]", j + 1),
+            worst,
+            0.0,
+            1e-9,
+        )?;
         if j == 0 {
             let animation = sys
-                .animate_configuration(&run.between(0.0, pick(2.0 * PI / w, 0.2))?, pick(20.0, 10.0))?
+                .animate_configuration(
+                    &run.between(0.0, pick(2.0 * PI / w, 0.2))?,
+                    pick(20.0, 10.0),
+                )?
                 .size(400, 400);
             let path = out.join("slow_mode.gif");
             animation.save(&path)?;
             wrote(&path);
             let path = out.join("slow_mode.png");
-            sys.configuration_drawing_at(0.0)?.set_size(500, 500).save(&path)?;
+            sys.configuration_drawing_at(0.0)?
+                .set_size(500, 500)
+                .save(&path)?;
             wrote(&path);
         }
     }

@@ -44,7 +44,11 @@ fn main() -> Outcome {
             .iter()
             .map(|l| format!("{:.4}{:+.4}i", l.re, l.im))
             .collect();
-        println!("v = {v} m/s: {} ({})", eigenvalues.join(", "), modes.stability());
+        println!(
+            "v = {v} m/s: {} ({})",
+            eigenvalues.join(", "),
+            modes.stability()
+        );
     }
 
     // Stable means every real part below zero; bisect on its change.
@@ -54,16 +58,36 @@ fn main() -> Outcome {
     };
     let weave = bisect(&mut stable, 3.0, 5.0)?;
     let capsize = bisect(&mut stable, 5.0, 8.0)?;
-    println!("self-stable from the weave speed {weave:.6} m/s to the capsize speed {capsize:.6} m/s");
-    check("weave speed, Meijaard et al. 2007 [m/s]", weave, 4.292382536, 1e-6)?;
-    check("capsize speed, Meijaard et al. 2007 [m/s]", capsize, 6.024262015, 1e-6)?;
+    println!(
+        "self-stable from the weave speed {weave:.6} m/s to the capsize speed {capsize:.6} m/s"
+    );
+    check(
+        "weave speed, Meijaard et al. 2007 [m/s]",
+        weave,
+        4.292382536,
+        1e-6,
+    )?;
+    check(
+        "capsize speed, Meijaard et al. 2007 [m/s]",
+        capsize,
+        6.024262015,
+        1e-6,
+    )?;
 
     let path = out.join("eigenvalues.png");
     XyPlot::new()
         .points(&v_re, &re, "Re λ")
         .points(&v_im, &im, "Im λ (weave)")
-        .line(&[weave, weave], &[-10.0, 10.0], &format!("weave {weave:.3} m/s"))
-        .line(&[capsize, capsize], &[-10.0, 10.0], &format!("capsize {capsize:.3} m/s"))
+        .line(
+            &[weave, weave],
+            &[-10.0, 10.0],
+            &format!("weave {weave:.3} m/s"),
+        )
+        .line(
+            &[capsize, capsize],
+            &[-10.0, 10.0],
+            &format!("capsize {capsize:.3} m/s"),
+        )
         .x_label("speed v [m/s]")
         .y_label("eigenvalue [1/s]")
         .title("Benchmark bicycle: eigenvalues against speed")
@@ -103,7 +127,9 @@ fn main() -> Outcome {
     );
     let period = 2.0 * PI / weave_mode.damped_frequency();
     let frames = pick(120, 12);
-    let t: Vec<f64> = (0..=frames).map(|k| k as f64 * 2.0 * period / frames as f64).collect();
+    let t: Vec<f64> = (0..=frames)
+        .map(|k| k as f64 * 2.0 * period / frames as f64)
+        .collect();
     let phasors = [
         Phasor::from_eig(shape[0], weave_mode.eigenvalue),
         Phasor::from_eig(shape[1], weave_mode.eigenvalue),

@@ -38,7 +38,7 @@ fn main() -> Outcome {
     torsion.set_constant("torsional_stiffness", ROD_STIFFNESS)?;
     torsion.set_constant("torsional_damping", 0.002)?;
     torsion.set_coordinate("torsion_angle", 0.3)?;
-    let twist = torsion.free_response(record.clone())?;
+    let twist = torsion.free_response(record)?;
     let fit = gyro_fit(&twist, "torsion_angle_vel", &mut noise, &out, "torsional")?;
     let wn = fit.parameters.natural_frequency;
     let torsional = ROD_STIFFNESS / (wn * wn); // K / wn²
@@ -112,7 +112,9 @@ fn gyro_fit(
     let path = out.join(format!("{rig}_fit.png"));
     fit.plot(t, &rate)
         .y_label("angular rate [rad/s]")
-        .title(format!("{rig} pendulum: gyro record and damped-sinusoid fit"))
+        .title(format!(
+            "{rig} pendulum: gyro record and damped-sinusoid fit"
+        ))
         .size(900, 450)
         .save(&path)?;
     wrote(&path);

@@ -88,7 +88,10 @@ fn main() -> Outcome {
         println!("{thickness:13.3}  {k:31.5}  {regime}");
     }
     book.set_constant("thickness", t)?;
-    println!("stable while the cup's radius {r} m exceeds half the thickness: t < {:.3} m", 2.0 * r);
+    println!(
+        "stable while the cup's radius {r} m exceeds half the thickness: t < {:.3} m",
+        2.0 * r
+    );
 
     // The animation of the rocking book, from a bigger angle so the motion shows.
     book.set_coordinate("book_angle", 0.3)?;

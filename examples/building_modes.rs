@@ -101,7 +101,12 @@ fn main() -> Outcome {
     let (m, k) = (building.constant("m1")?, building.constant("k1")?);
     for (j, w) in modes.frequencies().iter().enumerate() {
         let closed = 2.0 * (k / m).sqrt() * ((2 * j + 1) as f64 * PI / 18.0).sin();
-        check(&format!("mode {} of the uniform chain [rad/s]", j + 1), *w, closed, 1e-10)?;
+        check(
+            &format!("mode {} of the uniform chain [rad/s]", j + 1),
+            *w,
+            closed,
+            1e-10,
+        )?;
     }
     let path = out.join("mode_shapes.png");
     ModeShapePlot::from_modes(&modes)?
@@ -124,14 +129,20 @@ fn main() -> Outcome {
         .collect();
     let shape = move |t: f64| {
         let envelope = (t / 10.0).powi(2) * (2.0 - t / 5.0).exp();
-        envelope * waves.iter().map(|(w, a, p)| a * (w * t + p).sin()).sum::<f64>()
+        envelope
+            * waves
+                .iter()
+                .map(|(w, a, p)| a * (w * t + p).sin())
+                .sum::<f64>()
     };
     let span = pick(60.0, 30.0);
-    let grid: Vec<f64> = (0..=(span * 20.0) as usize).map(|i| i as f64 / 20.0).collect();
+    let grid: Vec<f64> = (0..=(span * 20.0) as usize)
+        .map(|i| i as f64 / 20.0)
+        .collect();
     let peak = grid.iter().fold(0.0f64, |a, &t| a.max(shape(t).abs()));
     let scale = 0.05 / peak;
-    let ground = Forcing::function(by_name(["time"], move |[t]| scale * shape(t)))
-        .with_shortest_period(0.5);
+    let ground =
+        Forcing::function(by_name(["time"], move |[t]| scale * shape(t))).with_shortest_period(0.5);
     let mut quiet = four_story_building().at_rest();
     let quake = quiet.ground_excitation_response_on(
         &GroundMotion::new(ground),

@@ -91,7 +91,10 @@ fn main() -> Outcome {
 
     let r_peak = ((1.0 + 8.0 * zeta * zeta).sqrt() - 1.0).sqrt() / (2.0 * zeta);
     let fine: Vec<f64> = (0..=2000).map(|i| 0.5 + 7.5 * i as f64 / 2000.0).collect();
-    let curve: Vec<f64> = fine.iter().map(|f| transmissibility(2.0 * PI * f / wn)).collect();
+    let curve: Vec<f64> = fine
+        .iter()
+        .map(|f| transmissibility(2.0 * PI * f / wn))
+        .collect();
     let peak = (0..fine.len())
         .max_by(|&a, &b| curve[a].total_cmp(&curve[b]))
         .unwrap_or(0);

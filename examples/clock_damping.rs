@@ -70,7 +70,12 @@ fn main() -> Outcome {
         "\nlogarithmic decrement over the peaks: delta = {:.5}, zeta = delta / sqrt(4 pi² + delta²) = {:.5}, damped period {:.5} s (model {:.5} s)",
         d.decrement, d.damping_ratio, d.damped_period, clock.period()?
     );
-    check("zeta from the logarithmic decrement", d.damping_ratio, zeta, 1e-4)?;
+    check(
+        "zeta from the logarithmic decrement",
+        d.damping_ratio,
+        zeta,
+        1e-4,
+    )?;
     check(
         "damped period 2 pi / (wn sqrt(1 - zeta^2)) [s]",
         d.damped_period,

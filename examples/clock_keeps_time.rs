@@ -48,7 +48,10 @@ fn main() -> Outcome {
     clock.set_coordinate("angle", target)?;
     clock.free_response(10.0)?;
     if let Some(stop) = clock.events().iter().find(|e| e.name == "angle_vel sticks") {
-        println!("without the escapement the clock stops at t = {:.2} s", stop.time);
+        println!(
+            "without the escapement the clock stops at t = {:.2} s",
+            stop.time
+        );
     }
 
     // The escapement: through the bottom to the right, the speed rises so that the kinetic
@@ -59,7 +62,9 @@ fn main() -> Outcome {
         Crossing::Rising,
         EventAction::jump(
             ["angle_vel"],
-            by_name(["angle_vel"], move |[w]| [(w * w + 2.0 * kick / inertia).sqrt()]),
+            by_name(["angle_vel"], move |[w]| {
+                [(w * w + 2.0 * kick / inertia).sqrt()]
+            }),
         ),
     )?;
     clock.set_coordinate("angle", 2f64.to_radians())?;
@@ -70,7 +75,10 @@ fn main() -> Outcome {
     // 2 T_f (A_right + A_left) a cycle, so the mean of the two is what balances the kick.
     let negated: Vec<f64> = run.column("angle")?.iter().map(|a| -a).collect();
     let troughs = find_peaks(run.time(), &negated)?;
-    let (right, left) = (peaks[peaks.len() - 1].value, troughs[troughs.len() - 1].value);
+    let (right, left) = (
+        peaks[peaks.len() - 1].value,
+        troughs[troughs.len() - 1].value,
+    );
     let settled = 0.5 * (right + left);
     let kicks: Vec<f64> = clock
         .events()
@@ -80,7 +88,9 @@ fn main() -> Outcome {
         .collect();
     let periods: Vec<f64> = kicks.windows(2).map(|k| k[1] - k[0]).collect();
     let steady = &periods[periods.len() - 5..];
-    let spread = steady.iter().fold(0.0f64, |a, p| a.max((p - steady[0]).abs()));
+    let spread = steady
+        .iter()
+        .fold(0.0f64, |a, p| a.max((p - steady[0]).abs()));
     println!(
         "from 2°: first peaks {}°; at the end {:.4}° to the right, {:.4}° to the left, {:.4}° on average",
         peaks
@@ -99,8 +109,18 @@ fn main() -> Outcome {
         steady[steady.len() - 1],
         resonance::systems::clock_pendulum().period()?
     );
-    check("steady amplitude, Delta E / (4 T_f) [rad]", settled, target, 0.01 * target)?;
-    check("cycle-to-cycle change of the steady period [s]", spread, 0.0, 1e-5)?;
+    check(
+        "steady amplitude, Delta E / (4 T_f) [rad]",
+        settled,
+        target,
+        0.01 * target,
+    )?;
+    check(
+        "cycle-to-cycle change of the steady period [s]",
+        spread,
+        0.0,
+        1e-5,
+    )?;
 
     let path = out.join("keeps_time.png");
     run.time_history(&["angle", "total_energy"])?

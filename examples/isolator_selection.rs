@@ -121,10 +121,14 @@ fn main() -> Outcome {
         plot = plot.line(&rpm, &t, name);
     }
     let path = out.join("transmissibility.png");
-    plot.line(&[0.0, 3000.0], &[SPEC_TRANSMISSIBILITY; 2], "10 % specification")
-        .points(&[1800.0], &[expected], &format!("{name} at 1800 rpm"))
-        .size(900, 500)
-        .save(&path)?;
+    plot.line(
+        &[0.0, 3000.0],
+        &[SPEC_TRANSMISSIBILITY; 2],
+        "10 % specification",
+    )
+    .points(&[1800.0], &[expected], &format!("{name} at 1800 rpm"))
+    .size(900, 500)
+    .save(&path)?;
     wrote(&path);
     Ok(())
 }

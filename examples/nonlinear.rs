@@ -137,8 +137,16 @@ fn main() -> Outcome {
     let friction = clock.free_response(Sampling::until(span).at_rate(1000.0))?;
     let path = out.join("friction_against_drag.png");
     XyPlot::new()
-        .line(friction.time(), friction.column("angle")?, "joint friction μ = 0.1")
-        .line(viscous.time(), viscous.column("angle")?, &format!("air drag ζ = {zeta:.4}"))
+        .line(
+            friction.time(),
+            friction.column("angle")?,
+            "joint friction μ = 0.1",
+        )
+        .line(
+            viscous.time(),
+            viscous.column("angle")?,
+            &format!("air drag ζ = {zeta:.4}"),
+        )
         .x_label("time [s]")
         .y_label("angle [rad]")
         .title("Same first cycle, different envelopes: straight (friction), exponential (drag)")

@@ -45,7 +45,11 @@ fn main() -> Outcome {
         let course = BUMP * (8.0 * (-1f64).powf(n) - 8.0) / 2.0 / (PI * PI) / (n * n);
         worst = worst.max((a - course).abs()).max(b.abs());
         if i < 5 {
-            println!("a_{} = {a:+.8} m (course: {course:+.8} m), b_{} = {b:+.1e} m", i + 1, i + 1);
+            println!(
+                "a_{} = {a:+.8} m (course: {course:+.8} m), b_{} = {b:+.1e} m",
+                i + 1,
+                i + 1
+            );
         }
     }
     check(
@@ -58,7 +62,10 @@ fn main() -> Outcome {
         .step_by(2)
         .map(|n| 8.0 * BUMP / (PI * PI * (n * n) as f64))
         .sum();
-    println!("{TERMS} terms leave out at most {:.2} mm of the road's height (the tips)", tail * 1e3);
+    println!(
+        "{TERMS} terms leave out at most {:.2} mm of the road's height (the tips)",
+        tail * 1e3
+    );
 
     // The car's response: 12 road periods, then its period from the last 8.
     let drive = car.periodic_base_displacing_response(
@@ -66,14 +73,26 @@ fn main() -> Outcome {
         Sampling::until(pick(16.0, 8.0)).at_rate(200.0),
     )?;
     let steady = drive.between(4.0, drive.time()[drive.len() - 1])?;
-    let period = estimate_period_interpolated(steady.time(), steady.column("car_vertical_position")?)?;
+    let period =
+        estimate_period_interpolated(steady.time(), steady.column("car_vertical_position")?)?;
     println!(
         "steady state: the body moves {:.4} m peak to peak over a road of {:.4} m",
-        steady.column("car_vertical_position")?.iter().fold(f64::NEG_INFINITY, |a, &b| a.max(b))
-            - steady.column("car_vertical_position")?.iter().fold(f64::INFINITY, |a, &b| a.min(b)),
+        steady
+            .column("car_vertical_position")?
+            .iter()
+            .fold(f64::NEG_INFINITY, |a, &b| a.max(b))
+            - steady
+                .column("car_vertical_position")?
+                .iter()
+                .fold(f64::INFINITY, |a, &b| a.min(b)),
         2.0 * BUMP
     );
-    check("period of the steady motion, lambda / v [s]", period, WAVELENGTH / speed, 1e-3)?;
+    check(
+        "period of the steady motion, lambda / v [s]",
+        period,
+        WAVELENGTH / speed,
+        1e-3,
+    )?;
     let path = out.join("response.png");
     drive
         .time_history(&["car_vertical_position", "road_height"])?

@@ -104,7 +104,9 @@ fn main() -> Outcome {
     sys.add_constant("l", 0.2)?;
     sys.set_unit("l", "m")?;
     sys.set_configuration_drawing(drawing_by_name(["x", "l", "time"], |[x, l, t], canvas| {
-        canvas.line((0.0, -l / 2.0), (0.0, 3.0 * l / 2.0)).width(4.0);
+        canvas
+            .line((0.0, -l / 2.0), (0.0, 3.0 * l / 2.0))
+            .width(4.0);
         canvas.spring((0.0, l / 2.0), (*x, l / 2.0), l / 4.0, 6);
         canvas
             .rectangle((x + l / 2.0, l / 2.0), *l, *l, 0.0)
@@ -171,7 +173,9 @@ fn main() -> Outcome {
         1e-4 * closed_form,
     )?;
     let path = out.join("sinusoidal_forcing.png");
-    forced.time_history(&["x", "forcing_function"])?.save(&path)?;
+    forced
+        .time_history(&["x", "forcing_function"])?
+        .save(&path)?;
     wrote(&path);
 
     // 2.7: the frequency response to 10 N.

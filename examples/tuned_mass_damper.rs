@@ -47,7 +47,9 @@ fn main() -> Outcome {
 
     // The roof per ground amplitude, building alone and with the absorbers.
     let k1 = building.constant("k1")?;
-    let w: Vec<f64> = (0..=1500).map(|i| 0.05 + 2.25 * i as f64 / 1500.0).collect();
+    let w: Vec<f64> = (0..=1500)
+        .map(|i| 0.05 + 2.25 * i as f64 / 1500.0)
+        .collect();
     let alone: Vec<f64> = building
         .receptance(&w)?
         .amplitude("x4", "x1")?
@@ -74,13 +76,22 @@ fn main() -> Outcome {
     );
     let undamped = with_absorber(&building, ma, wa, 0.0)?;
     let still = k1 * undamped.receptance(&[wa])?.amplitude("x4", "x1")?[0];
-    check("|X4/Y| at the undamped absorber's frequency", still, 0.0, 1e-9)?;
+    check(
+        "|X4/Y| at the undamped absorber's frequency",
+        still,
+        0.0,
+        1e-9,
+    )?;
 
     let hz: Vec<f64> = w.iter().map(|w| w / (2.0 * PI)).collect();
     let clip = |h: &[f64]| h.iter().map(|h| h.min(40.0)).collect::<Vec<f64>>();
     let path = out.join("roof_transmissibility.png");
     XyPlot::new()
-        .line(&hz, &clip(&alone), "building alone (undamped, clipped at 40)")
+        .line(
+            &hz,
+            &clip(&alone),
+            "building alone (undamped, clipped at 40)",
+        )
         .line(&hz, &clip(&tuned), "with the tuned mass damper")
         .x_label("ground frequency [Hz]")
         .y_label("roof amplitude / ground amplitude [1]")
@@ -99,8 +110,10 @@ fn main() -> Outcome {
         }
         .into(),
     );
-    let bare = building.ground_excitation_response_on(&quake, Sampling::until(span).at_rate(10.0))?;
-    let protected = damped.ground_excitation_response_on(&quake, Sampling::until(span).at_rate(10.0))?;
+    let bare =
+        building.ground_excitation_response_on(&quake, Sampling::until(span).at_rate(10.0))?;
+    let protected =
+        damped.ground_excitation_response_on(&quake, Sampling::until(span).at_rate(10.0))?;
     let last = |t: &Trajectory| -> Result<f64, resonance::Error> {
         let x = t.column("x4")?;
         Ok(max_abs(&x[x.len() - 200..]))
@@ -114,7 +127,11 @@ fn main() -> Outcome {
     let path = out.join("shaken_at_w1.png");
     XyPlot::new()
         .line(bare.time(), bare.column("x4")?, "roof, building alone")
-        .line(protected.time(), protected.column("x4")?, "roof, with the absorber")
+        .line(
+            protected.time(),
+            protected.column("x4")?,
+            "roof, with the absorber",
+        )
         .x_label("time [s]")
         .y_label("roof displacement [m]")
         .title("Ground shaking 1 cm at the first natural frequency")
