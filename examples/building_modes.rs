@@ -1,6 +1,6 @@
 //! The four-story building's modes, its receptance, a forced response at the first natural
-//! frequency and an earthquake-like ground motion; then the bicycle's eigenvalues against
-//! speed. The code of the guide's modes chapter (docs/guide/06-modes.md); then topics 9
+//! frequency and the ground shaking at the second: the code of the guide's modes chapter
+//! (docs/guide/06-modes.md), whose bicycle part is in `examples/bicycle.rs`; then topics 9
 //! and 16: the mode shapes drawn, and the building under an earthquake-like ground motion
 //! (a seeded sum of 40 sinusoids from 0.1 to 2 Hz under a rise-and-decay envelope).
 //!
@@ -17,7 +17,7 @@ mod common;
 use common::{check, out_dir, pick, wrote, Outcome};
 use resonance::linear::{Forcing, GroundMotion};
 use resonance::prelude::*;
-use resonance::systems::{bicycle, four_story_building};
+use resonance::systems::four_story_building;
 
 fn main() -> Outcome {
     let mut building = four_story_building();
@@ -79,23 +79,6 @@ fn main() -> Outcome {
 
     let out = out_dir("building_modes")?;
     forced.write_csv(out.join("forced_at_w1.csv"))?;
-
-    // The bicycle: all four eigenvalues of its non-symmetric state matrix against speed.
-    let mut bike = bicycle();
-    for v in [2.0, 4.0, 5.0, 6.5] {
-        bike.set_constant("v", v)?;
-        let modes = bike.damped_modes()?;
-        let eigenvalues: Vec<String> = modes
-            .eigenvalues()
-            .iter()
-            .map(|l| format!("{:.4}{:+.4}i", l.re, l.im))
-            .collect();
-        println!(
-            "v = {v} m/s: {} ({})",
-            eigenvalues.join(", "),
-            modes.stability()
-        );
-    }
 
     // The uniform chain's closed form.
     let (m, k) = (building.constant("m1")?, building.constant("k1")?);
