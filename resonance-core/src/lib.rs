@@ -84,6 +84,7 @@ pub mod prelude {
     #[cfg(feature = "plot")]
     pub use crate::plot::{BodePlot, FrequencyResponsePlot, ModeShapePlot, TimeHistoryPlot};
     pub use crate::plot::{Canvas, Color, ConfigurationDrawing};
+    #[cfg(feature = "plot")]
     pub use crate::plot::{ConfigurationAnimation, PhasorAnimation};
     #[cfg(feature = "plot")]
     pub use crate::plot::{FrequencyUnit, XyPlot};
