@@ -139,4 +139,6 @@ pub mod guide {
     #[cfg(feature = "model-files")]
     #[doc = include_str!("../docs/guide/17-model-files.md")]
     pub struct Guide17;
+    #[doc = include_str!("../docs/guide/19-examples.md")]
+    pub struct Guide19;
 }
