@@ -506,6 +506,12 @@ impl LagrangianSystem {
         for i in 0..n {
             let ((q, x), (u, v)) = (&deviations[i], &deviations[n + i]);
             sys.add_coordinate_with_speed(q, *x, u, *v)?;
+            // A deviation has the unit of what it deviates from.
+            for name in [q, u] {
+                if let Ok(Some(unit)) = p.unit(name) {
+                    sys.set_unit(name, &unit)?;
+                }
+            }
         }
         let outputs: Vec<Expr> = [lin.mass(), lin.damping(), lin.stiffness()]
             .iter()

@@ -10,7 +10,7 @@ use serde::ser::{Serialize, SerializeMap, Serializer};
 
 use super::ModelFile;
 use crate::error::{num, Error, Result};
-use crate::linear::LinearSystem;
+use crate::linear::{LinearSystem, MultiDoFLinearSystem};
 
 /// How to derive: the operating point (coordinates' values with every speed 0, changed
 /// by `about`), and whether a point that is not an equilibrium is linearized anyway.
@@ -94,7 +94,44 @@ impl ModelFile {
         self.derive_inner(options).map_err(|e| self.located(e))
     }
 
-    fn derive_inner(&self, options: &DeriveOptions) -> Result<Derivation> {
+    /// The linear system `M δq̈ + C δq̇ + K δq = F(t)` about the operating point of
+    /// [`derive`](Self::derive) (the coordinates' values with every speed 0, changed by
+    /// `options.about`), checked to be an equilibrium in the same way; its coordinates are
+    /// the deviations from that point, starting at the file's values minus the point's
+    /// (so the speeds start at their `speed_value`), and its forcing is F(t). This is the
+    /// system `resonance simulate MODEL.toml --linear` runs.
+    ///
+    /// ```
+    /// # extern crate resonance_core as resonance;
+    /// use resonance::linear::LinearSystem;
+    /// use resonance::model_file::{DeriveOptions, ModelFile};
+    /// # let text = "name = \"x\"\nconstants = [{ name = \"m\", value = 2.0 }, { name = \"k\", value = 8.0 }]\n\
+    /// #     coordinates = [{ name = \"x\", value = 0.0, speed = \"v\", speed_value = 1.0 }]\n\
+    /// #     kinetic = \"m*v^2/2\"\npotential = \"k*x^2/2\"\n";
+    /// let model = ModelFile::parse(text, "x.toml")?;
+    /// let mut linear = model.linear_system(&DeriveOptions::default())?;
+    /// let k = linear.canonical_matrices()?.stiffness[(0, 0)];
+    /// assert_eq!(k, 8.0);
+    /// # Ok::<(), resonance::Error>(())
+    /// ```
+    pub fn linear_system(&self, options: &DeriveOptions) -> Result<MultiDoFLinearSystem> {
+        self.linearized(options)
+            .map(|(linear, ..)| linear)
+            .map_err(|e| self.located(e))
+    }
+
+    /// The linear system about the operating point, whether that point is an equilibrium,
+    /// the point by name, and the same as symbolic numbers.
+    #[allow(clippy::type_complexity)]
+    fn linearized(
+        &self,
+        options: &DeriveOptions,
+    ) -> Result<(
+        MultiDoFLinearSystem,
+        bool,
+        Vec<(String, f64)>,
+        Vec<(String, Expr)>,
+    )> {
         let point = self.operating_point(&options.about)?;
         let exprs: Vec<(String, Expr)> = point
             .iter()
@@ -116,6 +153,12 @@ impl ModelFile {
             }
             Err(e) => return Err(e),
         };
+        Ok((linear, equilibrium, point, exprs))
+    }
+
+    fn derive_inner(&self, options: &DeriveOptions) -> Result<Derivation> {
+        let (linear, equilibrium, point, exprs) = self.linearized(options)?;
+        let named: Vec<(&str, Expr)> = exprs.iter().map(|(n, v)| (n.as_str(), v.clone())).collect();
         let matrices = linear.canonical_matrices()?;
         let linearization = self.equations.linearize_anyway(&named)?;
         let constants: Vec<(Expr, Expr)> = self

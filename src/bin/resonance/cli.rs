@@ -19,7 +19,7 @@ use crate::spec::{Input, Spec};
     name = "resonance",
     version,
     about = "List, inspect, simulate, plot and analyse the vibrating systems of the course",
-    after_help = "Examples:\n  resonance list\n  resonance show mass-spring-damper --set damping=2\n  resonance simulate mass-spring-damper --set position=0.1 --duration 2 --csv x.csv\n  resonance simulate mass-spring-damper --forcing 'sinusoid(amplitude=1, frequency=8)'\n  resonance frequency-response mass-spring-damper --set damping=2 --plot frf.png\n  resonance modes four-story-building --json\n  resonance tour --out target/tour"
+    after_help = "Examples:\n  resonance list\n  resonance show mass-spring-damper --set damping=2\n  resonance simulate mass-spring-damper --set position=0.1 --duration 2 --csv x.csv\n  resonance simulate mass-spring-damper --forcing 'sinusoid(amplitude=1, frequency=8)'\n  resonance frequency-response mass-spring-damper --set damping=2 --plot frf.png\n  resonance modes four-story-building --json\n  resonance derive models/sprung-pendulum.toml --latex\n  resonance simulate models/double-pendulum.toml --duration 5 --plot double.png\n  resonance tour --out target/tour"
 )]
 pub struct Cli {
     /// What to do.
@@ -27,8 +27,7 @@ pub struct Cli {
     pub command: Command,
 }
 
-/// The subcommands. `derive` and `generate` (model files, generated code) join this enum
-/// when their features land.
+/// The subcommands. `generate` (generated code) joins this enum when its feature lands.
 #[derive(Debug, Subcommand)]
 pub enum Command {
     /// List the built-in systems: name, two spaces, what it is.
@@ -45,6 +44,10 @@ pub enum Command {
     /// All 2n eigenvalues of the state matrix with natural frequencies, damping ratios,
     /// mode shapes and the system's stability.
     Modes(ModesArgs),
+    /// Derive a model file's equations of motion (mass matrix and forcing) and their
+    /// linearization M, C, K, F(t) about the coordinates' values; as text, JSON or
+    /// textbook LaTeX.
+    Derive(DeriveArgs),
     /// Draw every built-in system at an instructive moment of an instructive run, with
     /// its time history, and write an index.html showing them.
     Tour(TourArgs),
@@ -61,7 +64,8 @@ pub struct ListArgs {
 /// The system and the values to change, shared by every subcommand that takes a system.
 #[derive(Debug, Args)]
 pub struct SystemArgs {
-    /// A built-in system's name, as `resonance list` prints it (e.g. mass-spring-damper).
+    /// A built-in system's name, as `resonance list` prints it (e.g. mass-spring-damper),
+    /// or the path of a model file (e.g. models/simple-pendulum.toml).
     #[arg(value_name = "SYSTEM")]
     pub system: String,
 
@@ -155,6 +159,12 @@ pub struct SimulateArgs {
     /// Frames per second of --animate.
     #[arg(long, value_name = "N", requires = "animate", default_value_t = 30)]
     pub fps: u32,
+
+    /// A model file only: simulate its linearization about the coordinates' values (every
+    /// speed 0), the M, C, K and F(t) `resonance derive` prints; the columns are the
+    /// deviations from that point. --forcing then adds forces as on a linear system.
+    #[arg(long)]
+    pub linear: bool,
 }
 
 /// `resonance frequency-response`.
@@ -207,6 +217,57 @@ pub struct ModesArgs {
     /// "damping_ratios", "mode_shapes": [[{"re", "im"}]], "stability"}.
     #[arg(long)]
     pub json: bool,
+}
+
+/// `resonance derive`.
+#[derive(Debug, Args)]
+#[command(group(clap::ArgGroup::new("format").args(["latex", "rust", "json"])))]
+pub struct DeriveArgs {
+    /// The model file (*.toml; the guide's chapter on model files gives the format).
+    #[arg(value_name = "MODEL.toml", required_unless_present = "n_link")]
+    pub model: Option<String>,
+
+    /// Change a constant, or the value of a coordinate or speed, before deriving
+    /// (repeatable).
+    #[arg(long = "set", value_name = "NAME=VALUE", value_parser = crate::args::assignment)]
+    pub sets: Vec<Assignment>,
+
+    /// Linearize about this value of a coordinate or speed instead of the file's
+    /// coordinates' values with every speed 0 (repeatable).
+    #[arg(long = "about", value_name = "NAME=VALUE", value_parser = crate::args::assignment)]
+    pub about: Vec<Assignment>,
+
+    /// Linearize about a point that is not an equilibrium (the constant forces that
+    /// remain there are left out of the linear system).
+    #[arg(long)]
+    pub allow_non_equilibrium: bool,
+
+    /// Print textbook LaTeX: dotted coordinates for speeds, Greek symbols, subscripts.
+    #[arg(long)]
+    pub latex: bool,
+
+    /// With --latex: write the speeds by their declared names instead of dotted
+    /// coordinates.
+    #[arg(long, requires = "latex")]
+    pub keep_speed_names: bool,
+
+    /// Print the equations as Rust code (not available yet).
+    #[arg(long)]
+    pub rust: bool,
+
+    /// Print JSON: {"coordinates", "speeds", "mass_matrix": [[str]], "forcing": [str],
+    /// "equilibrium", "linear": {"about", "M", "C", "K", "F"}}.
+    #[arg(long)]
+    pub json: bool,
+
+    /// Print the model file of a pendulum of N equal links (1 to 20) instead, to save
+    /// and derive: `resonance derive --n-link 3 > 3-link.toml`.
+    #[arg(
+        long,
+        value_name = "N",
+        conflicts_with_all = ["model", "sets", "about", "allow_non_equilibrium", "format"]
+    )]
+    pub n_link: Option<usize>,
 }
 
 /// `resonance tour`.

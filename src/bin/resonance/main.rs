@@ -37,6 +37,12 @@ fn advice(command: &Command) -> String {
         Command::Simulate(a) => ("simulate", &a.system),
         Command::FrequencyResponse(a) => ("frequency-response", &a.system),
         Command::Modes(a) => ("modes", &a.system),
+        Command::Derive(a) => {
+            return match &a.model {
+                Some(model) => format!("run `resonance show {model}` for its names and values and `resonance derive --help` for the flags"),
+                None => "run `resonance derive --help` for the flags".to_string(),
+            }
+        }
     };
     let changed = if system.sets.is_empty() {
         ""
@@ -57,6 +63,7 @@ fn main() -> ExitCode {
         Command::Simulate(args) => commands::simulate::run(args),
         Command::FrequencyResponse(args) => commands::frequency_response::run(args),
         Command::Modes(args) => commands::modes::run(args),
+        Command::Derive(args) => commands::derive::run(args),
         Command::Tour(args) => commands::tour::run(args),
     }
     .map_err(|failure| failure.or_todo(|| advice(&cli.command)));

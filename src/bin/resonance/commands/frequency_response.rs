@@ -24,8 +24,8 @@ const DEFAULT_POINTS: usize = 200;
 
 /// Computes the sweep and writes the CSV (stdout by default) and the plot.
 pub fn run(args: &FrequencyResponseArgs) -> Outcome {
-    let mut sys = load::system(&args.system)?;
-    let name = sys.name();
+    let loaded = load::system(&args.system)?.linearized()?;
+    let (mut sys, name) = (loaded.system, loaded.name.as_str());
     let amplitude = force_amplitude(args.amplitude)?;
     let (response, output_name, natural) = match &mut sys {
         BuiltIn::NonLinear(_) => {
@@ -51,7 +51,12 @@ pub fn run(args: &FrequencyResponseArgs) -> Outcome {
         }
         BuiltIn::ManyDoF(s) => {
             let names = coordinate_names(s.as_ref());
-            let (Some(input), Some(output)) = (&args.input, &args.output) else {
+            // One coordinate (a model file's linearization) needs no naming.
+            let only = (names.len() == 1).then(|| names[0].clone());
+            let (Some(input), Some(output)) = (
+                args.input.as_ref().or(only.as_ref()),
+                args.output.as_ref().or(only.as_ref()),
+            ) else {
                 return Err(Failure::new(
                     format!("'{name}' has {} coordinates, so the frequency response needs the coordinate forced and the one observed", names.len()),
                     format!("add --input COORD --output COORD with COORD one of {}, for example --input {} --output {}", resonance::sym::names::list(&names), names[0], names[names.len() - 1]),
@@ -81,7 +86,7 @@ pub fn run(args: &FrequencyResponseArgs) -> Outcome {
         }
     };
     if let Some(path) = &args.plot {
-        plot(&sys, &response, &output_name, natural, args, path)?;
+        plot(&sys, name, &response, &output_name, natural, args, path)?;
     }
     match &args.csv {
         Some(path) => output::csv(&response, path),
@@ -168,6 +173,7 @@ fn each(
 /// unbounded points of an undamped resonance are left out of the picture.
 fn plot(
     sys: &BuiltIn,
+    name: &str,
     response: &FrequencyResponse,
     output: &str,
     natural: Vec<f64>,
@@ -196,8 +202,7 @@ fn plot(
     .amplitude_label(label)
     .title(format!(
         "{}: {output} under the force {} cos(ωt){on}",
-        sys.name(),
-        args.amplitude
+        name, args.amplitude
     ))
     .save(path)?;
     Ok(())

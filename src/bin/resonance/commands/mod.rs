@@ -1,5 +1,6 @@
 //! One module per subcommand, each with a `run` taking its parsed arguments.
 
+pub mod derive;
 pub mod frequency_response;
 pub mod list;
 pub mod modes;

@@ -19,9 +19,17 @@ use crate::{load, output};
 
 /// Computes the modes and prints them.
 pub fn run(args: &ModesArgs) -> Outcome {
-    let sys = load::system(&args.system)?;
-    let name = sys.name();
-    let modes = match &sys {
+    let loaded = load::system(&args.system)?;
+    if let Some(linear) = loaded.linear_model()? {
+        eprintln!(
+            "note: '{}' is a model file; these are the modes of its linearization about {} with every speed 0 (the M, C, K of `resonance derive`)",
+            loaded.name,
+            loaded.operating_point()
+        );
+        return print(args, &loaded.name, &linear.damped_modes()?);
+    }
+    let (name, sys) = (loaded.name.as_str(), &loaded.system);
+    let modes = match sys {
         BuiltIn::SingleDoF(s) => s.damped_modes()?,
         BuiltIn::ManyDoF(s) => s.damped_modes()?,
         BuiltIn::NonLinear(s) => {
@@ -41,11 +49,16 @@ pub fn run(args: &ModesArgs) -> Outcome {
             modes
         }
     };
+    print(args, name, &modes)
+}
+
+/// Prints the modes as text or JSON.
+fn print(args: &ModesArgs, name: &str, modes: &DampedModes) -> Outcome {
     if args.json {
-        let text = serde_json::to_string_pretty(&json(&modes)).unwrap_or_default();
+        let text = serde_json::to_string_pretty(&json(modes)).unwrap_or_default();
         output::print(&text)
     } else {
-        output::print(&text(name, &modes))
+        output::print(&text(name, modes))
     }
 }
 

@@ -1,6 +1,7 @@
 //! `resonance show`: a system's names, values and units, and for a linear system its
 //! canonical M, C and K at those values; as text or as JSON.
 
+use resonance::model_file::ModelFile;
 use resonance::prelude::DMatrix;
 use resonance::systems::BuiltIn;
 use resonance::{CanonicalMatrices, Group};
@@ -20,27 +21,33 @@ const GROUPS: [(Group, &str); 4] = [
 
 /// Prints the system, as text or (`--json`) as the JSON object of the interface.
 pub fn run(args: &ShowArgs) -> Outcome {
-    let mut sys = load::system(&args.system)?;
+    let loaded = load::system(&args.system)?;
+    let mut sys = loaded.system;
     let canonical = match sys.as_linear_mut() {
         Some(linear) => Some(linear.canonical_matrices()?),
         None => None,
     };
     let text = if args.json {
-        let mut text =
-            serde_json::to_string_pretty(&json(&sys, canonical.as_ref())).unwrap_or_default();
+        let mut text = serde_json::to_string_pretty(&json(&sys, &loaded.name, canonical.as_ref()))
+            .unwrap_or_default();
         text.push('\n');
         text
     } else {
-        text(&sys, canonical.as_ref())
+        text(
+            &sys,
+            &loaded.name,
+            loaded.model.as_ref(),
+            canonical.as_ref(),
+        )
     };
     output::print(&text)
 }
 
 /// `{"name", "constants", "coordinates", "speeds", "measurements", "units", "canonical"}`.
-fn json(sys: &BuiltIn, canonical: Option<&CanonicalMatrices>) -> Value {
+fn json(sys: &BuiltIn, name: &str, canonical: Option<&CanonicalMatrices>) -> Value {
     let p = sys.as_system().model().parameters();
     let mut object = Map::new();
-    object.insert("name".into(), json!(sys.name()));
+    object.insert("name".into(), json!(name));
     let mut units = Map::new();
     for (group, key) in GROUPS {
         let values: Map<String, Value> = p
@@ -70,13 +77,21 @@ fn rows(m: &DMatrix<f64>) -> Value {
 }
 
 /// The text form: a heading, one aligned `name  value  unit` line per name, the matrices.
-fn text(sys: &BuiltIn, canonical: Option<&CanonicalMatrices>) -> String {
+fn text(
+    sys: &BuiltIn,
+    name: &str,
+    model: Option<&ModelFile>,
+    canonical: Option<&CanonicalMatrices>,
+) -> String {
     let system = sys.as_system();
     let p = system.model().parameters();
-    let description = resonance::systems::list()
-        .iter()
-        .find(|e| e.name == sys.name())
-        .map_or("", |e| e.description);
+    let description = match model {
+        Some(m) => m.description().unwrap_or("a model file"),
+        None => resonance::systems::list()
+            .iter()
+            .find(|e| e.name == name)
+            .map_or("", |e| e.description),
+    };
     let n = p.count(Group::Coordinate);
     let family = match sys {
         BuiltIn::NonLinear(_) => "nonlinear",
@@ -84,9 +99,11 @@ fn text(sys: &BuiltIn, canonical: Option<&CanonicalMatrices>) -> String {
     };
     let dof = if n == 1 { "degree" } else { "degrees" };
     let mut out = format!(
-        "{}: {description}\n{}, {family}, {n} {dof} of freedom\n",
-        sys.name(),
-        system.type_name()
+        "{name}: {description}\n{}, {family}, {n} {dof} of freedom\n",
+        match model {
+            Some(m) => format!("the model file {}", m.file()),
+            None => system.type_name().to_string(),
+        }
     );
     let width = GROUPS
         .iter()
@@ -115,6 +132,9 @@ fn text(sys: &BuiltIn, canonical: Option<&CanonicalMatrices>) -> String {
                 out.push_str(&matrix_lines(label, matrix));
             }
         }
+        None if model.is_some() => out.push_str(
+            "\nnonlinear: `resonance derive` prints its equations and their linearization about these coordinates, `resonance modes` that linearization's modes\n",
+        ),
         None => out.push_str(
             "\nnonlinear: `resonance modes` linearizes it about the equilibrium near these coordinates\n",
         ),

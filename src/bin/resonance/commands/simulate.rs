@@ -11,6 +11,7 @@ use std::path::Path;
 use std::sync::Arc;
 
 use resonance::linear::{base_forcing, GroundMotion, Harmonic, DISPLACING_COLUMN};
+use resonance::model_file::ModelFile;
 use resonance::systems::BuiltIn;
 use resonance::{Error, ForcingOptions, Group, Sampling, System, Trajectory};
 
@@ -33,14 +34,27 @@ pub fn run(args: &SimulateArgs) -> Outcome {
             "give how long to simulate, for example --duration 5",
         ));
     }
-    let mut sys = load::system(&args.system)?;
+    let loaded = load::system(&args.system)?;
+    let loaded = match (&loaded.model, args.linear) {
+        (None, true) => {
+            return Err(Failure::new(
+                format!("--linear linearizes a model file, and '{}' is a built-in system", loaded.name),
+                "leave out --linear (the linear built-ins are linear already), or give a model file (*.toml)",
+            ))
+        }
+        (Some(_), true) => loaded.linearized()?,
+        (_, false) => loaded,
+    };
+    let (mut sys, name, model) = (loaded.system, loaded.name.as_str(), loaded.model.as_ref());
     let sampling = Sampling::until(args.initial_time + args.duration)
         .starting_at(args.initial_time)
         .at_rate(args.sample_rate);
-    let (trajectory, what) = output::busy("simulating", || respond(&mut sys, args, sampling))?;
+    let (trajectory, what) = output::busy("simulating", || {
+        respond(&mut sys, name, model, args, sampling)
+    })?;
     let no_file = args.csv.is_none() && args.plot.is_none() && args.animate.is_none();
     if let Some(path) = &args.plot {
-        plot(&sys, &trajectory, args, what, path)?;
+        plot(&sys, name, &trajectory, args, what, path)?;
     }
     if let Some(path) = &args.animate {
         animate::configuration(&sys, &trajectory, path, args.fps, None)?;
@@ -55,11 +69,24 @@ pub fn run(args: &SimulateArgs) -> Outcome {
 /// The response the flags ask for, and its name for titles.
 fn respond(
     sys: &mut BuiltIn,
+    name: &str,
+    model: Option<&ModelFile>,
     args: &SimulateArgs,
     sampling: Sampling,
 ) -> Outcome<(Arc<Trajectory>, &'static str)> {
-    let name = sys.name();
     let inputs = !args.forcing.is_empty() || args.base.is_some();
+    if let (BuiltIn::NonLinear(_), true, Some(m)) = (&*sys, inputs, model) {
+        return Err(Failure::new(
+            format!("'{name}' is a model file simulated as its nonlinear equations, where --forcing and --base do not apply"),
+            format!("add --linear to force its linearization, or write the force in the file's `forces` table (a function of `time`, e.g. forces = {{ {} = \"A*cos(w*time)\" }})", m.coordinates()[0].name),
+        ));
+    }
+    if let (Some(_), Some(_)) = (model, &args.base) {
+        return Err(Failure::new(
+            format!("'{name}' is a model file, which has no moving base for --base to move"),
+            "push a coordinate with --forcing COORD:SPEC (with --linear), or write the base's effect in the file's `forces` table",
+        ));
+    }
     if let (BuiltIn::NonLinear(_), true) = (&*sys, inputs) {
         return Err(Failure::new(
             format!("'{name}' is nonlinear, and --forcing and --base apply to linear systems only"),
@@ -86,11 +113,13 @@ fn respond(
             Failure::from(e).todo("leave out --own-input, or give an input with --forcing")
         })?;
     }
+    // A model file's forces F(t) are part of it, so they act in every run.
+    let own_forces = model.is_some_and(|m| !m.forces().is_empty());
     let label = if args.base.is_some() {
         "base motion"
     } else if args.own_input {
         "its own input"
-    } else if inputs {
+    } else if inputs || own_forces {
         "forced response"
     } else {
         "free response"
@@ -129,7 +158,7 @@ fn respond(
             }
         }
         BuiltIn::ManyDoF(s) => {
-            if !args.own_input {
+            if !args.own_input && model.is_none() {
                 s.clear_forcing();
             }
             let names = coordinates(s.as_ref());
@@ -152,7 +181,7 @@ fn respond(
                     let ground = GroundMotion::new(base.base_motion());
                     s.ground_excitation_response_on(&ground, sampling)?
                 }
-                None if args.own_input || !args.forcing.is_empty() => {
+                None if args.own_input || own_forces || !args.forcing.is_empty() => {
                     s.forced_response_on(sampling)?
                 }
                 None => s.free_response_on(sampling)?,
@@ -203,6 +232,7 @@ fn with_displacing_column(
 /// Plots the time history: `--columns`, or the coordinates and the input columns.
 fn plot(
     sys: &BuiltIn,
+    name: &str,
     trajectory: &Trajectory,
     args: &SimulateArgs,
     what: &str,
@@ -220,7 +250,7 @@ fn plot(
     };
     trajectory
         .time_history(&columns)?
-        .title(format!("{}: {what}", sys.name()))
+        .title(format!("{name}: {what}"))
         .save(path)?;
     Ok(())
 }
