@@ -6,6 +6,7 @@
 mod errors;
 mod frequency_response;
 mod list_show;
+mod models;
 mod modes;
 mod simulate;
 mod tour;
