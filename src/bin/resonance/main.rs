@@ -1,11 +1,13 @@
 //! `resonance`: the command-line tool. List, inspect, simulate, plot, animate and analyse
-//! every built-in system, and derive and run model files, without writing Rust; the interface (subcommands, flags, CSV
-//! columns, JSON keys, exit codes) is a contract that scripts rely on.
+//! every built-in system, and derive and run model files, without writing Rust; the
+//! interface (subcommands, flags, CSV columns, JSON keys, exit codes) is a contract that
+//! scripts rely on.
 //!
 //! - `cli`: the clap definitions and help; `args` and `spec`: the value syntaxes
 //!   (`NAME=VALUE`, frequency lists, input SPECs).
-//! - `load`: SYSTEM (a registry name or a model file) and its `--set`s to a ready system; `commands/`: one module per
-//!   subcommand; `animate`: the configuration animations.
+//! - `load`: SYSTEM (a registry name or a model file) and its `--set`s to a ready
+//!   system; `commands/`: one module per subcommand; `animate`: the configuration
+//!   animations.
 //! - `output`: CSV, text and the progress spinner; `failure`: what an error prints.
 //!
 //! Exit codes: 0 success, 2 a usage error (clap's), 1 a model or numerical error.

@@ -268,6 +268,15 @@ fn simulate_plots_a_model_file() {
         path.to_str().unwrap(),
     ]);
     assert!(png_size(&path).0 > 100);
+    model_error(
+        &[
+            "simulate",
+            &shipped("double-pendulum"),
+            "--animate",
+            "x.gif",
+        ],
+        "has no drawing",
+    );
 }
 
 #[test]

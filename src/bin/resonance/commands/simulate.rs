@@ -45,6 +45,12 @@ pub fn run(args: &SimulateArgs) -> Outcome {
         (Some(_), true) => loaded.linearized()?,
         (_, false) => loaded,
     };
+    if let (Some(m), Some(_)) = (&loaded.model, &args.animate) {
+        return Err(Failure::new(
+            format!("--animate draws a system's configuration, and the model file {} has no drawing (the format has none)", m.file()),
+            "plot its time history with --plot PATH.png instead, or animate a built-in system (`resonance list`)",
+        ));
+    }
     let (mut sys, name, model) = (loaded.system, loaded.name.as_str(), loaded.model.as_ref());
     let sampling = Sampling::until(args.initial_time + args.duration)
         .starting_at(args.initial_time)
