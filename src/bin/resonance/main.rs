@@ -1,11 +1,13 @@
 //! `resonance`: the command-line tool. List, inspect, simulate, plot, animate and analyse
-//! every built-in system without writing Rust; the interface (subcommands, flags, CSV
-//! columns, JSON keys, exit codes) is a contract that scripts rely on.
+//! every built-in system, and derive and run model files, without writing Rust; the
+//! interface (subcommands, flags, CSV columns, JSON keys, exit codes) is a contract that
+//! scripts rely on.
 //!
 //! - `cli`: the clap definitions and help; `args` and `spec`: the value syntaxes
 //!   (`NAME=VALUE`, frequency lists, input SPECs).
-//! - `load`: SYSTEM and its `--set`s to a ready system; `commands/`: one module per
-//!   subcommand; `animate`: the configuration animations.
+//! - `load`: SYSTEM (a registry name or a model file) and its `--set`s to a ready
+//!   system; `commands/`: one module per subcommand; `animate`: the configuration
+//!   animations.
 //! - `output`: CSV, text and the progress spinner; `failure`: what an error prints.
 //!
 //! Exit codes: 0 success, 2 a usage error (clap's), 1 a model or numerical error.
@@ -37,6 +39,12 @@ fn advice(command: &Command) -> String {
         Command::Simulate(a) => ("simulate", &a.system),
         Command::FrequencyResponse(a) => ("frequency-response", &a.system),
         Command::Modes(a) => ("modes", &a.system),
+        Command::Derive(a) => {
+            return match &a.model {
+                Some(model) => format!("run `resonance show {model}` for its names and values and `resonance derive --help` for the flags"),
+                None => "run `resonance derive --help` for the flags".to_string(),
+            }
+        }
     };
     let changed = if system.sets.is_empty() {
         ""
@@ -57,6 +65,7 @@ fn main() -> ExitCode {
         Command::Simulate(args) => commands::simulate::run(args),
         Command::FrequencyResponse(args) => commands::frequency_response::run(args),
         Command::Modes(args) => commands::modes::run(args),
+        Command::Derive(args) => commands::derive::run(args),
         Command::Tour(args) => commands::tour::run(args),
     }
     .map_err(|failure| failure.or_todo(|| advice(&cli.command)));
