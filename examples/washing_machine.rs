@@ -27,8 +27,7 @@ const ZETA: f64 = 0.1;
 
 /// The closed-form steady amplitude of the rotating unbalance at spin speed `w`.
 fn amplitude(w: f64, c: f64) -> f64 {
-    LUMP * RADIUS * w * w
-        / ((STIFFNESS - (TUB + LUMP) * w * w).powi(2) + (c * w).powi(2)).sqrt()
+    LUMP * RADIUS * w * w / ((STIFFNESS - (TUB + LUMP) * w * w).powi(2) + (c * w).powi(2)).sqrt()
 }
 
 fn main() -> Outcome {
