@@ -20,8 +20,9 @@ use crate::number::Number;
 use crate::simplify::{pow, reads_negative};
 use crate::Error;
 
-/// How a node is computed from its parts (shared by the compiler and the tree walk).
-enum Lowered {
+/// How a node is computed from its parts (shared by the compiler, the tree walk and the
+/// Rust emitter, so all three round alike).
+pub(crate) enum Lowered {
     Const(f64),
     Var,
     /// Terms with "subtract" flags; the first flag means "negate".
@@ -38,7 +39,7 @@ enum Lowered {
     Atan2(Expr, Expr),
 }
 
-fn lower(e: &Expr) -> Lowered {
+pub(crate) fn lower(e: &Expr) -> Lowered {
     match e.node() {
         Node::Number(n) => Lowered::Const(n.to_f64()),
         Node::Pi => Lowered::Const(PI),
@@ -126,7 +127,7 @@ impl Expr {
     }
 }
 
-fn unbound(e: &Expr, inputs: &[Expr]) -> Error {
+pub(crate) fn unbound(e: &Expr, inputs: &[Expr]) -> Error {
     let names: Vec<String> = inputs.iter().map(Expr::to_string).collect();
     Error::Unbound {
         name: e.to_string(),

@@ -44,6 +44,7 @@
 #![warn(missing_docs)]
 
 pub mod calculus;
+pub mod emit;
 pub mod error;
 pub mod eval;
 pub mod expr;

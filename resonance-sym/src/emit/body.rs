@@ -1,0 +1,333 @@
+//! One function body: expressions lowered to a sequence of `let`s, one per distinct node of
+//! their DAG (common subexpressions across all the outputs computed once), with `sin_cos`
+//! where both the sine and the cosine of one argument are needed.
+//!
+//! Every node is lowered exactly as [`Program`](crate::Program) lowers it (sums as a chain
+//! of `+`/`-` in canonical order, products as numerator / denominator, `x*x` for a square,
+//! `powi` for other integer powers), so the emitted code and the evaluator round alike.
+
+use std::collections::{BTreeSet, HashMap};
+
+use crate::eval::{lower, unbound, Lowered};
+use crate::expr::{Expr, FastMap, Func, Node};
+use crate::number::float_text;
+use crate::Error;
+
+/// rustfmt's default width: a chain that fits stays on one line, so the text is already
+/// what rustfmt would write.
+const WIDTH: usize = 100;
+const INDENT: &str = "    ";
+
+/// Where the variables come from: the function's parameters.
+pub(super) struct Inputs {
+    /// Each variable with the Rust expression that reads it (`p[0]`, `q[1]`, `t`).
+    vars: FastMap<Expr, (String, usize)>,
+    /// In order, for the error of an unbound variable.
+    order: Vec<Expr>,
+}
+
+impl Inputs {
+    /// `groups`: each parameter (`p`, `q`, `u`) with its variables; `time` is `t`.
+    pub(super) fn new(groups: &[(&str, &[Expr])], time: bool) -> Inputs {
+        let mut vars = FastMap::default();
+        let mut order = Vec::new();
+        for (g, (name, list)) in groups.iter().enumerate() {
+            for (i, v) in list.iter().enumerate() {
+                vars.insert(v.clone(), (format!("{name}[{i}]"), g));
+                order.push(v.clone());
+            }
+        }
+        if time {
+            vars.insert(Expr::time(), ("t".to_string(), groups.len()));
+            order.push(Expr::time());
+        }
+        Inputs { vars, order }
+    }
+}
+
+/// An operand: a literal, a parameter read, or a `let` name.
+#[derive(Clone)]
+enum Val {
+    Lit(f64),
+    Name(String),
+}
+
+impl Val {
+    fn text(&self) -> String {
+        match self {
+            Val::Lit(c) if c.is_nan() => "f64::NAN".into(),
+            Val::Lit(c) if c.is_infinite() => if *c > 0.0 {
+                "f64::INFINITY"
+            } else {
+                "f64::NEG_INFINITY"
+            }
+            .into(),
+            Val::Lit(c) => float_text(*c),
+            Val::Name(n) => n.clone(),
+        }
+    }
+}
+
+/// The body being written.
+pub(super) struct Body<'a> {
+    inputs: &'a Inputs,
+    memo: FastMap<Expr, Val>,
+    /// Value numbering on the text of a right-hand side.
+    texts: HashMap<String, String>,
+    /// The `(sin, cos)` names of arguments whose sine and cosine both occur.
+    pairs: FastMap<Expr, (String, String)>,
+    both: FastMap<Expr, ()>,
+    lines: Vec<String>,
+    next: usize,
+    /// Which parameter groups are read (the rest are written `_p`, so nothing warns).
+    used: BTreeSet<usize>,
+    /// Whether the `sign` helper is needed.
+    pub(super) sign: bool,
+}
+
+impl<'a> Body<'a> {
+    /// A body for `outputs` (scanned for sine/cosine pairs first).
+    pub(super) fn new(inputs: &'a Inputs, outputs: &[&Expr]) -> Body<'a> {
+        let mut seen: FastMap<Expr, ()> = FastMap::default();
+        let mut stack: Vec<Expr> = outputs.iter().map(|e| (*e).clone()).collect();
+        let (mut sin, mut cos): (FastMap<Expr, ()>, FastMap<Expr, ()>) = Default::default();
+        while let Some(e) = stack.pop() {
+            if seen.insert(e.clone(), ()).is_some() {
+                continue;
+            }
+            match e.node() {
+                Node::Function(Func::Sin, x) => {
+                    sin.insert(x.clone(), ());
+                }
+                Node::Function(Func::Cos, x) => {
+                    cos.insert(x.clone(), ());
+                }
+                _ => {}
+            }
+            stack.extend(e.children());
+        }
+        let both = sin
+            .into_keys()
+            .filter(|x| cos.contains_key(x))
+            .map(|x| (x, ()))
+            .collect();
+        Body {
+            inputs,
+            memo: FastMap::default(),
+            texts: HashMap::new(),
+            pairs: FastMap::default(),
+            both,
+            lines: Vec::new(),
+            next: 0,
+            used: BTreeSet::new(),
+            sign: false,
+        }
+    }
+
+    fn fresh(&mut self) -> String {
+        self.next += 1;
+        format!("x{}", self.next - 1)
+    }
+
+    /// A `let` for `rhs`, or the earlier one with the same text.
+    fn bind(&mut self, rhs: String) -> Val {
+        if let Some(name) = self.texts.get(&rhs) {
+            return Val::Name(name.clone());
+        }
+        let name = self.fresh();
+        self.lines.push(format!("{INDENT}let {name} = {rhs};"));
+        self.texts.insert(rhs, name.clone());
+        Val::Name(name)
+    }
+
+    /// An operand that takes a method call: a literal is bound to a typed `let` first.
+    fn receiver(&mut self, v: Val) -> String {
+        match v {
+            Val::Lit(_) => {
+                let name = self.fresh();
+                self.lines
+                    .push(format!("{INDENT}let {name}: f64 = {};", v.text()));
+                name
+            }
+            Val::Name(n) => n,
+        }
+    }
+
+    /// Joins `first op x op y ...` into as few `let`s as fit the width, left to right
+    /// (Rust's `+ - * /` associate to the left, as the evaluator's chains do).
+    fn chain(&mut self, first: String, rest: Vec<(&'static str, Val)>) -> Val {
+        let mut acc = first;
+        let mut pending = false;
+        for (op, v) in rest {
+            let piece = format!(" {op} {}", v.text());
+            // `let x123 = ` and `;` around the text.
+            if pending && INDENT.len() + 12 + acc.len() + piece.len() + 1 > WIDTH {
+                acc = self.bind(acc).text();
+            }
+            acc.push_str(&piece);
+            pending = true;
+        }
+        if pending {
+            self.bind(acc)
+        } else if acc.starts_with(|c: char| c.is_ascii_alphabetic()) {
+            Val::Name(acc)
+        } else {
+            // A lone literal or negation: typed, so that a method call on it compiles.
+            let name = self.fresh();
+            self.lines.push(format!("{INDENT}let {name}: f64 = {acc};"));
+            Val::Name(name)
+        }
+    }
+
+    /// The value of `e`, emitting what it needs.
+    fn value(&mut self, e: &Expr) -> Result<Val, Error> {
+        if let Some(v) = self.memo.get(e) {
+            return Ok(v.clone());
+        }
+        let v = match lower(e) {
+            Lowered::Const(c) => Val::Lit(c),
+            Lowered::Var => {
+                let (text, group) = self
+                    .inputs
+                    .vars
+                    .get(e)
+                    .cloned()
+                    .ok_or_else(|| unbound(e, &self.inputs.order))?;
+                self.used.insert(group);
+                Val::Name(text)
+            }
+            Lowered::Sum(terms) => {
+                let mut vals = Vec::with_capacity(terms.len());
+                for (minus, t) in &terms {
+                    vals.push((*minus, self.value(t)?));
+                }
+                let mut it = vals.into_iter();
+                let first = match it.next() {
+                    Some((false, v)) => v.text(),
+                    Some((true, Val::Lit(c))) => Val::Lit(-c).text(),
+                    Some((true, Val::Name(n))) => format!("-{n}"),
+                    None => "0.0".into(),
+                };
+                let rest = it.map(|(m, v)| (if m { "-" } else { "+" }, v)).collect();
+                self.chain(first, rest)
+            }
+            Lowered::Prod { coeff, num, den } => {
+                let mut factors: Vec<Val> = coeff.map(Val::Lit).into_iter().collect();
+                for f in &num {
+                    factors.push(self.value(f)?);
+                }
+                if factors.is_empty() {
+                    factors.push(Val::Lit(1.0));
+                }
+                let mut it = factors.into_iter();
+                let first = it.next().map(|v| v.text()).unwrap_or_default();
+                let numerator = self.chain(first, it.map(|v| ("*", v)).collect());
+                if den.is_empty() {
+                    numerator
+                } else {
+                    let mut ds = Vec::with_capacity(den.len());
+                    for f in &den {
+                        ds.push(self.value(f)?);
+                    }
+                    let mut it = ds.into_iter();
+                    let first = it.next().map(|v| v.text()).unwrap_or_default();
+                    let d = self.chain(first, it.map(|v| ("*", v)).collect());
+                    let rhs = format!("{} / {}", numerator.text(), d.text());
+                    self.bind(rhs)
+                }
+            }
+            Lowered::Powi(b, 2) => {
+                let b = self.value(&b)?.text();
+                self.bind(format!("{b} * {b}"))
+            }
+            Lowered::Powi(b, k) => {
+                let b = self.value(&b)?;
+                let b = self.receiver(b);
+                self.bind(format!("{b}.powi({k})"))
+            }
+            Lowered::Powf(b, x) => {
+                let b = self.value(&b)?;
+                let b = self.receiver(b);
+                let x = self.value(&x)?.text();
+                self.bind(format!("{b}.powf({x})"))
+            }
+            Lowered::Sqrt(b) => {
+                let b = self.value(&b)?;
+                let b = self.receiver(b);
+                self.bind(format!("{b}.sqrt()"))
+            }
+            Lowered::Fun(f @ (Func::Sin | Func::Cos), x) if self.both.contains_key(&x) => {
+                let (s, c) = match self.pairs.get(&x) {
+                    Some(pair) => pair.clone(),
+                    None => {
+                        let arg = self.value(&x)?;
+                        let arg = self.receiver(arg);
+                        let (s, c) = (self.fresh(), self.fresh());
+                        self.lines
+                            .push(format!("{INDENT}let ({s}, {c}) = {arg}.sin_cos();"));
+                        self.pairs.insert(x.clone(), (s.clone(), c.clone()));
+                        (s, c)
+                    }
+                };
+                Val::Name(if f == Func::Sin { s } else { c })
+            }
+            Lowered::Fun(Func::Sign, x) => {
+                self.sign = true;
+                let x = self.value(&x)?.text();
+                self.bind(format!("sign({x})"))
+            }
+            Lowered::Fun(f, x) => {
+                let x = self.value(&x)?;
+                let x = self.receiver(x);
+                let method = match f {
+                    Func::Ln => "ln",
+                    other => other.name(),
+                };
+                self.bind(format!("{x}.{method}()"))
+            }
+            Lowered::Atan2(y, x) => {
+                let y = self.value(&y)?;
+                let y = self.receiver(y);
+                let x = self.value(&x)?.text();
+                self.bind(format!("{y}.atan2({x})"))
+            }
+        };
+        self.memo.insert(e.clone(), v.clone());
+        Ok(v)
+    }
+
+    /// `target = value;` for a nonzero entry; false (nothing written) for a zero one.
+    pub(super) fn assign(&mut self, target: &str, e: &Expr) -> Result<bool, Error> {
+        if e.is_zero() {
+            return Ok(false);
+        }
+        let v = self.value(e)?.text();
+        self.lines.push(format!("{INDENT}{target} = {v};"));
+        Ok(true)
+    }
+
+    /// A line of its own (indented).
+    pub(super) fn line(&mut self, text: &str) {
+        self.lines.push(format!("{INDENT}{text}"));
+    }
+
+    /// A line placed before everything written so far.
+    pub(super) fn prepend(&mut self, text: &str) {
+        self.lines.insert(0, format!("{INDENT}{text}"));
+    }
+
+    /// Whether parameter group `g` (in the order given to [`Inputs::new`], time last) is read.
+    pub(super) fn uses(&self, g: usize) -> bool {
+        self.used.contains(&g)
+    }
+
+    /// Marks a group as read by code written outside the expressions.
+    pub(super) fn mark(&mut self, g: usize) {
+        self.used.insert(g);
+    }
+
+    /// The body's lines.
+    pub(super) fn finish(self) -> Vec<String> {
+        self.lines
+    }
+}
