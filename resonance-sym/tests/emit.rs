@@ -14,7 +14,8 @@ use resonance_sym::{jacobian, EquationsOfMotion, Expr, Lagrange, Program, Scope}
 /// read in a golden file.
 fn driven_pendulum() -> (Scope, EquationsOfMotion) {
     let mut s = Scope::new();
-    s.constants(["mc", "m", "l", "g", "c", "k", "a", "w"]).unwrap();
+    s.constants(["mc", "m", "l", "g", "c", "k", "a", "w"])
+        .unwrap();
     s.coordinate_with_speed("x", "v").unwrap();
     s.coordinate_with_speed("theta", "omega").unwrap();
     let mut lm = Lagrange::new(&s).unwrap();
@@ -79,11 +80,17 @@ fn chain(n: usize) -> (Scope, EquationsOfMotion) {
 /// Measurements of the double pendulum that use every function the engine has.
 const FUNCTIONS: [(&str, &str); 8] = [
     ("x2", "l1*sin(q1) + l2*sin(q2)"),
-    ("angle", "atan2(l1*sin(q1) + l2*sin(q2), -l1*cos(q1) - l2*cos(q2))"),
+    (
+        "angle",
+        "atan2(l1*sin(q1) + l2*sin(q2), -l1*cos(q1) - l2*cos(q2))",
+    ),
     ("inverse", "asin(sin(q1)/2) + acos(cos(q2)/3) + atan(u1)"),
     ("hyperbolic", "sinh(q1/3) + cosh(u2/4) - tanh(q2)"),
     ("exp_ln", "exp(-u1^2) + ln(l1 + q1^2) + sqrt(l2 + u2^2)"),
-    ("powers", "l1^q2 + (l2 + q1^2)^(1/3) + u1^5/l2^3 + tan(q1/5)"),
+    (
+        "powers",
+        "l1^q2 + (l2 + q1^2)^(1/3) + u1^5/l2^3 + tan(q1/5)",
+    ),
     ("signs", "sign(u1)*abs(u2) + sign(q2)"),
     ("drive", "cos(time) + sin(2*time)*sin(q1)"),
 ];
@@ -118,10 +125,16 @@ fn driven_pendulum_matches_the_golden_file() {
         "the emitted source changed; if on purpose, rerun with RESONANCE_BLESS=1 and review the diff"
     );
     // What the design promises, visible in the text.
-    assert!(got.contains(".sin_cos();"), "sin and cos of theta share one call");
+    assert!(
+        got.contains(".sin_cos();"),
+        "sin and cos of theta share one call"
+    );
     assert!(!got.contains("theta.sin()"));
     assert!(got.contains("pub fn linear_forcing(p: &[f64; 8], t: f64) -> [f64; 2]"));
-    assert!(!got.contains("Vec") && !got.contains("vec!"), "no allocation");
+    assert!(
+        !got.contains("Vec") && !got.contains("vec!"),
+        "no allocation"
+    );
 }
 
 #[test]
@@ -166,7 +179,10 @@ fn a_measurement_of_an_unknown_variable_is_refused_with_a_suggestion() {
         .unwrap_err()
         .to_string();
     assert!(err.contains("measurement 'tip'"), "{err}");
-    assert!(err.contains("'l3'") && err.contains("did you mean 'l1'"), "{err}");
+    assert!(
+        err.contains("'l3'") && err.contains("did you mean 'l1'"),
+        "{err}"
+    );
     let q1 = s.get("q1").unwrap().clone();
     let err = RustSource::new(&eom)
         .measurement("a", q1.clone())
@@ -270,10 +286,16 @@ fn main_calls(c: &Case) -> String {
             text.push_str(&format!("        show(&{m}::{f});\n"));
         }
         if !c.measurements.is_empty() {
-            text.push_str(&format!("        show(&{m}::measurements(&p, t, &q, &u));\n"));
+            text.push_str(&format!(
+                "        show(&{m}::measurements(&p, t, &q, &u));\n"
+            ));
         }
     }
-    for f in ["linear_mass(&p)", "linear_damping(&p)", "linear_stiffness(&p)"] {
+    for f in [
+        "linear_mass(&p)",
+        "linear_damping(&p)",
+        "linear_stiffness(&p)",
+    ] {
         text.push_str(&format!(
             "        show(&{m}::{f}.iter().flatten().copied().collect::<Vec<f64>>());\n"
         ));
@@ -331,7 +353,10 @@ fn expected(c: &Case) -> Vec<Vec<f64>> {
     let mut x = c.constants.clone();
     x.push(1.5);
     for mat in [lin.mass(), lin.damping(), lin.stiffness()] {
-        out.push(run(&mut Program::compile(&flat(mat), &lin_inputs).unwrap(), &x));
+        out.push(run(
+            &mut Program::compile(&flat(mat), &lin_inputs).unwrap(),
+            &x,
+        ));
     }
     out.push(run(
         &mut Program::compile(lin.forcing(), &lin_inputs).unwrap(),

@@ -219,6 +219,14 @@ impl<'a> Body<'a> {
                 if factors.is_empty() {
                     factors.push(Val::Lit(1.0));
                 }
+                // -1 * x is -x, bit for bit: written as the negation.
+                if let (Some(-1.0), [_, second, ..]) = (coeff, factors.as_slice()) {
+                    let negated = match second {
+                        Val::Lit(c) => Val::Lit(-c),
+                        Val::Name(n) => Val::Name(format!("-{n}")),
+                    };
+                    factors.splice(0..2, [negated]);
+                }
                 let mut it = factors.into_iter();
                 let first = it.next().map(|v| v.text()).unwrap_or_default();
                 let numerator = self.chain(first, it.map(|v| ("*", v)).collect());

@@ -40,7 +40,7 @@ pub fn forcing(p: &[f64; 8], t: f64, q: &[f64; 2], u: &[f64; 2]) -> [f64; 2] {
     let x7 = p[6] * x6;
     let x8 = x2 - x3 - x4 + x7;
     f[0] = x8;
-    let x9 = -1.0 * p[3] * p[2] * p[1] * x1;
+    let x9 = -p[3] * p[2] * p[1] * x1;
     f[1] = x9;
     f
 }
@@ -68,7 +68,7 @@ pub fn rhs(p: &[f64; 8], t: f64, q: &[f64; 2], u: &[f64; 2]) -> [f64; 4] {
     let x12 = p[6] * x11;
     let x13 = x7 - x8 - x9 + x12;
     f[0] = x13;
-    let x14 = -1.0 * p[3] * p[2] * p[1] * x1;
+    let x14 = -p[3] * p[2] * p[1] * x1;
     f[1] = x14;
     let a = solve(m, f);
     let mut dx = [0.0; 4];
@@ -81,13 +81,13 @@ pub fn rhs(p: &[f64; 8], t: f64, q: &[f64; 2], u: &[f64; 2]) -> [f64; 4] {
 #[allow(clippy::all)]
 pub fn jacobian_q(p: &[f64; 8], _t: f64, q: &[f64; 2], u: &[f64; 2]) -> [[f64; 2]; 2] {
     let mut j = [[0.0; 2]; 2];
-    let x0 = -1.0 * p[5];
+    let x0: f64 = -p[5];
     j[0][0] = x0;
     let x1 = u[1] * u[1];
     let x2 = q[1].cos();
     let x3 = p[2] * p[1] * x1 * x2;
     j[0][1] = x3;
-    let x4 = -1.0 * p[3] * p[2] * p[1] * x2;
+    let x4 = -p[3] * p[2] * p[1] * x2;
     j[1][1] = x4;
     j
 }
@@ -96,7 +96,7 @@ pub fn jacobian_q(p: &[f64; 8], _t: f64, q: &[f64; 2], u: &[f64; 2]) -> [[f64; 2
 #[allow(clippy::all)]
 pub fn jacobian_u(p: &[f64; 8], _t: f64, q: &[f64; 2], u: &[f64; 2]) -> [[f64; 2]; 2] {
     let mut j = [[0.0; 2]; 2];
-    let x0 = -1.0 * p[4];
+    let x0: f64 = -p[4];
     j[0][0] = x0;
     let x1 = q[1].sin();
     let x2 = 2.0 * p[2] * p[1] * u[1] * x1;
@@ -113,7 +113,7 @@ pub fn measurements(p: &[f64; 8], _t: f64, q: &[f64; 2], _u: &[f64; 2]) -> [f64;
     let mut y = [0.0; 2];
     y[0] = q[0];
     let x0 = q[1].cos();
-    let x1 = -1.0 * p[2] * x0;
+    let x1 = -p[2] * x0;
     y[1] = x1;
     y
 }
