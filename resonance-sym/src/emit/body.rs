@@ -160,8 +160,9 @@ impl<'a> Body<'a> {
         let mut pending = false;
         for (op, v) in rest {
             let piece = format!(" {op} {}", v.text());
-            // `let x123 = ` and `;` around the text.
-            if pending && INDENT.len() + 12 + acc.len() + piece.len() + 1 > WIDTH {
+            // `let x123 = ` and `;` around the text, with the name the `let` would get.
+            let frame = INDENT.len() + "let  = ;".len() + format!("x{}", self.next).len();
+            if pending && frame + acc.len() + piece.len() > WIDTH {
                 acc = self.bind(acc).text();
             }
             acc.push_str(&piece);
