@@ -9,6 +9,7 @@ mod chain;
 #[cfg(feature = "cli")]
 mod cli;
 mod derived;
+mod dogfood;
 mod forced;
 mod linear_free_response;
 mod measured;

@@ -1,9 +1,72 @@
-use nalgebra::{DMatrix, Matrix4};
+//! The four-story building, written with `#[system]`.
 
-use crate::binding::by_name;
 use crate::error::Result;
-use crate::linear::{LinearSystem, MultiDoFLinearSystem};
-use crate::system::System;
+use crate::linear::MultiDoFLinearSystem;
+
+/// The building's declaration: `M x'' + K x = 0` for the shear-frame chain.
+#[resonance_macros::system(name = "FourStoryBuildingSystem")]
+mod declared {
+    #[constant(unit = "kg")]
+    const m1: f64 = 4000.0;
+    #[constant(unit = "kg")]
+    const m2: f64 = 4000.0;
+    #[constant(unit = "kg")]
+    const m3: f64 = 4000.0;
+    #[constant(unit = "kg")]
+    const m4: f64 = 4000.0;
+    #[constant(unit = "N/m")]
+    const k1: f64 = 5000.0;
+    #[constant(unit = "N/m")]
+    const k2: f64 = 5000.0;
+    #[constant(unit = "N/m")]
+    const k3: f64 = 5000.0;
+    #[constant(unit = "N/m")]
+    const k4: f64 = 5000.0;
+    #[coordinate(unit = "m", speed = v1)]
+    const x1: f64 = 0.001;
+    #[coordinate(unit = "m", speed = v2)]
+    const x2: f64 = 0.010;
+    #[coordinate(unit = "m", speed = v3)]
+    const x3: f64 = 0.020;
+    #[coordinate(unit = "m", speed = v4)]
+    const x4: f64 = 0.025;
+    #[speed]
+    const v1: f64 = 0.0;
+    #[speed]
+    const v2: f64 = 0.0;
+    #[speed]
+    const v3: f64 = 0.0;
+    #[speed]
+    const v4: f64 = 0.0;
+
+    #[canonical_matrices]
+    #[allow(clippy::too_many_arguments)]
+    fn matrices(
+        m1: f64,
+        m2: f64,
+        m3: f64,
+        m4: f64,
+        k1: f64,
+        k2: f64,
+        k3: f64,
+        k4: f64,
+    ) -> ([[f64; 4]; 4], [[f64; 4]; 4], [[f64; 4]; 4]) {
+        let mass = [
+            [m1, 0.0, 0.0, 0.0],
+            [0.0, m2, 0.0, 0.0],
+            [0.0, 0.0, m3, 0.0],
+            [0.0, 0.0, 0.0, m4],
+        ];
+        let stiffness = [
+            [k1 + k2, -k2, 0.0, 0.0],
+            [-k2, k2 + k3, -k3, 0.0],
+            [0.0, -k3, k3 + k4, -k4],
+            [0.0, 0.0, -k4, k4],
+        ];
+        (mass, [[0.0; 4]; 4], stiffness)
+    }
+}
+
 
 /// A four-story building as a shear-frame chain: floor masses `m1..m4` 4000 kg, story
 /// stiffnesses `k1..k4` 5000 N/m, no damping, floor displacements `x1..x4` (m, absolute)
@@ -43,49 +106,7 @@ pub fn four_story_building() -> MultiDoFLinearSystem {
 }
 
 fn build() -> Result<MultiDoFLinearSystem> {
-    let mut sys = MultiDoFLinearSystem::named("FourStoryBuildingSystem");
-    for i in 1..=4 {
-        sys.add_constant(&format!("m{i}"), 4000.0)?;
-        sys.set_unit(&format!("m{i}"), "kg")?;
-    }
-    for i in 1..=4 {
-        sys.add_constant(&format!("k{i}"), 5000.0)?;
-        sys.set_unit(&format!("k{i}"), "N/m")?;
-    }
-    for (i, x0) in [0.001, 0.010, 0.020, 0.025].into_iter().enumerate() {
-        let (x, v) = (format!("x{}", i + 1), format!("v{}", i + 1));
-        sys.add_coordinate_with_speed(&x, x0, &v, 0.0)?;
-        sys.set_unit(&x, "m")?;
-    }
-    sys.set_canonical_matrices(by_name(
-        ["m1", "m2", "m3", "m4", "k1", "k2", "k3", "k4"],
-        |[m1, m2, m3, m4, k1, k2, k3, k4]| {
-            let mass = DMatrix::from_diagonal(&nalgebra::dvector![m1, m2, m3, m4]);
-            let stiffness = Matrix4::new(
-                k1 + k2,
-                -k2,
-                0.0,
-                0.0, //
-                -k2,
-                k2 + k3,
-                -k3,
-                0.0, //
-                0.0,
-                -k3,
-                k3 + k4,
-                -k4, //
-                0.0,
-                0.0,
-                -k4,
-                k4,
-            );
-            (
-                mass,
-                DMatrix::zeros(4, 4),
-                DMatrix::from_iterator(4, 4, stiffness.iter().copied()),
-            )
-        },
-    ))?;
+    let mut sys = super::from_macro::<declared::FourStoryBuildingSystem, _>();
     crate::plot::builtin::draw_four_story_building(&mut sys)?;
     Ok(sys)
 }

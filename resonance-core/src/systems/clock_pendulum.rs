@@ -2,7 +2,7 @@ use num_dual::DualNum;
 
 use crate::binding::{by_name, ByName};
 use crate::error::Result;
-use crate::linear::{SingleDoFLinear, SingleDoFLinearSystem};
+use crate::linear::SingleDoFLinearSystem;
 use crate::nonlinear::{MassMatrixEquations, NonLinearSystem, SingleDoFNonLinearSystem};
 use crate::system::System;
 
@@ -35,48 +35,72 @@ pub fn clock_pendulum() -> SingleDoFLinearSystem {
 }
 
 fn build_linear() -> Result<SingleDoFLinearSystem> {
-    let mut sys = SingleDoFLinearSystem::named("ClockPendulumSystem");
-    super::add_constants(
-        &mut sys,
-        &[
-            ("bob_mass", 0.1, "kg"),
-            ("bob_radius", 0.03, "m"),
-            ("rod_mass", 0.1, "kg"),
-            ("rod_length", 0.2799, "m"),
-            ("viscous_damping", 0.0, "N s/m"),
-            ("acc_due_to_gravity", 9.81, "m/s^2"),
-        ],
-    )?;
-    super::add_angle(&mut sys, "angle", "angle_vel")?;
-    sys.set_canonical_coefficients(by_name(
-        [
-            "bob_mass",
-            "bob_radius",
-            "rod_mass",
-            "rod_length",
-            "viscous_damping",
-            "acc_due_to_gravity",
-        ],
-        |[mb, r, mr, l, c, g]| {
-            let inertia = mr * l * l / 3.0 + mb * r * r / 2.0 + mb * l * l;
-            (inertia, c * l * l, g * l * (mb + mr / 2.0))
-        },
-    ))?;
-    add_bob_position(&mut sys)?;
+    let mut sys = super::from_macro::<linear::ClockPendulumSystem, _>();
     crate::plot::builtin::draw_clock_pendulum(&mut sys)?;
     Ok(sys)
 }
 
-/// The measurements `bob_height` and `bob_sway` (m) both clocks have.
+/// The linear clock pendulum's declaration: `I θ'' + c L² θ' + g L (m_b + m_r / 2) θ = 0`.
+/// Its measurements are the nonlinear clock's too.
+#[resonance_macros::system(name = "ClockPendulumSystem")]
+mod linear {
+    #[constant(unit = "kg")]
+    const bob_mass: f64 = 0.1;
+    #[constant(unit = "m")]
+    const bob_radius: f64 = 0.03;
+    #[constant(unit = "kg")]
+    const rod_mass: f64 = 0.1;
+    #[constant(unit = "m")]
+    const rod_length: f64 = 0.2799;
+    #[constant(unit = "N s/m")]
+    const viscous_damping: f64 = 0.0;
+    #[constant(unit = "m/s^2")]
+    const acc_due_to_gravity: f64 = 9.81;
+    #[coordinate(unit = "rad", speed = angle_vel)]
+    const angle: f64 = 0.0;
+    #[speed]
+    const angle_vel: f64 = 0.0;
+
+    #[canonical_coefficients]
+    fn coefficients(
+        bob_mass: f64,
+        bob_radius: f64,
+        rod_mass: f64,
+        rod_length: f64,
+        viscous_damping: f64,
+        acc_due_to_gravity: f64,
+    ) -> (f64, f64, f64) {
+        let (mb, r, mr, l, c, g) = (
+            bob_mass,
+            bob_radius,
+            rod_mass,
+            rod_length,
+            viscous_damping,
+            acc_due_to_gravity,
+        );
+        let inertia = mr * l * l / 3.0 + mb * r * r / 2.0 + mb * l * l;
+        (inertia, c * l * l, g * l * (mb + mr / 2.0))
+    }
+
+    /// Height of the bob's centre below the pivot (negative).
+    #[measurement(unit = "m")]
+    pub(super) fn bob_height(rod_length: f64, angle: f64) -> f64 {
+        -rod_length * angle.cos()
+    }
+
+    /// Sideways position of the bob's centre.
+    #[measurement(unit = "m")]
+    pub(super) fn bob_sway(rod_length: f64, angle: f64) -> f64 {
+        rod_length * angle.sin()
+    }
+}
+
+/// The measurements `bob_height` and `bob_sway` (m) of the linear clock, for the
+/// nonlinear one.
 fn add_bob_position<S: System>(sys: &mut S) -> Result<()> {
-    sys.add_measurement(
-        "bob_height",
-        by_name(["rod_length", "angle"], |[l, a]| -l * a.cos()),
-    )?;
-    sys.add_measurement(
-        "bob_sway",
-        by_name(["rod_length", "angle"], |[l, a]| l * a.sin()),
-    )?;
+    let names = ["rod_length", "angle"];
+    sys.add_measurement("bob_height", by_name(names, |[l, a]| linear::bob_height(l, a)))?;
+    sys.add_measurement("bob_sway", by_name(names, |[l, a]| linear::bob_sway(l, a)))?;
     sys.set_unit("bob_height", "m")?;
     sys.set_unit("bob_sway", "m")
 }

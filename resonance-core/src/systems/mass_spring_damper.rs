@@ -1,7 +1,35 @@
+//! The mass-spring-damper, written with `#[system]`, and the constants, coordinate and
+//! coefficients it shares with the base-excitation system.
+
 use crate::binding::by_name;
 use crate::error::Result;
 use crate::linear::{SingleDoFLinear, SingleDoFLinearSystem};
 use crate::system::System;
+
+/// The mass-spring-damper's declaration: `m x'' + c x' + k x = 0`.
+#[resonance_macros::system(name = "MassSpringDamperSystem")]
+mod declared {
+    /// Mass of the block.
+    #[constant(unit = "kg")]
+    const mass: f64 = 1.0;
+    /// Viscous damping coefficient.
+    #[constant(unit = "kg/s")]
+    const damping: f64 = 0.0;
+    /// Spring stiffness.
+    #[constant(unit = "N/m")]
+    const stiffness: f64 = 100.0;
+    /// Position of the block.
+    #[coordinate(unit = "m", speed = velocity)]
+    const position: f64 = 0.0;
+    /// Velocity of the block.
+    #[speed]
+    const velocity: f64 = 0.0;
+
+    #[canonical_coefficients]
+    fn coefficients(mass: f64, damping: f64, stiffness: f64) -> (f64, f64, f64) {
+        (mass, damping, stiffness)
+    }
+}
 
 /// A mass on a spring and a viscous damper: `mass` 1 kg, `damping` 0 kg/s, `stiffness`
 /// 100 N/m, coordinate `position` 0 m and speed `velocity` 0 m/s (the original's
@@ -18,7 +46,7 @@ pub fn mass_spring_damper() -> SingleDoFLinearSystem {
 }
 
 fn build() -> Result<SingleDoFLinearSystem> {
-    let mut sys = mass_on_spring_and_damper("MassSpringDamperSystem")?;
+    let mut sys = super::from_macro::<declared::MassSpringDamperSystem, _>();
     crate::plot::builtin::draw_mass_spring_damper(&mut sys)?;
     Ok(sys)
 }

@@ -71,7 +71,6 @@ pub use ball_channel::ball_channel_pendulum_nonlinear as nonlinear_ball_channel_
 pub use clock_pendulum::clock_pendulum_nonlinear as nonlinear_clock_pendulum;
 
 use crate::error::Result;
-#[cfg(doc)]
 use crate::system::System;
 
 /// Adds each `(name, value, unit)` as a constant, in order.
@@ -90,4 +89,12 @@ fn add_constants<S: crate::system::System>(
 fn add_angle<S: crate::system::System>(sys: &mut S, coordinate: &str, speed: &str) -> Result<()> {
     sys.add_coordinate_with_speed(coordinate, 0.0, speed, 0.0)?;
     sys.set_unit(coordinate, "rad")
+}
+
+/// A built-in declared with `#[system]` (`T`), as the type its constructor returns (`S`):
+/// the model the declaration built moves into it, so both are the same system.
+fn from_macro<T: System + Default, S: System + Default>() -> S {
+    let mut sys = S::default();
+    std::mem::swap(sys.model_mut(), T::default().model_mut());
+    sys
 }

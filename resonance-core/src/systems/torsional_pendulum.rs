@@ -1,6 +1,36 @@
-use crate::binding::by_name;
+//! The torsional pendulum, written with `#[system]`.
+
 use crate::error::Result;
-use crate::linear::{SingleDoFLinear, SingleDoFLinearSystem};
+use crate::linear::SingleDoFLinearSystem;
+
+/// The torsional pendulum's declaration: `I θ'' + C θ' + K θ = 0`.
+#[resonance_macros::system(name = "TorsionalPendulumSystem")]
+mod declared {
+    /// Rotational inertia of the disc about the wire.
+    #[constant(unit = "kg m^2")]
+    const rotational_inertia: f64 = 2.0;
+    /// Damping of the twist.
+    #[constant(unit = "N m s/rad")]
+    const torsional_damping: f64 = 1.0;
+    /// Torsional stiffness of the wire.
+    #[constant(unit = "N m/rad")]
+    const torsional_stiffness: f64 = 8.0;
+    /// Angle the disc is twisted by.
+    #[coordinate(unit = "rad", speed = torsion_angle_vel)]
+    const torsion_angle: f64 = 0.0;
+    /// Rate of twist.
+    #[speed]
+    const torsion_angle_vel: f64 = 0.0;
+
+    #[canonical_coefficients]
+    fn coefficients(
+        rotational_inertia: f64,
+        torsional_damping: f64,
+        torsional_stiffness: f64,
+    ) -> (f64, f64, f64) {
+        (rotational_inertia, torsional_damping, torsional_stiffness)
+    }
+}
 
 /// A disc hanging from a torsion wire (the original's `TorsionalPendulumSystem`):
 /// `rotational_inertia` I 2 kg m², `torsional_damping` C 1 N m s/rad,
@@ -31,24 +61,7 @@ pub fn torsional_pendulum() -> SingleDoFLinearSystem {
 }
 
 fn build() -> Result<SingleDoFLinearSystem> {
-    let mut sys = SingleDoFLinearSystem::named("TorsionalPendulumSystem");
-    super::add_constants(
-        &mut sys,
-        &[
-            ("rotational_inertia", 2.0, "kg m^2"),
-            ("torsional_damping", 1.0, "N m s/rad"),
-            ("torsional_stiffness", 8.0, "N m/rad"),
-        ],
-    )?;
-    super::add_angle(&mut sys, "torsion_angle", "torsion_angle_vel")?;
-    sys.set_canonical_coefficients(by_name(
-        [
-            "rotational_inertia",
-            "torsional_damping",
-            "torsional_stiffness",
-        ],
-        |[i, c, k]| (i, c, k),
-    ))?;
+    let mut sys = super::from_macro::<declared::TorsionalPendulumSystem, _>();
     crate::plot::builtin::draw_torsional_pendulum(&mut sys)?;
     Ok(sys)
 }
