@@ -5,8 +5,7 @@
 
 use resonance::linear::{MultiDoFLinearSystem, SingleDoFLinearSystem};
 use resonance::plot::builtin::{
-    draw_clock_pendulum, draw_four_story_building, draw_mass_spring_damper,
-    draw_torsional_pendulum,
+    draw_clock_pendulum, draw_four_story_building, draw_mass_spring_damper, draw_torsional_pendulum,
 };
 use resonance::prelude::*;
 
@@ -57,13 +56,19 @@ fn assert_same_single(
         sys.set_constant(damping, 0.02 * k.sqrt() * sys.constant(damping)?.max(1.0))?;
     }
     assert!(made.damping_ratio()? > 0.0 && made.damping_ratio()? < 1.0);
-    assert_eq!(made.canonical_coefficients()?, dynamic.canonical_coefficients()?);
+    assert_eq!(
+        made.canonical_coefficients()?,
+        dynamic.canonical_coefficients()?
+    );
     assert_identical(
         &*made.free_response(5.0)?,
         &*dynamic.free_response(5.0)?,
         "free response",
     )?;
-    let forcing = Sine { amplitude: 0.5, frequency: 3.0 };
+    let forcing = Sine {
+        amplitude: 0.5,
+        frequency: 3.0,
+    };
     assert_identical(
         &*made.sinusoidal_forcing_response(forcing, 5.0)?,
         &*dynamic.sinusoidal_forcing_response(forcing, 5.0)?,
@@ -75,7 +80,11 @@ fn assert_same_single(
 fn mass_spring_damper_macro_and_dynamic_are_identical() -> Result<(), Error> {
     let dynamic = dynamic_single(
         "MassSpringDamperSystem",
-        [("mass", 1.0, "kg"), ("damping", 0.0, "kg/s"), ("stiffness", 100.0, "N/m")],
+        [
+            ("mass", 1.0, "kg"),
+            ("damping", 0.0, "kg/s"),
+            ("stiffness", 100.0, "N/m"),
+        ],
         ("position", "m", "velocity"),
         |[m, c, k]| (m, c, k),
     )?;

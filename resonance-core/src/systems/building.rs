@@ -40,7 +40,7 @@ mod declared {
     const v4: f64 = 0.0;
 
     #[canonical_matrices]
-    #[allow(clippy::too_many_arguments)]
+    #[allow(clippy::too_many_arguments, clippy::type_complexity)]
     fn matrices(
         m1: f64,
         m2: f64,
@@ -66,7 +66,6 @@ mod declared {
         (mass, [[0.0; 4]; 4], stiffness)
     }
 }
-
 
 /// A four-story building as a shear-frame chain: floor masses `m1..m4` 4000 kg, story
 /// stiffnesses `k1..k4` 5000 N/m, no damping, floor displacements `x1..x4` (m, absolute)

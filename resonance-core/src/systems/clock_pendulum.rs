@@ -99,7 +99,10 @@ mod linear {
 /// nonlinear one.
 fn add_bob_position<S: System>(sys: &mut S) -> Result<()> {
     let names = ["rod_length", "angle"];
-    sys.add_measurement("bob_height", by_name(names, |[l, a]| linear::bob_height(l, a)))?;
+    sys.add_measurement(
+        "bob_height",
+        by_name(names, |[l, a]| linear::bob_height(l, a)),
+    )?;
     sys.add_measurement("bob_sway", by_name(names, |[l, a]| linear::bob_sway(l, a)))?;
     sys.set_unit("bob_height", "m")?;
     sys.set_unit("bob_sway", "m")
