@@ -641,9 +641,11 @@ pub(crate) fn panel_of<DB: DrawingBackend>(
         }
     }
     if curves.iter().any(|c| c.label.is_some()) || points.iter().any(|p| p.label.is_some()) {
+        let (width, height) = chart.plotting_area().dim_in_pixel();
+        let corner = legend_corner(x.range, y.range, (width, height), layers);
         chart
             .configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
+            .position(corner)
             .background_style(WHITE.mix(0.85))
             .border_style(RGBColor(200, 200, 200))
             .label_font(label_font())
@@ -654,9 +656,101 @@ pub(crate) fn panel_of<DB: DrawingBackend>(
     Ok(())
 }
 
+/// The corner of the plotting area where the legend hides the fewest data points: the
+/// upper right unless the data crowd it (a decaying response starts in the upper left, a
+/// resonance peak sits in the middle), like matplotlib's `loc="best"` over four corners.
+///
+/// The legend's size is estimated from its labels in the label font's size (about 10 px a
+/// character, 22 px a row), as plotters draws it only after the position is chosen.
+fn legend_corner(
+    x: (f64, f64),
+    y: (f64, f64),
+    (width, height): (u32, u32),
+    layers: &Layers,
+) -> SeriesLabelPosition {
+    let labels: Vec<&str> = (layers.curves.iter().filter_map(|c| c.label.as_deref()))
+        .chain(layers.points.iter().filter_map(|p| p.label.as_deref()))
+        .collect();
+    let longest = labels.iter().map(|l| l.chars().count()).max().unwrap_or(0);
+    let box_w = ((longest as f64 * 10.0 + 60.0) / f64::from(width.max(1))).min(1.0);
+    let box_h = ((labels.len() as f64 * 22.0 + 30.0) / f64::from(height.max(1))).min(1.0);
+    // Each point as a fraction of the area, from the lower left.
+    let fraction = |(px, py): (f64, f64)| ((px - x.0) / (x.1 - x.0), (py - y.0) / (y.1 - y.0));
+    let all = (layers.curves.iter().flat_map(|c| c.points.iter()))
+        .chain(layers.points.iter().flat_map(|p| p.points.iter()))
+        .map(|&p| fraction(p));
+    // Upper right first: the place readers look, and where plotters put it before.
+    let corners = [
+        (SeriesLabelPosition::UpperRight, true, true),
+        (SeriesLabelPosition::UpperLeft, false, true),
+        (SeriesLabelPosition::LowerRight, true, false),
+        (SeriesLabelPosition::LowerLeft, false, false),
+    ];
+    let mut hidden = [0usize; 4];
+    for (fx, fy) in all {
+        for (i, &(_, right, upper)) in corners.iter().enumerate() {
+            let in_x = if right {
+                fx >= 1.0 - box_w
+            } else {
+                fx <= box_w
+            };
+            let in_y = if upper {
+                fy >= 1.0 - box_h
+            } else {
+                fy <= box_h
+            };
+            if in_x && in_y && (0.0..=1.0).contains(&fx) && (0.0..=1.0).contains(&fy) {
+                hidden[i] += 1;
+            }
+        }
+    }
+    let best = (0..4).min_by_key(|&i| (hidden[i], i)).unwrap_or(0);
+    corners[best].0.clone()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_legend_moves_to_the_corner_the_data_leave_free() {
+        let curve = |points: Vec<(f64, f64)>| Curve {
+            points,
+            color: PALETTE[0],
+            markers: false,
+            label: Some("position, m".to_string()),
+        };
+        let place = |points: Vec<(f64, f64)>| {
+            let curves = [curve(points)];
+            let layers = Layers {
+                curves: &curves,
+                ..Layers::default()
+            };
+            format!(
+                "{:?}",
+                legend_corner((0.0, 10.0), (-1.0, 1.0), (800, 400), &layers)
+            )
+        };
+        // A decay from the upper left, through the middle: the upper right is free.
+        let decay: Vec<_> = (0..=200)
+            .map(|i| {
+                let t = i as f64 / 20.0;
+                (t, (-0.5 * t).exp() * (3.0 * t).cos())
+            })
+            .collect();
+        assert_eq!(place(decay), "UpperRight");
+        // A response growing to the right fills the right: the upper left is free.
+        let growth: Vec<_> = (0..=200)
+            .map(|i| {
+                let t = i as f64 / 20.0;
+                (t, 0.1 * t * (3.0 * t).sin())
+            })
+            .collect();
+        assert_eq!(place(growth), "UpperLeft");
+        // Data only along the top: a lower corner.
+        let top: Vec<_> = (0..=200).map(|i| (i as f64 / 20.0, 0.95)).collect();
+        assert_eq!(place(top), "LowerRight");
+    }
 
     #[test]
     fn decades_and_labels() {

@@ -98,13 +98,13 @@ fn text(name: &str, modes: &DampedModes) -> String {
         let wn = m.natural_frequency();
         let zeta = m
             .damping_ratio()
-            .map_or("none (λ = 0)".to_string(), |z| format!("{z:.6}"));
+            .map_or("none (λ = 0)".to_string(), |z| fixed6(z));
         out.push_str(&format!(
-            "\n{}: λ = {} 1/s, natural frequency {:.6} rad/s ({:.6} Hz), damping ratio {zeta}, {}\n",
+            "\n{}: λ = {} 1/s, natural frequency {} rad/s ({} Hz), damping ratio {zeta}, {}\n",
             i + 1,
             complex_text(l.re, l.im),
-            wn,
-            wn / std::f64::consts::TAU,
+            fixed6(wn),
+            fixed6(wn / std::f64::consts::TAU),
             m.stability()
         ));
         let shape: Vec<String> = modes
@@ -120,6 +120,37 @@ fn text(name: &str, modes: &DampedModes) -> String {
 
 /// `a + bi` with 6 decimals.
 fn complex_text(re: f64, im: f64) -> String {
-    let sign = if im < 0.0 { '-' } else { '+' };
-    format!("{re:.6} {sign} {:.6}i", im.abs())
+    let im_text = fixed6(im.abs());
+    let sign = if im < 0.0 && im_text != "0.000000" {
+        '-'
+    } else {
+        '+'
+    };
+    format!("{} {sign} {im_text}i", fixed6(re))
+}
+
+/// `x` with 6 decimals, without the sign of a value that rounds to zero: a part of
+/// `-3e-12` (round-off of an exact zero) prints as `0.000000`, not `-0.000000`.
+fn fixed6(x: f64) -> String {
+    let text = format!("{x:.6}");
+    match text.strip_prefix('-') {
+        Some(rest) if rest.bytes().all(|b| b == b'0' || b == b'.') => rest.to_string(),
+        _ => text,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{complex_text, fixed6};
+
+    #[test]
+    fn round_off_of_zero_prints_without_a_sign() {
+        assert_eq!(fixed6(-3e-12), "0.000000");
+        assert_eq!(fixed6(-0.0), "0.000000");
+        assert_eq!(fixed6(-0.0000004), "0.000000");
+        assert_eq!(fixed6(-0.0000006), "-0.000001");
+        assert_eq!(fixed6(-12.5), "-12.500000");
+        assert_eq!(complex_text(-1e-13, -1e-13), "0.000000 + 0.000000i");
+        assert_eq!(complex_text(-0.5, -2.0), "-0.500000 - 2.000000i");
+    }
 }
