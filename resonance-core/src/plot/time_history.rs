@@ -38,6 +38,7 @@ pub struct TimeHistoryPlot<'a> {
     overlay: bool,
     size: (u32, u32),
     labels: Vec<(String, String)>,
+    y_label: Option<String>,
     marks: Vec<(f64, Option<String>)>,
 }
 
@@ -78,6 +79,7 @@ impl<'a> TimeHistoryPlot<'a> {
             overlay: false,
             size: (1000, (PANEL_HEIGHT * n + 110).clamp(420, 2400)),
             labels: Vec::new(),
+            y_label: None,
             marks: Vec::new(),
         })
     }
@@ -99,10 +101,41 @@ impl<'a> TimeHistoryPlot<'a> {
     }
 
     /// The legend entry of `column` in an [`overlay`](Self::overlay) plot, instead of
-    /// its name (`"measured"`, `"model"`); the column must be one of the plotted ones.
+    /// its name (`"measured"`, `"model"`), and the vertical axis label of its panel when
+    /// stacked (write the unit in it: `"seat acceleration [m/s²]"`); the column must be
+    /// one of the plotted ones.
     pub fn label(mut self, column: &str, label: impl Into<String>) -> Self {
         self.labels.push((column.to_string(), label.into()));
         self
+    }
+
+    /// The vertical axis label of an [`overlay`](Self::overlay) plot, with its unit
+    /// (`"angle [deg]"`), instead of the one made from the columns' names and units: a
+    /// shared unit is named once, differing units go into the legend.
+    ///
+    /// ```
+    /// # extern crate resonance_core as resonance;
+    /// use resonance::prelude::*;
+    /// let mut sys = resonance::systems::mass_spring_damper();
+    /// sys.set_coordinate("position", 0.1)?;
+    /// let trajectory = sys.free_response(2.0)?;
+    /// trajectory
+    ///     .time_history(&["position"])?
+    ///     .overlay(true)
+    ///     .y_label("block position [m]")
+    ///     .save(std::env::temp_dir().join("resonance-doc-ylabel.png"))?;
+    /// # Ok::<(), resonance::Error>(())
+    /// ```
+    pub fn y_label(mut self, label: impl Into<String>) -> Self {
+        self.y_label = Some(label.into());
+        self
+    }
+
+    /// The label chosen for `column` with [`label`](Self::label), the last one given.
+    fn chosen_label(&self, column: &str) -> Option<&str> {
+        (self.labels.iter().rev())
+            .find(|(c, _)| c == column)
+            .map(|(_, label)| label.as_str())
     }
 
     /// Marks the time `t` (seconds) with a vertical line across every panel, labelled
@@ -195,7 +228,9 @@ impl TimeHistoryPlot<'_> {
         // One unit for all: name it on the axis; otherwise each legend entry has its own.
         let first_unit = columns[0].unit.as_deref();
         let shared = columns.iter().all(|c| c.unit.as_deref() == first_unit);
-        let y_desc = if shared && columns.len() <= 4 {
+        let y_desc = if let Some(chosen) = &self.y_label {
+            chosen.clone()
+        } else if shared && columns.len() <= 4 {
             let names: Vec<&str> = columns.iter().map(|c| c.name.as_str()).collect();
             axes::with_unit(&names.join(", "), first_unit)
         } else if shared {
@@ -210,18 +245,11 @@ impl TimeHistoryPlot<'_> {
                 points: axes::decimate(time, &c.values, (w as usize).max(100)),
                 color: axes::PALETTE[i % axes::PALETTE.len()],
                 markers: time.len() == 1, // a lone sample shows as a dot
-                label: Some(
-                    match self
-                        .labels
-                        .iter()
-                        .rev()
-                        .find(|(column, _)| *column == c.name)
-                    {
-                        Some((_, chosen)) => chosen.clone(),
-                        None if shared => c.name.clone(),
-                        None => axes::with_unit(&c.name, c.unit.as_deref()),
-                    },
-                ),
+                label: Some(match self.chosen_label(&c.name) {
+                    Some(chosen) => chosen.to_string(),
+                    None if shared => c.name.clone(),
+                    None => axes::with_unit(&c.name, c.unit.as_deref()),
+                }),
             })
             .collect();
         let x = AxisSpec::linear(t_range, Some("Time [s]".to_string()));
@@ -309,7 +337,10 @@ impl Draw for TimeHistoryPlot<'_> {
                 axes::extent(column.values.iter().copied()).unwrap_or((0.0, 1.0)),
                 0.05,
             );
-            let label = axes::with_unit(&column.name, column.unit.as_deref());
+            let label = match self.chosen_label(&column.name) {
+                Some(chosen) => chosen.to_string(),
+                None => axes::with_unit(&column.name, column.unit.as_deref()),
+            };
             let x = AxisSpec::linear(t_range, Some("Time [s]".to_string()));
             let x = if last { x } else { x.unlabelled() };
             let y = AxisSpec {
