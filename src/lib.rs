@@ -89,9 +89,10 @@ pub mod prelude {
     pub use resonance_macros::{args, system};
 }
 
-/// The README's Rust examples, compiled and run as doc tests so they stay true.
+/// The README's Rust examples, compiled and run as doc tests so they stay true (they
+/// draw pictures and read model files, so with the default features only).
 #[doc = include_str!("../README.md")]
-#[cfg(doctest)]
+#[cfg(all(doctest, feature = "plot", feature = "model-files"))]
 pub struct ReadmeDoctests;
 
 /// The "Adding a system type" example of ARCHITECTURE.md, compiled as a doc test.
@@ -122,6 +123,7 @@ pub mod guide {
     pub struct Guide08;
     #[doc = include_str!("../docs/guide/09-lagrange.md")]
     pub struct Guide09;
+    #[cfg(feature = "plot")]
     #[doc = include_str!("../docs/guide/10-pictures.md")]
     pub struct Guide10;
     #[doc = include_str!("../docs/guide/11-errors.md")]
@@ -132,6 +134,7 @@ pub mod guide {
     pub struct Guide13;
     #[doc = include_str!("../docs/guide/14-system-macro.md")]
     pub struct Guide14;
+    #[cfg(feature = "plot")]
     #[doc = include_str!("../docs/guide/15-measured-data.md")]
     pub struct Guide15;
     #[doc = include_str!("../docs/guide/16-command-line.md")]

@@ -270,6 +270,7 @@ enum Response {
     DampedModes,
     Modal(Grid),
     StateMatrix,
+    #[cfg_attr(not(feature = "plot"), allow(dead_code))]
     Bode(&'static str, &'static str),
     Sinusoidal(f64, f64, Grid),
     Periodic(f64, Vec<f64>, Vec<f64>, f64, Grid),
@@ -281,6 +282,7 @@ enum Response {
     Transmissibility(Vec<f64>),
     UnbalanceFrf(Vec<f64>, f64, f64),
     Scalars,
+    #[cfg_attr(not(feature = "plot"), allow(dead_code))]
     FrequencyResponsePlot(f64),
     Period(f64),
     Derivatives(f64),
@@ -669,6 +671,7 @@ fn linear<S: LinearSystem>(s: &mut S, op: &Op) -> Option<R> {
             }),
             Response::Modal(g) => tabled(s.modal_free_response_on(g.sampling())),
             Response::StateMatrix => ok(s.state_matrix()),
+            #[cfg(feature = "plot")]
             Response::Bode(o, i) => ok(s.bode_plot(o, i)),
             _ => return None,
         },
@@ -758,6 +761,7 @@ fn single<S: SingleDoFLinear>(s: &mut S, op: &Op) -> Option<R> {
                 let _ = s.resonant_frequency();
                 ok(SingleDoFLinear::period(s))
             }
+            #[cfg(feature = "plot")]
             Response::FrequencyResponsePlot(a) => ok(s.frequency_response_plot(*a)),
             _ => return None,
         },

@@ -6,6 +6,7 @@
 
 use std::f64::consts::PI;
 use std::fmt::Display;
+#[cfg(feature = "plot")]
 use std::path::PathBuf;
 
 use resonance::linear::frequency::{displacement_transmissibility, force_transmissibility};
@@ -89,6 +90,7 @@ fn columns_close(a: &Trajectory, b: &Trajectory, tol: f64) {
 }
 
 /// A fresh directory under the system's temp dir for the pictures of one test.
+#[cfg(feature = "plot")]
 fn picture_dir(test: &str) -> PathBuf {
     let dir =
         std::env::temp_dir().join(format!("resonance-one-model-{}-{test}", std::process::id()));
@@ -96,6 +98,7 @@ fn picture_dir(test: &str) -> PathBuf {
     dir
 }
 
+#[cfg(feature = "plot")]
 fn non_empty_file(path: &PathBuf) {
     let meta = std::fs::metadata(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
     assert!(meta.len() > 0, "{} is empty", path.display());
@@ -341,20 +344,23 @@ fn outside_single_dof_linear_runs_every_response_family() {
     columns_close(&modal, &exact, 1e-10);
 
     // Pictures.
-    let dir = picture_dir("sdof");
-    let bode = dir.join("bode.png");
-    sys.bode_plot("theta", "theta")
-        .unwrap()
-        .save(&bode)
-        .unwrap();
-    non_empty_file(&bode);
-    let frf = dir.join("frf.svg");
-    sys.frequency_response_plot(1.0)
-        .unwrap()
-        .save(&frf)
-        .unwrap();
-    non_empty_file(&frf);
-    let _ = std::fs::remove_dir_all(&dir);
+    #[cfg(feature = "plot")]
+    {
+        let dir = picture_dir("sdof");
+        let bode = dir.join("bode.png");
+        sys.bode_plot("theta", "theta")
+            .unwrap()
+            .save(&bode)
+            .unwrap();
+        non_empty_file(&bode);
+        let frf = dir.join("frf.svg");
+        sys.frequency_response_plot(1.0)
+            .unwrap()
+            .save(&frf)
+            .unwrap();
+        non_empty_file(&frf);
+        let _ = std::fs::remove_dir_all(&dir);
+    }
 }
 
 /// Two floors on springs, defined outside the crate on a multi-DoF linear model.
@@ -464,11 +470,14 @@ fn outside_multi_dof_linear() {
         1e-13,
         "F",
     );
-    let dir = picture_dir("mdof");
-    let bode = dir.join("bode.png");
-    sys.bode_plot("x2", "x1").unwrap().save(&bode).unwrap();
-    non_empty_file(&bode);
-    let _ = std::fs::remove_dir_all(&dir);
+    #[cfg(feature = "plot")]
+    {
+        let dir = picture_dir("mdof");
+        let bode = dir.join("bode.png");
+        sys.bode_plot("x2", "x1").unwrap().save(&bode).unwrap();
+        non_empty_file(&bode);
+        let _ = std::fs::remove_dir_all(&dir);
+    }
 }
 
 /// A nonlinear pendulum defined outside the crate.
