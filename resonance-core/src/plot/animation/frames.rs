@@ -172,11 +172,7 @@ impl AnimationFormat {
     /// ```
     pub fn from_path(path: impl AsRef<Path>) -> Result<Self> {
         let path = path.as_ref();
-        let ext = path
-            .extension()
-            .and_then(|e| e.to_str())
-            .map(str::to_ascii_lowercase);
-        match ext.as_deref() {
+        match crate::plot::output::lowercase_extension(path).as_deref() {
             Some("gif") => Ok(AnimationFormat::Gif),
             Some("html" | "htm") => Ok(AnimationFormat::Html),
             _ => Err(Error::UnknownAnimationFormat {
