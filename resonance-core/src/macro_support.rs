@@ -3,11 +3,12 @@
 //! `resonance` and from inside this crate. Not part of the public API: only the macros
 //! use it, and it changes with them.
 
-pub use crate::binding::{by_name, drawing_by_name};
+pub use crate::binding::{by_name, drawing_by_name, ByName};
 pub use crate::error::{Error, Result};
 pub use crate::linear::{Forcing, LinearSystem, SingleDoFLinear};
 pub use crate::model::Model;
 pub use crate::nonlinear::{Crossing, EventAction, NonLinearSystem};
+pub use crate::nonlinear::{DualNum, Equations, MassMatrixEquations};
 pub use crate::parameters::Slot;
 pub use crate::plot::{Arg, Canvas, ConfigurationDrawing};
 pub use crate::system::System;

@@ -24,6 +24,7 @@ use crate::validate::{Checked, Family};
 pub fn expand(options: &Options, parsed: Parsed, checked: &Checked, valid: bool) -> TokenStream {
     let Parsed { definition, module } = parsed;
     let p = options.private();
+    let module = crate::generic::with_number_bounds(module, &definition, &p);
     let def = &definition;
     let name = options.name.clone().unwrap_or_else(|| {
         let module_name = crate::parse::name_of(&def.module);
@@ -368,6 +369,9 @@ fn build(def: &Definition, checked: &Checked, p: &TokenStream, type_name: &str) 
         let by_name = quote!(#p::by_name([#(#names),*], |#bound| #call));
         let attach = match &f.role {
             Role::Measurement { .. } => continue,
+            Role::Equations | Role::MassMatrix if f.number_type.is_some() => {
+                crate::generic::attach(f, &names, &bound, &call, checked.dof, p)
+            }
             Role::Coefficients => {
                 quote!(#p::SingleDoFLinear::set_canonical_coefficients(&mut __sys, #by_name))
             }

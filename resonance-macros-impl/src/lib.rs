@@ -35,6 +35,7 @@ pub mod args;
 mod case;
 pub mod errors;
 pub mod expand;
+pub mod generic;
 pub mod model;
 pub mod options;
 pub mod parse;

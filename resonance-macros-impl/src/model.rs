@@ -161,6 +161,9 @@ pub struct Function {
     pub output: Option<Type>,
     /// Its doc comment lines.
     pub doc: Vec<String>,
+    /// The number type `D` of equations written generically over dual numbers
+    /// (`fn f<D: DualNum>(x: D, ...)`), so that their linearization is exact.
+    pub number_type: Option<Ident>,
 }
 
 /// Everything a `#[system]` module declares.

@@ -307,12 +307,7 @@ fn function(f: &syn::ItemFn, helpers: &[Attribute], errors: &mut Errors) -> Opti
     if let Some(asyncness) = &f.sig.asyncness {
         errors.at(asyncness.span(), "a #[system] function cannot be `async`");
     }
-    if !f.sig.generics.params.is_empty() {
-        errors.at(
-            f.sig.generics.span(),
-            "a #[system] function takes plain `f64` values and cannot be generic",
-        );
-    }
+    let number_type = crate::generic::number_type(&f.sig, &role, errors);
     Some(Function {
         name: name_of(&f.sig.ident),
         ident: f.sig.ident.clone(),
@@ -321,6 +316,7 @@ fn function(f: &syn::ItemFn, helpers: &[Attribute], errors: &mut Errors) -> Opti
         params,
         output,
         doc: doc_lines(&f.attrs),
+        number_type,
     })
 }
 

@@ -153,7 +153,9 @@ pub fn validate(def: &Definition, errors: &mut Errors) -> Checked {
     let mut drawing: Option<&Function> = None;
     let mut measurement_index = 0;
     for f in &def.functions {
-        if let Err(message) = shapes::check(&f.role, f.output.as_ref(), dof.max(1)) {
+        if let Some(number) = &f.number_type {
+            crate::generic::check(f, number, dof.max(1), errors);
+        } else if let Err(message) = shapes::check(&f.role, f.output.as_ref(), dof.max(1)) {
             let span = f.output.as_ref().map_or(f.ident.span(), |t| t.span());
             errors.at(span, message);
         }

@@ -1,7 +1,7 @@
 //! The built-in systems written with `#[system]` (mass-spring-damper, four-story
-//! building, torsional pendulum, linear clock pendulum) against the same systems built
-//! by hand on the dynamic model API, as they were before: the same printed form and
-//! bit-identical trajectories, free and forced.
+//! building, torsional pendulum, linear and nonlinear clock pendulum) against the same
+//! systems built by hand on the dynamic model API, as they were before: the same printed
+//! form and bit-identical trajectories, free and forced, and the same exact linearization.
 
 use resonance::linear::{MultiDoFLinearSystem, SingleDoFLinearSystem};
 use resonance::plot::builtin::{
@@ -206,4 +206,89 @@ fn four_story_building_macro_and_dynamic_are_identical() -> Result<(), Error> {
         &*dynamic.forced_response(30.0)?,
         "forced response",
     )
+}
+
+#[path = "../common/clock_dynamic.rs"]
+mod clock_dynamic;
+#[path = "../common/clock_system.rs"]
+mod clock_system;
+
+#[test]
+fn nonlinear_clock_pendulum_macro_and_dynamic_are_identical() -> Result<(), Error> {
+    let mut made = resonance::systems::clock_pendulum_nonlinear();
+    let mut dynamic = clock_dynamic::hand_written()?;
+    assert_eq!(made.to_string(), dynamic.to_string());
+    // Friction off and on, from rest at 5 degrees and from a large, moving start; with
+    // friction the joint sticks, so the runs cross the stick-slip switches too.
+    for (mu, angle, rate) in [(0.0, 5.0, 0.0), (0.1, 5.0, 0.0), (0.1, 60.0, -2.0)] {
+        for sys in [&mut made, &mut dynamic] {
+            sys.set_constant("coeff_of_friction", mu)?;
+            sys.set_coordinate("angle", f64::to_radians(angle))?;
+            sys.set_speed("angle_vel", rate)?;
+        }
+        let what = format!("mu = {mu}, angle = {angle} deg, rate = {rate} rad/s");
+        assert_identical(
+            &*made.free_response(10.0)?,
+            &*dynamic.free_response(10.0)?,
+            &what,
+        )?;
+        let times = |s: &SingleDoFNonLinearSystem| -> Vec<f64> {
+            s.events().iter().map(|e| e.time).collect()
+        };
+        assert_eq!(times(&made), times(&dynamic), "{what}: events");
+        assert_eq!(mu > 0.0, !made.events().is_empty(), "{what}: sticking");
+    }
+    Ok(())
+}
+
+#[test]
+fn nonlinear_clock_pendulum_linearizes_exactly_to_the_linear_clock() -> Result<(), Error> {
+    let mut made = resonance::systems::clock_pendulum_nonlinear();
+    let mut dynamic = clock_dynamic::hand_written()?;
+    let mut plain = clock_system::clock::ClockPendulumSystem::default();
+    // Away from the defaults, so that a constant bound to the wrong name would show.
+    let (mb, r, mr, l, g) = (0.25, 0.04, 0.07, 0.5, 9.79);
+    for sys in [&mut made as &mut dyn System, &mut dynamic, &mut plain] {
+        for (name, value) in [
+            ("bob_mass", mb),
+            ("bob_radius", r),
+            ("rod_mass", mr),
+            ("rod_length", l),
+            ("acc_due_to_gravity", g),
+            ("coeff_of_friction", 0.1),
+        ] {
+            sys.set_constant(name, value)?;
+        }
+    }
+    let a = made.linearize(&[0.0])?;
+    let b = dynamic.linearize(&[0.0])?;
+    assert!(a.exact && b.exact, "dual-number derivatives in both");
+    assert_eq!(a.error_estimate, 0.0);
+    assert_eq!(a.matrices, b.matrices);
+    // The closed form: I θ'' + g L (m_b + m_r / 2) θ = 0, no damping (friction is left out).
+    let inertia = mr * l * l / 3.0 + mb * r * r / 2.0 + mb * l * l;
+    let stiffness = g * l * (mb + mr / 2.0);
+    assert_eq!(a.matrices.mass[(0, 0)], inertia);
+    assert_eq!(a.matrices.damping[(0, 0)], 0.0);
+    assert_eq!(a.matrices.stiffness[(0, 0)], stiffness);
+    // The linear built-in clock has the same coefficients, exactly.
+    let mut linear = resonance::systems::clock_pendulum();
+    for (name, value) in [
+        ("bob_mass", mb),
+        ("bob_radius", r),
+        ("rod_mass", mr),
+        ("rod_length", l),
+        ("acc_due_to_gravity", g),
+    ] {
+        linear.set_constant(name, value)?;
+    }
+    let c = linear.canonical_coefficients()?;
+    assert_eq!((c.mass, c.damping, c.stiffness), (inertia, 0.0, stiffness));
+    // The same equations written on `f64` are differentiated numerically: close, not exact.
+    let numeric = plain.linearize(&[0.0])?;
+    assert!(!numeric.exact);
+    let k = numeric.matrices.stiffness[(0, 0)];
+    assert!((k - stiffness).abs() < 1e-7 * stiffness, "{k} vs {stiffness}");
+    assert!(numeric.error_estimate > 0.0);
+    Ok(())
 }

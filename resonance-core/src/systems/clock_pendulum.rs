@@ -1,10 +1,8 @@
 use num_dual::DualNum;
 
-use crate::binding::{by_name, ByName};
 use crate::error::Result;
 use crate::linear::SingleDoFLinearSystem;
-use crate::nonlinear::{MassMatrixEquations, NonLinearSystem, SingleDoFNonLinearSystem};
-use crate::system::System;
+use crate::nonlinear::SingleDoFNonLinearSystem;
 
 /// A clock's pendulum swinging by small angles (the original's linear
 /// `ClockPendulumSystem`): a rod of `rod_mass` 0.1 kg and `rod_length` L 0.2799 m carrying
@@ -78,8 +76,8 @@ mod linear {
             viscous_damping,
             acc_due_to_gravity,
         );
-        let inertia = mr * l * l / 3.0 + mb * r * r / 2.0 + mb * l * l;
-        (inertia, c * l * l, g * l * (mb + mr / 2.0))
+        let (inertia, gravity) = super::inertia_and_gravity([mb, r, mr, l, g]);
+        (inertia, c * l * l, gravity)
     }
 
     /// Height of the bob's centre below the pivot (negative).
@@ -95,31 +93,14 @@ mod linear {
     }
 }
 
-/// The measurements `bob_height` and `bob_sway` (m) of the linear clock, for the
-/// nonlinear one.
-fn add_bob_position<S: System>(sys: &mut S) -> Result<()> {
-    let names = ["rod_length", "angle"];
-    sys.add_measurement(
-        "bob_height",
-        by_name(names, |[l, a]| linear::bob_height(l, a)),
-    )?;
-    sys.add_measurement("bob_sway", by_name(names, |[l, a]| linear::bob_sway(l, a)))?;
-    sys.set_unit("bob_height", "m")?;
-    sys.set_unit("bob_sway", "m")
-}
-
-/// The clock pendulum's equation `I angle'' = -g L (m_b + m_r/2) sin(angle)`, written
-/// once for any number type so that its linearization is exact.
-struct ClockEquations;
-
-impl MassMatrixEquations<6, 1> for ClockEquations {
-    fn mass_and_forces<D: DualNum<Primitive = f64> + Copy>(
-        &self,
-        [mb, rb, mr, l, g, angle]: [D; 6],
-    ) -> ([[D; 1]; 1], [D; 1]) {
-        let inertia = mr * l * l / 3.0 + mb * rb * rb / 2.0 + mb * l * l;
-        ([[inertia]], [-(g * l * (mb + mr / 2.0)) * angle.sin()])
-    }
+/// The moment of inertia about the pivot, `I = m_r L² / 3 + m_b r² / 2 + m_b L²`, and
+/// gravity's restoring stiffness `g L (m_b + m_r / 2)`: the linear and the nonlinear clock
+/// share them (written once for any number type, so the nonlinear one linearizes exactly).
+fn inertia_and_gravity<D: DualNum<Primitive = f64> + Copy>(
+    [mb, r, mr, l, g]: [D; 5],
+) -> (D, D) {
+    let inertia = mr * l * l / 3.0 + mb * r * r / 2.0 + mb * l * l;
+    (inertia, g * l * (mb + mr / 2.0))
 }
 
 /// The clock pendulum at any angle, with Coulomb friction in its joint (the original's
@@ -150,83 +131,106 @@ pub fn clock_pendulum_nonlinear() -> SingleDoFNonLinearSystem {
 }
 
 fn build() -> Result<SingleDoFNonLinearSystem> {
-    let mut sys = SingleDoFNonLinearSystem::named("ClockPendulumSystem");
-    for (name, value, unit) in [
-        ("bob_mass", 0.1, "kg"),
-        ("bob_radius", 0.03, "m"),
-        ("rod_mass", 0.1, "kg"),
-        ("rod_length", 0.2799, "m"),
-        ("coeff_of_friction", 0.0, "1"),
-        ("joint_friction_radius", 0.03, "m"),
-        ("joint_clamp_force", 1.0, "N"),
-        ("acc_due_to_gravity", 9.81, "m/s^2"),
-    ] {
-        sys.add_constant(name, value)?;
-        sys.set_unit(name, unit)?;
-    }
-    sys.add_coordinate_with_speed("angle", 0.0, "angle_vel", 0.0)?;
-    sys.set_unit("angle", "rad")?;
-    sys.set_differentiable_mass_matrix_equations(ByName::new(
-        [
-            "bob_mass",
-            "bob_radius",
-            "rod_mass",
-            "rod_length",
-            "acc_due_to_gravity",
-            "angle",
-        ],
-        ClockEquations,
-    ))?;
-    let names = [
-        "joint_friction_radius",
-        "coeff_of_friction",
-        "joint_clamp_force",
-    ];
-    sys.add_coulomb_friction(
-        "angle_vel",
-        by_name(names, |[r, mu, n]| 2.0 / 3.0 * r * mu * n),
-    )?;
-    add_bob_position(&mut sys)?;
-    let names = [
-        "bob_mass",
-        "bob_radius",
-        "rod_mass",
-        "rod_length",
-        "angle_vel",
-    ];
-    sys.add_measurement(
-        "kinetic_energy",
-        by_name(names, |[mb, r, mr, l, w]| {
-            mr * (l * w / 2.0).powi(2) / 2.0
-                + (mr * l * l / 12.0) * w * w / 2.0
-                + mb * (l * w).powi(2) / 2.0
-                + (mb * r * r / 2.0) * w * w / 2.0
-        }),
-    )?;
-    let names = [
-        "bob_mass",
-        "rod_mass",
-        "rod_length",
-        "acc_due_to_gravity",
-        "angle",
-    ];
-    sys.add_measurement(
-        "potential_energy",
-        by_name(names, |[mb, mr, l, g, a]| {
-            mb * g * (l - l * a.cos()) + mr * g * (l / 2.0 - l / 2.0 * a.cos())
-        }),
-    )?;
-    sys.add_measurement(
-        "total_energy",
-        by_name(["kinetic_energy", "potential_energy"], |[k, p]| k + p),
-    )?;
-    for (name, unit) in [
-        ("kinetic_energy", "J"),
-        ("potential_energy", "J"),
-        ("total_energy", "J"),
-    ] {
-        sys.set_unit(name, unit)?;
-    }
+    let mut sys = super::from_macro::<nonlinear::ClockPendulumSystem, _>();
     crate::plot::builtin::draw_clock_pendulum(&mut sys)?;
     Ok(sys)
+}
+
+/// The nonlinear clock pendulum's declaration: `I θ'' = −g L (m_b + m_r / 2) sin θ`, with
+/// the joint's Coulomb friction torque `2/3 R mu F_N` and the energies.
+#[resonance_macros::system(name = "ClockPendulumSystem")]
+mod nonlinear {
+    #[constant(unit = "kg")]
+    const bob_mass: f64 = 0.1;
+    #[constant(unit = "m")]
+    const bob_radius: f64 = 0.03;
+    #[constant(unit = "kg")]
+    const rod_mass: f64 = 0.1;
+    #[constant(unit = "m")]
+    const rod_length: f64 = 0.2799;
+    #[constant(unit = "1")]
+    const coeff_of_friction: f64 = 0.0;
+    #[constant(unit = "m")]
+    const joint_friction_radius: f64 = 0.03;
+    #[constant(unit = "N")]
+    const joint_clamp_force: f64 = 1.0;
+    #[constant(unit = "m/s^2")]
+    const acc_due_to_gravity: f64 = 9.81;
+    #[coordinate(unit = "rad", speed = angle_vel)]
+    const angle: f64 = 0.0;
+    #[speed]
+    const angle_vel: f64 = 0.0;
+
+    /// Generic over the number type, so that `linearize` differentiates it exactly.
+    #[mass_matrix_equations]
+    fn equations<D: DualNum>(
+        bob_mass: D,
+        bob_radius: D,
+        rod_mass: D,
+        rod_length: D,
+        acc_due_to_gravity: D,
+        angle: D,
+    ) -> ([[D; 1]; 1], [D; 1]) {
+        let (inertia, gravity) = super::inertia_and_gravity([
+            bob_mass,
+            bob_radius,
+            rod_mass,
+            rod_length,
+            acc_due_to_gravity,
+        ]);
+        ([[inertia]], [-gravity * angle.sin()])
+    }
+
+    /// The joint's friction torque: the clamp force spread over a disc of the friction
+    /// radius.
+    #[friction(speed = angle_vel)]
+    fn joint(joint_friction_radius: f64, coeff_of_friction: f64, joint_clamp_force: f64) -> f64 {
+        2.0 / 3.0 * joint_friction_radius * coeff_of_friction * joint_clamp_force
+    }
+
+    /// Height of the bob's centre below the pivot (negative).
+    #[measurement(unit = "m")]
+    fn bob_height(rod_length: f64, angle: f64) -> f64 {
+        super::linear::bob_height(rod_length, angle)
+    }
+
+    /// Sideways position of the bob's centre.
+    #[measurement(unit = "m")]
+    fn bob_sway(rod_length: f64, angle: f64) -> f64 {
+        super::linear::bob_sway(rod_length, angle)
+    }
+
+    /// The rod's and the bob's kinetic energy, each translating and spinning.
+    #[measurement(unit = "J")]
+    fn kinetic_energy(
+        bob_mass: f64,
+        bob_radius: f64,
+        rod_mass: f64,
+        rod_length: f64,
+        angle_vel: f64,
+    ) -> f64 {
+        let (mb, r, mr, l, w) = (bob_mass, bob_radius, rod_mass, rod_length, angle_vel);
+        mr * (l * w / 2.0).powi(2) / 2.0
+            + (mr * l * l / 12.0) * w * w / 2.0
+            + mb * (l * w).powi(2) / 2.0
+            + (mb * r * r / 2.0) * w * w / 2.0
+    }
+
+    /// The rod's and the bob's potential energy above their lowest position.
+    #[measurement(unit = "J")]
+    fn potential_energy(
+        bob_mass: f64,
+        rod_mass: f64,
+        rod_length: f64,
+        acc_due_to_gravity: f64,
+        angle: f64,
+    ) -> f64 {
+        let (mb, mr, l, g, a) = (bob_mass, rod_mass, rod_length, acc_due_to_gravity, angle);
+        mb * g * (l - l * a.cos()) + mr * g * (l / 2.0 - l / 2.0 * a.cos())
+    }
+
+    #[measurement(unit = "J")]
+    fn total_energy(kinetic_energy: f64, potential_energy: f64) -> f64 {
+        kinetic_energy + potential_energy
+    }
 }
