@@ -4,7 +4,8 @@
 //!   function body hand-written as an `OdeProblem` that reads the state directly, both
 //!   called through the core's right-hand-side interface (`OdeProblem::rhs`);
 //! - the clock pendulum's 10 s run (5 degrees, joint friction mu = 0.1) as a macro system
-//!   against the built-in dynamic one.
+//!   (equations on `f64`, and the built-in's, generic over dual numbers) against the same
+//!   clock built by hand on the dynamic API.
 //!
 //! `cargo bench -p resonance --bench system_macro -- --warm-up-time 1 --measurement-time 3`
 //!
@@ -127,6 +128,8 @@ impl OdeProblem for HandWritten {
 #[path = "../tests/common/clock_system.rs"]
 mod clock_system;
 use clock_system::clock;
+#[path = "../tests/common/clock_dynamic.rs"]
+mod clock_dynamic;
 
 /// `RHS_COUNT=macro:N` or `hand:N`: N evaluations of one right-hand side, for callgrind.
 fn count_only() -> bool {
@@ -179,7 +182,12 @@ fn bench(c: &mut Criterion) {
     let mut made = clock::ClockPendulumSystem::default();
     made.set_angle(5.0_f64.to_radians()).unwrap();
     made.set_coeff_of_friction(0.1).unwrap();
-    let mut dynamic = resonance::systems::nonlinear_clock_pendulum();
+    let mut built_in = resonance::systems::nonlinear_clock_pendulum();
+    built_in
+        .set_coordinate("angle", 5.0_f64.to_radians())
+        .unwrap();
+    built_in.set_constant("coeff_of_friction", 0.1).unwrap();
+    let mut dynamic = clock_dynamic::hand_written().unwrap();
     dynamic
         .set_coordinate("angle", 5.0_f64.to_radians())
         .unwrap();
@@ -194,6 +202,17 @@ fn bench(c: &mut Criterion) {
     );
     c.bench_function("clock_10s_macro", |bench| {
         bench.iter(|| made.free_response(10.0).unwrap())
+    });
+    assert_eq!(
+        built_in.free_response(10.0).unwrap().column("angle").unwrap(),
+        dynamic
+            .free_response(10.0)
+            .unwrap()
+            .column("angle")
+            .unwrap()
+    );
+    c.bench_function("clock_10s_builtin_generic_macro", |bench| {
+        bench.iter(|| built_in.free_response(10.0).unwrap())
     });
     c.bench_function("clock_10s_dynamic_baseline", |bench| {
         bench.iter(|| dynamic.free_response(10.0).unwrap())

@@ -242,6 +242,12 @@ impl Model {
         &self.type_name
     }
 
+    /// Prints the model as `type_name` from now on: for a built-in that shares another's
+    /// declaration under its own name.
+    pub(crate) fn set_type_name(&mut self, type_name: &str) {
+        self.type_name = type_name.to_string();
+    }
+
     /// Linear or nonlinear.
     pub fn family(&self) -> Family {
         self.family

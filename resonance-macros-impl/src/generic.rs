@@ -25,7 +25,9 @@ fn may_be_generic(role: &Role) -> bool {
 }
 
 /// The number type of a generic function (`D` of `fn f<D: DualNum>`), `None` for a plain
-/// `f64` one; reports generics that are not one number type on equations.
+/// `f64` one; reports generics that are not one number type, and generic functions in
+/// roles that read plain numbers (their number type is still returned, so that the
+/// expansion binds it and no error follows).
 pub fn number_type(sig: &syn::Signature, role: &Role, errors: &mut Errors) -> Option<Ident> {
     let generics = &sig.generics;
     if generics.params.is_empty() {
@@ -41,7 +43,6 @@ pub fn number_type(sig: &syn::Signature, role: &Role, errors: &mut Errors) -> Op
                 sig.ident
             ),
         );
-        return None;
     }
     let usage = format!(
         "the {} `{}` may be generic over one number type: `fn {}<D: DualNum>(x: D, ...)`",
@@ -141,7 +142,7 @@ fn replace(ty: &Type, from: &str, to: &str) -> Type {
 }
 
 /// A placeholder for a written `f64`, which a generic function's shape may not contain.
-const PLAIN: &str = "__plain_f64";
+const PLAIN: &str = "__PlainNumber";
 
 /// Checks a generic function: every parameter is of its number type, and its return
 /// shape is the role's with that type for `f64`.
@@ -225,4 +226,83 @@ pub fn attach(
         #implementation
         #p::NonLinearSystem::#set(&mut __sys, #p::ByName::new([#(#names),*], __Equations))
     }}
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The module parsed and checked: its messages, and its expansion.
+    fn run(body: TokenStream) -> (Vec<String>, String) {
+        let module: ItemMod = syn::parse2(quote!(mod sys { #body })).unwrap();
+        let mut errors = Errors::default();
+        let parsed = crate::parse::parse(module, &mut errors).unwrap();
+        let checked = crate::validate::validate(&parsed.definition, &mut errors);
+        let messages = errors.messages();
+        let options = crate::options::Options::default();
+        let expanded = crate::expand::expand(&options, parsed, &checked, messages.is_empty());
+        (messages, expanded.to_string())
+    }
+
+    #[test]
+    fn generic_equations_attach_as_the_differentiable_form() {
+        let (messages, expanded) = run(quote! {
+            #[constant] const k: f64 = 1.0;
+            #[coordinate(speed = v)] const x: f64 = 0.0;
+            #[speed] const v: f64 = 0.0;
+            #[mass_matrix_equations]
+            fn f<D: DualNum>(k: D, x: D) -> ([[D; 1]; 1], [D; 1]) { ([[D::from(1.0)]], [-k * x]) }
+        });
+        assert!(messages.is_empty(), "{messages:?}");
+        let compact: String = expanded.split_whitespace().collect();
+        // The user's short bound becomes the core's, through the hidden path.
+        assert!(compact.contains(
+            "fnf<D:::resonance::__private::DualNum<Primitive=f64>+::core::marker::Copy>"
+        ));
+        assert!(compact.contains("MassMatrixEquations<2usize,1usize>for__Equations"));
+        assert!(compact.contains("set_differentiable_mass_matrix_equations"));
+        assert!(compact.contains("ByName::new([\"k\",\"x\"],__Equations)"));
+    }
+
+    #[test]
+    fn explicit_equations_may_be_generic_too() {
+        let (messages, expanded) = run(quote! {
+            #[coordinate(speed = v)] const x: f64 = 0.0;
+            #[speed] const v: f64 = 0.0;
+            #[equations]
+            fn f<N: DualNum + Copy>(x: N, v: N) -> [N; 2] { [v, -x] }
+        });
+        assert!(messages.is_empty(), "{messages:?}");
+        let compact: String = expanded.split_whitespace().collect();
+        assert!(compact.contains("Equations<2usize,2usize>for__Equations"));
+        assert!(compact.contains("set_differentiable_equations"));
+    }
+
+    #[test]
+    fn mistakes_in_generic_functions_are_reported_together() {
+        let (messages, _) = run(quote! {
+            #[constant] const l: f64 = 1.0;
+            #[coordinate(speed = w)] const theta: f64 = 0.0;
+            #[speed] const w: f64 = 0.0;
+            #[mass_matrix_equations]
+            fn f<D: DualNum + Default, E>(l: f64, theta: D) -> ([[D; 1]; 1], [f64; 1]) where D: Copy {
+                todo!()
+            }
+            #[measurement]
+            fn h<D: DualNum>(l: D) -> D { l }
+        });
+        // Types print with spaces around every token outside a compiler; as rustc does here.
+        let messages: Vec<String> = messages.iter().map(|m| m.replace(" ,", ",")).collect();
+        assert_eq!(
+            messages,
+            [
+                "the number type `D` is bound by `DualNum` alone (the macro supplies `DualNum<Primitive = f64> + Copy`, which gives the arithmetic, `sin`, `cos`, `powi`, `sqrt`, ... and `D::from(2.0)`); remove this bound",
+                "the mass matrix equations `f` may be generic over one number type: `fn f<D: DualNum>(x: D, ...)`; remove this parameter",
+                "the mass matrix equations `f` may be generic over one number type: `fn f<D: DualNum>(x: D, ...)`; write no `where` clause, the macro supplies the bound",
+                "the measurement `h` takes plain `f64` values and cannot be generic; only #[equations] and #[mass_matrix_equations] may be written over a number type, `fn h<D: DualNum>(x: D, ...)`, for an exact linearization",
+                "the mass matrix equations `f` is generic over `D`, so each parameter is a number of that type: write `l: D`",
+                "the mass matrix equations must return the mass matrix and the forces of its 1 coordinates: `([[D; 1]; 1], [D; 1])`; this returns `([[D; 1]; 1], [f64; 1])` (the function is generic over `D`)",
+            ]
+        );
+    }
 }

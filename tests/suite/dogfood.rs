@@ -5,7 +5,8 @@
 
 use resonance::linear::{MultiDoFLinearSystem, SingleDoFLinearSystem};
 use resonance::plot::builtin::{
-    draw_clock_pendulum, draw_four_story_building, draw_mass_spring_damper, draw_torsional_pendulum,
+    draw_base_excitation, draw_clock_pendulum, draw_four_story_building, draw_mass_spring_damper,
+    draw_torsional_pendulum,
 };
 use resonance::prelude::*;
 
@@ -92,6 +93,44 @@ fn mass_spring_damper_macro_and_dynamic_are_identical() -> Result<(), Error> {
     draw_mass_spring_damper(&mut dynamic)?;
     let made = resonance::systems::mass_spring_damper();
     assert_eq!(made.period()?, 2.0 * std::f64::consts::PI / 10.0);
+    assert_same_single(made, dynamic, ("position", "velocity", "damping"))
+}
+
+/// The base-excitation system is the mass-spring-damper's declaration under its own name:
+/// against the one built by hand, the same printed form, base response and free and
+/// forced responses.
+#[test]
+fn base_excitation_macro_and_dynamic_are_identical() -> Result<(), Error> {
+    let mut dynamic = dynamic_single(
+        "BaseExcitationSystem",
+        [
+            ("mass", 1.0, "kg"),
+            ("damping", 0.0, "kg/s"),
+            ("stiffness", 100.0, "N/m"),
+        ],
+        ("position", "m", "velocity"),
+        |[m, c, k]| (m, c, k),
+    )?;
+    draw_base_excitation(&mut dynamic)?;
+    let mut made = resonance::systems::base_excitation();
+    assert!(made
+        .to_string()
+        .starts_with("System name: BaseExcitationSystem"));
+    assert!(resonance::systems::mass_spring_damper()
+        .to_string()
+        .starts_with("System name: MassSpringDamperSystem"));
+    let ground = Sine {
+        amplitude: 0.01,
+        frequency: 5.0,
+    };
+    for sys in [&mut made, &mut dynamic] {
+        sys.set_constant("damping", 0.4)?;
+    }
+    assert_identical(
+        &*made.sinusoidal_base_displacing_response(ground, 3.0)?,
+        &*dynamic.sinusoidal_base_displacing_response(ground, 3.0)?,
+        "base displacing response",
+    )?;
     assert_same_single(made, dynamic, ("position", "velocity", "damping"))
 }
 

@@ -32,7 +32,7 @@ pub fn base_excitation() -> SingleDoFLinearSystem {
 }
 
 fn build() -> Result<SingleDoFLinearSystem> {
-    let mut sys = super::mass_spring_damper::mass_on_spring_and_damper("BaseExcitationSystem")?;
+    let mut sys = super::mass_spring_damper::mass_on_spring_and_damper("BaseExcitationSystem");
     crate::plot::builtin::draw_base_excitation(&mut sys)?;
     Ok(sys)
 }

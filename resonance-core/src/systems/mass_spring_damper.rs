@@ -1,9 +1,8 @@
-//! The mass-spring-damper, written with `#[system]`, and the constants, coordinate and
-//! coefficients it shares with the base-excitation system.
+//! The mass-spring-damper, written with `#[system]`; the base-excitation system is the same
+//! declaration under its own name.
 
-use crate::binding::by_name;
 use crate::error::Result;
-use crate::linear::{SingleDoFLinear, SingleDoFLinearSystem};
+use crate::linear::SingleDoFLinearSystem;
 use crate::system::System;
 
 /// The mass-spring-damper's declaration: `m x'' + c x' + k x = 0`.
@@ -51,22 +50,11 @@ fn build() -> Result<SingleDoFLinearSystem> {
     Ok(sys)
 }
 
-/// The constants, coordinate, speed and coefficients shared by the mass-spring-damper and
-/// the base-excitation systems (their equations differ only in the forcing).
-pub(super) fn mass_on_spring_and_damper(type_name: &str) -> Result<SingleDoFLinearSystem> {
-    let mut sys = SingleDoFLinearSystem::named(type_name);
-    for (name, value, unit) in [
-        ("mass", 1.0, "kg"),
-        ("damping", 0.0, "kg/s"),
-        ("stiffness", 100.0, "N/m"),
-    ] {
-        sys.add_constant(name, value)?;
-        sys.set_unit(name, unit)?;
-    }
-    sys.add_coordinate_with_speed("position", 0.0, "velocity", 0.0)?;
-    sys.set_unit("position", "m")?;
-    sys.set_canonical_coefficients(by_name(["mass", "damping", "stiffness"], |[m, c, k]| {
-        (m, c, k)
-    }))?;
-    Ok(sys)
+/// The mass-spring-damper's declaration printed as `type_name`: the base-excitation system
+/// shares its constants, coordinate, speed and coefficients (their equations differ only
+/// in the forcing).
+pub(super) fn mass_on_spring_and_damper(type_name: &str) -> SingleDoFLinearSystem {
+    let mut sys = super::from_macro::<declared::MassSpringDamperSystem, SingleDoFLinearSystem>();
+    sys.model_mut().set_type_name(type_name);
+    sys
 }

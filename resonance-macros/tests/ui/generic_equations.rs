@@ -9,7 +9,8 @@ mod pendulum {
     #[speed] const omega: f64 = 0.0;
     #[mass_matrix_equations]
     fn equations<D: DualNum>(g: D, l: f64, theta: D) -> ([[D; 1]; 1], [f64; 1]) {
-        ([[D::from(l)]], [-g * theta.sin()])
+        let _ = (g, theta);
+        ([[D::from(l)]], [0.0])
     }
     #[measurement]
     fn height<D: DualNum>(l: D, theta: D) -> D {
