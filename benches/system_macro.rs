@@ -204,7 +204,11 @@ fn bench(c: &mut Criterion) {
         bench.iter(|| made.free_response(10.0).unwrap())
     });
     assert_eq!(
-        built_in.free_response(10.0).unwrap().column("angle").unwrap(),
+        built_in
+            .free_response(10.0)
+            .unwrap()
+            .column("angle")
+            .unwrap(),
         dynamic
             .free_response(10.0)
             .unwrap()

@@ -149,7 +149,8 @@ const PLAIN: &str = "__PlainNumber";
 pub fn check(f: &Function, number: &Ident, dof: usize, errors: &mut Errors) {
     let d = number.to_string();
     for p in f.params.iter().filter(|p| !p.canvas) {
-        let is_number = matches!(&p.ty, Type::Path(t) if t.qself.is_none() && t.path.is_ident(number));
+        let is_number =
+            matches!(&p.ty, Type::Path(t) if t.qself.is_none() && t.path.is_ident(number));
         if !is_number {
             errors.at(
                 p.ty.span(),

@@ -5,8 +5,19 @@
 use resonance::nonlinear::{DualNum, MassMatrixEquations};
 use resonance::prelude::*;
 
-/// `I angle'' = -g L (m_b + m_r/2) sin(angle)`, written once for any number type.
-struct ClockEquations;
+/// `I angle'' = -g L (m_b + m_r/2) sin(angle)`, written once for any number type, of
+/// [`EQUATION_NAMES`].
+pub struct ClockEquations;
+
+/// The names [`ClockEquations`] reads, in order.
+pub const EQUATION_NAMES: [&str; 6] = [
+    "bob_mass",
+    "bob_radius",
+    "rod_mass",
+    "rod_length",
+    "acc_due_to_gravity",
+    "angle",
+];
 
 impl MassMatrixEquations<6, 1> for ClockEquations {
     fn mass_and_forces<D: DualNum<Primitive = f64> + Copy>(
@@ -36,17 +47,7 @@ pub fn hand_written() -> Result<SingleDoFNonLinearSystem, Error> {
     }
     sys.add_coordinate_with_speed("angle", 0.0, "angle_vel", 0.0)?;
     sys.set_unit("angle", "rad")?;
-    sys.set_differentiable_mass_matrix_equations(ByName::new(
-        [
-            "bob_mass",
-            "bob_radius",
-            "rod_mass",
-            "rod_length",
-            "acc_due_to_gravity",
-            "angle",
-        ],
-        ClockEquations,
-    ))?;
+    sys.set_differentiable_mass_matrix_equations(ByName::new(EQUATION_NAMES, ClockEquations))?;
     let names = [
         "joint_friction_radius",
         "coeff_of_friction",

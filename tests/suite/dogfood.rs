@@ -4,6 +4,7 @@
 //! form and bit-identical trajectories, free and forced, and the same exact linearization.
 
 use resonance::linear::{MultiDoFLinearSystem, SingleDoFLinearSystem};
+use resonance::nonlinear::MassMatrixEquations;
 use resonance::plot::builtin::{
     draw_base_excitation, draw_clock_pendulum, draw_four_story_building, draw_mass_spring_damper,
     draw_torsional_pendulum,
@@ -249,8 +250,6 @@ fn four_story_building_macro_and_dynamic_are_identical() -> Result<(), Error> {
 
 #[path = "../common/clock_dynamic.rs"]
 mod clock_dynamic;
-#[path = "../common/clock_system.rs"]
-mod clock_system;
 
 #[test]
 fn nonlinear_clock_pendulum_macro_and_dynamic_are_identical() -> Result<(), Error> {
@@ -284,7 +283,11 @@ fn nonlinear_clock_pendulum_macro_and_dynamic_are_identical() -> Result<(), Erro
 fn nonlinear_clock_pendulum_linearizes_exactly_to_the_linear_clock() -> Result<(), Error> {
     let mut made = resonance::systems::clock_pendulum_nonlinear();
     let mut dynamic = clock_dynamic::hand_written()?;
-    let mut plain = clock_system::clock::ClockPendulumSystem::default();
+    // The same equations attached as a plain `f64` closure.
+    let mut plain = clock_dynamic::hand_written()?;
+    plain.set_mass_matrix_equations(by_name(clock_dynamic::EQUATION_NAMES, |a| {
+        clock_dynamic::ClockEquations.mass_and_forces(a)
+    }))?;
     // Away from the defaults, so that a constant bound to the wrong name would show.
     let (mb, r, mr, l, g) = (0.25, 0.04, 0.07, 0.5, 9.79);
     for sys in [&mut made as &mut dyn System, &mut dynamic, &mut plain] {
@@ -327,7 +330,10 @@ fn nonlinear_clock_pendulum_linearizes_exactly_to_the_linear_clock() -> Result<(
     let numeric = plain.linearize(&[0.0])?;
     assert!(!numeric.exact);
     let k = numeric.matrices.stiffness[(0, 0)];
-    assert!((k - stiffness).abs() < 1e-7 * stiffness, "{k} vs {stiffness}");
+    assert!(
+        (k - stiffness).abs() < 1e-7 * stiffness,
+        "{k} vs {stiffness}"
+    );
     assert!(numeric.error_estimate > 0.0);
     Ok(())
 }

@@ -96,9 +96,7 @@ mod linear {
 /// The moment of inertia about the pivot, `I = m_r L² / 3 + m_b r² / 2 + m_b L²`, and
 /// gravity's restoring stiffness `g L (m_b + m_r / 2)`: the linear and the nonlinear clock
 /// share them (written once for any number type, so the nonlinear one linearizes exactly).
-fn inertia_and_gravity<D: DualNum<Primitive = f64> + Copy>(
-    [mb, r, mr, l, g]: [D; 5],
-) -> (D, D) {
+fn inertia_and_gravity<D: DualNum<Primitive = f64> + Copy>([mb, r, mr, l, g]: [D; 5]) -> (D, D) {
     let inertia = mr * l * l / 3.0 + mb * r * r / 2.0 + mb * l * l;
     (inertia, g * l * (mb + mr / 2.0))
 }
