@@ -78,10 +78,10 @@ fn assert_same_single(
     )
 }
 
-#[test]
-fn mass_spring_damper_macro_and_dynamic_are_identical() -> Result<(), Error> {
-    let dynamic = dynamic_single(
-        "MassSpringDamperSystem",
+/// The mass-spring-damper on the dynamic API, printed as `type_name` (without drawing).
+fn dynamic_mass_spring_damper(type_name: &str) -> Result<SingleDoFLinearSystem, Error> {
+    dynamic_single(
+        type_name,
         [
             ("mass", 1.0, "kg"),
             ("damping", 0.0, "kg/s"),
@@ -89,8 +89,12 @@ fn mass_spring_damper_macro_and_dynamic_are_identical() -> Result<(), Error> {
         ],
         ("position", "m", "velocity"),
         |[m, c, k]| (m, c, k),
-    )?;
-    let mut dynamic = dynamic;
+    )
+}
+
+#[test]
+fn mass_spring_damper_macro_and_dynamic_are_identical() -> Result<(), Error> {
+    let mut dynamic = dynamic_mass_spring_damper("MassSpringDamperSystem")?;
     draw_mass_spring_damper(&mut dynamic)?;
     let made = resonance::systems::mass_spring_damper();
     assert_eq!(made.period()?, 2.0 * std::f64::consts::PI / 10.0);
@@ -102,16 +106,7 @@ fn mass_spring_damper_macro_and_dynamic_are_identical() -> Result<(), Error> {
 /// forced responses.
 #[test]
 fn base_excitation_macro_and_dynamic_are_identical() -> Result<(), Error> {
-    let mut dynamic = dynamic_single(
-        "BaseExcitationSystem",
-        [
-            ("mass", 1.0, "kg"),
-            ("damping", 0.0, "kg/s"),
-            ("stiffness", 100.0, "N/m"),
-        ],
-        ("position", "m", "velocity"),
-        |[m, c, k]| (m, c, k),
-    )?;
+    let mut dynamic = dynamic_mass_spring_damper("BaseExcitationSystem")?;
     draw_base_excitation(&mut dynamic)?;
     let mut made = resonance::systems::base_excitation();
     assert!(made
