@@ -1,11 +1,13 @@
 //! The built-in systems written with `#[system]` (mass-spring-damper, four-story
-//! building, torsional pendulum, linear clock pendulum) against the same systems built
-//! by hand on the dynamic model API, as they were before: the same printed form and
-//! bit-identical trajectories, free and forced.
+//! building, torsional pendulum, linear and nonlinear clock pendulum) against the same
+//! systems built by hand on the dynamic model API, as they were before: the same printed
+//! form and bit-identical trajectories, free and forced, and the same exact linearization.
 
 use resonance::linear::{MultiDoFLinearSystem, SingleDoFLinearSystem};
+use resonance::nonlinear::MassMatrixEquations;
 use resonance::plot::builtin::{
-    draw_clock_pendulum, draw_four_story_building, draw_mass_spring_damper, draw_torsional_pendulum,
+    draw_base_excitation, draw_clock_pendulum, draw_four_story_building, draw_mass_spring_damper,
+    draw_torsional_pendulum,
 };
 use resonance::prelude::*;
 
@@ -76,10 +78,10 @@ fn assert_same_single(
     )
 }
 
-#[test]
-fn mass_spring_damper_macro_and_dynamic_are_identical() -> Result<(), Error> {
-    let dynamic = dynamic_single(
-        "MassSpringDamperSystem",
+/// The mass-spring-damper on the dynamic API, printed as `type_name` (without drawing).
+fn dynamic_mass_spring_damper(type_name: &str) -> Result<SingleDoFLinearSystem, Error> {
+    dynamic_single(
+        type_name,
         [
             ("mass", 1.0, "kg"),
             ("damping", 0.0, "kg/s"),
@@ -87,11 +89,44 @@ fn mass_spring_damper_macro_and_dynamic_are_identical() -> Result<(), Error> {
         ],
         ("position", "m", "velocity"),
         |[m, c, k]| (m, c, k),
-    )?;
-    let mut dynamic = dynamic;
+    )
+}
+
+#[test]
+fn mass_spring_damper_macro_and_dynamic_are_identical() -> Result<(), Error> {
+    let mut dynamic = dynamic_mass_spring_damper("MassSpringDamperSystem")?;
     draw_mass_spring_damper(&mut dynamic)?;
     let made = resonance::systems::mass_spring_damper();
     assert_eq!(made.period()?, 2.0 * std::f64::consts::PI / 10.0);
+    assert_same_single(made, dynamic, ("position", "velocity", "damping"))
+}
+
+/// The base-excitation system is the mass-spring-damper's declaration under its own name:
+/// against the one built by hand, the same printed form, base response and free and
+/// forced responses.
+#[test]
+fn base_excitation_macro_and_dynamic_are_identical() -> Result<(), Error> {
+    let mut dynamic = dynamic_mass_spring_damper("BaseExcitationSystem")?;
+    draw_base_excitation(&mut dynamic)?;
+    let mut made = resonance::systems::base_excitation();
+    assert!(made
+        .to_string()
+        .starts_with("System name: BaseExcitationSystem"));
+    assert!(resonance::systems::mass_spring_damper()
+        .to_string()
+        .starts_with("System name: MassSpringDamperSystem"));
+    let ground = Sine {
+        amplitude: 0.01,
+        frequency: 5.0,
+    };
+    for sys in [&mut made, &mut dynamic] {
+        sys.set_constant("damping", 0.4)?;
+    }
+    assert_identical(
+        &*made.sinusoidal_base_displacing_response(ground, 3.0)?,
+        &*dynamic.sinusoidal_base_displacing_response(ground, 3.0)?,
+        "base displacing response",
+    )?;
     assert_same_single(made, dynamic, ("position", "velocity", "damping"))
 }
 
@@ -206,4 +241,94 @@ fn four_story_building_macro_and_dynamic_are_identical() -> Result<(), Error> {
         &*dynamic.forced_response(30.0)?,
         "forced response",
     )
+}
+
+#[path = "../common/clock_dynamic.rs"]
+mod clock_dynamic;
+
+#[test]
+fn nonlinear_clock_pendulum_macro_and_dynamic_are_identical() -> Result<(), Error> {
+    let mut made = resonance::systems::clock_pendulum_nonlinear();
+    let mut dynamic = clock_dynamic::hand_written()?;
+    assert_eq!(made.to_string(), dynamic.to_string());
+    // Friction off and on, from rest at 5 degrees and from a large, moving start; with
+    // friction the joint sticks, so the runs cross the stick-slip switches too.
+    for (mu, angle, rate) in [(0.0, 5.0, 0.0), (0.1, 5.0, 0.0), (0.1, 60.0, -2.0)] {
+        for sys in [&mut made, &mut dynamic] {
+            sys.set_constant("coeff_of_friction", mu)?;
+            sys.set_coordinate("angle", f64::to_radians(angle))?;
+            sys.set_speed("angle_vel", rate)?;
+        }
+        let what = format!("mu = {mu}, angle = {angle} deg, rate = {rate} rad/s");
+        assert_identical(
+            &*made.free_response(10.0)?,
+            &*dynamic.free_response(10.0)?,
+            &what,
+        )?;
+        let times = |s: &SingleDoFNonLinearSystem| -> Vec<f64> {
+            s.events().iter().map(|e| e.time).collect()
+        };
+        assert_eq!(times(&made), times(&dynamic), "{what}: events");
+        assert_eq!(mu > 0.0, !made.events().is_empty(), "{what}: sticking");
+    }
+    Ok(())
+}
+
+#[test]
+fn nonlinear_clock_pendulum_linearizes_exactly_to_the_linear_clock() -> Result<(), Error> {
+    let mut made = resonance::systems::clock_pendulum_nonlinear();
+    let mut dynamic = clock_dynamic::hand_written()?;
+    // The same equations attached as a plain `f64` closure.
+    let mut plain = clock_dynamic::hand_written()?;
+    plain.set_mass_matrix_equations(by_name(clock_dynamic::EQUATION_NAMES, |a| {
+        clock_dynamic::ClockEquations.mass_and_forces(a)
+    }))?;
+    // Away from the defaults, so that a constant bound to the wrong name would show.
+    let (mb, r, mr, l, g) = (0.25, 0.04, 0.07, 0.5, 9.79);
+    for sys in [&mut made as &mut dyn System, &mut dynamic, &mut plain] {
+        for (name, value) in [
+            ("bob_mass", mb),
+            ("bob_radius", r),
+            ("rod_mass", mr),
+            ("rod_length", l),
+            ("acc_due_to_gravity", g),
+            ("coeff_of_friction", 0.1),
+        ] {
+            sys.set_constant(name, value)?;
+        }
+    }
+    let a = made.linearize(&[0.0])?;
+    let b = dynamic.linearize(&[0.0])?;
+    assert!(a.exact && b.exact, "dual-number derivatives in both");
+    assert_eq!(a.error_estimate, 0.0);
+    assert_eq!(a.matrices, b.matrices);
+    // The closed form: I θ'' + g L (m_b + m_r / 2) θ = 0, no damping (friction is left out).
+    let inertia = mr * l * l / 3.0 + mb * r * r / 2.0 + mb * l * l;
+    let stiffness = g * l * (mb + mr / 2.0);
+    assert_eq!(a.matrices.mass[(0, 0)], inertia);
+    assert_eq!(a.matrices.damping[(0, 0)], 0.0);
+    assert_eq!(a.matrices.stiffness[(0, 0)], stiffness);
+    // The linear built-in clock has the same coefficients, exactly.
+    let mut linear = resonance::systems::clock_pendulum();
+    for (name, value) in [
+        ("bob_mass", mb),
+        ("bob_radius", r),
+        ("rod_mass", mr),
+        ("rod_length", l),
+        ("acc_due_to_gravity", g),
+    ] {
+        linear.set_constant(name, value)?;
+    }
+    let c = linear.canonical_coefficients()?;
+    assert_eq!((c.mass, c.damping, c.stiffness), (inertia, 0.0, stiffness));
+    // The same equations written on `f64` are differentiated numerically: close, not exact.
+    let numeric = plain.linearize(&[0.0])?;
+    assert!(!numeric.exact);
+    let k = numeric.matrices.stiffness[(0, 0)];
+    assert!(
+        (k - stiffness).abs() < 1e-7 * stiffness,
+        "{k} vs {stiffness}"
+    );
+    assert!(numeric.error_estimate > 0.0);
+    Ok(())
 }
