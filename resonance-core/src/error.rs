@@ -1120,6 +1120,33 @@ pub enum Error {
         max: usize,
     },
 
+    /// A name that cannot name the generated crate.
+    #[error("'{name}' cannot name the generated crate: {why}; choose a name of ASCII letters, digits, '-' and '_' that starts with a letter, for example 'double-pendulum'")]
+    CrateName {
+        /// The name asked for.
+        name: String,
+        /// What is wrong with it.
+        why: &'static str,
+    },
+
+    /// The folder a crate is to be generated into holds something else.
+    #[error("the crate cannot be written into {path}: {why}")]
+    CrateFolder {
+        /// The folder.
+        path: String,
+        /// What is there, and what to do.
+        why: String,
+    },
+
+    /// The resonance-core a generated crate is to depend on cannot be used.
+    #[error("the generated crate cannot depend on resonance-core {given}: {why}")]
+    CoreDependency {
+        /// The path or version given.
+        given: String,
+        /// What is wrong, and what to give instead.
+        why: String,
+    },
+
     // --- I/O ---
     /// Reading a file failed.
     #[error("could not read {path}: {source}; check the path (a relative path starts from the directory the program runs in)")]

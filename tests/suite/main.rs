@@ -11,6 +11,8 @@ mod cli;
 mod derived;
 mod dogfood;
 mod forced;
+#[cfg(feature = "model-files")]
+mod generated_crate;
 mod linear_free_response;
 mod measured;
 mod modal;

@@ -54,14 +54,17 @@
 //!
 //! Files: this one ([`ModelFile`] and the checks of names and expressions), `reader`
 //! (the TOML walked with the place of every key), `derivation` ([`Derivation`], its
-//! JSON, text and LaTeX) and `generate` ([`n_link_pendulum`]).
+//! JSON, text and LaTeX), `generate` ([`n_link_pendulum`]) and `generated_crate`
+//! ([`generate_crate`]: a standalone crate of the model as plain Rust).
 
 mod derivation;
 mod generate;
+mod generated_crate;
 mod reader;
 
 pub use derivation::{About, Derivation, DeriveOptions, LinearPart};
 pub use generate::{n_link_pendulum, MAX_LINKS};
+pub use generated_crate::{generate_crate, CrateOptions, GeneratedCrate, ResonanceDependency};
 
 use std::collections::HashMap;
 use std::ops::Range;
