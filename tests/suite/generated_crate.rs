@@ -46,8 +46,17 @@ fn the_double_pendulum_crate_holds_plain_rust_of_its_equations() -> Result<(), E
     assert!(cargo.contains("\n[workspace]\n"), "{cargo}");
     assert!(cargo.contains("[profile.dev.package.\"*\"]\nopt-level = 2\n"), "{cargo}");
     // resonance-core is the one dependency.
-    let deps = cargo.split("[dependencies]").nth(1).unwrap().split("\n[").next().unwrap();
-    assert_eq!(deps.trim(), format!("resonance-core = {{ path = {:?} }}", core.display().to_string()));
+    let deps: Vec<&str> = cargo
+        .split("[dependencies]")
+        .nth(1)
+        .unwrap()
+        .split("\n[")
+        .next()
+        .unwrap()
+        .lines()
+        .filter(|l| !l.trim().is_empty() && !l.starts_with('#'))
+        .collect();
+    assert_eq!(deps, [format!("resonance-core = {{ path = {:?} }}", core.display().to_string())]);
     // Nothing symbolic at run time: the library names no expression, parser or program.
     let lib = read("src/lib.rs");
     for symbolic in ["resonance_sym", "Expr", "Program", "Lagrange", "Scope", "model_file"] {

@@ -128,14 +128,8 @@ pub fn generate_crate(
         allow_non_equilibrium: false,
     })?;
     let equations = derivation.equations();
-    let measurements = measurement_expressions(model)?;
-    let mut source = RustSource::new(equations);
-    source.linearization(derivation.linearization())?;
-    for (name, e) in &measurements {
-        source.measurement(name, e.clone())?;
-    }
-    let mut emitted = source.emit().map_err(|e| model.located(e.into()))?;
-    if measurements.is_empty() {
+    let mut emitted = model.emitted(&derivation)?;
+    if model.measurements().is_empty() {
         // The wrapper reads the measurements by this interface, so an empty one stands in.
         let (nc, n) = (equations.constants().len(), equations.coordinates().len());
         let _ = write!(
@@ -201,6 +195,40 @@ pub fn generate_crate(
         type_name,
         files: written,
     })
+}
+
+impl ModelFile {
+    /// The equations of motion as Rust source ([`RustSource`]): M, f, the state
+    /// derivative, the Jacobians, the measurements and the linearization about the
+    /// operating point of [`derive`](Self::derive) (with the same options and checks),
+    /// as plain functions of the constants, time, coordinates and speeds. What
+    /// `resonance derive MODEL.toml --rust` prints and [`generate_crate`] writes.
+    ///
+    /// ```
+    /// # extern crate resonance_core as resonance;
+    /// use resonance::model_file::{n_link_pendulum, DeriveOptions, ModelFile};
+    /// let model = ModelFile::parse(&n_link_pendulum(2)?, "double.toml")?;
+    /// let code = model.rust_source(&DeriveOptions::default())?;
+    /// assert!(code.contains("pub fn rhs(p: &[f64; 5], _t: f64, q: &[f64; 2], u: &[f64; 2]) -> [f64; 4]"));
+    /// assert!(code.contains("pub fn linear_stiffness(p: &[f64; 5]) -> [[f64; 2]; 2]"));
+    /// # Ok::<(), resonance::Error>(())
+    /// ```
+    pub fn rust_source(&self, options: &DeriveOptions) -> Result<String> {
+        let derivation = self.derive(options)?;
+        self.emitted(&derivation)
+    }
+
+    /// The emitted source of `derivation` (a derivation of this model) with the
+    /// measurements of the file.
+    fn emitted(&self, derivation: &super::Derivation) -> Result<String> {
+        let measurements = measurement_expressions(self).map_err(|e| self.located(e))?;
+        let mut source = RustSource::new(derivation.equations());
+        source.linearization(derivation.linearization())?;
+        for (name, e) in &measurements {
+            source.measurement(name, e.clone())?;
+        }
+        source.emit().map_err(|e| self.located(e.into()))
+    }
 }
 
 /// `name` if Cargo accepts it as a package name that does not clash with the dependency.

@@ -19,7 +19,7 @@ use crate::spec::{Input, Spec};
     name = "resonance",
     version,
     about = "List, inspect, simulate, plot and analyse the vibrating systems of the course",
-    after_help = "Examples:\n  resonance list\n  resonance show mass-spring-damper --set damping=2\n  resonance simulate mass-spring-damper --set position=0.1 --duration 2 --csv x.csv\n  resonance simulate mass-spring-damper --forcing 'sinusoid(amplitude=1, frequency=8)'\n  resonance frequency-response mass-spring-damper --set damping=2 --plot frf.png\n  resonance modes four-story-building --json\n  resonance derive models/sprung-pendulum.toml --latex\n  resonance simulate models/double-pendulum.toml --duration 5 --plot double.png\n  resonance tour --out target/tour"
+    after_help = "Examples:\n  resonance list\n  resonance show mass-spring-damper --set damping=2\n  resonance simulate mass-spring-damper --set position=0.1 --duration 2 --csv x.csv\n  resonance simulate mass-spring-damper --forcing 'sinusoid(amplitude=1, frequency=8)'\n  resonance frequency-response mass-spring-damper --set damping=2 --plot frf.png\n  resonance modes four-story-building --json\n  resonance derive models/sprung-pendulum.toml --latex\n  resonance generate models/double-pendulum.toml --out double-pendulum\n  resonance simulate models/double-pendulum.toml --duration 5 --plot double.png\n  resonance tour --out target/tour"
 )]
 pub struct Cli {
     /// What to do.
@@ -27,7 +27,7 @@ pub struct Cli {
     pub command: Command,
 }
 
-/// The subcommands. `generate` (generated code) joins this enum when its feature lands.
+/// The subcommands.
 #[derive(Debug, Subcommand)]
 pub enum Command {
     /// List the built-in systems: name, two spaces, what it is.
@@ -48,6 +48,9 @@ pub enum Command {
     /// linearization M, C, K, F(t) about the coordinates' values; as text, JSON or
     /// textbook LaTeX.
     Derive(DeriveArgs),
+    /// Write a standalone Rust crate for a model file: its equations as plain Rust, the
+    /// system type, an example that simulates and plots it and a test of the code.
+    Generate(GenerateArgs),
     /// Draw every built-in system at an instructive moment of an instructive run, with
     /// its time history, and write an index.html showing them.
     Tour(TourArgs),
@@ -251,7 +254,9 @@ pub struct DeriveArgs {
     #[arg(long, requires = "latex")]
     pub keep_speed_names: bool,
 
-    /// Print the equations as Rust code (not available yet).
+    /// Print the equations as Rust: M, f, the state derivative, the Jacobians, the
+    /// measurements and the linearization as plain functions (what `generate` writes
+    /// into src/equations.rs).
     #[arg(long)]
     pub rust: bool,
 
@@ -268,6 +273,43 @@ pub struct DeriveArgs {
         conflicts_with_all = ["model", "sets", "about", "allow_non_equilibrium", "format"]
     )]
     pub n_link: Option<usize>,
+}
+
+/// `resonance generate`.
+#[derive(Debug, Args)]
+#[command(group(clap::ArgGroup::new("dependency").args(["resonance_path", "resonance_version"])))]
+pub struct GenerateArgs {
+    /// The model file (*.toml; the guide's chapter on model files gives the format).
+    #[arg(value_name = "MODEL.toml")]
+    pub model: String,
+
+    /// The folder to write the crate into (created if missing; a folder holding anything
+    /// but an earlier generated crate is refused).
+    #[arg(long, value_name = "DIR")]
+    pub out: PathBuf,
+
+    /// The crate's name (default: the model's name).
+    #[arg(long, value_name = "CRATE")]
+    pub name: Option<String>,
+
+    /// Depend on the resonance-core in this folder (or in this resonance workspace);
+    /// the default is the one this program was built from.
+    #[arg(long, value_name = "DIR")]
+    pub resonance_path: Option<PathBuf>,
+
+    /// Depend on this release of resonance-core from crates.io instead (e.g. 0.1).
+    #[arg(long, value_name = "V")]
+    pub resonance_version: Option<String>,
+
+    /// Change a constant's value, or a coordinate's or speed's initial value, in the
+    /// crate's defaults (repeatable).
+    #[arg(long = "set", value_name = "NAME=VALUE", value_parser = crate::args::assignment)]
+    pub sets: Vec<Assignment>,
+
+    /// Linearize about this value of a coordinate or speed instead of the file's
+    /// coordinates' values with every speed 0 (repeatable; it must be an equilibrium).
+    #[arg(long = "about", value_name = "NAME=VALUE", value_parser = crate::args::assignment)]
+    pub about: Vec<Assignment>,
 }
 
 /// `resonance tour`.

@@ -39,6 +39,9 @@ fn advice(command: &Command) -> String {
         Command::Simulate(a) => ("simulate", &a.system),
         Command::FrequencyResponse(a) => ("frequency-response", &a.system),
         Command::Modes(a) => ("modes", &a.system),
+        Command::Generate(a) => {
+            return format!("run `resonance show {}` for its names and values and `resonance generate --help` for the flags", a.model)
+        }
         Command::Derive(a) => {
             return match &a.model {
                 Some(model) => format!("run `resonance show {model}` for its names and values and `resonance derive --help` for the flags"),
@@ -66,6 +69,7 @@ fn main() -> ExitCode {
         Command::FrequencyResponse(args) => commands::frequency_response::run(args),
         Command::Modes(args) => commands::modes::run(args),
         Command::Derive(args) => commands::derive::run(args),
+        Command::Generate(args) => commands::generate::run(args),
         Command::Tour(args) => commands::tour::run(args),
     }
     .map_err(|failure| failure.or_todo(|| advice(&cli.command)));

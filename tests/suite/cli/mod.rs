@@ -5,6 +5,7 @@
 
 mod errors;
 mod frequency_response;
+mod generate;
 mod list_show;
 mod models;
 mod modes;

@@ -1,5 +1,5 @@
-//! Model files on the command line: `resonance derive` (text, JSON, LaTeX, `--about`,
-//! `--allow-non-equilibrium`, `--set`, `--n-link`, `--rust`), and a model file as SYSTEM
+//! Model files on the command line: `resonance derive` (text, JSON, LaTeX, Rust,
+//! `--about`, `--allow-non-equilibrium`, `--set`, `--n-link`), and a model file as SYSTEM
 //! of `show`, `simulate` (nonlinear and `--linear`), `frequency-response` and `modes`,
 //! checked against the library's `model_file` results and against closed forms.
 
@@ -152,12 +152,25 @@ fn set_and_file_errors_say_where_and_what_to_do() {
 }
 
 #[test]
-fn rust_output_is_refused_as_not_available_yet() {
+fn derive_rust_prints_the_emitted_equations() {
+    let file = shipped("double-pendulum");
+    let library = ModelFile::read(&file)
+        .unwrap()
+        .rust_source(&DeriveOptions::default())
+        .unwrap();
+    let (code, _) = run_ok(&["derive", &file, "--rust"]);
+    assert_eq!(code.trim_end(), library.trim_end());
+    assert!(code.contains("pub fn linear_stiffness(p: &[f64; 5]) -> [[f64; 2]; 2]"));
+    assert!(code.contains("pub const MEASUREMENTS: [&str; 2] = [\"x2\", \"y2\"];"));
+    // About another point: the linearization moves with it (or is refused there).
+    let (about, _) = run_ok(&["derive", &file, "--rust", "--about", "q2=3.141592653589793", "--allow-non-equilibrium"]);
+    assert_ne!(about, code);
     let stderr = model_error(
-        &["derive", &shipped("simple-pendulum"), "--rust"],
-        "--rust is not available yet",
+        &["derive", &file, "--rust", "--about", "q1=0.5"],
+        "is not an equilibrium",
     );
-    assert!(stderr.contains("--latex or --json"), "{stderr}");
+    assert!(stderr.contains("--allow-non-equilibrium"), "{stderr}");
+    run_fails(&["derive", &file, "--rust", "--json"], 2);
 }
 
 #[test]

@@ -1,6 +1,7 @@
 //! `resonance derive`: a model file's equations of motion and their linearization, as
-//! aligned text, JSON or textbook LaTeX (the library's `ModelFile::derive`); or, with
-//! `--n-link N`, the model file of an n-link pendulum to save and derive.
+//! aligned text, JSON, textbook LaTeX (the library's `ModelFile::derive`) or Rust
+//! (`ModelFile::rust_source`); or, with `--n-link N`, the model file of an n-link
+//! pendulum to save and derive.
 
 use resonance::model_file::{n_link_pendulum, DeriveOptions};
 use resonance::sym::Textbook;
@@ -15,12 +16,6 @@ use crate::{load, output};
 pub fn run(args: &DeriveArgs) -> Outcome {
     if let Some(n) = args.n_link {
         return output::print(&n_link_pendulum(n)?);
-    }
-    if args.rust {
-        return Err(Failure::new(
-            "--rust is not available yet: this build of resonance has no Rust emitter for model files (it comes with the `#[system]` macro's code generation)",
-            "print the equations with --latex or --json, or build the system in Rust from the file with `resonance::model_file::ModelFile::read(..)?.system()` (the guide's chapter on model files)",
-        ));
     }
     // Required by clap unless --n-link is given.
     let file = args.model.as_deref().unwrap_or_default();
@@ -38,18 +33,15 @@ pub fn run(args: &DeriveArgs) -> Outcome {
             .collect(),
         allow_non_equilibrium: args.allow_non_equilibrium,
     };
-    let derivation = model.derive(&options).map_err(|e| {
-        let inner = match &e {
-            Error::InModelFile { error, .. } => error.as_ref(),
-            e => e,
-        };
-        let todo = match inner {
-            Error::NotAnEquilibrium { .. } => "give an equilibrium with --about NAME=VALUE (or --set the coordinates), or add --allow-non-equilibrium to linearize there all the same".to_string(),
-            Error::UnknownName { .. } => format!("--about takes the coordinates and speeds of {file}; {}", load::names_hint(file)),
-            _ => format!("correct the model file {file} (the guide's chapter on model files gives the format)"),
-        };
-        Failure::from(e).todo(todo)
-    })?;
+    if args.rust {
+        let code = model
+            .rust_source(&options)
+            .map_err(|e| derive_failure(e, file))?;
+        return output::print(&code);
+    }
+    let derivation = model
+        .derive(&options)
+        .map_err(|e| derive_failure(e, file))?;
     let text = if args.json {
         derivation.to_json()
     } else if args.latex {
@@ -60,4 +52,19 @@ pub fn run(args: &DeriveArgs) -> Outcome {
         derivation.to_text()
     };
     output::print(&text)
+}
+
+/// A derivation's error with what to do: an equilibrium for `--about`, its names, or the
+/// file's format. `generate` says the same.
+pub fn derive_failure(e: Error, file: &str) -> Failure {
+    let inner = match &e {
+        Error::InModelFile { error, .. } => error.as_ref(),
+        e => e,
+    };
+    let todo = match inner {
+        Error::NotAnEquilibrium { .. } => "give an equilibrium with --about NAME=VALUE (or --set the coordinates), or add --allow-non-equilibrium to linearize there all the same".to_string(),
+        Error::UnknownName { .. } => format!("--about takes the coordinates and speeds of {file}; {}", load::names_hint(file)),
+        _ => format!("correct the model file {file} (the guide's chapter on model files gives the format)"),
+    };
+    Failure::from(e).todo(todo)
 }

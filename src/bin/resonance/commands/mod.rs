@@ -2,6 +2,7 @@
 
 pub mod derive;
 pub mod frequency_response;
+pub mod generate;
 pub mod list;
 pub mod modes;
 pub mod show;
