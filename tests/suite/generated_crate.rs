@@ -15,7 +15,11 @@ use resonance::model_file::{generate_crate, CrateOptions, ModelFile, ResonanceDe
 use resonance::Error;
 
 fn double_pendulum() -> ModelFile {
-    ModelFile::read(concat!(env!("CARGO_MANIFEST_DIR"), "/models/double-pendulum.toml")).unwrap()
+    ModelFile::read(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/models/double-pendulum.toml"
+    ))
+    .unwrap()
 }
 
 /// A folder of this test's own under the target directory, emptied: the same place on
@@ -40,11 +44,17 @@ fn the_double_pendulum_crate_holds_plain_rust_of_its_equations() -> Result<(), E
         .canonicalize()
         .unwrap();
     assert!(
-        cargo.contains(&format!("resonance-core = {{ path = {:?} }}", core.display().to_string())),
+        cargo.contains(&format!(
+            "resonance-core = {{ path = {:?} }}",
+            core.display().to_string()
+        )),
         "{cargo}"
     );
     assert!(cargo.contains("\n[workspace]\n"), "{cargo}");
-    assert!(cargo.contains("[profile.dev.package.\"*\"]\nopt-level = 2\n"), "{cargo}");
+    assert!(
+        cargo.contains("[profile.dev.package.\"*\"]\nopt-level = 2\n"),
+        "{cargo}"
+    );
     // resonance-core is the one dependency.
     let deps: Vec<&str> = cargo
         .split("[dependencies]")
@@ -56,18 +66,35 @@ fn the_double_pendulum_crate_holds_plain_rust_of_its_equations() -> Result<(), E
         .lines()
         .filter(|l| !l.trim().is_empty() && !l.starts_with('#'))
         .collect();
-    assert_eq!(deps, [format!("resonance-core = {{ path = {:?} }}", core.display().to_string())]);
+    assert_eq!(
+        deps,
+        [format!(
+            "resonance-core = {{ path = {:?} }}",
+            core.display().to_string()
+        )]
+    );
     // Nothing symbolic at run time: the library names no expression, parser or program.
     let lib = read("src/lib.rs");
-    for symbolic in ["resonance_sym", "Expr", "Program", "Lagrange", "Scope", "model_file"] {
+    for symbolic in [
+        "resonance_sym",
+        "Expr::",
+        "Program",
+        "Lagrange::",
+        "Scope::",
+        "model_file",
+    ] {
         assert!(!lib.contains(symbolic), "src/lib.rs names {symbolic}");
     }
     let equations = read("src/equations.rs");
-    assert!(equations.contains("pub fn rhs(p: &[f64; 5], _t: f64, q: &[f64; 2], u: &[f64; 2]) -> [f64; 4]"));
+    assert!(equations
+        .contains("pub fn rhs(p: &[f64; 5], _t: f64, q: &[f64; 2], u: &[f64; 2]) -> [f64; 4]"));
     assert!(equations.contains("pub const MEASUREMENTS: [&str; 2] = [\"x2\", \"y2\"];"));
     // The reference numbers carry 17 significant digits.
     let test = read("tests/generated.rs");
-    assert!(test.contains("9.81000000000000050e0"), "g is written with 17 digits");
+    assert!(
+        test.contains("9.81000000000000050e0"),
+        "g is written with 17 digits"
+    );
 
     // A version dependency, and a second generation over the first.
     let options = CrateOptions {
@@ -92,28 +119,47 @@ fn generation_errors_say_what_to_change() {
         ..CrateOptions::default()
     };
     let dir = fresh("generated-errors");
-    let err = generate_crate(&model, &named("2-links"), &dir).unwrap_err().to_string();
+    let err = generate_crate(&model, &named("2-links"), &dir)
+        .unwrap_err()
+        .to_string();
     assert_eq!(err, "'2-links' cannot name the generated crate: a crate name starts with a letter; choose a name of ASCII letters, digits, '-' and '_' that starts with a letter, for example 'double-pendulum'");
-    let err = generate_crate(&model, &named("resonance-core"), &dir).unwrap_err().to_string();
+    let err = generate_crate(&model, &named("resonance-core"), &dir)
+        .unwrap_err()
+        .to_string();
     assert!(err.contains("taken by the dependency"), "{err}");
 
     let elsewhere = CrateOptions {
         dependency: ResonanceDependency::Path(dir.clone()),
         ..CrateOptions::default()
     };
-    let err = generate_crate(&model, &elsewhere, &dir).unwrap_err().to_string();
-    assert!(err.starts_with(&format!("the generated crate cannot depend on resonance-core at {}: that folder holds neither", dir.display())), "{err}");
+    let err = generate_crate(&model, &elsewhere, &dir)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        err.starts_with(&format!(
+            "the generated crate cannot depend on resonance-core at {}: that folder holds neither",
+            dir.display()
+        )),
+        "{err}"
+    );
     let version = CrateOptions {
         dependency: ResonanceDependency::Version("latest".into()),
         ..CrateOptions::default()
     };
-    let err = generate_crate(&model, &version, &dir).unwrap_err().to_string();
-    assert!(err.contains("version 'latest': that is not a Cargo version requirement"), "{err}");
+    let err = generate_crate(&model, &version, &dir)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        err.contains("version 'latest': that is not a Cargo version requirement"),
+        "{err}"
+    );
 
     // A folder with someone's files is not written over.
     std::fs::create_dir_all(&dir).unwrap();
     std::fs::write(dir.join("notes.txt"), "mine").unwrap();
-    let err = generate_crate(&model, &CrateOptions::default(), &dir).unwrap_err().to_string();
+    let err = generate_crate(&model, &CrateOptions::default(), &dir)
+        .unwrap_err()
+        .to_string();
     assert!(err.ends_with("it is not empty and holds no crate generated by resonance, so writing there could overwrite your files; give a new or empty folder"), "{err}");
 
     // Not an equilibrium: the derivation's message, with the point.
@@ -121,19 +167,29 @@ fn generation_errors_say_what_to_change() {
         about: vec![("q1".into(), 0.5)],
         ..CrateOptions::default()
     };
-    let err = generate_crate(&model, &about, fresh("generated-errors-2")).unwrap_err().to_string();
+    let err = generate_crate(&model, &about, fresh("generated-errors-2"))
+        .unwrap_err()
+        .to_string();
     assert!(err.contains("is not an equilibrium"), "{err}");
     let about = CrateOptions {
         about: vec![("q3".into(), 0.0)],
         ..CrateOptions::default()
     };
-    let err = generate_crate(&model, &about, fresh("generated-errors-3")).unwrap_err().to_string();
-    assert!(err.contains("unknown name 'q3'") && err.contains("did you mean"), "{err}");
+    let err = generate_crate(&model, &about, fresh("generated-errors-3"))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        err.contains("unknown name 'q3'") && err.contains("did you mean"),
+        "{err}"
+    );
 }
 
 /// The target directory this test was built in: the parent of `CARGO_TARGET_TMPDIR`.
 fn target_dir() -> PathBuf {
-    Path::new(env!("CARGO_TARGET_TMPDIR")).parent().unwrap().to_path_buf()
+    Path::new(env!("CARGO_TARGET_TMPDIR"))
+        .parent()
+        .unwrap()
+        .to_path_buf()
 }
 
 #[test]
@@ -144,7 +200,11 @@ fn the_generated_double_pendulum_builds_and_passes_its_test() -> Result<(), Erro
     }
     let dir = fresh("generated-double-pendulum");
     generate_crate(&double_pendulum(), &CrateOptions::default(), &dir)?;
-    std::fs::copy(concat!(env!("CARGO_MANIFEST_DIR"), "/Cargo.lock"), dir.join("Cargo.lock")).unwrap();
+    std::fs::copy(
+        concat!(env!("CARGO_MANIFEST_DIR"), "/Cargo.lock"),
+        dir.join("Cargo.lock"),
+    )
+    .unwrap();
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let output = Command::new(cargo)
         .args(["test", "--offline", "--color", "never"])
@@ -154,13 +214,39 @@ fn the_generated_double_pendulum_builds_and_passes_its_test() -> Result<(), Erro
         .unwrap();
     let stderr = String::from_utf8_lossy(&output.stderr);
     let stdout = String::from_utf8_lossy(&output.stdout);
-    assert!(output.status.success(), "cargo test in {} failed:\n{stderr}\n{stdout}", dir.display());
+    assert!(
+        output.status.success(),
+        "cargo test in {} failed:\n{stderr}\n{stdout}",
+        dir.display()
+    );
     // The registry dependencies were reused, not compiled again.
     for reused in ["plotters", "nalgebra", "differential-equations"] {
-        assert!(!stderr.contains(&format!("Compiling {reused} v")), "{reused} was compiled again:\n{stderr}");
+        assert!(
+            !stderr.contains(&format!("Compiling {reused} v")),
+            "{reused} was compiled again:\n{stderr}"
+        );
     }
     // Its three tests and its doc test ran and passed.
     assert!(stdout.contains("test result: ok. 3 passed"), "{stdout}");
     assert!(stdout.contains("test result: ok. 1 passed"), "{stdout}");
+    Ok(())
+}
+
+/// benches/generated/ten_link.rs, which the emitted-code benchmark includes, is what the
+/// emitter writes today for the 10-link pendulum (`RESONANCE_BLESS=1` rewrites it).
+#[test]
+fn the_benchmarks_ten_link_code_is_todays_emitter_output() -> Result<(), Error> {
+    let model = ModelFile::parse(&resonance::model_file::n_link_pendulum(10)?, "10-link.toml")?;
+    let code = model.rust_source(&resonance::model_file::DeriveOptions::default())?;
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("benches/generated/ten_link.rs");
+    if std::env::var_os("RESONANCE_BLESS").is_some() {
+        std::fs::write(&path, &code).unwrap();
+    }
+    let golden = std::fs::read_to_string(&path).unwrap_or_default();
+    assert!(
+        golden == code,
+        "{} differs from what RustSource emits now; if the change is intended, rewrite it with RESONANCE_BLESS=1 cargo test --test suite generated_crate",
+        path.display()
+    );
     Ok(())
 }

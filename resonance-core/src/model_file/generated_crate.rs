@@ -142,7 +142,13 @@ pub fn generate_crate(
 
     let library = name.replace('-', "_");
     let type_name = upper_camel(&name);
-    let fill = Fill::new(model, &name, &library, &type_name, &derivation.linear.about.0)?;
+    let fill = Fill::new(
+        model,
+        &name,
+        &library,
+        &type_name,
+        &derivation.linear.about.0,
+    )?;
     let forced: Vec<String> = derivation
         .linearization()
         .time_forcing()
@@ -242,8 +248,15 @@ fn check_crate_name(name: &str) -> Result<String> {
         .all(|c| c.is_ascii_alphanumeric() || c == '-' || c == '_')
     {
         Some("it holds a character other than an ASCII letter, digit, '-' or '_'")
-    } else if ["resonance-core", "resonance_core", "test", "core", "std", "self"]
-        .contains(&name)
+    } else if [
+        "resonance-core",
+        "resonance_core",
+        "test",
+        "core",
+        "std",
+        "self",
+    ]
+    .contains(&name)
     {
         Some("that name is taken by the dependency, the standard library or Cargo")
     } else {
@@ -301,9 +314,8 @@ fn dependency_line(dependency: &ResonanceDependency) -> Result<(String, String)>
         ResonanceDependency::Version(v) => {
             let fine = !v.is_empty()
                 && v.starts_with(|c: char| c.is_ascii_digit() || "^~=<>*".contains(c))
-                && v.chars().all(|c| {
-                    c.is_ascii_alphanumeric() || " .,*^~=<>+-".contains(c)
-                });
+                && v.chars()
+                    .all(|c| c.is_ascii_alphanumeric() || " .,*^~=<>+-".contains(c));
             if !fine {
                 return Err(Error::CoreDependency {
                     given: format!("version '{v}'"),
@@ -420,9 +432,11 @@ fn reference_values(model: &ModelFile, derivation: &super::Derivation) -> Result
         program.eval(&values, &mut out)?;
         let m = DMatrix::from_row_slice(n, n, &out[..n * n]);
         let f = DVector::from_column_slice(&out[n * n..]);
-        let a = m.clone().lu().solve(&f).ok_or(Error::SingularMass {
-            rcond: 0.0,
-        })?;
+        let a = m
+            .clone()
+            .lu()
+            .solve(&f)
+            .ok_or(Error::SingularMass { rcond: 0.0 })?;
         let dx: Vec<f64> = u.iter().copied().chain(a.iter().copied()).collect();
         if out.iter().chain(&dx).any(|x| !x.is_finite()) {
             return Err(Error::Undefined {
@@ -438,9 +452,7 @@ fn reference_values(model: &ModelFile, derivation: &super::Derivation) -> Result
             array(&q),
             array(&u)
         );
-        let rows: Vec<String> = (0..n)
-            .map(|i| array(&out[i * n..(i + 1) * n]))
-            .collect();
+        let rows: Vec<String> = (0..n).map(|i| array(&out[i * n..(i + 1) * n])).collect();
         let _ = writeln!(mass, "    [{}],", rows.join(", "));
         let _ = writeln!(forcing, "    {},", array(&out[n * n..]));
         let _ = writeln!(rhs, "    {},", array(&dx));
@@ -536,8 +548,16 @@ impl Fill {
             .constants()
             .iter()
             .map(|c| {
-                let unit = c.unit.as_deref().map(|u| format!(" {u}")).unwrap_or_default();
-                let doc = c.doc.as_deref().map(|d| format!(": {d}")).unwrap_or_default();
+                let unit = c
+                    .unit
+                    .as_deref()
+                    .map(|u| format!(" {u}"))
+                    .unwrap_or_default();
+                let doc = c
+                    .doc
+                    .as_deref()
+                    .map(|d| format!(": {d}"))
+                    .unwrap_or_default();
                 format!("/// - `{}` = {}{unit}{doc}", c.name, c.value)
             })
             .collect();
@@ -545,9 +565,10 @@ impl Fill {
             Some(d) => format!("{}: {d}", model.name()),
             None => model.name().to_string(),
         };
-        let file = Path::new(model.file())
-            .file_name()
-            .map_or_else(|| model.file().to_string(), |f| f.to_string_lossy().into_owned());
+        let file = Path::new(model.file()).file_name().map_or_else(
+            || model.file().to_string(),
+            |f| f.to_string_lossy().into_owned(),
+        );
         let first = model.coordinates().first().map_or("", |q| q.name.as_str());
         let coordinate_list: Vec<String> = model
             .coordinates()
@@ -607,18 +628,30 @@ mod tests {
     #[test]
     fn crate_names_are_checked_and_derived() {
         assert_eq!(default_crate_name("double-pendulum"), "double-pendulum");
-        assert_eq!(default_crate_name("5-link pendulum"), "model-5-link-pendulum");
+        assert_eq!(
+            default_crate_name("5-link pendulum"),
+            "model-5-link-pendulum"
+        );
         assert_eq!(upper_camel("model-5-link-pendulum"), "Model5LinkPendulum");
         let err = check_crate_name("2nd").unwrap_err().to_string();
-        assert!(err.starts_with("'2nd' cannot name the generated crate: a crate name starts with a letter"), "{err}");
+        assert!(
+            err.starts_with(
+                "'2nd' cannot name the generated crate: a crate name starts with a letter"
+            ),
+            "{err}"
+        );
         assert!(check_crate_name("resonance-core").is_err());
         assert!(check_crate_name("my pendulum").is_err());
     }
 
     #[test]
     fn the_dependency_profile_is_the_workspaces() {
-        let workspace = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../Cargo.toml"))
-            .unwrap_or_default();
-        assert!(workspace.contains(DEPENDENCY_PROFILE), "keep DEPENDENCY_PROFILE equal to the workspace's [profile.dev.package.\"*\"]");
+        let workspace =
+            std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../Cargo.toml"))
+                .unwrap_or_default();
+        assert!(
+            workspace.contains(DEPENDENCY_PROFILE),
+            "keep DEPENDENCY_PROFILE equal to the workspace's [profile.dev.package.\"*\"]"
+        );
     }
 }

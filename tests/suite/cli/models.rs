@@ -163,7 +163,14 @@ fn derive_rust_prints_the_emitted_equations() {
     assert!(code.contains("pub fn linear_stiffness(p: &[f64; 5]) -> [[f64; 2]; 2]"));
     assert!(code.contains("pub const MEASUREMENTS: [&str; 2] = [\"x2\", \"y2\"];"));
     // About another point: the linearization moves with it (or is refused there).
-    let (about, _) = run_ok(&["derive", &file, "--rust", "--about", "q2=3.141592653589793", "--allow-non-equilibrium"]);
+    let (about, _) = run_ok(&[
+        "derive",
+        &file,
+        "--rust",
+        "--about",
+        "q2=3.141592653589793",
+        "--allow-non-equilibrium",
+    ]);
     assert_ne!(about, code);
     let stderr = model_error(
         &["derive", &file, "--rust", "--about", "q1=0.5"],
