@@ -192,14 +192,11 @@ fn target_dir() -> PathBuf {
         .to_path_buf()
 }
 
-#[test]
-fn the_generated_double_pendulum_builds_and_passes_its_test() -> Result<(), Error> {
-    if std::env::var_os("RESONANCE_GENERATED_CRATE").is_none() {
-        eprintln!("skipped: building the generated crate takes about a minute; set RESONANCE_GENERATED_CRATE=1 to run it (CI does)");
-        return Ok(());
-    }
-    let dir = fresh("generated-double-pendulum");
-    generate_crate(&double_pendulum(), &CrateOptions::default(), &dir)?;
+/// Writes `model`'s crate into `name` under this test's folder, with the workspace's
+/// Cargo.lock, and runs its `cargo test` with this test's target directory.
+fn build_and_test(model: &ModelFile, options: &CrateOptions, name: &str) -> Result<(), Error> {
+    let dir = fresh(name);
+    generate_crate(model, options, &dir)?;
     std::fs::copy(
         concat!(env!("CARGO_MANIFEST_DIR"), "/Cargo.lock"),
         dir.join("Cargo.lock"),
@@ -230,6 +227,36 @@ fn the_generated_double_pendulum_builds_and_passes_its_test() -> Result<(), Erro
     assert!(stdout.contains("test result: ok. 3 passed"), "{stdout}");
     assert!(stdout.contains("test result: ok. 1 passed"), "{stdout}");
     Ok(())
+}
+
+#[test]
+fn generated_crates_build_and_pass_their_tests() -> Result<(), Error> {
+    if std::env::var_os("RESONANCE_GENERATED_CRATE").is_none() {
+        eprintln!("skipped: building the generated crates takes about a minute; set RESONANCE_GENERATED_CRATE=1 to run it (CI does)");
+        return Ok(());
+    }
+    build_and_test(
+        &double_pendulum(),
+        &CrateOptions::default(),
+        "generated-double-pendulum",
+    )?;
+    // Damped and driven, with no measurements: the sprung pendulum of models/ without its
+    // measurement, about its equilibrium theta = 0.
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/models/sprung-pendulum.toml");
+    let text = std::fs::read_to_string(path).unwrap();
+    let text: String = text
+        .lines()
+        .filter(|l| !l.starts_with("measurements"))
+        .map(|l| format!("{l}\n"))
+        .collect();
+    let driven = ModelFile::parse(&text, "driven-pendulum.toml")?;
+    assert!(driven.measurements().is_empty() && !driven.forces().is_empty());
+    let about = CrateOptions {
+        name: Some("driven-pendulum".into()),
+        about: vec![("theta".into(), 0.0)],
+        ..CrateOptions::default()
+    };
+    build_and_test(&driven, &about, "generated-driven-pendulum")
 }
 
 /// benches/generated/ten_link.rs, which the emitted-code benchmark includes, is what the
