@@ -28,7 +28,7 @@ const N: usize = 10;
 
 /// The three sides, built from the same model file.
 struct Sides {
-    p: [f64; 3 * N + 1],
+    p: [f64; 2 * N + 1],
     q: [f64; N],
     u: [f64; N],
     program: Program,
@@ -47,7 +47,7 @@ impl Sides {
         let mut outputs: Vec<Expr> = eom.mass_matrix().iter().flatten().cloned().collect();
         outputs.extend(eom.forcing().iter().cloned());
         let program = Program::compile(&outputs, &vars).unwrap();
-        let p: [f64; 3 * N + 1] = std::array::from_fn(|i| model.constants()[i].value);
+        let p: [f64; 2 * N + 1] = std::array::from_fn(|i| model.constants()[i].value);
         let q: [f64; N] = std::array::from_fn(|i| 0.5 - 0.1 * i as f64);
         let u: [f64; N] = std::array::from_fn(|i| 0.3 * (i as f64).sin());
         let inputs: Vec<f64> = p.iter().chain(&q).chain(&u).copied().chain([0.0]).collect();

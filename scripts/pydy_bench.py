@@ -10,9 +10,9 @@ at 100 Hz (1001 samples) by DOP853 with rtol = 1e-10 and atol = 1e-12.
 - PyDy: the equations by Kane's method (sympy.physics.mechanics), the right-hand side
   generated with `generate_ode_function(..., generator='cython')` (timed: that is code
   generation plus a C compile), integrated by scipy's `solve_ivp(method='DOP853')`.
-- Rust: `resonance generate` writes the crate, an example added to it runs
-  `free_response(10.0)` (the core's DOP853 on the emitted right-hand side), built with
-  `cargo run --release`.
+- Rust: `resonance generate` (the test-profile binary, `cargo run --bin resonance`) writes
+  the crate, an example added to it runs `free_response(10.0)` (the core's DOP853 on the
+  emitted right-hand side), built and run with `cargo run --release`.
 
 Each side's simulation is timed as the best of --repeats runs; the final angles of the
 two are compared, so both solved the same problem.
@@ -139,7 +139,7 @@ def rust_side(repeats, target_dir):
     env = dict(os.environ, CARGO_TARGET_DIR=target_dir)
     run = lambda args, **kw: subprocess.run(args, check=True, env=env, **kw)
     text = run(
-        [cargo, "run", "--quiet", "--release", "--bin", "resonance", "--", "derive", "--n-link", str(N_LINKS)],
+        [cargo, "run", "--quiet", "--bin", "resonance", "--", "derive", "--n-link", str(N_LINKS)],
         cwd=ROOT,
         capture_output=True,
         text=True,
@@ -149,7 +149,7 @@ def rust_side(repeats, target_dir):
     crate = os.path.join(work, "crate")
     start = time.perf_counter()
     run(
-        [cargo, "run", "--quiet", "--release", "--bin", "resonance", "--", "generate", model, "--out", crate],
+        [cargo, "run", "--quiet", "--bin", "resonance", "--", "generate", model, "--out", crate],
         cwd=ROOT,
         capture_output=True,
     )
@@ -183,7 +183,7 @@ def main():
     print(f"{'resonance generate (Rust, release)':34}{rust['seconds'] * 1e3:>11.2f} ms{rust['evaluations']:>18}{rust['generation']:>16.2f} s")
     print(f"{'PyDy Cython + solve_ivp':34}{pydy['seconds'] * 1e3:>11.2f} ms{pydy['evaluations']:>18}{pydy['generation']:>16.2f} s")
     print(f"ratio PyDy / Rust: {pydy['seconds'] / rust['seconds']:.1f}x; final angles agree to {difference:.1e} rad")
-    print("(Rust's code generation is `resonance generate` run once, the binary already built; PyDy's is generate_ode_function with the Cython compile)")
+    print("(code generation: `resonance generate` once with the test-profile binary, the crate's release build not counted; PyDy's generate_ode_function including its Cython compile)")
     if difference > 1e-6:
         print("the two final states differ: the runs did not solve the same problem", file=sys.stderr)
         sys.exit(1)
