@@ -10,7 +10,7 @@ at 100 Hz (1001 samples) by DOP853 with rtol = 1e-10 and atol = 1e-12.
 - PyDy: the equations by Kane's method (sympy.physics.mechanics), the right-hand side
   generated with `generate_ode_function(..., generator='cython')` (timed: that is code
   generation plus a C compile), integrated by scipy's `solve_ivp(method='DOP853')`.
-- Rust: `resonance generate` (the test-profile binary, `cargo run --bin resonance`) writes
+- Rust: `resonance generate` (the test-profile binary, `cargo build --bin resonance`) writes
   the crate, an example added to it runs `free_response(10.0)` (the core's DOP853 on the
   emitted right-hand side), built and run with `cargo run --release`.
 
@@ -138,21 +138,14 @@ def rust_side(repeats, target_dir):
     model = os.path.join(work, "5-link-pendulum.toml")
     env = dict(os.environ, CARGO_TARGET_DIR=target_dir)
     run = lambda args, **kw: subprocess.run(args, check=True, env=env, **kw)
-    text = run(
-        [cargo, "run", "--quiet", "--bin", "resonance", "--", "derive", "--n-link", str(N_LINKS)],
-        cwd=ROOT,
-        capture_output=True,
-        text=True,
-    ).stdout
+    run([cargo, "build", "--quiet", "--bin", "resonance"], cwd=ROOT)
+    resonance = os.path.join(target_dir, "debug", "resonance")
+    text = run([resonance, "derive", "--n-link", str(N_LINKS)], capture_output=True, text=True).stdout
     with open(model, "w") as f:
         f.write(text)
     crate = os.path.join(work, "crate")
     start = time.perf_counter()
-    run(
-        [cargo, "run", "--quiet", "--bin", "resonance", "--", "generate", model, "--out", crate],
-        cwd=ROOT,
-        capture_output=True,
-    )
+    run([resonance, "generate", model, "--out", crate], capture_output=True)
     generation = time.perf_counter() - start
     shutil.copy(os.path.join(ROOT, "Cargo.lock"), os.path.join(crate, "Cargo.lock"))
     example = TIMING_EXAMPLE.replace("Q0", repr(Q0)).replace("RTOL", repr(RTOL)).replace("ATOL", repr(ATOL))
@@ -183,7 +176,7 @@ def main():
     print(f"{'resonance generate (Rust, release)':34}{rust['seconds'] * 1e3:>11.2f} ms{rust['evaluations']:>18}{rust['generation']:>16.2f} s")
     print(f"{'PyDy Cython + solve_ivp':34}{pydy['seconds'] * 1e3:>11.2f} ms{pydy['evaluations']:>18}{pydy['generation']:>16.2f} s")
     print(f"ratio PyDy / Rust: {pydy['seconds'] / rust['seconds']:.1f}x; final angles agree to {difference:.1e} rad")
-    print("(code generation: `resonance generate` once with the test-profile binary, the crate's release build not counted; PyDy's generate_ode_function including its Cython compile)")
+    print("(code generation: one run of the test-profile `resonance generate` binary, the crate's release build not counted; PyDy's generate_ode_function including its Cython compile)")
     if difference > 1e-6:
         print("the two final states differ: the runs did not solve the same problem", file=sys.stderr)
         sys.exit(1)
