@@ -18,6 +18,7 @@ mod modal;
 mod model_files;
 mod model_proptest;
 mod nonlinear;
+mod notebook;
 mod one_model;
 #[cfg(feature = "plot")]
 mod plots;
