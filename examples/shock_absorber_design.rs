@@ -569,7 +569,7 @@ fn superpose(
     let mut sums: Vec<Vec<f64>> = Vec::new();
     let mut time = Vec::new();
     for ground in grounds {
-        let run = van.ground_excitation_response_on(ground, sampling.clone())?;
+        let run = van.ground_excitation_response_on(ground, sampling)?;
         time = run.time().to_vec();
         for (j, name) in names.iter().enumerate() {
             let column = run.column(name)?;
