@@ -368,6 +368,19 @@ fn main() -> Outcome {
                 .size(900, 450)
                 .save(&path)?;
             wrote(&path);
+            // A still with the rear wheels on the hump, then the drive.
+            let index = (0.9 * 200.0) as usize;
+            let path = out.join("worn_van_on_the_hump.png");
+            let mut still = van.configuration_drawing_of(&worn, index)?;
+            still.set_size(640, 280).save(&path)?;
+            wrote(&path);
+            let clip = worn.between(0.0, pick(3.0, 0.5))?;
+            let animation = van
+                .animate_configuration(&clip, pick(15.0, 10.0))?
+                .size(640, 280);
+            let path = out.join("worn_van_over_the_hump.gif");
+            animation.save(&path)?;
+            wrote(&path);
         }
     }
 
@@ -427,6 +440,7 @@ fn half_car() -> Result<MultiDoFLinearSystem, resonance::Error> {
         ("seat_mass", SEAT_MASS, "kg"),
         ("seat_stiffness", SEAT_STIFFNESS, "N/m"),
         ("seat_damping", SEAT_DAMPING, "N s/m"),
+        ("travel_speed", TEST_SPEED, "m/s"),
     ] {
         van.add_constant(name, value)?;
         van.set_unit(name, unit)?;
@@ -467,7 +481,58 @@ fn half_car() -> Result<MultiDoFLinearSystem, resonance::Error> {
             (mass, matrix(cf, cr, cs, a, b), matrix(kf, kr, ks, a, b))
         },
     ))?;
+    draw(&mut van)?;
     Ok(van)
+}
+
+/// The van drawn to scale at the hump, the view following it: wheels on the road (no wheel
+/// hop in this model), springs and dampers up to the body, the driver on the cushion.
+fn draw(van: &mut MultiDoFLinearSystem) -> Result<(), resonance::Error> {
+    const RIDE_HEIGHT: f64 = 1.1; // m, the body's centre above the road at rest
+    const WHEEL: f64 = 0.3; // m, radius
+    van.set_configuration_drawing(drawing_by_name(
+        ["travel_speed", "heave", "pitch", "seat", "time"],
+        |[u, z, theta, seat, t], canvas| {
+            let (a, b) = (FRONT_TO_CG, CG_TO_REAR);
+            let front = *u * (*t - HUMP_TIME); // the front axle's distance past the hump's start
+            let centre = front - a;
+            let road: Vec<(f64, f64)> = (0..=200)
+                .map(|i| centre - 4.0 + 8.0 * i as f64 / 200.0)
+                .map(|x| (x, hump(x)))
+                .collect();
+            canvas.polyline(road).width(3.0);
+            let body = |arm: f64| RIDE_HEIGHT + *z + arm * *theta; // over a point arm ahead of the CG
+            for (x, arm) in [(front, a), (front - a - b, -b)] {
+                let axle = (x, hump(x) + WHEEL);
+                canvas.circle(axle, WHEEL).fill(Color::GRAY);
+                canvas.spring((x - 0.12, axle.1), (x - 0.12, body(arm) - 0.25), 0.12, 5);
+                canvas.damper((x + 0.12, axle.1), (x + 0.12, body(arm) - 0.25), 0.1);
+            }
+            canvas
+                .rectangle((centre, RIDE_HEIGHT + *z), 4.4, 0.5, theta.to_degrees())
+                .fill(Color::BLUE);
+            let cushion = body(a) + 0.25;
+            let driver = RIDE_HEIGHT + 0.85 + *seat; // the driver's centre
+            canvas.spring((front, cushion), (front, driver - 0.2), 0.1, 4);
+            canvas
+                .rectangle((front, driver), 0.35, 0.4, 0.0)
+                .fill(Color::ORANGE);
+            canvas.text(
+                (centre - 3.8, 2.45),
+                format!(
+                    "t = {:.2} s at {} m/s; pitch {:+.1}°",
+                    *t,
+                    *u,
+                    theta.to_degrees()
+                ),
+            );
+            canvas.xlim(centre - 4.0, centre + 4.0).ylim(-0.2, 2.7);
+            canvas.equal_aspect(true);
+            canvas
+                .xlabel("distance past the hump's start [m]")
+                .ylabel("height [m]");
+        },
+    ))
 }
 
 /// Which axle's road a ground motion is.
@@ -516,6 +581,7 @@ fn drive(
     span: f64,
     rate: f64,
 ) -> Result<Trajectory, resonance::Error> {
+    van.set_constant("travel_speed", speed)?;
     let sampling = Sampling::until(span).at_rate(rate);
     let times = sampling.times()?;
     let road = |delay: f64| -> Vec<f64> {
