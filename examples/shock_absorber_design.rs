@@ -35,8 +35,14 @@
 //! twice the road's; the "real" car's rear body point, driven by a sinusoidal road under
 //! both axles, moves with the rear quarter car's closed-form transmissibility.
 //!
-//! Run with `cargo run --release --example shock_absorber_design`; it writes into
-//! `target/examples/shock_absorber_design/`. `RESONANCE_SHORT=1` records 4 s instead of 8.
+//! What the student reports besides: the new shocks meet the criterion on the real van
+//! too, and the driver's RMS acceleration over the hump falls, but the peak acceleration
+//! grows at the higher speeds: stronger damping passes short, sharp inputs on.
+//!
+//! Run with `cargo run --release --example shock_absorber_design`; it writes the data and
+//! fits, the transmissibilities, the driver's acceleration before and after, a still and
+//! an animation of the van into `target/examples/shock_absorber_design/`.
+//! `RESONANCE_SHORT=1` records 4 s instead of 8 and animates half a second.
 
 mod common;
 
