@@ -96,9 +96,7 @@ fn text(name: &str, modes: &DampedModes) -> String {
     for (i, m) in modes.modes().iter().enumerate() {
         let l = m.eigenvalue;
         let wn = m.natural_frequency();
-        let zeta = m
-            .damping_ratio()
-            .map_or("none (λ = 0)".to_string(), |z| fixed6(z));
+        let zeta = m.damping_ratio().map_or("none (λ = 0)".to_string(), fixed6);
         out.push_str(&format!(
             "\n{}: λ = {} 1/s, natural frequency {} rad/s ({} Hz), damping ratio {zeta}, {}\n",
             i + 1,
