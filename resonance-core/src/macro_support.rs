@@ -5,10 +5,10 @@
 
 pub use crate::binding::{by_name, drawing_by_name};
 pub use crate::error::{Error, Result};
-pub use crate::linear::{Forcing, LinearSystem, SingleDoFLinear};
+pub use crate::linear::{Forcing, LinearSystem, MultiDoFLinearSystem, SingleDoFLinear};
 pub use crate::model::Model;
 pub use crate::nonlinear::{Crossing, EventAction, NonLinearSystem};
-pub use crate::parameters::Slot;
+pub use crate::parameters::{Group, Slot};
 pub use crate::plot::{Arg, Canvas, ConfigurationDrawing};
 pub use crate::system::System;
 
@@ -77,6 +77,108 @@ pub fn remove_undeclared(model: &mut Model, declared: &[&str], name: &str) -> Re
         });
     }
     model.remove(name)
+}
+
+/// The operating point of a derived system's `linear_system`: every coordinate and speed
+/// named in `point` (the others are 0), checked by name and for finite values. Returns the
+/// coordinates and the speeds, in the system's order.
+pub fn operating_point(model: &Model, point: &[(&str, f64)]) -> Result<(Vec<f64>, Vec<f64>)> {
+    let p = model.parameters();
+    let mut q = vec![0.0; p.count(Group::Coordinate)];
+    let mut u = vec![0.0; p.count(Group::Speed)];
+    for (name, value) in point {
+        let place = match p.find(name) {
+            Some((Group::Coordinate, i)) => &mut q[i],
+            Some((Group::Speed, i)) => &mut u[i],
+            _ => {
+                let names: Vec<&str> = p
+                    .names(Group::Coordinate)
+                    .chain(p.names(Group::Speed))
+                    .collect();
+                return Err(Error::unknown_name(
+                    name,
+                    "the coordinates and speeds of the operating point",
+                    names,
+                ));
+            }
+        };
+        *place = crate::error::finite(|| format!("the operating point's value of '{name}'"), *value)?;
+    }
+    Ok((q, u))
+}
+
+/// Refuses an operating point where the generalized forces `residual` (of the system at
+/// rest, at the current constants) do not vanish, relative to `scale` (the largest entry
+/// of M and K there), with the message of the symbolic systems' `linear_system`.
+pub fn check_equilibrium(
+    model: &Model,
+    (q, u): (&[f64], &[f64]),
+    residual: &[f64],
+    scale: f64,
+) -> Result<()> {
+    if residual.iter().all(|r| r.abs() <= 1e-12 * scale.max(1.0)) {
+        return Ok(());
+    }
+    let p = model.parameters();
+    let point: Vec<String> = p
+        .names(Group::Coordinate)
+        .zip(q)
+        .chain(p.names(Group::Speed).zip(u))
+        .map(|(name, x)| format!("{name} = {}", crate::error::num(*x)))
+        .collect();
+    Err(Error::not_an_equilibrium(
+        point.join(", "),
+        p.names(Group::Coordinate).zip(residual.iter().copied()),
+        "choose an equilibrium (NonLinearSystem::equilibrium finds one near the current coordinates)",
+    ))
+}
+
+/// The linear system of deviations from the operating point `(q, u)`: the constants with
+/// their values and units, each coordinate and speed as its deviation (the current value
+/// minus the point's), with its unit. The caller attaches the matrices and the forcing.
+pub fn linear_about(model: &Model, (q, u): (&[f64], &[f64])) -> Result<MultiDoFLinearSystem> {
+    let p = model.parameters();
+    let mut sys = MultiDoFLinearSystem::new();
+    let unit = |sys: &mut MultiDoFLinearSystem, name: &str| -> Result<()> {
+        if let Some(unit) = p.unit(name)? {
+            sys.set_unit(name, &unit)?;
+        }
+        Ok(())
+    };
+    for name in p.names(Group::Constant) {
+        sys.add_constant(name, p.constant(name)?)?;
+        unit(&mut sys, name)?;
+    }
+    let speeds: Vec<&str> = p.names(Group::Speed).collect();
+    for (i, name) in p.names(Group::Coordinate).enumerate() {
+        let speed = speeds[i];
+        sys.add_coordinate_with_speed(
+            name,
+            p.coordinate(name)? - q[i],
+            speed,
+            p.speed(speed)? - u[i],
+        )?;
+        unit(&mut sys, name)?;
+        unit(&mut sys, speed)?;
+    }
+    Ok(sys)
+}
+
+/// `-a`, for the damping and stiffness matrices `-∂f/∂u`, `-∂f/∂q`.
+pub fn negated<const N: usize>(mut a: Square<N>) -> Square<N> {
+    for x in a.iter_mut().flatten() {
+        *x = -*x;
+    }
+    a
+}
+
+/// The largest magnitude among the entries of `matrices`, the scale of an equilibrium's
+/// residual.
+pub fn largest<const N: usize>(matrices: &[&Square<N>]) -> f64 {
+    matrices
+        .iter()
+        .flat_map(|m| m.iter().flatten())
+        .fold(0.0_f64, |a, x| a.max(x.abs()))
 }
 
 #[cfg(test)]

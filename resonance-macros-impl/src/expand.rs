@@ -12,7 +12,7 @@ use proc_macro2::{Ident, Span, TokenStream};
 use quote::{format_ident, quote, quote_spanned};
 
 use crate::case::upper_camel;
-use crate::model::{Action, Crossing, Definition, Function, Group, Quantity, Role};
+use crate::model::{Action, Crossing, Definition, Energy, Function, Group, Quantity, Role};
 use crate::options::Options;
 use crate::parse::Parsed;
 use crate::shapes;
@@ -33,6 +33,16 @@ pub fn expand(options: &Options, parsed: Parsed, checked: &Checked, valid: bool)
     let family = checked.family;
     let accessors = accessors(def, checked, &p);
     let defaults = defaults_checked(def);
+    let derived = match &checked.derived {
+        Some(d) => match crate::derived_code::modules(d) {
+            Ok(modules) => {
+                let methods = crate::derived_code::methods(d, &p);
+                quote!(#modules impl #name { #methods })
+            }
+            Err(e) => e.to_compile_error(),
+        },
+        None => TokenStream::new(),
+    };
     let build = if valid {
         build(def, checked, &p, &type_name)
     } else {
@@ -69,6 +79,8 @@ pub fn expand(options: &Options, parsed: Parsed, checked: &Checked, valid: bool)
             #(#items)*
 
             #defaults
+
+            #derived
 
             #[doc = #doc]
             #[derive(Clone)]
@@ -284,10 +296,11 @@ fn accessors(def: &Definition, checked: &Checked, p: &TokenStream) -> TokenStrea
             continue;
         }
         let ident = &m.ident;
-        let unit = match &m.role {
-            Role::Measurement { unit: Some(u) } => format!(", in {u}"),
-            _ => String::new(),
-        };
+        let unit = m
+            .role
+            .measurement_unit()
+            .map(|u| format!(", in {u}"))
+            .unwrap_or_default();
         let doc = format!(
             " The measurement `{}`{unit} at the current state and `time = 0`. {}",
             m.name,
@@ -358,16 +371,18 @@ fn build(def: &Definition, checked: &Checked, p: &TokenStream, type_name: &str) 
         body.extend(
             quote!(__model.add_measurement(#name, #p::by_name([#(#names),*], |#bound| #call))?;),
         );
-        if let Role::Measurement { unit: u } = &m.role {
-            body.extend(unit(name, u));
-        }
+        body.extend(unit(name, &m.role.measurement_unit().map(str::to_string)));
     }
     body.extend(quote!(let mut __sys = Self { __model };));
     for f in &def.functions {
         let (names, bound, call) = call(f, p);
         let by_name = quote!(#p::by_name([#(#names),*], |#bound| #call));
         let attach = match &f.role {
-            Role::Measurement { .. } => continue,
+            Role::Measurement { .. } | Role::GeneralizedForce { .. } => continue,
+            Role::Energy { kind, .. } => match (&checked.derived, kind) {
+                (Some(derived), Energy::Kinetic) => crate::derived_code::attach(derived, p),
+                _ => continue,
+            },
             Role::Coefficients => {
                 quote!(#p::SingleDoFLinear::set_canonical_coefficients(&mut __sys, #by_name))
             }

@@ -10,6 +10,8 @@
 //! 2. [`validate`]: the naming rules of [`resonance_sym::names`], every parameter name
 //!    bound to a declared name, the roles' return shapes and the one set of equations;
 //! 3. [`expand`]: the system struct, its accessors and its `Default`, on the core's model;
+//!    in the energies form (`#[kinetic]`, `#[potential]`, ...), [`derive`] first reads the
+//!    energies' bodies ([`energies`]) and derives and emits the equations of motion;
 //! 4. every error is collected ([`errors::Errors`]) and reported together, spanned on the
 //!    user's token, beside the expanded module, so no follow-on errors appear.
 //!
@@ -33,6 +35,9 @@
 
 pub mod args;
 mod case;
+pub mod derive;
+mod derived_code;
+pub mod energies;
 pub mod errors;
 pub mod expand;
 pub mod model;
@@ -61,7 +66,10 @@ pub fn system(attr: TokenStream, item: TokenStream) -> TokenStream {
     let Some(parsed) = parse::parse(module, &mut errors) else {
         return errors.into_compile_errors();
     };
-    let checked = validate::validate(&parsed.definition, &mut errors);
+    let mut checked = validate::validate(&parsed.definition, &mut errors);
+    if errors.is_empty() && derive::is_energies(&parsed.definition) {
+        checked.derived = derive::derive(&parsed.definition, &checked, &mut errors);
+    }
     let mut out = expand::expand(&options, parsed, &checked, errors.is_empty());
     out.extend(errors.into_compile_errors());
     out

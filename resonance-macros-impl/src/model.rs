@@ -71,6 +71,17 @@ pub enum Action {
     Switch { constant: Ident, value: Expr },
 }
 
+/// Which energy an energies-form function gives (see [`Role::Energy`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Energy {
+    /// `#[kinetic]`: T, of the constants, coordinates, speeds and time.
+    Kinetic,
+    /// `#[potential]`: V, of the constants, coordinates and time.
+    Potential,
+    /// `#[dissipation]`: Rayleigh's dissipation function R.
+    Dissipation,
+}
+
 /// What an attached function does.
 pub enum Role {
     /// `#[canonical_coefficients]`: `(m, c, k)` of one degree of freedom.
@@ -91,6 +102,25 @@ pub enum Role {
     Event { crossing: Crossing, action: Action },
     /// `#[configuration_drawing]`: draws on the canvas it is given.
     Drawing,
+    /// `#[kinetic]`, `#[potential]`, `#[dissipation]`: an energy the equations of motion
+    /// are derived from at expansion; its body is read symbolically. It is a measurement
+    /// too, named by its function.
+    Energy {
+        /// Which energy.
+        kind: Energy,
+        /// The measurement's unit, if given.
+        unit: Option<String>,
+        /// The body, read by [`crate::energies`].
+        body: Box<syn::Block>,
+    },
+    /// `#[generalized_force(coordinate = q)]`: a generalized force on `q` in the energies
+    /// form (it may read the state and `time`); its body is read symbolically.
+    GeneralizedForce {
+        /// The coordinate it acts on.
+        coordinate: Ident,
+        /// The body, read by [`crate::energies`].
+        body: Box<syn::Block>,
+    },
 }
 
 impl Role {
@@ -106,6 +136,8 @@ impl Role {
             Role::Friction { .. } => "friction function",
             Role::Event { .. } => "event function",
             Role::Drawing => "configuration drawing function",
+            Role::Energy { kind, .. } => kind.label(),
+            Role::GeneralizedForce { .. } => "generalized force",
         }
     }
 
@@ -121,6 +153,8 @@ impl Role {
             Role::Friction { .. } => "friction",
             Role::Event { .. } => "event",
             Role::Drawing => "configuration_drawing",
+            Role::Energy { kind, .. } => kind.attribute(),
+            Role::GeneralizedForce { .. } => "generalized_force",
         }
     }
 
@@ -128,8 +162,54 @@ impl Role {
     pub fn is_equations(&self) -> bool {
         matches!(
             self,
-            Role::Coefficients | Role::Matrices | Role::Equations | Role::MassMatrix
+            Role::Coefficients
+                | Role::Matrices
+                | Role::Equations
+                | Role::MassMatrix
+                | Role::Energy {
+                    kind: Energy::Kinetic,
+                    ..
+                }
         )
+    }
+
+    /// Whether the function is a measurement (named by the function): a
+    /// `#[measurement]`, and the energies of the energies form.
+    pub fn is_measurement(&self) -> bool {
+        matches!(self, Role::Measurement { .. } | Role::Energy { .. })
+    }
+
+    /// A measurement's unit, when it has one.
+    pub fn measurement_unit(&self) -> Option<&str> {
+        match self {
+            Role::Measurement { unit } | Role::Energy { unit, .. } => unit.as_deref(),
+            _ => None,
+        }
+    }
+
+    /// Whether the function is read symbolically (the energies form).
+    pub fn is_symbolic(&self) -> bool {
+        matches!(self, Role::Energy { .. } | Role::GeneralizedForce { .. })
+    }
+}
+
+impl Energy {
+    /// How messages name it.
+    pub fn label(self) -> &'static str {
+        match self {
+            Energy::Kinetic => "kinetic energy",
+            Energy::Potential => "potential energy",
+            Energy::Dissipation => "dissipation function",
+        }
+    }
+
+    /// The attribute that gives it.
+    pub fn attribute(self) -> &'static str {
+        match self {
+            Energy::Kinetic => "kinetic",
+            Energy::Potential => "potential",
+            Energy::Dissipation => "dissipation",
+        }
     }
 }
 
@@ -179,10 +259,8 @@ impl Definition {
         self.quantities.iter().filter(move |q| q.group == group)
     }
 
-    /// The measurements, in order.
+    /// The measurements, in order (the energies of the energies form included).
     pub fn measurements(&self) -> impl Iterator<Item = &Function> {
-        self.functions
-            .iter()
-            .filter(|f| matches!(f.role, Role::Measurement { .. }))
+        self.functions.iter().filter(|f| f.role.is_measurement())
     }
 }

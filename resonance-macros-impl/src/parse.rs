@@ -7,13 +7,15 @@ use syn::spanned::Spanned;
 use syn::{Attribute, Expr, Ident, Item, ItemMod, Type};
 
 use crate::errors::Errors;
-use crate::model::{Action, Crossing, Definition, Function, Group, Param, Quantity, Role};
+use crate::model::{
+    Action, Crossing, Definition, Energy, Function, Group, Param, Quantity, Role,
+};
 
 /// The attributes that declare quantities, on `const` items.
 const QUANTITY_ATTRIBUTES: [&str; 3] = ["constant", "coordinate", "speed"];
 
 /// The attributes that give a function its role.
-const ROLE_ATTRIBUTES: [&str; 9] = [
+const ROLE_ATTRIBUTES: [&str; 13] = [
     "canonical_coefficients",
     "canonical_matrices",
     "equations",
@@ -23,6 +25,10 @@ const ROLE_ATTRIBUTES: [&str; 9] = [
     "friction",
     "event",
     "configuration_drawing",
+    "kinetic",
+    "potential",
+    "dissipation",
+    "generalized_force",
 ];
 
 /// A parsed module: what it declares, and the module to emit (helpers stripped).
@@ -272,7 +278,10 @@ fn function(f: &syn::ItemFn, helpers: &[Attribute], errors: &mut Errors) -> Opti
         }
         role = Some((parsed, attr.span()));
     }
-    let (role, role_span) = role?;
+    let (mut role, role_span) = role?;
+    if let Role::Energy { body, .. } | Role::GeneralizedForce { body, .. } = &mut role {
+        *body = f.block.clone();
+    }
     let mut params = Vec::with_capacity(f.sig.inputs.len());
     for input in &f.sig.inputs {
         match input {
@@ -363,8 +372,39 @@ fn role_of(name: &str, attr: &Attribute) -> syn::Result<Role> {
             speed: one_name(attr, "speed")?,
         }),
         "event" => event(attr),
+        "kinetic" => energy(attr, Energy::Kinetic),
+        "potential" => energy(attr, Energy::Potential),
+        "dissipation" => energy(attr, Energy::Dissipation),
+        "generalized_force" => Ok(Role::GeneralizedForce {
+            coordinate: one_name(attr, "coordinate")?,
+            body: Box::new(syn::parse_quote!({})),
+        }),
         _ => unreachable!("only role attributes reach here"),
     }
+}
+
+/// `#[kinetic]`, `#[potential]` or `#[dissipation]`, with an optional `unit = "..."` (of
+/// the energy as a measurement); the body is filled in by the caller.
+fn energy(attr: &Attribute, kind: Energy) -> syn::Result<Role> {
+    let mut unit = None;
+    if matches!(attr.meta, syn::Meta::List(_)) {
+        attr.parse_nested_meta(|meta| {
+            if meta.path.is_ident("unit") {
+                unit = Some(meta.value()?.parse::<syn::LitStr>()?.value());
+                Ok(())
+            } else {
+                Err(meta.error(format!(
+                    "unknown key in #[{}]; the key is: unit = \"...\" (its unit as a measurement)",
+                    kind.attribute()
+                )))
+            }
+        })?;
+    }
+    Ok(Role::Energy {
+        kind,
+        unit,
+        body: Box::new(syn::parse_quote!({})),
+    })
 }
 
 /// The `key = name` of `#[role(key = name)]`.

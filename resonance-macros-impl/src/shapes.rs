@@ -84,7 +84,11 @@ pub fn check(role: &Role, output: Option<&Type>, dof: usize) -> Result<(), Strin
             "the mass matrix and the forces of its {dof} coordinates: `([[f64; {dof}]; {dof}], [f64; {dof}])`"
         ),
         Role::Friction { .. } => "the friction level `f64`, or `(f64, f64)` for (kinetic, static)".to_string(),
-        Role::Measurement { .. } | Role::Forcing { .. } | Role::Event { .. } => "one number: `f64`".to_string(),
+        Role::Measurement { .. }
+        | Role::Forcing { .. }
+        | Role::Event { .. }
+        | Role::Energy { .. }
+        | Role::GeneralizedForce { .. } => "one number: `f64`".to_string(),
     };
     let Some(ty) = output else {
         return Err(format!("the {} must return {expected}", role.label()));
@@ -102,7 +106,11 @@ pub fn check(role: &Role, output: Option<&Type>, dof: usize) -> Result<(), Strin
             is_f64(ty)
                 || matches!(tuple(ty), Some(e) if e.len() == 2 && e.iter().all(|t| is_f64(t)))
         }
-        Role::Measurement { .. } | Role::Forcing { .. } | Role::Event { .. } => is_f64(ty),
+        Role::Measurement { .. }
+        | Role::Forcing { .. }
+        | Role::Event { .. }
+        | Role::Energy { .. }
+        | Role::GeneralizedForce { .. } => is_f64(ty),
         Role::Drawing => true,
     };
     if fits {

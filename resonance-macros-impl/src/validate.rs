@@ -9,7 +9,7 @@ use proc_macro2::Span;
 use syn::spanned::Spanned;
 
 use crate::errors::Errors;
-use crate::model::{Action, Definition, Function, Group, Role};
+use crate::model::{Action, Definition, Energy, Function, Group, Role};
 use crate::shapes;
 use resonance_sym::names;
 
@@ -32,6 +32,8 @@ pub struct Checked {
     pub dof: usize,
     /// For each coordinate, in order, the position of its speed among the speeds.
     pub speed_of: Vec<Option<usize>>,
+    /// The equations derived from the energies (the energies form, once checked).
+    pub derived: Option<crate::derive::Derived>,
 }
 
 /// What a name is, for binding parameters.
@@ -157,7 +159,7 @@ pub fn validate(def: &Definition, errors: &mut Errors) -> Checked {
             let span = f.output.as_ref().map_or(f.ident.span(), |t| t.span());
             errors.at(span, message);
         }
-        let own = if matches!(f.role, Role::Measurement { .. }) {
+        let own = if f.role.is_measurement() {
             measurement_index += 1;
             Some(measurement_index - 1)
         } else {
@@ -232,6 +234,9 @@ pub fn validate(def: &Definition, errors: &mut Errors) -> Checked {
                     );
                 }
             }
+            if f.role.is_symbolic() {
+                symbolic_parameter(f, name, kind, p.ident.span(), errors);
+            }
             let constants_only = match f.role {
                 Role::Coefficients | Role::Matrices => Some(
                     "coefficients are constants (a coefficient that changes with the state makes the system nonlinear: use #[equations] or #[mass_matrix_equations])",
@@ -270,6 +275,38 @@ pub fn validate(def: &Definition, errors: &mut Errors) -> Checked {
         family,
         dof,
         speed_of,
+        derived: None,
+    }
+}
+
+/// What an energy function may read: constants, coordinates, speeds (not the potential)
+/// and `time`, never a measurement (its body is read symbolically).
+fn symbolic_parameter(f: &Function, name: &str, kind: Kind, span: Span, errors: &mut Errors) {
+    let what = format!("{} `{}`", f.role.label(), f.ident);
+    match kind {
+        Kind::Measurement(..) => errors.at(
+            span,
+            format!(
+                "the {what} reads the measurement '{name}'; an energy is read symbolically and reads constants, coordinates, speeds and `time` only: write the measurement's expression in its body"
+            ),
+        ),
+        Kind::Quantity(Group::Speed)
+            if matches!(
+                f.role,
+                Role::Energy {
+                    kind: Energy::Potential,
+                    ..
+                }
+            ) =>
+        {
+            errors.at(
+                span,
+                format!(
+                    "the {what} reads the speed '{name}'; a potential energy depends on the coordinates, constants and time only (put terms with speeds in the #[kinetic] energy, damping in the #[dissipation] function)"
+                ),
+            )
+        }
+        _ => {}
     }
 }
 
@@ -421,7 +458,36 @@ fn family(def: &Definition, dof: usize, errors: &mut Errors) -> Family {
             "this system declares no coordinate: add one with its speed, `#[coordinate(speed = v)] const x: f64 = 0.0;` and `#[speed] const v: f64 = 0.0;`",
         );
     }
+    let symbolic: Vec<&Function> = def
+        .functions
+        .iter()
+        .filter(|f| f.role.is_symbolic() && !f.role.is_equations())
+        .collect();
+    if let (Some(f), Some(first)) = (symbolic.first(), equations.first()) {
+        if !first.role.is_symbolic() {
+            errors.at(
+                f.role_span,
+                format!(
+                    "#[{}] belongs to the energies form, whose equations are derived from a #[kinetic] energy, and this system's equations are given by `{}` (#[{}]): keep one form",
+                    f.role.attribute(),
+                    first.ident,
+                    first.role.attribute()
+                ),
+            );
+        }
+    }
     let Some(first) = equations.first() else {
+        if let Some(f) = symbolic.first() {
+            errors.at(
+                f.role_span,
+                format!(
+                    "the energies form derives the equations from the kinetic energy, and this system has none: add `#[kinetic] fn kinetic_energy(...) -> f64` beside the {} `{}`",
+                    f.role.label(),
+                    f.ident
+                ),
+            );
+            return Family::NonLinear;
+        }
         errors.at(
             def.module.span(),
             "this system has no equations: mark one function #[canonical_coefficients] (linear, one coordinate), #[canonical_matrices] (linear, many), #[equations] or #[mass_matrix_equations] (nonlinear)",
@@ -499,6 +565,7 @@ fn check_targets(
                 );
             }
         }
+        Role::GeneralizedForce { coordinate, .. } => expect(coordinate, Group::Coordinate),
         Role::Friction { speed } => {
             expect(speed, Group::Speed);
             if linear {

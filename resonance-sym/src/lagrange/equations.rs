@@ -101,6 +101,37 @@ impl EquationsOfMotion {
         &self.forcing
     }
 
+    /// The equations without the terms of f that depend on time, and those terms (one
+    /// per coordinate, 0 where there are none): the system at rest, whose equilibria and
+    /// Jacobians a linearization reads, and the input that drives it.
+    ///
+    /// ```
+    /// # mod resonance { pub mod sym { pub use resonance_sym::*; } }
+    /// use resonance::sym::{Lagrange, Scope};
+    /// let mut s = Scope::new();
+    /// s.constants(["m", "k", "F", "w"])?;
+    /// s.coordinate_with_speed("x", "v")?;
+    /// let mut lm = Lagrange::new(&s)?;
+    /// lm.kinetic_energy("m*v^2/2")?.potential_energy("k*x^2/2")?;
+    /// lm.generalized_force("x", "F*cos(w*time)")?;
+    /// let (at_rest, driving) = lm.equations_of_motion()?.split_time();
+    /// assert_eq!(at_rest.forcing()[0].to_string(), "-k*x");
+    /// assert_eq!(driving[0].to_string(), "F*cos(w*time)");
+    /// # Ok::<(), resonance::sym::Error>(())
+    /// ```
+    pub fn split_time(&self) -> (EquationsOfMotion, Vec<Expr>) {
+        let (fixed, varying): (Vec<Expr>, Vec<Expr>) = self
+            .forcing
+            .iter()
+            .map(super::linearization::split_time)
+            .unzip();
+        let at_rest = EquationsOfMotion {
+            forcing: fixed,
+            ..self.clone()
+        };
+        (at_rest, varying)
+    }
+
     /// The equations as expressions that vanish along a motion: `M q̈ − f`.
     pub fn equations(&self) -> Vec<Expr> {
         let accelerations: Vec<Expr> = self.speeds.iter().filter_map(|u| u.dt().ok()).collect();

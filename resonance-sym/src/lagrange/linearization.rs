@@ -221,7 +221,7 @@ impl EquationsOfMotion {
 }
 
 /// Splits a sum into its terms that do not depend on time and those that do.
-fn split_time(e: &Expr) -> (Expr, Expr) {
+pub(super) fn split_time(e: &Expr) -> (Expr, Expr) {
     let time = Expr::time();
     match e.node() {
         Node::Add(terms) => {
