@@ -10,6 +10,7 @@ mod chain;
 mod cli;
 mod derived;
 mod dogfood;
+mod energies;
 mod forced;
 mod linear_free_response;
 mod measured;
