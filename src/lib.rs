@@ -35,7 +35,10 @@ pub use resonance_core::*;
 
 /// Turns an inline module of constants, coordinates, speeds and plain functions into a
 /// compiled system whose functions' parameters bind by name; see the guide's chapter
-/// "The `#[system]` macro" and [`args!`].
+/// "The `#[system]` macro" and [`args!`]. In the energies form (`#[kinetic]`,
+/// `#[potential]`, `#[dissipation]`, `#[generalized_force(coordinate = q)]`) the
+/// equations are derived from the functions' bodies at compile time: see the guide's
+/// chapter "Systems from their energies".
 ///
 /// ```
 /// #[resonance::system]
@@ -141,4 +144,6 @@ pub mod guide {
     pub struct Guide17;
     #[doc = include_str!("../docs/guide/19-examples.md")]
     pub struct Guide19;
+    #[doc = include_str!("../docs/guide/20-energies-macro.md")]
+    pub struct Guide20;
 }

@@ -102,7 +102,10 @@ pub fn operating_point(model: &Model, point: &[(&str, f64)]) -> Result<(Vec<f64>
                 ));
             }
         };
-        *place = crate::error::finite(|| format!("the operating point's value of '{name}'"), *value)?;
+        *place = crate::error::finite(
+            || format!("the operating point's value of '{name}'"),
+            *value,
+        )?;
     }
     Ok((q, u))
 }

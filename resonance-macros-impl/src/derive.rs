@@ -129,7 +129,10 @@ type Names = Vec<String>;
 
 /// The scope of the definition's names: its constants, and its coordinates with their
 /// speeds, in declaration order (the model's order).
-fn scope(def: &Definition, checked: &Checked) -> Result<(Scope, Names, Names, Names), resonance_sym::Error> {
+fn scope(
+    def: &Definition,
+    checked: &Checked,
+) -> Result<(Scope, Names, Names, Names), resonance_sym::Error> {
     let mut scope = Scope::new();
     let constants: Vec<String> = def.group(Group::Constant).map(|q| q.name.clone()).collect();
     scope.constants(constants.iter().map(String::as_str))?;
@@ -166,9 +169,13 @@ fn read(f: &Function, scope: &Scope, errors: &mut Errors) -> Option<Expr> {
 
 /// The emitted source, the source at rest (when forces depend on time) and the driven
 /// coordinates.
-fn emit(eom: &EquationsOfMotion) -> Result<(String, Option<String>, Vec<usize>), resonance_sym::Error> {
+fn emit(
+    eom: &EquationsOfMotion,
+) -> Result<(String, Option<String>, Vec<usize>), resonance_sym::Error> {
     let (rest, driving) = eom.split_time();
-    let driven: Vec<usize> = (0..driving.len()).filter(|&k| !driving[k].is_zero()).collect();
+    let driven: Vec<usize> = (0..driving.len())
+        .filter(|&k| !driving[k].is_zero())
+        .collect();
     let mut source = RustSource::new(eom);
     for &k in &driven {
         source.measurement(&format!("drive_{k}"), driving[k].clone())?;

@@ -33,7 +33,10 @@ pub fn modules(d: &Derived) -> syn::Result<TokenStream> {
             let rest = tokens(source)?;
             quote!(#allow pub mod __at_rest { #rest })
         }
-        None => quote!(#[doc(hidden)] pub use self::__equations as __at_rest;),
+        None => quote!(
+            #[doc(hidden)]
+            pub use self::__equations as __at_rest;
+        ),
     };
     Ok(quote! {
         /// The equations of motion derived from the energies, as emitted at expansion.

@@ -170,8 +170,7 @@ impl Reader<'_, '_> {
             return;
         }
         if let Some(value) = self.expr(&init.expr) {
-            self.names
-                .insert(crate::parse::name_of(ident), value);
+            self.names.insert(crate::parse::name_of(ident), value);
         }
     }
 
@@ -217,15 +216,21 @@ impl Reader<'_, '_> {
                     _ => None,
                 };
                 let Some(name) = name else {
-                    return self.refuse(
-                        c.func.span(),
-                        &format!("the call of `{}`", tokens(&c.func)),
-                    );
+                    return self
+                        .refuse(c.func.span(), &format!("the call of `{}`", tokens(&c.func)));
                 };
-                let Some((first, rest)) = c.args.iter().collect::<Vec<_>>().split_first().map(|(f, r)| (*f, r.to_vec())) else {
+                let Some((first, rest)) = c
+                    .args
+                    .iter()
+                    .collect::<Vec<_>>()
+                    .split_first()
+                    .map(|(f, r)| (*f, r.to_vec()))
+                else {
                     return self.error(
                         c.span(),
-                        format!("`f64::{name}` takes the number it applies to first: `f64::{name}(x)`"),
+                        format!(
+                            "`f64::{name}` takes the number it applies to first: `f64::{name}(x)`"
+                        ),
                     );
                 };
                 let receiver = self.expr(first);
@@ -241,10 +246,20 @@ impl Reader<'_, '_> {
 
     fn literal(&mut self, lit: &Lit) -> Option<Expr> {
         match lit {
-            Lit::Float(f) if matches!(f.suffix(), "" | "f64") => number(f.base10_digits())
-                .or_else(|| self.error(f.span(), format!("the literal `{f}` is not a finite number"))),
-            Lit::Int(i) if i.suffix() == "f64" => number(i.base10_digits())
-                .or_else(|| self.error(i.span(), format!("the literal `{i}` is not a finite number"))),
+            Lit::Float(f) if matches!(f.suffix(), "" | "f64") => {
+                number(f.base10_digits()).or_else(|| {
+                    self.error(
+                        f.span(),
+                        format!("the literal `{f}` is not a finite number"),
+                    )
+                })
+            }
+            Lit::Int(i) if i.suffix() == "f64" => number(i.base10_digits()).or_else(|| {
+                self.error(
+                    i.span(),
+                    format!("the literal `{i}` is not a finite number"),
+                )
+            }),
             Lit::Int(i) => self.error(
                 i.span(),
                 format!(
@@ -255,7 +270,10 @@ impl Reader<'_, '_> {
             ),
             Lit::Float(f) => self.error(
                 f.span(),
-                format!("the literal `{f}` is not an f64: write it without the suffix `{}`", f.suffix()),
+                format!(
+                    "the literal `{f}` is not an f64: write it without the suffix `{}`",
+                    f.suffix()
+                ),
             ),
             other => self.refuse(other.span(), &format!("the literal `{}`", tokens(other))),
         }
@@ -284,7 +302,12 @@ impl Reader<'_, '_> {
                     ),
                 );
             }
-            let segments: Vec<String> = p.path.segments.iter().map(|s| s.ident.to_string()).collect();
+            let segments: Vec<String> = p
+                .path
+                .segments
+                .iter()
+                .map(|s| s.ident.to_string())
+                .collect();
             if let Some((last, prefix)) = segments.split_last() {
                 let prefix: Vec<&str> = prefix.iter().map(String::as_str).collect();
                 let consts = matches!(
@@ -464,13 +487,25 @@ mod tests {
         let p = ["m", "l", "w"];
         let got = read_text("{ let v = l * w; let v = -v; m * (v).powi(2) / 2.0 }", &p);
         assert_eq!(got.unwrap(), parsed("m*l^2*w^2/2", &p));
-        let got = read_text("{ f64::sin(x) + x.powf(0.5) - std::f64::consts::PI }", &["x"]);
+        let got = read_text(
+            "{ f64::sin(x) + x.powf(0.5) - std::f64::consts::PI }",
+            &["x"],
+        );
         assert_eq!(got.unwrap(), parsed("sin(x) + sqrt(x) - pi", &["x"]));
         // Decimal literals are the exact numbers written.
         let got = read_text("{ 9.81 * x + 1e-3 * x.powi(-2) + 2.5e1 }", &["x"]);
-        assert_eq!(got.unwrap(), parsed("981/100*x + 1/1000*x^(-2) + 25", &["x"]));
-        let got = read_text("{ x.atan2(y) + f64::hypot(x, y) + x.mul_add(2.0, y) }", &["x", "y"]);
-        assert_eq!(got.unwrap(), parsed("atan2(x, y) + sqrt(x^2 + y^2) + 2*x + y", &["x", "y"]));
+        assert_eq!(
+            got.unwrap(),
+            parsed("981/100*x + 1/1000*x^(-2) + 25", &["x"])
+        );
+        let got = read_text(
+            "{ x.atan2(y) + f64::hypot(x, y) + x.mul_add(2.0, y) }",
+            &["x", "y"],
+        );
+        assert_eq!(
+            got.unwrap(),
+            parsed("atan2(x, y) + sqrt(x^2 + y^2) + 2*x + y", &["x", "y"])
+        );
     }
 
     #[test]
@@ -485,6 +520,8 @@ mod tests {
         assert!(e[0].starts_with("'mas' is neither a parameter of the kinetic energy `t` nor a `let` of its body (did you mean 'mass'?)"), "{e:?}");
         let e = read_text("{ x.floor() + 2 }", &["x"]).unwrap_err();
         assert_eq!(e.len(), 2, "{e:?}");
-        assert!(read_text("{ }", &[]).unwrap_err()[0].starts_with("the kinetic energy `t` is empty"));
+        assert!(
+            read_text("{ }", &[]).unwrap_err()[0].starts_with("the kinetic energy `t` is empty")
+        );
     }
 }

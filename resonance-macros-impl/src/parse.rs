@@ -7,9 +7,7 @@ use syn::spanned::Spanned;
 use syn::{Attribute, Expr, Ident, Item, ItemMod, Type};
 
 use crate::errors::Errors;
-use crate::model::{
-    Action, Crossing, Definition, Energy, Function, Group, Param, Quantity, Role,
-};
+use crate::model::{Action, Crossing, Definition, Energy, Function, Group, Param, Quantity, Role};
 
 /// The attributes that declare quantities, on `const` items.
 const QUANTITY_ATTRIBUTES: [&str; 3] = ["constant", "coordinate", "speed"];
@@ -120,6 +118,11 @@ pub fn parse(mut module: ItemMod, errors: &mut Errors) -> Option<Parsed> {
                 if let Some(function) = function(f, &helpers, errors) {
                     if function.params.iter().any(|p| p.name.contains("__")) {
                         f.attrs.push(syn::parse_quote!(#[allow(non_snake_case)]));
+                    }
+                    // An energy naturally reads every coordinate and speed.
+                    if function.role.is_symbolic() {
+                        f.attrs
+                            .push(syn::parse_quote!(#[allow(clippy::too_many_arguments)]));
                     }
                     definition.functions.push(function);
                 }

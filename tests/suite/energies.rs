@@ -48,7 +48,11 @@ fn run_time(
 
 /// The right-hand sides of `a` and `b` agree at five random states: to 1e-14 relative to
 /// the larger of 1 and the entry (the entries are O(1) to O(100)).
-fn same_right_hand_sides(a: &mut impl NonLinearSystem, b: &mut impl NonLinearSystem, seed: u64) -> R {
+fn same_right_hand_sides(
+    a: &mut impl NonLinearSystem,
+    b: &mut impl NonLinearSystem,
+    seed: u64,
+) -> R {
     let mut rng = Rng(seed);
     let names = |group| -> Vec<String> {
         let p = a.model().parameters();
@@ -82,7 +86,10 @@ fn close_matrix(name: &str, got: &DMatrix<f64>, expected: &DMatrix<f64>) {
     let largest = expected.abs().max();
     for (g, e) in got.iter().zip(expected.iter()) {
         let scale = if *e == 0.0 { largest } else { e.abs() };
-        assert!((g - e).abs() <= 1e-12 * scale, "{name}: {got} against {expected}");
+        assert!(
+            (g - e).abs() <= 1e-12 * scale,
+            "{name}: {got} against {expected}"
+        );
     }
 }
 
@@ -139,7 +146,13 @@ fn run_time_double() -> Result<LagrangianSystem, Box<dyn std::error::Error>> {
 /// M_ij = m l² (n − max(i, j) + 1), K = diag(m g l (n − i + 1)), 1-based.
 fn chain_matrices(n: usize, m: f64, l: f64, g: f64) -> (DMatrix<f64>, DMatrix<f64>) {
     let mass = DMatrix::from_fn(n, n, |i, j| m * l * l * (n - i.max(j)) as f64);
-    let stiffness = DMatrix::from_fn(n, n, |i, j| if i == j { m * g * l * (n - i) as f64 } else { 0.0 });
+    let stiffness = DMatrix::from_fn(n, n, |i, j| {
+        if i == j {
+            m * g * l * (n - i) as f64
+        } else {
+            0.0
+        }
+    });
     (mass, stiffness)
 }
 
@@ -155,12 +168,14 @@ fn double_pendulum_linearizes_to_the_closed_form() -> R {
     let modes = linear.undamped_modes()?;
     let (g, l) = (9.81, 0.8);
     let sqrt2 = 2.0_f64.sqrt();
-    for (got, expected) in modes
-        .frequencies()
-        .iter()
-        .zip([((2.0 - sqrt2) * g / l).sqrt(), ((2.0 + sqrt2) * g / l).sqrt()])
-    {
-        assert!((got - expected).abs() <= 1e-12 * expected, "{got} against {expected}");
+    for (got, expected) in modes.frequencies().iter().zip([
+        ((2.0 - sqrt2) * g / l).sqrt(),
+        ((2.0 + sqrt2) * g / l).sqrt(),
+    ]) {
+        assert!(
+            (got - expected).abs() <= 1e-12 * expected,
+            "{got} against {expected}"
+        );
     }
     // The constants stay settable: a longer pendulum, the frequencies scale with 1/√l.
     let mut sys = sys;
@@ -170,7 +185,11 @@ fn double_pendulum_linearizes_to_the_closed_form() -> R {
     // Upside down is an equilibrium too, an unstable one: K changes sign.
     let up = sys.linear_system(&[("q1", std::f64::consts::PI), ("q2", std::f64::consts::PI)])?;
     let (_, stiffness) = chain_matrices(2, 1.0, 3.2, 9.81);
-    close_matrix("K upright", &(-up.canonical_matrices()?.stiffness), &stiffness);
+    close_matrix(
+        "K upright",
+        &(-up.canonical_matrices()?.stiffness),
+        &stiffness,
+    );
     Ok(())
 }
 
@@ -197,9 +216,16 @@ fn double_pendulum_simulation_equals_the_run_time_one() -> R {
     // The energies are measurements, and their sum is conserved by the motion.
     let (t, v) = (ta.column("kinetic_energy")?, ta.column("potential_energy")?);
     let e0 = t[0] + v[0];
-    let drift = t.iter().zip(v).map(|(t, v)| (t + v - e0).abs()).fold(0.0, f64::max);
+    let drift = t
+        .iter()
+        .zip(v)
+        .map(|(t, v)| (t + v - e0).abs())
+        .fold(0.0, f64::max);
     assert!(drift < 1e-5 * e0.abs(), "energy drift {drift}");
-    assert_eq!(a.potential_energy()?, double_pendulum::potential_energy(1.0, 9.81, 0.8, 1.2, -0.7));
+    assert_eq!(
+        a.potential_energy()?,
+        double_pendulum::potential_energy(1.0, 9.81, 0.8, 1.2, -0.7)
+    );
     Ok(())
 }
 
@@ -247,14 +273,23 @@ mod book_on_cup {
     const book_angle_vel: f64 = 0.0;
 
     #[kinetic]
-    fn kinetic(mass: f64, thickness: f64, length: f64, radius: f64, book_angle: f64, book_angle_vel: f64) -> f64 {
-        let inertia = thickness.powi(2) / 3.0 + length.powi(2) / 12.0 + (radius * book_angle).powi(2);
+    fn kinetic(
+        mass: f64,
+        thickness: f64,
+        length: f64,
+        radius: f64,
+        book_angle: f64,
+        book_angle_vel: f64,
+    ) -> f64 {
+        let inertia =
+            thickness.powi(2) / 3.0 + length.powi(2) / 12.0 + (radius * book_angle).powi(2);
         mass * inertia * book_angle_vel.powi(2) / 2.0
     }
 
     #[potential]
     fn potential(mass: f64, g: f64, thickness: f64, radius: f64, book_angle: f64) -> f64 {
-        let height = (radius + thickness / 2.0) * book_angle.cos() + radius * book_angle * book_angle.sin();
+        let height =
+            (radius + thickness / 2.0) * book_angle.cos() + radius * book_angle * book_angle.sin();
         mass * g * height
     }
 }
@@ -265,13 +300,27 @@ fn book_on_cup_linearizes_to_the_original_coefficients() -> R {
     let linear = sys.linear_system(&[])?;
     let m = linear.canonical_matrices()?;
     let (t, l, r, mass, g) = (0.029, 0.238, 0.042, 1.058, 9.81);
-    close_matrix("M", &m.mass, &DMatrix::from_element(1, 1, mass * (t * t / 3.0 + l * l / 12.0)));
-    close_matrix("K", &m.stiffness, &DMatrix::from_element(1, 1, mass * g * (r - t / 2.0)));
+    close_matrix(
+        "M",
+        &m.mass,
+        &DMatrix::from_element(1, 1, mass * (t * t / 3.0 + l * l / 12.0)),
+    );
+    close_matrix(
+        "K",
+        &m.stiffness,
+        &DMatrix::from_element(1, 1, mass * g * (r - t / 2.0)),
+    );
     // The original's natural frequency and period at the defaults.
     let wn = linear.undamped_modes()?.frequencies()[0];
     assert!((wn - 7.344917083199248).abs() <= 1e-12 * wn, "{wn}");
     let mut run = run_time(
-        &[("thickness", t), ("length", l), ("radius", r), ("mass", mass), ("g", g)],
+        &[
+            ("thickness", t),
+            ("length", l),
+            ("radius", r),
+            ("mass", mass),
+            ("g", g),
+        ],
         &[("book_angle", "book_angle_vel")],
         "mass*(thickness^2/3 + length^2/12 + (radius*book_angle)^2)*book_angle_vel^2/2",
         "mass*g*((radius + thickness/2)*cos(book_angle) + radius*book_angle*sin(book_angle))",
@@ -302,7 +351,16 @@ mod ball_channel {
     const beta: f64 = 0.0;
 
     #[kinetic]
-    fn kinetic(mp: f64, mb: f64, r: f64, l: f64, theta: f64, phi: f64, alpha: f64, beta: f64) -> f64 {
+    fn kinetic(
+        mp: f64,
+        mb: f64,
+        r: f64,
+        l: f64,
+        theta: f64,
+        phi: f64,
+        alpha: f64,
+        beta: f64,
+    ) -> f64 {
         let vx = -r * alpha * theta.cos() + r * beta * (theta + phi).cos();
         let vy = -r * alpha * theta.sin() + r * beta * (theta + phi).sin();
         mp * (l * alpha).powi(2) / 2.0 + mb / 2.0 * (vx.powi(2) + vy.powi(2))
@@ -320,13 +378,26 @@ fn ball_channel_pendulum_linearizes_to_the_original_matrices() -> R {
     let linear = sys.linear_system(&[])?;
     let m = linear.canonical_matrices()?;
     let (mp, mb, r, l, g) = (0.012, 0.0035, 0.1, 0.2, 9.81);
-    let mass = DMatrix::from_row_slice(2, 2, &[mp * l * l + mb * r * r, -mb * r * r, -mb * r * r, mb * r * r]);
-    let stiffness = DMatrix::from_row_slice(2, 2, &[g * l * mp, g * mb * r, g * mb * r, g * mb * r]);
+    let mass = DMatrix::from_row_slice(
+        2,
+        2,
+        &[
+            mp * l * l + mb * r * r,
+            -mb * r * r,
+            -mb * r * r,
+            mb * r * r,
+        ],
+    );
+    let stiffness =
+        DMatrix::from_row_slice(2, 2, &[g * l * mp, g * mb * r, g * mb * r, g * mb * r]);
     close_matrix("M", &m.mass, &mass);
     close_matrix("K", &m.stiffness, &stiffness);
     let w = linear.undamped_modes()?.frequencies().to_vec();
     for (got, expected) in w.iter().zip([5.43672938835891, 11.79200358538593]) {
-        assert!((got - expected).abs() <= 1e-12 * expected, "{got} against {expected}");
+        assert!(
+            (got - expected).abs() <= 1e-12 * expected,
+            "{got} against {expected}"
+        );
     }
     // The deviations start from the defaults (the operating point is the bottom).
     assert_eq!(linear.coordinate("phi")?, -10.0_f64.to_radians());
@@ -371,11 +442,19 @@ mod five_link {
     const u5: f64 = 0.0;
 
     #[kinetic]
-    #[allow(clippy::too_many_arguments)]
     fn kinetic(
-        m: f64, l: f64,
-        q1: f64, q2: f64, q3: f64, q4: f64, q5: f64,
-        u1: f64, u2: f64, u3: f64, u4: f64, u5: f64,
+        m: f64,
+        l: f64,
+        q1: f64,
+        q2: f64,
+        q3: f64,
+        q4: f64,
+        q5: f64,
+        u1: f64,
+        u2: f64,
+        u3: f64,
+        u4: f64,
+        u5: f64,
     ) -> f64 {
         let x1 = l * q1.cos() * u1;
         let y1 = l * q1.sin() * u1;
@@ -387,7 +466,17 @@ mod five_link {
         let y4 = y3 + l * q4.sin() * u4;
         let x5 = x4 + l * q5.cos() * u5;
         let y5 = y4 + l * q5.sin() * u5;
-        m / 2.0 * (x1 * x1 + y1 * y1 + x2 * x2 + y2 * y2 + x3 * x3 + y3 * y3 + x4 * x4 + y4 * y4 + x5 * x5 + y5 * y5)
+        m / 2.0
+            * (x1 * x1
+                + y1 * y1
+                + x2 * x2
+                + y2 * y2
+                + x3 * x3
+                + y3 * y3
+                + x4 * x4
+                + y4 * y4
+                + x5 * x5
+                + y5 * y5)
     }
 
     #[potential]
@@ -411,7 +500,10 @@ fn chain_energies(n: usize) -> (String, String) {
         let y: Vec<String> = (1..=i).map(|j| format!("l*cos(q{j})")).collect();
         v.push(format!("-({})", y.join(" + ")));
     }
-    (format!("m/2*({})", t.join(" + ")), format!("m*g*({})", v.join(" + ")))
+    (
+        format!("m/2*({})", t.join(" + ")),
+        format!("m*g*({})", v.join(" + ")),
+    )
 }
 
 #[test]
@@ -423,8 +515,100 @@ fn five_link_pendulum_linearizes_to_the_closed_form() -> R {
     close_matrix("M", &m.mass, &mass);
     close_matrix("K", &m.stiffness, &stiffness);
     let (t, v) = chain_energies(5);
-    let names: Vec<(String, String)> = (1..=5).map(|i| (format!("q{i}"), format!("u{i}"))).collect();
-    let names: Vec<(&str, &str)> = names.iter().map(|(q, u)| (q.as_str(), u.as_str())).collect();
+    let names: Vec<(String, String)> = (1..=5)
+        .map(|i| (format!("q{i}"), format!("u{i}")))
+        .collect();
+    let names: Vec<(&str, &str)> = names
+        .iter()
+        .map(|(q, u)| (q.as_str(), u.as_str()))
+        .collect();
     let mut run = run_time(&[("m", 0.5), ("l", 0.3), ("g", 9.81)], &names, &t, &v)?;
     same_right_hand_sides(&mut sys, &mut run, 17)
+}
+
+/// A damped pendulum driven by a torque: Rayleigh's dissipation function and a
+/// time-dependent generalized force.
+#[resonance::system]
+mod driven_pendulum {
+    #[constant(unit = "kg")]
+    const m: f64 = 0.7;
+    #[constant(unit = "m")]
+    const l: f64 = 0.5;
+    #[constant(unit = "m/s^2")]
+    const g: f64 = 9.81;
+    #[constant(unit = "N m s/rad")]
+    const c: f64 = 0.05;
+    #[constant(unit = "N m")]
+    const torque: f64 = 0.2;
+    #[constant(unit = "rad/s")]
+    const w: f64 = 3.0;
+    #[coordinate(unit = "rad", speed = omega)]
+    const theta: f64 = 0.0;
+    #[speed(unit = "rad/s")]
+    const omega: f64 = 0.0;
+
+    #[kinetic]
+    fn kinetic(m: f64, l: f64, omega: f64) -> f64 {
+        m * (l * omega).powi(2) / 2.0
+    }
+
+    #[potential]
+    fn potential(m: f64, g: f64, l: f64, theta: f64) -> f64 {
+        -m * g * l * theta.cos()
+    }
+
+    #[dissipation]
+    fn dissipation(c: f64, omega: f64) -> f64 {
+        c * omega.powi(2) / 2.0
+    }
+
+    #[generalized_force(coordinate = theta)]
+    fn drive(torque: f64, w: f64, time: f64) -> f64 {
+        torque * (w * time).cos()
+    }
+}
+
+#[test]
+fn dissipation_and_a_driving_torque_reach_the_linear_system() -> R {
+    let mut sys = driven_pendulum::DrivenPendulum::default();
+    let (m, l, g, c, torque, w) = (0.7, 0.5, 9.81, 0.05, 0.2, 3.0);
+    let mut linear = sys.linear_system(&[])?;
+    let matrices = linear.canonical_matrices()?;
+    close_matrix("M", &matrices.mass, &DMatrix::from_element(1, 1, m * l * l));
+    close_matrix("C", &matrices.damping, &DMatrix::from_element(1, 1, c));
+    close_matrix(
+        "K",
+        &matrices.stiffness,
+        &DMatrix::from_element(1, 1, m * g * l),
+    );
+    // The torque is the linear system's forcing, and its forced response from rest is
+    // the closed form of a damped oscillator driven at w.
+    let t = linear.forced_response(8.0)?;
+    let mut reference = resonance_testing::msd(m * l * l, c, m * g * l, 0.0, 0.0);
+    reference.add_forcing(
+        "x",
+        Forcing::function(by_name(["time"], move |[t]| torque * (w * t).cos())),
+    )?;
+    let r = reference.forced_response(8.0)?;
+    let d = resonance_testing::max_diff(t.column("theta")?, r.column("x")?);
+    assert!(d < 1e-9, "{d}");
+    // The nonlinear equations against the run-time derivation, at random states and times.
+    let mut s = Scope::new();
+    s.constants(["m", "l", "g", "c", "torque", "w"])?;
+    s.coordinate_with_speed("theta", "omega")?;
+    let mut lm = Lagrange::new(&s)?;
+    lm.kinetic_energy("m*(l*omega)^2/2")?
+        .potential_energy("-m*g*l*cos(theta)")?
+        .dissipation("c*omega^2/2")?
+        .generalized_force("theta", "torque*cos(w*time)")?;
+    let values = [
+        ("m", m),
+        ("l", l),
+        ("g", g),
+        ("c", c),
+        ("torque", torque),
+        ("w", w),
+    ];
+    let mut run = LagrangianSystem::new(lm.equations_of_motion()?, &values)?;
+    same_right_hand_sides(&mut sys, &mut run, 19)
 }
