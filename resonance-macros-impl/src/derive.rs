@@ -188,3 +188,45 @@ fn emit(
     };
     Ok((full, at_rest, driven))
 }
+
+#[cfg(test)]
+mod tests {
+    use quote::quote;
+
+    fn expand(body: proc_macro2::TokenStream) -> String {
+        crate::system(Default::default(), quote!(mod sys { #body })).to_string()
+    }
+
+    #[test]
+    fn a_pendulum_is_derived_and_emitted() {
+        let out = expand(quote! {
+            #[constant] const m: f64 = 1.0;
+            #[constant] const l: f64 = 2.0;
+            #[constant] const g: f64 = 9.81;
+            #[coordinate(speed = omega)] const theta: f64 = 0.1;
+            #[speed] const omega: f64 = 0.0;
+            #[kinetic] fn t(m: f64, l: f64, omega: f64) -> f64 { m * (l * omega).powi(2) / 2.0 }
+            #[potential] fn v(m: f64, g: f64, l: f64, theta: f64) -> f64 { -m * g * l * theta.cos() }
+        });
+        assert!(!out.contains("compile_error"), "{out}");
+        assert!(out.contains("pub mod __equations"));
+        assert!(out.contains("l^2*m*omega' + g*l*m*sin(theta) = 0"), "{out}");
+    }
+
+    #[test]
+    fn a_failed_derivation_is_reported_with_the_engine_message() {
+        let out = expand(quote! {
+            #[constant] const m: f64 = 1.0;
+            #[coordinate(speed = v)] const x: f64 = 0.0;
+            #[speed] const v: f64 = 0.0;
+            #[coordinate(speed = w)] const y: f64 = 0.0;
+            #[speed] const w: f64 = 0.0;
+            #[kinetic] fn t(m: f64, v: f64) -> f64 { m * v * v / 2.0 }
+        });
+        assert!(
+            out.contains("the equations of motion cannot be derived from these energies: "),
+            "{out}"
+        );
+        assert!(out.contains("'w'"), "{out}");
+    }
+}

@@ -152,3 +152,25 @@ pub fn methods(d: &Derived, p: &TokenStream) -> TokenStream {
         }
     }
 }
+
+/// The same items when the derivation failed (its errors are reported beside them), so
+/// that code using them shows no follow-on errors; the crate does not compile, so they
+/// never run.
+pub fn placeholder(p: &TokenStream) -> TokenStream {
+    quote! {
+        /// The derived equations (not derived: see the errors).
+        pub const EQUATIONS: &'static str = "";
+        /// The derived equations in LaTeX (not derived: see the errors).
+        pub const EQUATIONS_LATEX: &'static str = "";
+        /// The generated source (not generated: see the errors).
+        pub const GENERATED_SOURCE: &'static str = "";
+        /// The linear system about `point` (not derived: see the errors).
+        pub fn linear_system(
+            &self,
+            point: &[(&str, f64)],
+        ) -> #p::Result<#p::MultiDoFLinearSystem> {
+            let _ = point;
+            ::core::unreachable!("a #[system] whose derivation failed does not compile")
+        }
+    }
+}

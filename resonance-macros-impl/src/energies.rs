@@ -23,6 +23,66 @@ use crate::errors::Errors;
 /// What an energy body may be written with, for the messages.
 pub const ACCEPTED: &str = "an energy body is read symbolically, so it is written with `let` bindings, parentheses, unary minus, `+ - * /`, float literals (`2.0`), its parameters, `PI`, `x.powi(2)` (an integer literal power), `x.powf(y)`, and `sqrt`, `cbrt`, `sin`, `cos`, `tan`, `exp`, `ln`, `log10`, `log2`, `abs`, `signum`, `sinh`, `cosh`, `tanh`, `asin`, `acos`, `atan`, `atan2`, `hypot`, `recip`, `mul_add` as methods (`x.sin()`) or as `f64::sin(x)`";
 
+/// Rewrites the unsuffixed integer literals of `body` (except `powi`'s power) as floats,
+/// in the function that is kept: each is reported by [`read`] with the hint to write it
+/// so, and the compiler then reports no second error on it.
+pub fn float_literals(body: &mut syn::Block) {
+    for stmt in &mut body.stmts {
+        match stmt {
+            Stmt::Local(local) => {
+                if let Some(init) = &mut local.init {
+                    floats(&mut init.expr);
+                }
+            }
+            Stmt::Expr(e, _) => floats(e),
+            _ => {}
+        }
+    }
+}
+
+/// [`float_literals`] in the expressions a body may contain.
+fn floats(e: &mut RustExpr) {
+    match e {
+        RustExpr::Lit(syn::ExprLit {
+            lit: Lit::Int(i), ..
+        }) if i.suffix().is_empty() => {
+            let float = syn::LitFloat::new(&format!("{}.0", i.base10_digits()), i.span());
+            *e = RustExpr::Lit(syn::ExprLit {
+                attrs: Vec::new(),
+                lit: Lit::Float(float),
+            });
+        }
+        RustExpr::Paren(p) => floats(&mut p.expr),
+        RustExpr::Group(g) => floats(&mut g.expr),
+        RustExpr::Unary(u) => floats(&mut u.expr),
+        RustExpr::Binary(b) => {
+            floats(&mut b.left);
+            floats(&mut b.right);
+        }
+        RustExpr::Block(b) => float_literals(&mut b.block),
+        RustExpr::Return(r) => {
+            if let Some(e) = &mut r.expr {
+                floats(e);
+            }
+        }
+        RustExpr::MethodCall(m) => {
+            floats(&mut m.receiver);
+            if m.method != "powi" {
+                m.args.iter_mut().for_each(floats);
+            }
+        }
+        RustExpr::Call(c) => {
+            let powi = matches!(&*c.func, RustExpr::Path(p) if p.path.segments.last().is_some_and(|s| s.ident == "powi"));
+            for (i, a) in c.args.iter_mut().enumerate() {
+                if !(powi && i == 1) {
+                    floats(a);
+                }
+            }
+        }
+        _ => {}
+    }
+}
+
 /// The functions of `f64` that are read, with how many arguments follow the receiver.
 const METHODS: [(&str, usize); 24] = [
     ("sqrt", 0),

@@ -41,6 +41,10 @@ pub fn expand(options: &Options, parsed: Parsed, checked: &Checked, valid: bool)
             }
             Err(e) => e.to_compile_error(),
         },
+        None if crate::derive::is_energies(def) => {
+            let placeholder = crate::derived_code::placeholder(&p);
+            quote!(impl #name { #placeholder })
+        }
         None => TokenStream::new(),
     };
     let build = if valid {

@@ -123,6 +123,7 @@ pub fn parse(mut module: ItemMod, errors: &mut Errors) -> Option<Parsed> {
                     if function.role.is_symbolic() {
                         f.attrs
                             .push(syn::parse_quote!(#[allow(clippy::too_many_arguments)]));
+                        crate::energies::float_literals(&mut f.block);
                     }
                     definition.functions.push(function);
                 }
