@@ -34,13 +34,15 @@ fn mass_spring_damper() -> TokenStream {
 /// The n-link pendulum (equal links, absolute angles) written from its energies.
 fn chain(n: usize) -> TokenStream {
     let mut items = String::new();
-    let (mut params, mut kinetic, mut potential) = (Vec::new(), String::new(), String::new());
+    let (mut params, mut angles) = (Vec::new(), Vec::new());
+    let (mut kinetic, mut potential) = (String::new(), String::new());
     for i in 1..=n {
         items.push_str(&format!(
             "#[coordinate(unit = \"rad\", speed = u{i})] const q{i}: f64 = 0.0;\n\
              #[speed(unit = \"rad/s\")] const u{i}: f64 = 0.0;\n"
         ));
         params.push(format!("q{i}: f64, u{i}: f64"));
+        angles.push(format!("q{i}: f64"));
         let previous = if i == 1 {
             ("0.0".to_string(), "0.0".to_string())
         } else {
@@ -59,7 +61,7 @@ fn chain(n: usize) -> TokenStream {
             "let h{i} = {h} - l * q{i}.cos();\nlet v = v + h{i};\n"
         ));
     }
-    let params = params.join(", ");
+    let (params, angles) = (params.join(", "), angles.join(", "));
     let source = format!(
         "mod chain {{\n\
          #[constant(unit = \"kg\")] const m: f64 = 1.0;\n\
@@ -67,7 +69,7 @@ fn chain(n: usize) -> TokenStream {
          #[constant(unit = \"m/s^2\")] const g: f64 = 9.81;\n\
          {items}\n\
          #[kinetic] fn kinetic_energy(m: f64, l: f64, {params}) -> f64 {{ let t = 0.0; {kinetic} m * t / 2.0 }}\n\
-         #[potential] fn potential_energy(m: f64, g: f64, l: f64, {params}) -> f64 {{ let v = 0.0; {potential} m * g * v }}\n\
+         #[potential] fn potential_energy(m: f64, g: f64, l: f64, {angles}) -> f64 {{ let v = 0.0; {potential} m * g * v }}\n\
          }}"
     );
     source.parse().expect("the chain's source lexes")

@@ -29,9 +29,12 @@ pub const ACCEPTED: &str = "an energy body is read symbolically, so it is writte
 pub fn float_literals(body: &mut syn::Block) {
     for stmt in &mut body.stmts {
         match stmt {
+            // `let n = 2;` may be a `powi` power: left as it is.
             Stmt::Local(local) => {
                 if let Some(init) = &mut local.init {
-                    floats(&mut init.expr);
+                    if !matches!(&*init.expr, RustExpr::Lit(_)) {
+                        floats(&mut init.expr);
+                    }
                 }
             }
             Stmt::Expr(e, _) => floats(e),
