@@ -125,6 +125,10 @@ pub fn parse(mut module: ItemMod, errors: &mut Errors) -> Option<Parsed> {
                             .push(syn::parse_quote!(#[allow(clippy::too_many_arguments)]));
                         crate::energies::float_literals(&mut f.block);
                     }
+                    // A generalized force is read at expansion, so the crate need not call it.
+                    if matches!(function.role, Role::GeneralizedForce { .. }) {
+                        f.attrs.push(syn::parse_quote!(#[allow(dead_code)]));
+                    }
                     definition.functions.push(function);
                 }
             }
