@@ -1,7 +1,7 @@
 //! The energies form at expansion: the energy functions' bodies read symbolically
 //! ([`crate::energies`]), Lagrange's method of [`resonance_sym`] applied to them, and
 //! the equations emitted as Rust source ([`resonance_sym::emit::RustSource`]) for the
-//! generated module ([`crate::derived_code`]).
+//! generated module (`derived_code`).
 //!
 //! A body that cannot be read is reported on its token; a derivation that fails (a
 //! singular mass matrix, a dissipation term without a speed) on the energy function it

@@ -10,7 +10,7 @@
 //! 2. [`validate`]: the naming rules of [`resonance_sym::names`], every parameter name
 //!    bound to a declared name, the roles' return shapes and the one set of equations;
 //! 3. [`expand`]: the system struct, its accessors and its `Default`, on the core's model;
-//!    in the energies form (`#[kinetic]`, `#[potential]`, ...), [`derive`] first reads the
+//!    in the energies form (`#[kinetic]`, `#[potential]`, ...), [`mod@derive`] first reads the
 //!    energies' bodies ([`energies`]) and derives and emits the equations of motion;
 //! 4. every error is collected ([`errors::Errors`]) and reported together, spanned on the
 //!    user's token, beside the expanded module, so no follow-on errors appear.
