@@ -7,13 +7,13 @@ use syn::spanned::Spanned;
 use syn::{Attribute, Expr, Ident, Item, ItemMod, Type};
 
 use crate::errors::Errors;
-use crate::model::{Action, Crossing, Definition, Function, Group, Param, Quantity, Role};
+use crate::model::{Action, Crossing, Definition, Energy, Function, Group, Param, Quantity, Role};
 
 /// The attributes that declare quantities, on `const` items.
 const QUANTITY_ATTRIBUTES: [&str; 3] = ["constant", "coordinate", "speed"];
 
 /// The attributes that give a function its role.
-const ROLE_ATTRIBUTES: [&str; 9] = [
+const ROLE_ATTRIBUTES: [&str; 13] = [
     "canonical_coefficients",
     "canonical_matrices",
     "equations",
@@ -23,6 +23,10 @@ const ROLE_ATTRIBUTES: [&str; 9] = [
     "friction",
     "event",
     "configuration_drawing",
+    "kinetic",
+    "potential",
+    "dissipation",
+    "generalized_force",
 ];
 
 /// A parsed module: what it declares, and the module to emit (helpers stripped).
@@ -114,6 +118,16 @@ pub fn parse(mut module: ItemMod, errors: &mut Errors) -> Option<Parsed> {
                 if let Some(function) = function(f, &helpers, errors) {
                     if function.params.iter().any(|p| p.name.contains("__")) {
                         f.attrs.push(syn::parse_quote!(#[allow(non_snake_case)]));
+                    }
+                    // An energy naturally reads every coordinate and speed.
+                    if function.role.is_symbolic() {
+                        f.attrs
+                            .push(syn::parse_quote!(#[allow(clippy::too_many_arguments)]));
+                        crate::energies::float_literals(&mut f.block);
+                    }
+                    // A generalized force is read at expansion, so the crate need not call it.
+                    if matches!(function.role, Role::GeneralizedForce { .. }) {
+                        f.attrs.push(syn::parse_quote!(#[allow(dead_code)]));
                     }
                     definition.functions.push(function);
                 }
@@ -272,7 +286,10 @@ fn function(f: &syn::ItemFn, helpers: &[Attribute], errors: &mut Errors) -> Opti
         }
         role = Some((parsed, attr.span()));
     }
-    let (role, role_span) = role?;
+    let (mut role, role_span) = role?;
+    if let Role::Energy { body, .. } | Role::GeneralizedForce { body, .. } = &mut role {
+        *body = f.block.clone();
+    }
     let mut params = Vec::with_capacity(f.sig.inputs.len());
     for input in &f.sig.inputs {
         match input {
@@ -359,8 +376,39 @@ fn role_of(name: &str, attr: &Attribute) -> syn::Result<Role> {
             speed: one_name(attr, "speed")?,
         }),
         "event" => event(attr),
+        "kinetic" => energy(attr, Energy::Kinetic),
+        "potential" => energy(attr, Energy::Potential),
+        "dissipation" => energy(attr, Energy::Dissipation),
+        "generalized_force" => Ok(Role::GeneralizedForce {
+            coordinate: one_name(attr, "coordinate")?,
+            body: Box::new(syn::parse_quote!({})),
+        }),
         _ => unreachable!("only role attributes reach here"),
     }
+}
+
+/// `#[kinetic]`, `#[potential]` or `#[dissipation]`, with an optional `unit = "..."` (of
+/// the energy as a measurement); the body is filled in by the caller.
+fn energy(attr: &Attribute, kind: Energy) -> syn::Result<Role> {
+    let mut unit = None;
+    if matches!(attr.meta, syn::Meta::List(_)) {
+        attr.parse_nested_meta(|meta| {
+            if meta.path.is_ident("unit") {
+                unit = Some(meta.value()?.parse::<syn::LitStr>()?.value());
+                Ok(())
+            } else {
+                Err(meta.error(format!(
+                    "unknown key in #[{}]; the key is: unit = \"...\" (its unit as a measurement)",
+                    kind.attribute()
+                )))
+            }
+        })?;
+    }
+    Ok(Role::Energy {
+        kind,
+        unit,
+        body: Box::new(syn::parse_quote!({})),
+    })
 }
 
 /// The `key = name` of `#[role(key = name)]`.

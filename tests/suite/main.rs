@@ -10,6 +10,7 @@ mod chain;
 mod cli;
 mod derived;
 mod dogfood;
+mod energies;
 mod forced;
 #[cfg(feature = "model-files")]
 mod generated_crate;
