@@ -171,6 +171,46 @@ fn shared_subexpressions_are_hoisted() {
 }
 
 #[test]
+fn angle_differences_share_one_sin_cos_per_angle() {
+    // The 5-link chain's mass matrix holds cos(qi - qj) for all 10 pairs: expanded over
+    // the 5 angles' own sin_cos, not 10 calls of their own.
+    let (s, eom) = chain(5);
+    let src = source(&s, &eom, &[]);
+    let function = |name: &str| -> String {
+        let start = src.find(&format!("pub fn {name}(")).unwrap();
+        let end = start + src[start..].find("\n}\n").unwrap();
+        src[start..end].to_string()
+    };
+    for name in ["mass_matrix", "forcing", "rhs"] {
+        let body = function(name);
+        assert_eq!(body.matches(".sin_cos()").count(), 5, "{name}:\n{body}");
+        for i in 0..5 {
+            assert!(
+                body.contains(&format!("q[{i}].sin_cos()")),
+                "{name}: q[{i}]"
+            );
+        }
+        assert!(
+            !body.contains(" - q["),
+            "{name} still takes a difference of angles"
+        );
+    }
+    // A lone difference with no other use of its angles stays one call.
+    let mut s = Scope::new();
+    s.constants(["k"]).unwrap();
+    s.coordinate_with_speed("a", "ua").unwrap();
+    s.coordinate_with_speed("b", "ub").unwrap();
+    let mut lm = Lagrange::new(&s).unwrap();
+    lm.kinetic_energy("(ua^2 + ub^2)/2")
+        .unwrap()
+        .potential_energy("-k*cos(a - b)")
+        .unwrap();
+    let eom = lm.equations_of_motion().unwrap();
+    let src = source(&s, &eom, &[]);
+    assert!(src.contains("let x0 = q[0] - q[1];"), "{src}");
+}
+
+#[test]
 fn a_measurement_of_an_unknown_variable_is_refused_with_a_suggestion() {
     let (mut s, eom) = double_pendulum();
     let stray = s.constant("l3").unwrap();

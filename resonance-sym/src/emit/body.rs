@@ -2,9 +2,15 @@
 //! their DAG (common subexpressions across all the outputs computed once), with `sin_cos`
 //! where both the sine and the cosine of one argument are needed.
 //!
-//! Every node is lowered exactly as [`Program`](crate::Program) lowers it (sums as a chain
-//! of `+`/`-` in canonical order, products as numerator / denominator, `x*x` for a square,
-//! `powi` for other integer powers), so the emitted code and the evaluator round alike.
+//! Every node is lowered as [`Program`](crate::Program) lowers it (sums as a chain of
+//! `+`/`-` in canonical order, products as numerator / denominator, `x*x` for a square,
+//! `powi` for other integer powers), so the emitted code and the evaluator round alike,
+//! with one exception: the sine and cosine of a difference of angles `a - b`, where both
+//! angles occur in two or more such arguments (the absolute angles of a chain of links,
+//! whose mass matrix holds `cos(qi - qj)` for every pair), are expanded as
+//! `sin a cos b - cos a sin b` and `cos a cos b + sin a sin b` over one `sin_cos` per
+//! angle: n of them instead of n (n - 1) / 2, agreeing with the evaluator to a few units in
+//! the last place.
 
 use std::collections::{BTreeSet, HashMap};
 
@@ -77,6 +83,8 @@ pub(super) struct Body<'a> {
     /// The `(sin, cos)` names of arguments whose sine and cosine both occur.
     pairs: FastMap<Expr, (String, String)>,
     both: FastMap<Expr, ()>,
+    /// Arguments `a - b` whose sine and cosine are built from those of `a` and `b`.
+    differences: FastMap<Expr, (Expr, Expr)>,
     lines: Vec<String>,
     next: usize,
     /// Which parameter groups are read (the rest are written `_p`, so nothing warns).
@@ -106,17 +114,24 @@ impl<'a> Body<'a> {
             }
             stack.extend(e.children());
         }
-        let both = sin
+        let differences = angle_differences(sin.keys().chain(cos.keys()));
+        let mut both: FastMap<Expr, ()> = sin
             .into_keys()
             .filter(|x| cos.contains_key(x))
             .map(|x| (x, ()))
             .collect();
+        for (x, (a, b)) in &differences {
+            both.remove(x);
+            both.insert(a.clone(), ());
+            both.insert(b.clone(), ());
+        }
         Body {
             inputs,
             memo: FastMap::default(),
             texts: HashMap::new(),
             pairs: FastMap::default(),
             both,
+            differences,
             lines: Vec::new(),
             next: 0,
             used: BTreeSet::new(),
@@ -265,6 +280,17 @@ impl<'a> Body<'a> {
                 let b = self.receiver(b);
                 self.bind(format!("{b}.sqrt()"))
             }
+            Lowered::Fun(f @ (Func::Sin | Func::Cos), x) if self.differences.contains_key(&x) => {
+                // Only the one asked for (the memo keeps it): a mass matrix needs cosines only.
+                let (a, b) = self.differences[&x].clone();
+                let (sa, ca) = self.sin_cos(&a)?;
+                let (sb, cb) = self.sin_cos(&b)?;
+                if f == Func::Sin {
+                    self.bind(format!("{sa} * {cb} - {ca} * {sb}"))
+                } else {
+                    self.bind(format!("{ca} * {cb} + {sa} * {sb}"))
+                }
+            }
             Lowered::Fun(f @ (Func::Sin | Func::Cos), x) if self.both.contains_key(&x) => {
                 let (s, c) = match self.pairs.get(&x) {
                     Some(pair) => pair.clone(),
@@ -305,6 +331,20 @@ impl<'a> Body<'a> {
         Ok(v)
     }
 
+    /// The names of `sin x` and `cos x`, from one `sin_cos` emitted the first time.
+    fn sin_cos(&mut self, x: &Expr) -> Result<(String, String), Error> {
+        if let Some(pair) = self.pairs.get(x) {
+            return Ok(pair.clone());
+        }
+        let arg = self.value(x)?;
+        let arg = self.receiver(arg);
+        let (s, c) = (self.fresh(), self.fresh());
+        self.lines
+            .push(format!("{INDENT}let ({s}, {c}) = {arg}.sin_cos();"));
+        self.pairs.insert(x.clone(), (s.clone(), c.clone()));
+        Ok((s, c))
+    }
+
     /// `target = value;` for a nonzero entry; false (nothing written) for a zero one.
     pub(super) fn assign(&mut self, target: &str, e: &Expr) -> Result<bool, Error> {
         if e.is_zero() {
@@ -339,4 +379,43 @@ impl<'a> Body<'a> {
     pub(super) fn finish(self) -> Vec<String> {
         self.lines
     }
+}
+
+/// The sine and cosine arguments worth expanding: `a - b` of two variables, each of which
+/// occurs in at least two arguments (its own sine or cosine counts as one), so that the
+/// expansion reuses one `sin_cos` per angle.
+fn angle_differences<'e>(arguments: impl Iterator<Item = &'e Expr>) -> FastMap<Expr, (Expr, Expr)> {
+    let arguments: BTreeSet<&Expr> = arguments.collect();
+    let difference = |x: &Expr| -> Option<(Expr, Expr)> {
+        let Lowered::Sum(terms) = lower(x) else {
+            return None;
+        };
+        let [(m0, t0), (m1, t1)] = terms.as_slice() else {
+            return None;
+        };
+        let vars = matches!(lower(t0), Lowered::Var) && matches!(lower(t1), Lowered::Var);
+        match (vars, m0, m1) {
+            // `a - b`, or `-a + b` (the first flag negates): b - a.
+            (true, false, true) => Some((t0.clone(), t1.clone())),
+            (true, true, false) => Some((t1.clone(), t0.clone())),
+            _ => None,
+        }
+    };
+    let candidates: Vec<(Expr, (Expr, Expr))> = (arguments.iter())
+        .filter_map(|x| difference(x).map(|ab| ((*x).clone(), ab)))
+        .collect();
+    let mut uses: FastMap<Expr, usize> = FastMap::default();
+    for (_, (a, b)) in &candidates {
+        *uses.entry(a.clone()).or_default() += 1;
+        *uses.entry(b.clone()).or_default() += 1;
+    }
+    for x in &arguments {
+        if let Some(n) = uses.get_mut(*x) {
+            *n += 1;
+        }
+    }
+    candidates
+        .into_iter()
+        .filter(|(_, (a, b))| uses[a] >= 2 && uses[b] >= 2)
+        .collect()
 }
