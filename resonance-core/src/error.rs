@@ -19,7 +19,7 @@ pub type Result<T, E = Error> = std::result::Result<T, E>;
 #[non_exhaustive]
 pub enum Error {
     // --- Names and values ---
-    /// A name broke the naming rules (see [`resonance_sym::names::check_name`]).
+    /// A name broke the naming rules (see [`resonance::sym::names::check_name`](resonance_sym::names::check_name)).
     #[error(transparent)]
     Name(#[from] resonance_sym::Error),
 

@@ -79,8 +79,8 @@ pub use trajectory::{Column, Trajectory};
 /// symbolic entry points and the systems derived from them, nalgebra's matrices and `PI`.
 ///
 /// A name that two modules use for different things is left out, so that a glob import
-/// never makes a name ambiguous: import the symbolic `resonance_sym::Linearization` or the
-/// numeric `nonlinear::Linearization` by its module. `Error` is this crate's; the symbolic
+/// never makes a name ambiguous: import the symbolic `resonance::sym::Linearization` or the
+/// numeric `resonance::nonlinear::Linearization` by its module. `Error` is this crate's; the symbolic
 /// engine's converts into it with `?`.
 pub mod prelude {
     pub use crate::derived::{ExpressionMeasurements, LagrangianSystem};

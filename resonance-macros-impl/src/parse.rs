@@ -354,21 +354,12 @@ fn role_of(name: &str, attr: &Attribute) -> syn::Result<Role> {
         "equations" => no_arguments(Role::Equations),
         "mass_matrix_equations" => no_arguments(Role::MassMatrix),
         "configuration_drawing" => no_arguments(Role::Drawing),
-        "measurement" => {
-            let mut unit = None;
-            if matches!(attr.meta, syn::Meta::List(_)) {
-                attr.parse_nested_meta(|meta| {
-                    if meta.path.is_ident("unit") {
-                        unit = Some(meta.value()?.parse::<syn::LitStr>()?.value());
-                        Ok(())
-                    } else {
-                        Err(meta
-                            .error("unknown key in #[measurement]; the keys are: unit = \"...\""))
-                    }
-                })?;
-            }
-            Ok(Role::Measurement { unit })
-        }
+        "measurement" => Ok(Role::Measurement {
+            unit: optional_unit(
+                attr,
+                "unknown key in #[measurement]; the keys are: unit = \"...\"",
+            )?,
+        }),
         "forcing" => Ok(Role::Forcing {
             coordinate: one_name(attr, "coordinate")?,
         }),
@@ -390,6 +381,21 @@ fn role_of(name: &str, attr: &Attribute) -> syn::Result<Role> {
 /// `#[kinetic]`, `#[potential]` or `#[dissipation]`, with an optional `unit = "..."` (of
 /// the energy as a measurement); the body is filled in by the caller.
 fn energy(attr: &Attribute, kind: Energy) -> syn::Result<Role> {
+    let unknown = format!(
+        "unknown key in #[{}]; the key is: unit = \"...\" (its unit as a measurement)",
+        kind.attribute()
+    );
+    let unit = optional_unit(attr, &unknown)?;
+    Ok(Role::Energy {
+        kind,
+        unit,
+        body: Box::new(syn::parse_quote!({})),
+    })
+}
+
+/// The `unit = "..."` of an attribute that takes only that key (none without arguments);
+/// any other key is refused with `unknown`.
+fn optional_unit(attr: &Attribute, unknown: &str) -> syn::Result<Option<String>> {
     let mut unit = None;
     if matches!(attr.meta, syn::Meta::List(_)) {
         attr.parse_nested_meta(|meta| {
@@ -397,18 +403,11 @@ fn energy(attr: &Attribute, kind: Energy) -> syn::Result<Role> {
                 unit = Some(meta.value()?.parse::<syn::LitStr>()?.value());
                 Ok(())
             } else {
-                Err(meta.error(format!(
-                    "unknown key in #[{}]; the key is: unit = \"...\" (its unit as a measurement)",
-                    kind.attribute()
-                )))
+                Err(meta.error(unknown))
             }
         })?;
     }
-    Ok(Role::Energy {
-        kind,
-        unit,
-        body: Box::new(syn::parse_quote!({})),
-    })
+    Ok(unit)
 }
 
 /// The `key = name` of `#[role(key = name)]`.

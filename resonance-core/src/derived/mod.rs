@@ -1,9 +1,9 @@
 //! Systems derived symbolically: equations of motion from Lagrange's method
-//! ([`resonance_sym::Lagrange`]) as a nonlinear system of the core, and their
+//! ([`resonance::sym::Lagrange`](resonance_sym::Lagrange)) as a nonlinear system of the core, and their
 //! linearization as a [`MultiDoFLinearSystem`], so every response, modal tool and plot
 //! works on them unchanged; and measurements given as expressions.
 //!
-//! The equations are compiled once ([`resonance_sym::Program`]: a flat instruction list,
+//! The equations are compiled once ([`resonance::sym::Program`](resonance_sym::Program): a flat instruction list,
 //! common subexpressions shared) and read their constants from the system's
 //! [`Model`] through slots resolved once, so constants stay
 //! settable by name afterwards. The equations also come with dual numbers (their
@@ -179,18 +179,6 @@ fn mass_matrix_functions(
     Ok((f, dual))
 }
 
-/// The terms of `f` that depend on time, and the rest.
-fn split_time(f: &Expr) -> (Expr, Expr) {
-    let time = Expr::time();
-    let terms = match f.node() {
-        Node::Add(terms) => terms.clone(),
-        _ => vec![f.clone()],
-    };
-    let (timed, fixed): (Vec<Expr>, Vec<Expr>) =
-        terms.into_iter().partition(|t| t.depends_on(&time));
-    (Expr::sum(timed), Expr::sum(fixed))
-}
-
 /// The equations of motion from Lagrange's method as a nonlinear system of the core:
 /// `M(q, t) q̈ = f(q, q̇, t)` compiled, integrated by the solvers of
 /// [`NonLinearSystem`], with the symbolic linearization about an operating point as a
@@ -264,7 +252,7 @@ impl LagrangianSystem {
         let time = Expr::time();
         let at_rest = if equations.forcing().iter().any(|f| f.depends_on(&time)) {
             let mut outputs = mass;
-            outputs.extend(equations.forcing().iter().map(|f| split_time(f).1));
+            outputs.extend(equations.split_time().0.forcing().iter().cloned());
             Some(mass_matrix_functions(outputs, inputs, n)?)
         } else {
             None

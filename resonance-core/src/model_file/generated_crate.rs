@@ -1,5 +1,5 @@
 //! Standalone crates for a model file ([`generate_crate`]): the equations of motion derived
-//! once, written as plain Rust ([`resonance_sym::emit::RustSource`]) and wrapped as a
+//! once, written as plain Rust ([`resonance::sym::emit::RustSource`](resonance_sym::emit::RustSource)) and wrapped as a
 //! nonlinear system of this crate, with an example that simulates and plots it and a test
 //! that checks the written code against numbers the symbolic engine computed.
 //!

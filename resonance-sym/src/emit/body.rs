@@ -292,18 +292,7 @@ impl<'a> Body<'a> {
                 }
             }
             Lowered::Fun(f @ (Func::Sin | Func::Cos), x) if self.both.contains_key(&x) => {
-                let (s, c) = match self.pairs.get(&x) {
-                    Some(pair) => pair.clone(),
-                    None => {
-                        let arg = self.value(&x)?;
-                        let arg = self.receiver(arg);
-                        let (s, c) = (self.fresh(), self.fresh());
-                        self.lines
-                            .push(format!("{INDENT}let ({s}, {c}) = {arg}.sin_cos();"));
-                        self.pairs.insert(x.clone(), (s.clone(), c.clone()));
-                        (s, c)
-                    }
-                };
+                let (s, c) = self.sin_cos(&x)?;
                 Val::Name(if f == Func::Sin { s } else { c })
             }
             Lowered::Fun(Func::Sign, x) => {
