@@ -193,10 +193,26 @@ fn target_dir() -> PathBuf {
 }
 
 /// Writes `model`'s crate into `name` under this test's folder, with the workspace's
-/// Cargo.lock, and runs its `cargo test` with this test's target directory.
-fn build_and_test(model: &ModelFile, options: &CrateOptions, name: &str) -> Result<(), Error> {
+/// Cargo.lock, as a crate of `edition` (generated crates are 2024; a student may move one
+/// into a 2021 crate), and runs its `cargo test` with this test's target directory.
+fn build_and_test(
+    model: &ModelFile,
+    options: &CrateOptions,
+    name: &str,
+    edition: &str,
+) -> Result<(), Error> {
     let dir = fresh(name);
     generate_crate(model, options, &dir)?;
+    let manifest = std::fs::read_to_string(dir.join("Cargo.toml")).unwrap();
+    assert!(manifest.contains("\nedition = \"2024\"\n"), "{manifest}");
+    std::fs::write(
+        dir.join("Cargo.toml"),
+        manifest.replace(
+            "\nedition = \"2024\"\n",
+            &format!("\nedition = \"{edition}\"\n"),
+        ),
+    )
+    .unwrap();
     std::fs::copy(
         concat!(env!("CARGO_MANIFEST_DIR"), "/Cargo.lock"),
         dir.join("Cargo.lock"),
@@ -239,6 +255,7 @@ fn generated_crates_build_and_pass_their_tests() -> Result<(), Error> {
         &double_pendulum(),
         &CrateOptions::default(),
         "generated-double-pendulum",
+        "2024",
     )?;
     // Damped and driven, with no measurements: the sprung pendulum of models/ without its
     // measurement, about its equilibrium theta = 0.
@@ -256,7 +273,7 @@ fn generated_crates_build_and_pass_their_tests() -> Result<(), Error> {
         about: vec![("theta".into(), 0.0)],
         ..CrateOptions::default()
     };
-    build_and_test(&driven, &about, "generated-driven-pendulum")
+    build_and_test(&driven, &about, "generated-driven-pendulum", "2021")
 }
 
 /// benches/generated/ten_link.rs, which the emitted-code benchmark includes, is what the

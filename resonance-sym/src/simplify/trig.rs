@@ -376,7 +376,7 @@ pub(super) fn contract_trig(terms: &[Expr]) -> Option<Vec<Expr>> {
         terms
             .iter()
             .zip(&used)
-            .filter(|(_, &u)| !u)
+            .filter(|&(_, &u)| !u)
             .map(|(t, _)| t.clone()),
     );
     Some(out)

@@ -37,7 +37,7 @@ pub fn configuration(
 
 /// A progress callback `(frame, frames)` that shows a bar on a terminal once the work has
 /// taken about a second, and nothing in pipes or CI logs.
-fn progress(message: &str) -> impl FnMut(usize, usize) + Send + 'static {
+fn progress(message: &str) -> impl FnMut(usize, usize) + Send + 'static + use<> {
     let interactive = output::interactive();
     let start = Instant::now();
     let message = message.to_string();
