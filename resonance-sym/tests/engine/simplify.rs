@@ -1,8 +1,7 @@
 //! The automatic canonical form: identities, exact arithmetic, order independence.
 
-mod common;
 
-use common::{random_expr_with, scope, Rng};
+use crate::common::{random_expr_with, scope, Rng};
 use resonance_sym::{Expr, Scope};
 
 fn s() -> Scope {

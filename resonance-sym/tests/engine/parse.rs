@@ -1,8 +1,7 @@
 //! The parser: syntax, round trips, error positions and messages, and no panic on any text.
 
-mod common;
 
-use common::{random_expr, scope, Rng};
+use crate::common::{random_expr, scope, Rng};
 use resonance_sym::{Error, Scope};
 
 fn s() -> Scope {

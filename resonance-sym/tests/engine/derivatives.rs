@@ -1,8 +1,7 @@
 //! Derivatives against finite differences, and chain-rule time derivatives.
 
-mod common;
 
-use common::{close, random_expr, scope, Rng};
+use crate::common::{close, random_expr, scope, Rng};
 use resonance_sym::{Error, Expr, Scope};
 
 /// Central difference of `e` in the direction of variable `k` at `point`.

@@ -5,7 +5,7 @@
 use resonance_sym::{EquationsOfMotion, Error, Expr, Lagrange, Program, Scope};
 use serde_json::Value;
 
-const FIXTURES: &str = include_str!("../../tests/fixtures/lagrange_sympy.json");
+const FIXTURES: &str = include_str!("../../../tests/fixtures/lagrange_sympy.json");
 
 fn strings(v: &Value) -> Vec<String> {
     v.as_array()

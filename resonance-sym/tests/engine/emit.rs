@@ -1,12 +1,11 @@
 //! The emitted Rust source: a golden file, determinism, rustfmt, and the strong test: the
 //! emitted functions compiled in a throwaway crate agree with `Program` to 1e-14.
 
-mod common;
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use common::Rng;
+use crate::common::Rng;
 use resonance_sym::emit::RustSource;
 use resonance_sym::{jacobian, EquationsOfMotion, Expr, Lagrange, Program, Scope};
 
@@ -106,7 +105,7 @@ fn source(s: &Scope, eom: &EquationsOfMotion, measurements: &[(&str, &str)]) -> 
 }
 
 fn golden_path() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/golden/driven_pendulum.rs")
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/engine/golden/driven_pendulum.rs")
 }
 
 #[test]
@@ -119,7 +118,7 @@ fn driven_pendulum_matches_the_golden_file() {
         std::fs::write(&path, &got).unwrap();
     }
     let want = std::fs::read_to_string(&path)
-        .expect("tests/golden/driven_pendulum.rs is missing: run with RESONANCE_BLESS=1");
+        .expect("tests/engine/golden/driven_pendulum.rs is missing: run with RESONANCE_BLESS=1");
     assert_eq!(
         got, want,
         "the emitted source changed; if on purpose, rerun with RESONANCE_BLESS=1 and review the diff"

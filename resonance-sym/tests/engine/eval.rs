@@ -1,8 +1,7 @@
 //! The compiled evaluator against the tree walk, sharing, batches and errors.
 
-mod common;
 
-use common::{random_expr, scope, Rng};
+use crate::common::{random_expr, scope, Rng};
 use resonance_sym::{Expr, Program, Scope};
 
 /// Relative agreement (NaN matches NaN, as both compute the same undefined value).
