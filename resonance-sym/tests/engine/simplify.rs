@@ -253,7 +253,7 @@ fn threads_build_the_same_nodes() {
 /// plain sum of their terms, and expand / factor_terms / collect keep every value.
 #[test]
 fn rewrites_preserve_values() {
-    use common::{close, random_expr};
+    use crate::common::{close, random_expr};
     let sc = s();
     let names = ["a", "b", "q1", "q2", "q3", "x"];
     let vars: Vec<Expr> = names.iter().map(|n| sc.get(n).unwrap().clone()).collect();
