@@ -107,7 +107,10 @@ fn the_double_pendulum_crate_holds_plain_rust_of_its_equations() -> Result<(), E
     let cargo = read("Cargo.toml");
     assert!(cargo.contains("name = \"my_pendulum\"\n"), "{cargo}");
     assert!(cargo.contains("\nresonance-core = \"0.1\"\n"), "{cargo}");
-    assert!(!cargo.contains("opt-level = 0"), "{cargo}");
+    assert!(
+        !cargo.contains("[profile.dev.package.resonance-core]"),
+        "{cargo}"
+    );
     Ok(())
 }
 

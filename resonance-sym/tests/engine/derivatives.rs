@@ -1,6 +1,5 @@
 //! Derivatives against finite differences, and chain-rule time derivatives.
 
-
 use crate::common::{close, random_expr, scope, Rng};
 use resonance_sym::{Error, Expr, Scope};
 

@@ -1,7 +1,6 @@
 //! The emitted Rust source: a golden file, determinism, rustfmt, and the strong test: the
 //! emitted functions compiled in a throwaway crate agree with `Program` to 1e-14.
 
-
 use std::path::{Path, PathBuf};
 use std::process::Command;
 

@@ -1,6 +1,5 @@
 //! The compiled evaluator against the tree walk, sharing, batches and errors.
 
-
 use crate::common::{random_expr, scope, Rng};
 use resonance_sym::{Expr, Program, Scope};
 

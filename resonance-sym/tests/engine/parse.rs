@@ -1,6 +1,5 @@
 //! The parser: syntax, round trips, error positions and messages, and no panic on any text.
 
-
 use crate::common::{random_expr, scope, Rng};
 use resonance_sym::{Error, Scope};
 

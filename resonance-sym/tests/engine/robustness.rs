@@ -1,7 +1,6 @@
 //! No public entry point panics on odd input: random expressions with divisions by zero,
 //! huge powers and domain errors go through every operation of the crate.
 
-
 use crate::common::{random_expr, scope, Rng};
 use resonance_sym::{jacobian, Expr, Program};
 

@@ -1,6 +1,5 @@
 //! The automatic canonical form: identities, exact arithmetic, order independence.
 
-
 use crate::common::{random_expr_with, scope, Rng};
 use resonance_sym::{Expr, Scope};
 
