@@ -6,7 +6,7 @@
 //! own right-hand side (`LagrangianSystem`: the `Program` behind the core's solver
 //! interface), all in the same run.
 //!
-//! `cargo bench -p resonance --bench emitted_rhs -- --warm-up-time 1 --measurement-time 3`
+//! `cargo bench -p resonance-benches --bench emitted_rhs -- --warm-up-time 1 --measurement-time 3`
 //!
 //! For instruction counts on a loaded machine, run the bench binary under
 //! `valgrind --tool=callgrind` with `RHS_COUNT=emitted:N`, `program:N` or `system:N` (N

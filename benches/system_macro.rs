@@ -7,7 +7,7 @@
 //!   (equations on `f64`, and the built-in's, generic over dual numbers) against the same
 //!   clock built by hand on the dynamic API.
 //!
-//! `cargo bench -p resonance --bench system_macro -- --warm-up-time 1 --measurement-time 3`
+//! `cargo bench -p resonance-benches --bench system_macro -- --warm-up-time 1 --measurement-time 3`
 //!
 //! Wall times are noisy on a shared machine; for instruction counts, run the bench binary
 //! under `valgrind --tool=callgrind` with `RHS_COUNT=macro:N` or `RHS_COUNT=hand:N` (N

@@ -3,7 +3,7 @@
 //! our fixed-step RK4 with as many substeps as it needs for the same accuracy. The
 //! accuracy (largest angle error against an rtol 1e-13 run) is printed beside each.
 //!
-//! `cargo bench -p resonance-core --bench nonlinear -- --warm-up-time 1 --measurement-time 3`
+//! `cargo bench -p resonance-benches --bench nonlinear -- --warm-up-time 1 --measurement-time 3`
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use resonance_core::nonlinear::{Method, NonLinearSystem, SingleDoFNonLinearSystem, Solver};

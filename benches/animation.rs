@@ -3,7 +3,7 @@
 //! written as separate PNG files with the picture renderer (`Canvas::save`). Prints the
 //! GIF and HTML sizes once.
 //!
-//! `cargo bench -p resonance-core --bench animation -- --warm-up-time 1 --measurement-time 3`
+//! `cargo bench -p resonance-benches --bench animation -- --warm-up-time 1 --measurement-time 3`
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use resonance_core::prelude::*;

@@ -3,7 +3,7 @@
 //! emitted) for the double pendulum and the 5- and 20-link pendulums; the same-run
 //! baseline is `syn` parsing the same module alone.
 //!
-//! `cargo bench -p resonance-macros-impl --bench expand -- --warm-up-time 1 --measurement-time 3`
+//! `cargo bench -p resonance-benches --bench expand -- --warm-up-time 1 --measurement-time 3`
 //!
 //! The macro as a student's default build runs it (unoptimized): the same command with
 //! `CARGO_PROFILE_BENCH_OPT_LEVEL=0`.
