@@ -1031,6 +1031,21 @@ pub enum Error {
         hint: &'static str,
     },
 
+    /// Features (peaks, crossings) that are not one period apart: noise or an offset.
+    #[error("{what} found {found} {feature}, but their spacings range from {} s to {} s, more than 10 % from their median, so some come from noise or an offset, not the oscillation; for a measured record use Record::log_decrement or Record::period_from_crossings (resonance::measured), which survive noise and report their uncertainty", num(*smallest), num(*largest))]
+    IrregularFeatures {
+        /// The estimate.
+        what: &'static str,
+        /// The features ("peaks").
+        feature: &'static str,
+        /// How many were found.
+        found: usize,
+        /// The smallest spacing, in seconds.
+        smallest: f64,
+        /// The largest spacing, in seconds.
+        largest: f64,
+    },
+
     /// A least-squares fit that did not reach a minimum.
     #[error("the {what} fit did not converge: {why}")]
     FitFailed {

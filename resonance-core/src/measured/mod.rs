@@ -43,6 +43,8 @@ mod fourier;
 mod noise;
 mod peaks;
 mod period;
+mod record;
+mod robust;
 mod roots;
 mod signal;
 mod spectrum;
@@ -55,4 +57,6 @@ pub use fit::{
 pub use noise::Noise;
 pub use peaks::{find_peaks, logarithmic_decrement, LogDecrement, Peak};
 pub use period::{estimate_period, estimate_period_interpolated};
+pub use record::{Detrend, Preparation, Record, Warning};
+pub use robust::{analyse, Analysis, DecayEstimate, Method, PeakEstimate, PeriodEstimate};
 pub use spectrum::Spectrum;

@@ -21,7 +21,15 @@ pub struct Peak {
 /// positive samples), at its largest sample if that is a local maximum inside the
 /// record, refined by a parabola through it and its neighbours.
 ///
-/// Small noise adds no peaks, since only one peak is taken between two zero crossings.
+/// Only one peak is taken between two zero crossings, so noise adds no peaks only while
+/// it cannot make the signal cross zero: noise well below the signal near its crossings,
+/// which a decay loses as it dies out. Noise of standard deviation `s` makes spurious
+/// crossings (and so spurious small peaks) wherever the signal stays within a few `s` of
+/// zero for more than a sample: a record with noise of 2 % of the amplitude that decays
+/// below 10 % has dozens. For measured records use
+/// [`Record::peaks`](crate::measured::Record::peaks) (prominence, spacing and a
+/// hysteresis of five noise levels), to which noise cannot add.
+///
 /// The refined value is off by about `|x'''| dt³ / 27` for a sample interval `dt`
 /// (third order; fourth for a peak symmetric in time). Subtract an offset first: a
 /// signal that does not swing through zero has at most one peak.
@@ -123,6 +131,12 @@ impl LogDecrement {
 /// and each is `e^(ζ ωn Td)` times the next, so the only error is the peaks'
 /// (third order in the sample interval).
 ///
+/// It is meant for simulated (noise-free) decays. On a noisy record the spurious peaks
+/// of [`find_peaks`] would give a wrong decrement and period, so a record whose peaks are
+/// not one period apart (spacings differing from their median by more than 10 %) is
+/// refused; use [`Record::log_decrement`](crate::measured::Record::log_decrement),
+/// which reports its uncertainty.
+///
 /// ```
 /// # extern crate resonance_core as resonance;
 /// use resonance::measured::logarithmic_decrement;
@@ -148,6 +162,11 @@ pub fn logarithmic_decrement(time: &[f64], signal: &[f64]) -> Result<LogDecremen
             hint: "record at least two cycles of the decay, and subtract its offset first so that it swings through zero",
         });
     }
+    irregular(
+        "the logarithmic decrement",
+        "peaks",
+        peaks.iter().map(|p| p.time),
+    )?;
     // Least squares of ln(x_k) = ln(x_0) - δ k.
     let mean_k = (n - 1) as f64 / 2.0;
     let logs: Vec<f64> = peaks.iter().map(|p| p.value.ln()).collect();
@@ -165,4 +184,31 @@ pub fn logarithmic_decrement(time: &[f64], signal: &[f64]) -> Result<LogDecremen
         damped_period: (peaks[n - 1].time - peaks[0].time) / (n - 1) as f64,
         peaks,
     })
+}
+
+/// An error when the spacings of `times` differ from their median by more than 10 %:
+/// some of the features are noise, not the oscillation.
+pub(crate) fn irregular(
+    what: &'static str,
+    feature: &'static str,
+    times: impl Iterator<Item = f64>,
+) -> Result<()> {
+    let times: Vec<f64> = times.collect();
+    let mut gaps: Vec<f64> = times.windows(2).map(|w| w[1] - w[0]).collect();
+    if gaps.len() < 2 {
+        return Ok(());
+    }
+    gaps.sort_by(f64::total_cmp);
+    let median = gaps[gaps.len() / 2];
+    let (smallest, largest) = (gaps[0], gaps[gaps.len() - 1]);
+    if smallest < 0.9 * median || largest > 1.1 * median {
+        return Err(Error::IrregularFeatures {
+            what,
+            feature,
+            found: times.len(),
+            smallest,
+            largest,
+        });
+    }
+    Ok(())
 }

@@ -27,6 +27,16 @@ fn too_few(what: &'static str, found: usize) -> Error {
 /// `dt`, the error is below `dt / (n - 1)` (first order in `dt`).
 /// [`estimate_period_interpolated`] is second order.
 ///
+/// When it fails: it counts every sign change, so it needs a clean signal about zero.
+/// Noise near the crossings adds crossings (a record with 2 % noise can give half the
+/// period or less, with no warning), an offset removes crossings or makes them uneven,
+/// and fewer than two crossings is an error (the original returned NaN). It is kept as
+/// the original's; for measured records use
+/// [`Record::period_from_crossings`](crate::measured::Record::period_from_crossings)
+/// (with hysteresis) or
+/// [`Record::period_from_spectrum`](crate::measured::Record::period_from_spectrum),
+/// which report their uncertainty.
+///
 /// ```
 /// # extern crate resonance_core as resonance;
 /// use resonance::measured::estimate_period;
@@ -51,6 +61,11 @@ pub fn estimate_period(time: &[f64], signal: &[f64]) -> Result<f64> {
 /// The error is second order in the sample interval `dt`: a crossing is off by at most
 /// about `|x''/x'| dt² / 8` (at a zero of a damped oscillation `x''/x' = -2 ζ ωn`; 0 for
 /// an undamped one, which makes it third order), so the period by that over `n - 1`.
+///
+/// It is meant for simulated (noise-free) signals: a record whose crossings are not one
+/// period apart (spacings differing from their median by more than 10 %, as noise or an
+/// offset make them) is refused; use
+/// [`Record::period_from_crossings`](crate::measured::Record::period_from_crossings).
 ///
 /// ```
 /// # extern crate resonance_core as resonance;
@@ -78,6 +93,11 @@ pub fn estimate_period_interpolated(time: &[f64], signal: &[f64]) -> Result<f64>
     if n < 2 {
         return Err(too_few("estimate_period_interpolated", n));
     }
+    super::peaks::irregular(
+        "estimate_period_interpolated",
+        "downward zero crossings",
+        crossings.iter().copied(),
+    )?;
     Ok((crossings[n - 1] - crossings[0]) / (n - 1) as f64)
 }
 

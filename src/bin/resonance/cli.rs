@@ -54,6 +54,10 @@ pub enum Command {
     /// Draw every built-in system at an instructive moment of an instructive run, with
     /// its time history, and write an index.html showing them.
     Tour(TourArgs),
+    /// Estimate the period, natural frequency and damping ratio of a measured free decay
+    /// (a CSV time series) by a fit, the log decrement and the spectrum, with their
+    /// uncertainties; or the half-power damping ratio of a measured frequency response.
+    Fit(crate::commands::fit::FitArgs),
 }
 
 /// `resonance list`.

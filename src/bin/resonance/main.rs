@@ -35,6 +35,9 @@ fn advice(command: &Command) -> String {
         Command::Tour(_) => {
             return "the tour runs the built-in systems at their defaults, so this is a bug in resonance: please report it with this message".to_string()
         }
+        Command::Fit(_) => {
+            return "run `resonance fit --help` for the flags, and look at the record with --plot".to_string()
+        }
         Command::Show(a) => ("show", &a.system),
         Command::Simulate(a) => ("simulate", &a.system),
         Command::FrequencyResponse(a) => ("frequency-response", &a.system),
@@ -71,6 +74,7 @@ fn main() -> ExitCode {
         Command::Derive(args) => commands::derive::run(args),
         Command::Generate(args) => commands::generate::run(args),
         Command::Tour(args) => commands::tour::run(args),
+        Command::Fit(args) => commands::fit::run(args),
     }
     .map_err(|failure| failure.or_todo(|| advice(&cli.command)));
     match outcome {
