@@ -319,10 +319,15 @@ impl<'a> Dtft<'a> {
 /// The spectrum's peak ωp and half-power points of `x`, searched near `guess` (rad/s)
 /// with bins `bin` apart; the points are `None` when the power does not fall to half
 /// within 0.5 ωp to 1.5 ωp.
-fn spectral_points(d: &Dtft, guess: f64, bin: f64) -> Result<(f64, Option<(f64, f64)>)> {
-    // The largest power on a grid of a tenth of a bin within a bin of the guess, then
-    // the zero of the slope between its neighbours.
-    let grid: Vec<f64> = (-10..=10)
+fn spectral_points(
+    d: &Dtft,
+    guess: f64,
+    bin: f64,
+    reach: i32,
+) -> Result<(f64, Option<(f64, f64)>)> {
+    // The largest power on a grid of a tenth of a bin within `reach` tenths of the
+    // guess, then the zero of the slope between its neighbours.
+    let grid: Vec<f64> = (-reach..=reach)
         .map(|k| guess + 0.1 * bin * k as f64)
         .filter(|&w| w > 0.0)
         .collect();
@@ -380,9 +385,11 @@ impl Record {
     /// whole record, located by root finding between the bins around the largest one
     /// (so to rounding, not to a bin), with its standard deviation from the noise.
     ///
-    /// Noise-free, a decay of 5 or more cycles is within 1e-6 of its damped period (the
-    /// spectrum's leakage from negative frequencies is corrected by running the same
-    /// search on the damped sinusoid it implies).
+    /// The spectrum's leakage from negative frequencies and from the record's ends is
+    /// corrected by running the same search on the damped sinusoid it implies: noise-free,
+    /// within 1e-6 of the damped period when the damping is resolved (see
+    /// [`decay_from_spectrum`](Self::decay_from_spectrum)); otherwise the unknown decay's
+    /// effect is part of the reported standard deviation.
     ///
     /// ```
     /// # extern crate resonance_core as resonance;
@@ -489,7 +496,7 @@ impl Record {
         }
         let d = Dtft::new(t, x);
         let bin = self.bin();
-        let (peak, points) = spectral_points(&d, self.coarse_frequency, bin)?;
+        let (peak, points) = spectral_points(&d, self.coarse_frequency, bin, 10)?;
         let raw_sigma = points.map(|(a, b)| (b - a) / 2.0);
         let decays_to = raw_sigma.map_or(1.0, |s| (-s * self.span()).exp());
         let damping = decays_to <= 0.05;
@@ -876,7 +883,7 @@ fn synthetic(t: &[f64], x: &[f64], bin: f64, wd: f64, sigma: f64) -> Option<(f64
             (-sigma * tau).exp() * (model.a * cs + model.b * sn) + model.c
         })
         .collect();
-    let (p, points) = spectral_points(&Dtft::new(t, &values), wd, bin).ok()?;
+    let (p, points) = spectral_points(&Dtft::new(t, &values), wd, bin, 3).ok()?;
     Some((p, points.map(|(a, b)| (b - a) / 2.0)))
 }
 
@@ -897,7 +904,7 @@ fn unbias(
     let (mut wd, mut sigma) = (peak, sigma);
     let mut jacobian = [[1.0, 0.0], [0.0, 1.0]];
     let both = raw_sigma.is_some();
-    for _ in 0..10 {
+    for _ in 0..6 {
         let Some((p0, w0)) = synthetic(t, x, bin, wd, sigma) else {
             break;
         };
@@ -928,7 +935,7 @@ fn unbias(
         };
         wd -= step_wd;
         sigma -= step_sigma;
-        if step_wd.abs() <= 1e-13 * wd && step_sigma.abs() <= 1e-13 * wd {
+        if step_wd.abs() <= 1e-11 * wd && step_sigma.abs() <= 1e-11 * wd {
             break;
         }
     }

@@ -4,6 +4,7 @@
 //! hundred samples), since every test spawns the binary.
 
 mod errors;
+mod fit;
 mod frequency_response;
 mod generate;
 mod list_show;
