@@ -60,7 +60,7 @@ fn record(seed: u64, zeta: f64, noise: f64, offset: bool, cycles: Option<f64>) -
             c + (-zeta * wn * tau).exp() * (wd * tau - phase).cos()
         })
         .collect();
-    Noise::seeded(seed ^ 0x5eed)
+    Noise::seeded(seed ^ 0x5eed ^ (u64::from(offset) << 40))
         .add_gaussian(&mut signal, noise)
         .unwrap();
     Case {
@@ -278,7 +278,12 @@ fn calibration_200_records_per_case() {
 fn seeded(zeta: f64) {
     let (worst, pooled) = calibrate(20, true, &[zeta]);
     for k in 0..6 {
-        assert!(pooled[k] >= 0.97, "{}: {:.1} %", NAMES[k], 100.0 * pooled[k]);
+        assert!(
+            pooled[k] >= 0.97,
+            "{}: {:.1} %",
+            NAMES[k],
+            100.0 * pooled[k]
+        );
         assert!(worst[k] >= 0.90, "{}: {:.1} %", NAMES[k], 100.0 * worst[k]);
     }
 }
@@ -307,7 +312,10 @@ fn noise_free_accuracy() {
         let case = record(seed, zeta, 0.0, true, Some(cycles));
         let r = Record::prepare(&case.time, &case.signal, &Preparation::default()).unwrap();
         let d = r.log_decrement().unwrap();
-        assert!((d.damping_ratio.unwrap() - zeta).abs() < 1e-6, "{zeta}: {d:?}");
+        assert!(
+            (d.damping_ratio.unwrap() - zeta).abs() < 1e-6,
+            "{zeta}: {d:?}"
+        );
         assert!((d.damped_period - case.damped_period).abs() < 1e-9 * case.damped_period);
         let s = r.decay_from_spectrum().unwrap();
         let e = (s.damped_period - case.damped_period).abs();
@@ -324,7 +332,10 @@ fn noise_free_accuracy() {
         // |x''/x'| = 2 ζ ωn at a crossing: each off by at most ζ ωn dt² / 4.
         let wn = 2.0 * PI / case.damped_period / (1.0 - zeta * zeta).sqrt();
         let bound = zeta * wn * dt * dt / 4.0 * 2.0 / (p.crossings.len() - 1) as f64;
-        assert!((p.period - case.damped_period).abs() <= bound + 1e-12, "{zeta}");
+        assert!(
+            (p.period - case.damped_period).abs() <= bound + 1e-12,
+            "{zeta}"
+        );
         let (_, fit) = r.fit().unwrap();
         assert!((fit.parameters.damping_ratio - zeta).abs() < 1e-9);
         // The peaks of e^(-σ τ) cos(ωd τ - φ): tan(ωd τ - φ) = -σ / ωd, one period apart.
@@ -355,7 +366,11 @@ fn log_decrement_within_ten_percent_at_five_percent_noise() {
             .collect();
         Noise::seeded(seed).add_gaussian(&mut x, 0.05).unwrap();
         let r = Record::prepare(&t, &x, &Preparation::default()).unwrap();
-        assert!((r.offset - 0.1).abs() < 3.0 * r.offset_sigma + 0.005, "{}", r.offset);
+        assert!(
+            (r.offset - 0.1).abs() < 3.0 * r.offset_sigma + 0.005,
+            "{}",
+            r.offset
+        );
         let d = r.log_decrement().unwrap();
         worst = worst.max((d.damping_ratio.unwrap() / zeta - 1.0).abs());
     }
@@ -378,7 +393,10 @@ fn real_records() {
         let last = *t.last().unwrap();
         t.push(last + 0.01 * draw.between(0.7, 1.3));
     }
-    let x: Vec<f64> = t.iter().map(|&s| truth(s - 12.0) + 0.002 * (s - 12.0)).collect();
+    let x: Vec<f64> = t
+        .iter()
+        .map(|&s| truth(s - 12.0) + 0.002 * (s - 12.0))
+        .collect();
     let e = Record::prepare(&t, &x, &Preparation::default()).unwrap_err();
     assert!(matches!(e, Error::UnevenSampling { .. }), "{e}");
     let resample = Preparation {
@@ -387,9 +405,14 @@ fn real_records() {
     };
     let r = Record::prepare(&t, &x, &resample).unwrap();
     let how = r.resampled.clone().unwrap();
-    assert!(how.starts_with("linear interpolation onto 1500 evenly spaced times"), "{how}");
     assert!(
-        r.warnings.iter().any(|w| matches!(w, resonance_core::measured::Warning::Drift { .. })),
+        how.starts_with("linear interpolation onto 1500 evenly spaced times"),
+        "{how}"
+    );
+    assert!(
+        r.warnings
+            .iter()
+            .any(|w| matches!(w, resonance_core::measured::Warning::Drift { .. })),
         "{:?}",
         r.warnings
     );
@@ -403,18 +426,26 @@ fn real_records() {
     assert!(r.warnings.is_empty(), "{:?}", r.warnings);
     let d = r.log_decrement().unwrap();
     // Linear interpolation between jittered samples: ζ within 2 % here.
-    assert!((d.damping_ratio.unwrap() / zeta - 1.0).abs() < 0.02, "{d:?}");
+    assert!(
+        (d.damping_ratio.unwrap() / zeta - 1.0).abs() < 0.02,
+        "{d:?}"
+    );
     // Too short: one and a half cycles.
     let short: Vec<f64> = (0..60).map(|i| i as f64 * 0.02).collect();
     let xs: Vec<f64> = short.iter().map(|&s| truth(s)).collect();
     let r = Record::prepare(&short, &xs, &Preparation::default()).unwrap();
-    assert!(matches!(r.log_decrement(), Err(Error::TooFewFeatures { .. })));
+    assert!(matches!(
+        r.log_decrement(),
+        Err(Error::TooFewFeatures { .. })
+    ));
     // Noise ten times the amplitude: refused, not a number.
     let long: Vec<f64> = (0..800).map(|i| i as f64 * 0.02).collect();
     let mut xn: Vec<f64> = long.iter().map(|&s| truth(s)).collect();
     Noise::seeded(4).add_gaussian(&mut xn, 10.0).unwrap();
-    let r = Record::prepare(&long, &xn, &Preparation::default()).unwrap();
-    assert!(matches!(r.log_decrement(), Err(Error::TooFewFeatures { .. })));
+    let refused = Record::prepare(&long, &xn, &Preparation::default())
+        .and_then(|r| r.log_decrement())
+        .unwrap_err();
+    assert!(matches!(refused, Error::TooFewFeatures { .. }), "{refused}");
 }
 
 /// The legacy estimators refuse a noisy record instead of giving a wrong number; the
@@ -426,5 +457,8 @@ fn legacy_estimators_refuse_noisy_records() {
     assert!(matches!(e, Error::IrregularFeatures { .. }), "{e}");
     let e = resonance_core::measured::estimate_period_interpolated(&case.time, &case.signal)
         .unwrap_err();
-    assert!(e.to_string().contains("Record::period_from_crossings"), "{e}");
+    assert!(
+        e.to_string().contains("Record::period_from_crossings"),
+        "{e}"
+    );
 }

@@ -151,6 +151,8 @@ pub struct Record {
     pub(crate) coarse_frequency: f64,
     /// The spectrum's estimate, computed once the record is prepared.
     pub(crate) spectrum: Option<crate::measured::DecayEstimate>,
+    /// The log decrement, computed once the record is prepared.
+    pub(crate) decay: Option<crate::measured::DecayEstimate>,
     /// Warnings on the record.
     pub warnings: Vec<Warning>,
 }
@@ -189,6 +191,7 @@ impl Record {
             noise,
             coarse_frequency,
             spectrum: None,
+            decay: None,
             warnings,
         };
         if preparation.detrend != Detrend::None {

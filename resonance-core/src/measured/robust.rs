@@ -417,7 +417,15 @@ impl Record {
     /// cycles is off by about ζ times the amplitude for a decay.
     pub(crate) fn refine_offset(&mut self) {
         self.spectrum = None;
-        let Ok(s) = self.log_decrement().or_else(|_| self.spectrum_estimate()) else {
+        // The log decrement is the same before and after a constant is removed (its local
+        // fits have a constant of their own), so it is kept.
+        self.decay = self.log_decrement().ok();
+        let Ok(s) = self
+            .decay
+            .clone()
+            .ok_or(())
+            .or_else(|_| self.spectrum_estimate().map_err(|_| ()))
+        else {
             return;
         };
         let wd = 2.0 * PI / s.damped_period;
@@ -432,6 +440,10 @@ impl Record {
         ) else {
             return;
         };
+        if !(model.c.is_finite() && wd.is_finite() && sigma.is_finite()) {
+            self.spectrum = self.compute_spectrum().ok();
+            return;
+        }
         self.check_drift(&s, wd, sigma);
         self.offset += model.c;
         self.offset_sigma = self.noise * model.cov[(2, 2)].max(0.0).sqrt();
@@ -476,10 +488,6 @@ impl Record {
         self.time[self.len() - 1] - self.time[0]
     }
 
-    fn bin(&self) -> f64 {
-        2.0 * PI / (self.len() as f64 * self.step)
-    }
-
     /// The damped frequency and decay rate from the spectrum (see
     /// [`Record::decay_from_spectrum`]).
     fn spectrum_estimate(&self) -> Result<DecayEstimate> {
@@ -489,16 +497,35 @@ impl Record {
         }
     }
 
+    /// The samples worth a spectrum: up to one period after the last period whose RMS
+    /// exceeds 3 noise levels (beyond, a decay has died out and noise alone is left,
+    /// which would only blur the peak).
+    fn useful(&self) -> usize {
+        let n = self.len();
+        let m = ((2.0 * PI / self.coarse_frequency / self.step).round() as usize).clamp(2, n);
+        let mut prefix = vec![0.0; n + 1];
+        for i in 0..n {
+            prefix[i + 1] = prefix[i] + self.signal[i] * self.signal[i];
+        }
+        let level = 9.0 * self.noise * self.noise;
+        let last = (m..=n)
+            .rev()
+            .find(|&j| (prefix[j] - prefix[j - m]) / m as f64 > level)
+            .unwrap_or(n);
+        (last + m).min(n).max(8.min(n))
+    }
+
     pub(crate) fn compute_spectrum(&self) -> Result<DecayEstimate> {
-        let (t, x) = (&self.time[..], &self.signal[..]);
-        if self.coarse_frequency * self.span() < 2.0 * 2.0 * PI {
+        let end = self.useful();
+        let (t, x) = (&self.time[..end], &self.signal[..end]);
+        if self.coarse_frequency * (t[end - 1] - t[0]) < 2.0 * 2.0 * PI {
             return Err(too_few_cycles("the spectrum's estimate", self, 2));
         }
         let d = Dtft::new(t, x);
-        let bin = self.bin();
+        let bin = 2.0 * PI / (end as f64 * self.step);
         let (peak, points) = spectral_points(&d, self.coarse_frequency, bin, 10)?;
         let raw_sigma = points.map(|(a, b)| (b - a) / 2.0);
-        let decays_to = raw_sigma.map_or(1.0, |s| (-s * self.span()).exp());
+        let decays_to = raw_sigma.map_or(1.0, |s| (-s * (t[end - 1] - t[0])).exp());
         let damping = decays_to <= 0.05;
         let (wd, sigma, extra, jacobian) = if damping {
             let (wd, sigma, j) = unbias(t, x, bin, peak, raw_sigma, raw_sigma.unwrap_or(0.0));
@@ -761,6 +788,9 @@ impl Record {
     /// # Ok::<(), resonance::Error>(())
     /// ```
     pub fn log_decrement(&self) -> Result<DecayEstimate> {
+        if let Some(d) = &self.decay {
+            return Ok(d.clone());
+        }
         let s = self.spectrum_estimate()?;
         let mut wd = 2.0 * PI / s.damped_period;
         let mut sigma = s.damping_ratio.map_or(0.0, |z| z * s.natural_frequency);
@@ -799,6 +829,15 @@ impl Record {
                 .collect();
             let (_, td, v_td, chi_t) = weighted_line(&cycle, &times, &v_t);
             let v_td = v_td * inflation(chi_t, peaks.len(), &mut warnings);
+            if !(td.is_finite() && td > 0.0 && slope.is_finite() && v_td.is_finite()) {
+                return Err(Error::TooFewFeatures {
+                    what: "the logarithmic decrement",
+                    feature: "peaks one period apart",
+                    found: 0,
+                    needed: 3,
+                    hint: "the peaks found are not a decaying oscillation; check the record's plot",
+                });
+            }
             let (new_wd, new_sigma) = (2.0 * PI / td, -slope);
             let v_wd = (2.0 * PI / (td * td)).powi(2) * v_td;
             let settled =

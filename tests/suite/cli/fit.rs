@@ -14,13 +14,22 @@ fn check(json: &Value, e: &resonance::Result<DecayEstimate>) {
         Err(_) => assert!(json["refused"].is_string(), "{json}"),
         Ok(d) => {
             assert_eq!(json["damped_period"].as_f64(), Some(d.damped_period));
-            assert_eq!(json["damped_period_sigma"].as_f64(), Some(d.damped_period_sigma));
-            assert_eq!(json["natural_frequency"].as_f64(), Some(d.natural_frequency));
+            assert_eq!(
+                json["damped_period_sigma"].as_f64(),
+                Some(d.damped_period_sigma)
+            );
+            assert_eq!(
+                json["natural_frequency"].as_f64(),
+                Some(d.natural_frequency)
+            );
             assert_eq!(
                 json["natural_frequency_sigma"].as_f64(),
                 Some(d.natural_frequency_sigma)
             );
-            assert_eq!(json["natural_frequency_hz"].as_f64(), Some(d.natural_frequency_hz()));
+            assert_eq!(
+                json["natural_frequency_hz"].as_f64(),
+                Some(d.natural_frequency_hz())
+            );
             assert_eq!(
                 json["natural_frequency_hz_sigma"].as_f64(),
                 Some(d.natural_frequency_hz_sigma())
@@ -39,13 +48,30 @@ fn check(json: &Value, e: &resonance::Result<DecayEstimate>) {
 fn json_is_the_librarys_analysis() {
     let (stdout, _) = run_ok(&["fit", DATA, "--json"]);
     let json: Value = serde_json::from_str(&stdout).unwrap();
-    let keys: Vec<&str> = json.as_object().unwrap().keys().map(String::as_str).collect();
+    let keys: Vec<&str> = json
+        .as_object()
+        .unwrap()
+        .keys()
+        .map(String::as_str)
+        .collect();
     assert_eq!(
         keys[..6],
-        ["column", "samples", "offset", "fit", "log_decrement", "spectrum"]
+        [
+            "column",
+            "samples",
+            "offset",
+            "fit",
+            "log_decrement",
+            "spectrum"
+        ]
     );
     let data = read_csv(DATA).unwrap();
-    let a = analyse(data.time(), data.column("angle").unwrap(), &Preparation::default()).unwrap();
+    let a = analyse(
+        data.time(),
+        data.column("angle").unwrap(),
+        &Preparation::default(),
+    )
+    .unwrap();
     assert_eq!(json["column"], "angle");
     assert_eq!(json["samples"].as_u64(), Some(501));
     assert_eq!(json["offset"].as_f64(), Some(a.record.offset));
@@ -59,7 +85,10 @@ fn json_is_the_librarys_analysis() {
         assert!((z - 0.03).abs() < 3.0 * s, "{key}: {z} ± {s}");
         let w = json[key]["natural_frequency"].as_f64().unwrap();
         let s = json[key]["natural_frequency_sigma"].as_f64().unwrap();
-        assert!((w - 1.6 * std::f64::consts::PI).abs() < 3.0 * s, "{key}: {w} ± {s}");
+        assert!(
+            (w - 1.6 * std::f64::consts::PI).abs() < 3.0 * s,
+            "{key}: {w} ± {s}"
+        );
     }
     // 10 s at ζ ωn = 0.15 1/s decays to 22 %: the spectrum cannot measure ζ, and says so.
     assert!(json["spectrum"]["damping_ratio"].is_null());
@@ -70,9 +99,15 @@ fn json_is_the_librarys_analysis() {
 fn text_and_plot() {
     let png = std::env::temp_dir().join("resonance-cli-fit.png");
     let (stdout, _) = run_ok(&["fit", DATA, "--plot", png.to_str().unwrap()]);
-    assert!(stdout.contains("column 'angle': 501 samples from 0 s to 10 s"), "{stdout}");
+    assert!(
+        stdout.contains("column 'angle': 501 samples from 0 s to 10 s"),
+        "{stdout}"
+    );
     for row in ["fit ", "log decrement ", "spectrum ", "crossings "] {
-        assert!(stdout.lines().any(|l| l.starts_with(row)), "{row}: {stdout}");
+        assert!(
+            stdout.lines().any(|l| l.starts_with(row)),
+            "{row}: {stdout}"
+        );
     }
     let bytes = std::fs::read(&png).unwrap();
     assert_eq!(&bytes[1..4], b"PNG");
@@ -122,7 +157,10 @@ fn uneven_sampling_needs_resample() {
     assert!(e.contains("--resample") && !e.contains("::"), "{e}");
     let (stdout, _) = run_ok(&["fit", p, "--resample", "--json"]);
     let json: Value = serde_json::from_str(&stdout).unwrap();
-    assert!(json["resampled"].as_str().unwrap().starts_with("linear interpolation"));
+    assert!(json["resampled"]
+        .as_str()
+        .unwrap()
+        .starts_with("linear interpolation"));
 }
 
 /// A frequency response in Hz: the half-power ζ of 1 / (k - m ω² + i c ω) exactly.
@@ -141,7 +179,13 @@ fn frequency_response_gives_the_half_power_damping() {
     let (stdout, _) = run_ok(&["fit", path.to_str().unwrap(), "--json"]);
     let json: Value = serde_json::from_str(&stdout).unwrap();
     let h = &json["half_power"];
-    assert!((h["damping_ratio"].as_f64().unwrap() - 0.04).abs() < 1e-6, "{h}");
-    assert!((h["natural_frequency"].as_f64().unwrap() - 10.0).abs() < 1e-5, "{h}");
+    assert!(
+        (h["damping_ratio"].as_f64().unwrap() - 0.04).abs() < 1e-6,
+        "{h}"
+    );
+    assert!(
+        (h["natural_frequency"].as_f64().unwrap() - 10.0).abs() < 1e-5,
+        "{h}"
+    );
     run_fails(&["fit", "no-such-file.csv"], 1);
 }
