@@ -221,8 +221,19 @@ fn calibrate(per_case: u64, fit: bool, zetas: &[f64]) -> ([f64; 6], [f64; 6]) {
 fn probe() {
     let zeta: f64 = std::env::var("Z").map_or(0.03, |v| v.parse().unwrap());
     let noise: f64 = std::env::var("N").map_or(0.0, |v| v.parse().unwrap());
-    for seed in 0..8 {
+    let seeds: u64 = std::env::var("SEEDS").map_or(8, |v| v.parse().unwrap());
+    let only_refused = std::env::var("REFUSED").is_ok();
+    for seed in 0..seeds {
         let case = record(seed, zeta, noise, std::env::var("O").is_ok(), None);
+        if only_refused {
+            let r = Record::prepare(&case.time, &case.signal, &Preparation::default()).unwrap();
+            if let Err(e) = r.log_decrement() {
+                println!("seed {seed}: {} samples, {e}", r.len());
+                println!("  truth Td {} noise {} offset {} spectrum {:?}", case.damped_period, r.noise, r.offset, r.period_from_spectrum().map(|p| p.period));
+                println!("  peaks {:?}", r.peaks().map(|p| p.len()));
+            }
+            continue;
+        }
         let r = Record::prepare(&case.time, &case.signal, &Preparation::default()).unwrap();
         println!(
             "seed {seed}: {} samples, noise {:.3e}, offset {:.4}",
@@ -260,7 +271,10 @@ fn probe() {
 #[test]
 #[ignore = "the 200-record calibration: run with --ignored --nocapture"]
 fn calibration_200_records_per_case() {
-    let (worst, pooled) = calibrate(200, true, &[0.005, 0.03, 0.1]);
+    // CALIBRATE_ZETA=0.1 runs one damping ratio only.
+    let zetas: Vec<f64> = std::env::var("CALIBRATE_ZETA")
+        .map_or(vec![0.005, 0.03, 0.1], |z| vec![z.parse().unwrap()]);
+    let (worst, pooled) = calibrate(200, true, &zetas);
     for k in 0..6 {
         println!(
             "{}: {:.1} % of all records, {:.1} % in the worst case",

@@ -17,7 +17,7 @@ use std::f64::consts::PI;
 
 use nalgebra::{DMatrix, Matrix3, Matrix5, Vector3, Vector5};
 
-use super::peaks::logarithmic_decrement;
+use super::peaks::decrement_of_peaks;
 use super::period::crossing_period;
 use super::signal;
 use crate::error::{Error, Result};
@@ -169,7 +169,7 @@ pub fn fit_damped_sinusoid(time: &[f64], signal: &[f64]) -> Result<DampedSinusoi
             hint: "record at least two cycles, or give a first guess with fit_damped_sinusoid_from",
         });
     };
-    let sigma = logarithmic_decrement(time, &centred)
+    let sigma = decrement_of_peaks(time, &centred)
         .map(|d| d.decrement / period)
         .ok()
         .filter(|s| s.is_finite())

@@ -151,6 +151,18 @@ impl LogDecrement {
 /// # Ok::<(), resonance::Error>(())
 /// ```
 pub fn logarithmic_decrement(time: &[f64], signal: &[f64]) -> Result<LogDecrement> {
+    let decay = decrement_of_peaks(time, signal)?;
+    irregular(
+        "the logarithmic decrement",
+        "peaks",
+        decay.peaks.iter().map(|p| p.time),
+    )?;
+    Ok(decay)
+}
+
+/// [`logarithmic_decrement`] without the check that the peaks are one period apart, for
+/// the fit's first guess.
+pub(crate) fn decrement_of_peaks(time: &[f64], signal: &[f64]) -> Result<LogDecrement> {
     let peaks = find_peaks(time, signal)?;
     let n = peaks.len();
     if n < 2 {

@@ -78,6 +78,18 @@ pub fn estimate_period(time: &[f64], signal: &[f64]) -> Result<f64> {
 /// # Ok::<(), resonance::Error>(())
 /// ```
 pub fn estimate_period_interpolated(time: &[f64], signal: &[f64]) -> Result<f64> {
+    let crossings = interpolated_crossings(time, signal)?;
+    super::peaks::irregular(
+        "estimate_period_interpolated",
+        "downward zero crossings",
+        crossings.iter().copied(),
+    )?;
+    let n = crossings.len();
+    Ok((crossings[n - 1] - crossings[0]) / (n - 1) as f64)
+}
+
+/// The interpolated downward crossings, at least two.
+fn interpolated_crossings(time: &[f64], signal: &[f64]) -> Result<Vec<f64>> {
     signal::check(time, signal)?;
     let crossings: Vec<f64> = downward(signal)
         .map(|i| {
@@ -93,15 +105,12 @@ pub fn estimate_period_interpolated(time: &[f64], signal: &[f64]) -> Result<f64>
     if n < 2 {
         return Err(too_few("estimate_period_interpolated", n));
     }
-    super::peaks::irregular(
-        "estimate_period_interpolated",
-        "downward zero crossings",
-        crossings.iter().copied(),
-    )?;
-    Ok((crossings[n - 1] - crossings[0]) / (n - 1) as f64)
+    Ok(crossings)
 }
 
-/// The interpolated downward crossings, for first guesses elsewhere in this module.
+/// The mean spacing of the interpolated downward crossings, irregular or not, for first
+/// guesses elsewhere in this module.
 pub(crate) fn crossing_period(time: &[f64], signal: &[f64]) -> Option<f64> {
-    estimate_period_interpolated(time, signal).ok()
+    let c = interpolated_crossings(time, signal).ok()?;
+    Some((c[c.len() - 1] - c[0]) / (c.len() - 1) as f64)
 }

@@ -64,7 +64,8 @@ pub enum Warning {
     /// The spectrum's peak is no wider than the record's length makes any peak, so it does
     /// not measure the damping; the natural frequency is taken as the damped one.
     DampingUnresolved {
-        /// The fraction the oscillation decays to over the record (the spectrum needs 0.05).
+        /// The smallest fraction the oscillation can decay to over the record for a peak
+        /// this wide (the spectrum needs 0.05 or less).
         decays_to: f64,
     },
     /// The peak heights scatter about their exponential decay more than the noise
@@ -100,7 +101,7 @@ impl fmt::Display for Warning {
             ),
             Warning::DampingUnresolved { decays_to } => write!(
                 f,
-                "the oscillation only decays to {:.1} % over the record, so the spectrum's peak is as wide as the record's length makes it and does not measure the damping (it needs 5 %); the natural frequency given is the damped one",
+                "the spectrum's peak is too narrow for a record this long to measure the damping: its width allows a decay to no less than {:.1} % over the record, and the spectrum needs one to 5 % or less; the natural frequency given is the damped one",
                 100.0 * decays_to
             ),
             Warning::NotExponential { ratio } => write!(

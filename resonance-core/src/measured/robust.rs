@@ -527,16 +527,21 @@ impl Record {
         let raw_sigma = points.map(|(a, b)| (b - a) / 2.0);
         let decays_to = raw_sigma.map_or(1.0, |s| (-s * (t[end - 1] - t[0])).exp());
         let damping = decays_to <= 0.05;
+        // Without a correction, the bias is up to a fraction of a bin.
+        let uncorrected = (0.25 * bin).powi(2);
         let (wd, sigma, extra, jacobian) = if damping {
-            let (wd, sigma, j) = unbias(t, x, bin, peak, raw_sigma, raw_sigma.unwrap_or(0.0));
-            (wd, sigma, 0.0, j)
+            let (wd, sigma, j, ok) =
+                unbias(t, x, bin, peak, raw_sigma, raw_sigma.unwrap_or(0.0));
+            (wd, sigma, if ok { 0.0 } else { uncorrected }, j)
         } else {
             // The decay rate is unknown below the peak's width: the correction for no
             // decay and for the widest decay it allows, their midpoint and half their
             // difference as a further uncertainty.
-            let (a, _, j) = unbias(t, x, bin, peak, None, 0.0);
-            let (b, _, _) = unbias(t, x, bin, peak, None, raw_sigma.unwrap_or(0.5 * bin));
-            ((a + b) / 2.0, 0.0, ((a - b) / 2.0).powi(2), j)
+            let (a, _, j, ok_a) = unbias(t, x, bin, peak, None, 0.0);
+            let (b, _, _, ok_b) =
+                unbias(t, x, bin, peak, None, raw_sigma.unwrap_or(0.5 * bin));
+            let extra = ((a - b) / 2.0).powi(2) + if ok_a && ok_b { 0.0 } else { uncorrected };
+            ((a + b) / 2.0, 0.0, extra, j)
         };
         // The noise propagated through the peak and the half-power points.
         let n2 = self.noise * self.noise;
@@ -575,7 +580,7 @@ impl Record {
                     }
                 }
             }
-            [out[0][0], out[1][1], out[0][1]]
+            [out[0][0] + extra, out[1][1] + extra, out[0][1]]
         } else {
             [v[0] / jacobian[0][0].powi(2) + extra, 0.0, 0.0]
         };
@@ -931,7 +936,8 @@ fn synthetic(t: &[f64], x: &[f64], bin: f64, wd: f64, sigma: f64) -> Option<(f64
 /// damped sinusoid gives the spectrum search the peak and half-width measured, by
 /// Newton's method with a finite-difference Jacobian. `raw_sigma` is the half-width
 /// measured (`None` when the damping is not resolved; `sigma` is then held). Returns
-/// the estimate and the Jacobian of the search at it, `∂(peak, width) / ∂(ωd, σ)`.
+/// the estimate, the Jacobian of the search at it, `∂(peak, width) / ∂(ωd, σ)`, and
+/// whether the correction succeeded (else the uncorrected estimate).
 fn unbias(
     t: &[f64],
     x: &[f64],
@@ -939,7 +945,7 @@ fn unbias(
     peak: f64,
     raw_sigma: Option<f64>,
     sigma: f64,
-) -> (f64, f64, [[f64; 2]; 2]) {
+) -> (f64, f64, [[f64; 2]; 2], bool) {
     let (mut wd, mut sigma) = (peak, sigma);
     let mut jacobian = [[1.0, 0.0], [0.0, 1.0]];
     let both = raw_sigma.is_some();
@@ -972,13 +978,19 @@ fn unbias(
             }
             _ => (f0 / jacobian[0][0], 0.0),
         };
-        wd -= step_wd;
-        sigma -= step_sigma;
+        // A correction is a fraction of a bin; larger steps mean the search has lost the
+        // peak (keep the uncorrected estimate then, at a cost in its uncertainty).
+        let limit = 0.5 * bin;
+        wd -= step_wd.clamp(-limit, limit);
+        sigma -= step_sigma.clamp(-limit, limit);
+        if !(wd.is_finite() && sigma.is_finite()) || (wd - peak).abs() > 2.0 * bin {
+            return (peak, raw_sigma.unwrap_or(0.0), [[1.0, 0.0], [0.0, 1.0]], false);
+        }
         if step_wd.abs() <= 1e-11 * wd && step_sigma.abs() <= 1e-11 * wd {
             break;
         }
     }
-    (wd, sigma, jacobian)
+    (wd, sigma, jacobian, true)
 }
 
 fn too_few_cycles(what: &'static str, record: &Record, needed: usize) -> Error {

@@ -145,7 +145,7 @@ fn noisy_record_with_named_columns() {
 #[test]
 fn uneven_sampling_needs_resample() {
     let mut csv = String::from("time,x\n");
-    let mut t = 0.0;
+    let mut t = 0.0f64;
     for i in 0..600 {
         t += if i % 2 == 0 { 0.008 } else { 0.012 };
         csv += &format!("{t},{}\n", (-0.1 * t).exp() * (7.0 * t).cos());
