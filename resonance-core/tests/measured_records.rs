@@ -229,7 +229,13 @@ fn probe() {
             let r = Record::prepare(&case.time, &case.signal, &Preparation::default()).unwrap();
             if let Err(e) = r.log_decrement() {
                 println!("seed {seed}: {} samples, {e}", r.len());
-                println!("  truth Td {} noise {} offset {} spectrum {:?}", case.damped_period, r.noise, r.offset, r.period_from_spectrum().map(|p| p.period));
+                println!(
+                    "  truth Td {} noise {} offset {} spectrum {:?}",
+                    case.damped_period,
+                    r.noise,
+                    r.offset,
+                    r.period_from_spectrum().map(|p| p.period)
+                );
                 println!("  peaks {:?}", r.peaks().map(|p| p.len()));
             }
             continue;

@@ -174,11 +174,6 @@ pub(crate) fn decrement_of_peaks(time: &[f64], signal: &[f64]) -> Result<LogDecr
             hint: "record at least two cycles of the decay, and subtract its offset first so that it swings through zero",
         });
     }
-    irregular(
-        "the logarithmic decrement",
-        "peaks",
-        peaks.iter().map(|p| p.time),
-    )?;
     // Least squares of ln(x_k) = ln(x_0) - δ k.
     let mean_k = (n - 1) as f64 / 2.0;
     let logs: Vec<f64> = peaks.iter().map(|p| p.value.ln()).collect();

@@ -530,16 +530,14 @@ impl Record {
         // Without a correction, the bias is up to a fraction of a bin.
         let uncorrected = (0.25 * bin).powi(2);
         let (wd, sigma, extra, jacobian) = if damping {
-            let (wd, sigma, j, ok) =
-                unbias(t, x, bin, peak, raw_sigma, raw_sigma.unwrap_or(0.0));
+            let (wd, sigma, j, ok) = unbias(t, x, bin, peak, raw_sigma, raw_sigma.unwrap_or(0.0));
             (wd, sigma, if ok { 0.0 } else { uncorrected }, j)
         } else {
             // The decay rate is unknown below the peak's width: the correction for no
             // decay and for the widest decay it allows, their midpoint and half their
             // difference as a further uncertainty.
             let (a, _, j, ok_a) = unbias(t, x, bin, peak, None, 0.0);
-            let (b, _, _, ok_b) =
-                unbias(t, x, bin, peak, None, raw_sigma.unwrap_or(0.5 * bin));
+            let (b, _, _, ok_b) = unbias(t, x, bin, peak, None, raw_sigma.unwrap_or(0.5 * bin));
             let extra = ((a - b) / 2.0).powi(2) + if ok_a && ok_b { 0.0 } else { uncorrected };
             ((a + b) / 2.0, 0.0, extra, j)
         };
@@ -984,7 +982,12 @@ fn unbias(
         wd -= step_wd.clamp(-limit, limit);
         sigma -= step_sigma.clamp(-limit, limit);
         if !(wd.is_finite() && sigma.is_finite()) || (wd - peak).abs() > 2.0 * bin {
-            return (peak, raw_sigma.unwrap_or(0.0), [[1.0, 0.0], [0.0, 1.0]], false);
+            return (
+                peak,
+                raw_sigma.unwrap_or(0.0),
+                [[1.0, 0.0], [0.0, 1.0]],
+                false,
+            );
         }
         if step_wd.abs() <= 1e-11 * wd && step_sigma.abs() <= 1e-11 * wd {
             break;
