@@ -358,6 +358,17 @@ fn noise_free_accuracy() {
         );
         let (_, fit) = r.fit().unwrap();
         assert!((fit.parameters.damping_ratio - zeta).abs() < 1e-9);
+        // Each peak's value (plus the offset removed) is the record's at its time: the
+        // largest sample is at most a sample interval away, so within 1 - cos(ωd dt) of it.
+        for p in &d.peaks {
+            let near = case.signal[p.index];
+            let wd = 2.0 * PI / case.damped_period;
+            let gap = (p.value + r.offset - near) / p.height;
+            assert!(
+                (-1e-9..1.0 - (wd * dt).cos()).contains(&gap),
+                "{p:?} {near}"
+            );
+        }
         // The peaks of e^(-σ τ) cos(ωd τ - φ): tan(ωd τ - φ) = -σ / ωd, one period apart.
         for pair in d.peaks.windows(2) {
             let gap = pair[1].time - pair[0].time;

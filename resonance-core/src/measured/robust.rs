@@ -450,6 +450,11 @@ impl Record {
         for x in &mut self.signal {
             *x -= model.c;
         }
+        if let Some(d) = &mut self.decay {
+            for p in &mut d.peaks {
+                p.value -= model.c;
+            }
+        }
         self.spectrum = self.compute_spectrum().ok();
     }
 
