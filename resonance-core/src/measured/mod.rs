@@ -15,6 +15,12 @@
 //! - `spectrum`: the amplitude [`Spectrum`] of a sampled signal (FFT).
 //! - `fourier`: [`Fourier`](crate::Fourier) coefficients of a periodic function or of
 //!   samples of one period.
+//! - `record`: [`Record`], a measured record prepared for the robust estimators (evenly
+//!   sampled, offset or drift removed, its noise level estimated, [`Warning`]s).
+//! - `robust`: the estimators that survive noise, each with its uncertainty
+//!   ([`Record::peaks`], [`Record::period_from_crossings`], [`Record::period_from_spectrum`],
+//!   [`Record::decay_from_spectrum`], [`Record::log_decrement`], [`Record::fit`]), and
+//!   [`analyse`], all of them side by side (what `resonance fit` prints).
 //! - `noise`: [`Noise`], seeded Gaussian noise.
 //! - `roots`: bracketed root finding and maximization, shared by the estimators.
 //!
