@@ -27,6 +27,16 @@ fn too_few(what: &'static str, found: usize) -> Error {
 /// `dt`, the error is below `dt / (n - 1)` (first order in `dt`).
 /// [`estimate_period_interpolated`] is second order.
 ///
+/// When it fails: it counts every sign change, so it needs a clean signal about zero.
+/// Noise near the crossings adds crossings (a record with 2 % noise can give half the
+/// period or less, with no warning), an offset removes crossings or makes them uneven,
+/// and fewer than two crossings is an error (the original returned NaN). It is kept as
+/// the original's; for measured records use
+/// [`Record::period_from_crossings`](crate::measured::Record::period_from_crossings)
+/// (with hysteresis) or
+/// [`Record::period_from_spectrum`](crate::measured::Record::period_from_spectrum),
+/// which report their uncertainty.
+///
 /// ```
 /// # extern crate resonance_core as resonance;
 /// use resonance::measured::estimate_period;
@@ -52,6 +62,11 @@ pub fn estimate_period(time: &[f64], signal: &[f64]) -> Result<f64> {
 /// about `|x''/x'| dt² / 8` (at a zero of a damped oscillation `x''/x' = -2 ζ ωn`; 0 for
 /// an undamped one, which makes it third order), so the period by that over `n - 1`.
 ///
+/// It is meant for simulated (noise-free) signals: a record whose crossings are not one
+/// period apart (spacings differing from their median by more than 10 %, as noise or an
+/// offset make them) is refused; use
+/// [`Record::period_from_crossings`](crate::measured::Record::period_from_crossings).
+///
 /// ```
 /// # extern crate resonance_core as resonance;
 /// use resonance::measured::estimate_period_interpolated;
@@ -63,6 +78,18 @@ pub fn estimate_period(time: &[f64], signal: &[f64]) -> Result<f64> {
 /// # Ok::<(), resonance::Error>(())
 /// ```
 pub fn estimate_period_interpolated(time: &[f64], signal: &[f64]) -> Result<f64> {
+    let crossings = interpolated_crossings(time, signal)?;
+    super::peaks::irregular(
+        "estimate_period_interpolated",
+        "downward zero crossings",
+        crossings.iter().copied(),
+    )?;
+    let n = crossings.len();
+    Ok((crossings[n - 1] - crossings[0]) / (n - 1) as f64)
+}
+
+/// The interpolated downward crossings, at least two.
+fn interpolated_crossings(time: &[f64], signal: &[f64]) -> Result<Vec<f64>> {
     signal::check(time, signal)?;
     let crossings: Vec<f64> = downward(signal)
         .map(|i| {
@@ -78,10 +105,12 @@ pub fn estimate_period_interpolated(time: &[f64], signal: &[f64]) -> Result<f64>
     if n < 2 {
         return Err(too_few("estimate_period_interpolated", n));
     }
-    Ok((crossings[n - 1] - crossings[0]) / (n - 1) as f64)
+    Ok(crossings)
 }
 
-/// The interpolated downward crossings, for first guesses elsewhere in this module.
+/// The mean spacing of the interpolated downward crossings, irregular or not, for first
+/// guesses elsewhere in this module.
 pub(crate) fn crossing_period(time: &[f64], signal: &[f64]) -> Option<f64> {
-    estimate_period_interpolated(time, signal).ok()
+    let c = interpolated_crossings(time, signal).ok()?;
+    Some((c[c.len() - 1] - c[0]) / (c.len() - 1) as f64)
 }
