@@ -364,10 +364,10 @@ impl Model {
             });
         }
         let mut doomed = vec![(group, index, name.to_string())];
-        if group == Group::Coordinate {
-            if let Some(speed) = p.names(Group::Speed).nth(index) {
-                doomed.push((Group::Speed, index, speed.to_string()));
-            }
+        if group == Group::Coordinate
+            && let Some(speed) = p.names(Group::Speed).nth(index)
+        {
+            doomed.push((Group::Speed, index, speed.to_string()));
         }
         for (g, i, n) in &doomed {
             if let Some(m) = p.measurement_reading(*g, *i) {

@@ -31,10 +31,10 @@ pub fn float_literals(body: &mut syn::Block) {
         match stmt {
             // `let n = 2;` may be a `powi` power: left as it is.
             Stmt::Local(local) => {
-                if let Some(init) = &mut local.init {
-                    if !matches!(&*init.expr, RustExpr::Lit(_)) {
-                        floats(&mut init.expr);
-                    }
+                if let Some(init) = &mut local.init
+                    && !matches!(&*init.expr, RustExpr::Lit(_))
+                {
+                    floats(&mut init.expr);
                 }
             }
             Stmt::Expr(e, _) => floats(e),
@@ -377,10 +377,8 @@ impl Reader<'_, '_> {
                     prefix.as_slice(),
                     ["consts"] | ["f64", "consts"] | ["std" | "core", "f64", "consts"]
                 );
-                if consts {
-                    if let Some(c) = named_constant(last) {
-                        return Some(c);
-                    }
+                if consts && let Some(c) = named_constant(last) {
+                    return Some(c);
                 }
             }
         }

@@ -220,21 +220,21 @@ pub fn validate(def: &Definition, errors: &mut Errors) -> Checked {
                 errors.at(p.ident.span(), unknown(f, &p.name, name, series, order));
                 continue;
             };
-            if let (Some(own), Kind::Measurement(i, _)) = (own, kind) {
-                if i >= own {
-                    let what = if i == own {
-                        "itself".to_string()
-                    } else {
-                        format!("'{name}', which is declared below it")
-                    };
-                    errors.at(
+            if let (Some(own), Kind::Measurement(i, _)) = (own, kind)
+                && i >= own
+            {
+                let what = if i == own {
+                    "itself".to_string()
+                } else {
+                    format!("'{name}', which is declared below it")
+                };
+                errors.at(
                         p.ident.span(),
                         format!(
                             "the measurement '{}' reads {what}; a measurement reads only the measurements declared above it, so move '{name}' up",
                             f.name
                         ),
                     );
-                }
             }
             if f.role.is_symbolic() {
                 symbolic_parameter(f, name, kind, p.ident.span(), errors);
@@ -245,18 +245,18 @@ pub fn validate(def: &Definition, errors: &mut Errors) -> Checked {
                 ),
                 _ => None,
             };
-            if let Some(why) = constants_only {
-                if kind.varies() {
-                    errors.at(
-                        p.ident.span(),
-                        format!(
-                            "the {} `{}` reads the {} '{name}'; {why}",
-                            f.role.label(),
-                            f.ident,
-                            varying_word(kind)
-                        ),
-                    );
-                }
+            if let Some(why) = constants_only
+                && kind.varies()
+            {
+                errors.at(
+                    p.ident.span(),
+                    format!(
+                        "the {} `{}` reads the {} '{name}'; {why}",
+                        f.role.label(),
+                        f.ident,
+                        varying_word(kind)
+                    ),
+                );
             }
             if matches!(f.role, Role::Forcing { .. })
                 && matches!(kind, Kind::Quantity(Group::Coordinate | Group::Speed))
@@ -465,9 +465,10 @@ fn family(def: &Definition, dof: usize, errors: &mut Errors) -> Family {
         .iter()
         .filter(|f| f.role.is_symbolic() && !f.role.is_equations())
         .collect();
-    if let (Some(f), Some(first)) = (symbolic.first(), equations.first()) {
-        if !first.role.is_symbolic() {
-            errors.at(
+    if let (Some(f), Some(first)) = (symbolic.first(), equations.first())
+        && !first.role.is_symbolic()
+    {
+        errors.at(
                 f.role_span,
                 format!(
                     "#[{}] belongs to the energies form, whose equations are derived from a #[kinetic] energy, and this system's equations are given by `{}` (#[{}]): keep one form",
@@ -476,7 +477,6 @@ fn family(def: &Definition, dof: usize, errors: &mut Errors) -> Family {
                     first.role.attribute()
                 ),
             );
-        }
     }
     let Some(first) = equations.first() else {
         if let Some(f) = symbolic.first() {

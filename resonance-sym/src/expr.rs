@@ -327,11 +327,11 @@ impl Expr {
             bucket.retain(|w| w.strong_count() > 0);
             dead = before - bucket.len();
             for weak in bucket.iter() {
-                if let Some(inner) = weak.upgrade() {
-                    if inner.node == node {
-                        table.entries -= dead;
-                        return Expr(inner);
-                    }
+                if let Some(inner) = weak.upgrade()
+                    && inner.node == node
+                {
+                    table.entries -= dead;
+                    return Expr(inner);
                 }
             }
         }

@@ -80,10 +80,10 @@ impl Number {
 
     /// Reduces `num / den` (den != 0), falling back to a float when it does not fit in i64.
     fn from_i128(num: i128, den: i128) -> Number {
-        if den == 1 {
-            if let Ok(n) = i64::try_from(num) {
-                return Number::Rational(n, 1);
-            }
+        if den == 1
+            && let Ok(n) = i64::try_from(num)
+        {
+            return Number::Rational(n, 1);
         }
         let g = match (i64::try_from(num), i64::try_from(den)) {
             (Ok(n), Ok(d)) => i128::from(gcd64(n.unsigned_abs(), d.unsigned_abs())),

@@ -471,10 +471,8 @@ impl Parser<'_> {
             }
         }
         let text: String = self.chars[start..self.pos].iter().collect();
-        if !float {
-            if let Ok(n) = text.parse::<i64>() {
-                return Ok(Expr::int(n));
-            }
+        if !float && let Ok(n) = text.parse::<i64>() {
+            return Ok(Expr::int(n));
         }
         match text.parse::<f64>() {
             Ok(x) if x.is_finite() => Expr::float(x),

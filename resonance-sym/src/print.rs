@@ -204,10 +204,11 @@ pub(crate) const GREEK: [(&str, &str); 34] = [
 
 /// Splits `theta_1` / `q12` into the base and the subscript.
 fn split_subscript(name: &str) -> (&str, &str) {
-    if let Some(i) = name.find('_') {
-        if i > 0 && i + 1 < name.len() {
-            return (&name[..i], &name[i + 1..]);
-        }
+    if let Some(i) = name.find('_')
+        && i > 0
+        && i + 1 < name.len()
+    {
+        return (&name[..i], &name[i + 1..]);
     }
     let digits = name.len() - name.trim_end_matches(|c: char| c.is_ascii_digit()).len();
     if digits > 0 && digits < name.len() {
@@ -426,7 +427,8 @@ fn print_function(f: Func, x: &Expr, style: Style, power: Option<String>) -> Str
     match style {
         Style::Text | Style::Unicode => {
             let arg = print(x, style, 0);
-            let body = match (f, style) {
+
+            match (f, style) {
                 (Func::Abs, Style::Unicode) => format!("|{arg}|"),
                 (Func::Sign, Style::Unicode) => format!("sgn({arg})"),
                 // sin²(θ), as the book writes it.
@@ -434,8 +436,7 @@ fn print_function(f: Func, x: &Expr, style: Style, power: Option<String>) -> Str
                     format!("{}{}({arg})", f.name(), power.as_deref().unwrap_or(""))
                 }
                 _ => format!("{}({arg})", f.name()),
-            };
-            body
+            }
         }
         Style::Latex(_) => {
             let arg = print(x, style, 0);

@@ -62,15 +62,16 @@ impl Trajectory {
 /// A header field split into its name and optional `[unit]`.
 fn name_and_unit(field: &str) -> (String, Option<String>) {
     let field = field.trim();
-    if let Some(open) = field.rfind('[') {
-        if field.ends_with(']') && open > 0 {
-            let unit = field[open + 1..field.len() - 1].trim();
-            let name = field[..open].trim_end();
-            return (
-                name.to_string(),
-                (!unit.is_empty()).then(|| unit.to_string()),
-            );
-        }
+    if let Some(open) = field.rfind('[')
+        && field.ends_with(']')
+        && open > 0
+    {
+        let unit = field[open + 1..field.len() - 1].trim();
+        let name = field[..open].trim_end();
+        return (
+            name.to_string(),
+            (!unit.is_empty()).then(|| unit.to_string()),
+        );
     }
     (field.to_string(), None)
 }
@@ -122,13 +123,13 @@ fn parse(bytes: &[u8], source_name: &str, time_name: &str) -> Result<Trajectory>
             columns: names,
         });
     };
-    if let Some(unit) = &fields[time_index].1 {
-        if unit != "s" {
-            return Err(Error::CsvTimeUnit {
-                source_name: source_name.to_string(),
-                unit: unit.clone(),
-            });
-        }
+    if let Some(unit) = &fields[time_index].1
+        && unit != "s"
+    {
+        return Err(Error::CsvTimeUnit {
+            source_name: source_name.to_string(),
+            unit: unit.clone(),
+        });
     }
     let mut values: Vec<Vec<f64>> = vec![Vec::new(); names.len()];
     let mut record = csv::StringRecord::new();
@@ -163,14 +164,14 @@ fn parse(bytes: &[u8], source_name: &str, time_name: &str) -> Result<Trajectory>
             values[column].push(x);
         }
         let times = &values[time_index];
-        if let [.., previous, t] = times[..] {
-            if t <= previous {
-                return Err(Error::TimeNotIncreasing {
-                    where_: format!("the time on line {line} of {source_name}"),
-                    time: t,
-                    previous,
-                });
-            }
+        if let [.., previous, t] = times[..]
+            && t <= previous
+        {
+            return Err(Error::TimeNotIncreasing {
+                where_: format!("the time on line {line} of {source_name}"),
+                time: t,
+                previous,
+            });
         }
     }
     let time = std::mem::take(&mut values[time_index]);

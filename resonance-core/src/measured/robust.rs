@@ -652,12 +652,12 @@ impl Record {
         for i in 0..x.len() {
             if x[i] > h {
                 high = Some(i);
-            } else if x[i] < -h {
-                if let Some(k) = high.take() {
-                    let (time, v, slope) = crossing(t, x, k, i, self.noise);
-                    // The offset's uncertainty moves the crossing by offset / slope.
-                    found.push((time, v + (self.offset_sigma / slope).powi(2)));
-                }
+            } else if x[i] < -h
+                && let Some(k) = high.take()
+            {
+                let (time, v, slope) = crossing(t, x, k, i, self.noise);
+                // The offset's uncertainty moves the crossing by offset / slope.
+                found.push((time, v + (self.offset_sigma / slope).powi(2)));
             }
         }
         let mut warnings = self.warnings.clone();

@@ -112,14 +112,14 @@ impl Parameters {
     /// single-DoF store holds one of each.
     pub(crate) fn check_room(&self, group: Group, name: &str) -> Result<()> {
         let list = self.list(group);
-        if let (Some(max), Some(existing)) = (self.max_coordinates, list.first()) {
-            if list.len() >= max {
-                return Err(Error::SecondCoordinate {
-                    what: group.word(),
-                    existing: existing.name.clone(),
-                    name: name.to_string(),
-                });
-            }
+        if let (Some(max), Some(existing)) = (self.max_coordinates, list.first())
+            && list.len() >= max
+        {
+            return Err(Error::SecondCoordinate {
+                what: group.word(),
+                existing: existing.name.clone(),
+                name: name.to_string(),
+            });
         }
         Ok(())
     }
@@ -331,10 +331,11 @@ impl Parameters {
             }
         }
         let shift = |slot: &mut Slot| {
-            if let Some((g, i)) = slot.group() {
-                if g == group && i > index {
-                    *slot = slot.with_index(i - 1);
-                }
+            if let Some((g, i)) = slot.group()
+                && g == group
+                && i > index
+            {
+                *slot = slot.with_index(i - 1);
             }
         };
         self.measurements

@@ -231,16 +231,16 @@ impl Draw for FrequencyResponsePlot {
     }
 
     fn check(&self) -> Result<()> {
-        if self.log {
-            if let Some(i) = self.amplitude.iter().position(|&a| a <= 0.0) {
-                return Err(Error::PlotData {
+        if self.log
+            && let Some(i) = self.amplitude.iter().position(|&a| a <= 0.0)
+        {
+            return Err(Error::PlotData {
                     what: FRF,
                     why: format!(
                         "its amplitude axis is logarithmic, so every amplitude must be positive, and the one at {} rad/s is {}; use a linear axis (log(false)) or drop that frequency",
                         self.frequencies[i], self.amplitude[i]
                     ),
                 });
-            }
         }
         Ok(())
     }

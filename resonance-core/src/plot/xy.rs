@@ -178,10 +178,10 @@ impl Draw for XyPlot {
                 SeriesStyle::Line | SeriesStyle::LineAndMarkers => {
                     let stride = xy.len().div_ceil(MAX_LINE_POINTS).max(1);
                     let mut thinned: Vec<(f64, f64)> = xy.iter().copied().step_by(stride).collect();
-                    if let (Some(last), Some(kept)) = (xy.last(), thinned.last()) {
-                        if last != kept {
-                            thinned.push(*last);
-                        }
+                    if let (Some(last), Some(kept)) = (xy.last(), thinned.last())
+                        && last != kept
+                    {
+                        thinned.push(*last);
                     }
                     curves.push(Curve {
                         points: thinned,

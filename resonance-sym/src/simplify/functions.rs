@@ -30,15 +30,15 @@ fn trig_at_pi(f: Func, x: &Expr) -> Option<Expr> {
 
 /// `f(x)` in canonical form.
 pub(crate) fn function(f: Func, x: &Expr) -> Expr {
-    if let Some(n) = x.as_number() {
-        if let Some(v) = function_of_number(f, n) {
-            return v;
-        }
+    if let Some(n) = x.as_number()
+        && let Some(v) = function_of_number(f, n)
+    {
+        return v;
     }
-    if matches!(f, Func::Sin | Func::Cos | Func::Tan) {
-        if let Some(v) = trig_at_pi(f, x) {
-            return v;
-        }
+    if matches!(f, Func::Sin | Func::Cos | Func::Tan)
+        && let Some(v) = trig_at_pi(f, x)
+    {
+        return v;
     }
     let negative = reads_negative(x);
     match (f, x.node()) {

@@ -15,10 +15,10 @@ pub(crate) fn pow(base: &Expr, exp: &Expr) -> Expr {
         if e.is_one() {
             return base.clone();
         }
-        if let Some(b) = base.as_number() {
-            if let Some(v) = pow_numbers(b, e) {
-                return v;
-            }
+        if let Some(b) = base.as_number()
+            && let Some(v) = pow_numbers(b, e)
+        {
+            return v;
         }
         if let Some(k) = e.as_integer() {
             match base.node() {

@@ -88,10 +88,11 @@ fn add_rounds(terms: Vec<Expr>, rounds: u8) -> Expr {
         out.push(Expr::number(constant));
     }
     out.sort_by(term_order);
-    if out.len() >= 2 && rounds > 0 {
-        if let Some(rewritten) = contract_trig(&out) {
-            return add_rounds(rewritten, rounds - 1);
-        }
+    if out.len() >= 2
+        && rounds > 0
+        && let Some(rewritten) = contract_trig(&out)
+    {
+        return add_rounds(rewritten, rounds - 1);
     }
     match out.len() {
         0 => Expr::number(Number::ZERO),
