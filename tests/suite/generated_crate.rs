@@ -235,8 +235,12 @@ fn build_and_test(
         "cargo test in {} failed:\n{stderr}\n{stdout}",
         dir.display()
     );
-    // The registry dependencies were reused, not compiled again.
-    for reused in ["plotters", "nalgebra", "differential-equations"] {
+    // Its profile names only packages it has.
+    assert!(!stderr.contains("did not match any packages"), "{stderr}");
+    // The registry dependencies were reused, not compiled again. (Those above a proc
+    // macro whose parser the workspace's own proc macros build with more features, such
+    // as differential-equations over syn 3 with clap_derive's "full", are built again.)
+    for reused in ["plotters", "nalgebra", "rustfft"] {
         assert!(
             !stderr.contains(&format!("Compiling {reused} v")),
             "{reused} was compiled again:\n{stderr}"

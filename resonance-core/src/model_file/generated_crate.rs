@@ -50,10 +50,6 @@ opt-level = 0
 opt-level = 0
 [profile.dev.package.thiserror-impl]
 opt-level = 0
-[profile.dev.package.clap_derive]
-opt-level = 0
-[profile.dev.package.zerocopy-derive]
-opt-level = 0
 [profile.dev.package.nalgebra-macros]
 opt-level = 0
 [profile.dev.package.differential-equations-derive]
