@@ -7,6 +7,7 @@
 //! both crates' tests and benches reach it as an ordinary dev-dependency.
 
 pub mod compare;
+pub mod counts;
 pub mod rk4;
 pub mod systems;
 
