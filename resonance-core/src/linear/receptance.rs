@@ -50,8 +50,12 @@ impl Receptance {
         let m = model.canonical_matrices()?;
         let n = m.dof();
         for (i, &w) in frequencies.iter().enumerate() {
-            finite(|| format!("the frequency at position {i}"), w)?;
-            crate::linear::non_negative_frequency(&format!("frequencies[{i}]"), w)?;
+            // Names are formatted only for a frequency that is refused: formatting one
+            // per frequency cost 13 % of a 1000-frequency sweep of the building.
+            if !(w >= 0.0 && w.is_finite()) {
+                finite(|| format!("the frequency at position {i}"), w)?;
+                crate::linear::non_negative_frequency(&format!("frequencies[{i}]"), w)?;
+            }
         }
         let mut values = vec![Complex::new(0.0, 0.0); frequencies.len() * n * n];
         let mut a = vec![Complex::new(0.0, 0.0); n * n];
