@@ -330,7 +330,7 @@ impl Model {
         F: Fn([f64; N]) -> f64 + Send + Sync + 'static,
     {
         let (names, f) = f.into_parts();
-        let func: ScalarFn = Arc::new(move |args: &[f64]| f(std::array::from_fn(|i| args[i])));
+        let func: ScalarFn = Arc::new(move |args: &[f64]| f(crate::parameters::array(args)));
         self.add_measurement_function(name, &names, func)
     }
 

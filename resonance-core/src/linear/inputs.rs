@@ -131,7 +131,7 @@ impl Forcing {
         F: Fn([f64; N]) -> f64 + Send + Sync + 'static,
     {
         let (arguments, f) = f.into_parts();
-        let func: ScalarFn = Arc::new(move |args: &[f64]| f(std::array::from_fn(|i| args[i])));
+        let func: ScalarFn = Arc::new(move |args: &[f64]| f(crate::parameters::array(args)));
         Self {
             kind: Kind::Function {
                 arguments,

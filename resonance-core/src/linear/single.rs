@@ -171,7 +171,7 @@ pub trait SingleDoFLinear: LinearSystem {
         let model = self.model_mut();
         let slots = model.resolve_constants(COEFFICIENTS, &names)?;
         let f: CoefficientsFn =
-            Arc::new(move |args: &[f64]| f(std::array::from_fn(|i| args[i])).into());
+            Arc::new(move |args: &[f64]| f(crate::parameters::array(args)).into());
         model.attach(Attached::new(Role::Coefficients(f), slots), is_coefficients);
         Ok(())
     }

@@ -60,7 +60,7 @@ pub trait LinearSystem: System {
         let (names, f) = f.into_parts();
         let model = self.model_mut();
         let slots = model.resolve_constants(COEFFICIENTS, &names)?;
-        let f: MatricesFn = Arc::new(move |args: &[f64]| f(std::array::from_fn(|i| args[i])));
+        let f: MatricesFn = Arc::new(move |args: &[f64]| f(crate::parameters::array(args)));
         model.attach(Attached::new(Role::Matrices(f), slots), is_coefficients);
         Ok(())
     }

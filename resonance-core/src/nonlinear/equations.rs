@@ -10,7 +10,7 @@ use std::sync::Arc;
 
 use num_dual::{Dual64, DualNum};
 
-use crate::parameters::{Arguments, Frame, Group, Measurer, Parameters, Slot};
+use crate::parameters::{array, Arguments, Frame, Group, Measurer, Parameters, Slot};
 
 /// The label under which the equations register their arguments.
 pub(crate) const EQUATIONS: &str = "equations of motion";
@@ -80,10 +80,6 @@ where
         }
         rhs.copy_from_slice(&forces);
     })
-}
-
-fn array<T: Copy, const N: usize>(args: &[T]) -> [T; N] {
-    std::array::from_fn(|i| args[i])
 }
 
 pub(crate) fn explicit_generic<const N: usize, const S: usize, E: Equations<N, S>>(

@@ -101,7 +101,7 @@ impl EventAction {
             targets: targets.iter().map(|s| s.to_string()).collect(),
             arguments,
             f: Arc::new(move |args: &[f64], out: &mut [f64]| {
-                out.copy_from_slice(&f(std::array::from_fn(|i| args[i])));
+                out.copy_from_slice(&f(crate::parameters::array(args)));
             }),
         })
     }

@@ -161,7 +161,7 @@ pub trait NonLinearSystem: System {
     {
         let (names, level) = level.into_parts();
         let levels: LevelsFn = Arc::new(move |args: &[f64]| {
-            let l = level(std::array::from_fn(|i| args[i]));
+            let l = level(crate::parameters::array(args));
             (l, l)
         });
         self.model_mut().attach_friction(speed, &names, levels)
@@ -181,7 +181,7 @@ pub trait NonLinearSystem: System {
     {
         let (names, levels) = levels.into_parts();
         let levels: LevelsFn =
-            Arc::new(move |args: &[f64]| levels(std::array::from_fn(|i| args[i])));
+            Arc::new(move |args: &[f64]| levels(crate::parameters::array(args)));
         self.model_mut().attach_friction(speed, &names, levels)
     }
 
@@ -214,7 +214,7 @@ pub trait NonLinearSystem: System {
         F: Fn([f64; N]) -> f64 + Send + Sync + 'static,
     {
         let (names, g) = g.into_parts();
-        let g: EventFn = Arc::new(move |args: &[f64]| g(std::array::from_fn(|i| args[i])));
+        let g: EventFn = Arc::new(move |args: &[f64]| g(crate::parameters::array(args)));
         self.model_mut()
             .attach_event(name, &names, g, direction, action)
     }

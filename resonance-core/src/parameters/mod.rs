@@ -17,6 +17,6 @@ mod slots;
 mod store;
 
 pub use arguments::Frame;
-pub(crate) use arguments::{Arguments, Measurer};
+pub(crate) use arguments::{array, Arguments, Measurer};
 pub use slots::{Group, Slot};
 pub use store::{Parameters, ScalarFn};
