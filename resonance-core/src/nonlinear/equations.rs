@@ -5,6 +5,7 @@
 //! generically over the number type ([`Equations`], [`MassMatrixEquations`]), which gives
 //! the linearization exact derivatives through dual numbers.
 
+use std::borrow::Cow;
 use std::cell::RefCell;
 use std::sync::Arc;
 
@@ -211,7 +212,9 @@ struct Scratch {
 
 /// The equations bound to one run's parameters, evaluated in the current friction modes.
 pub(crate) struct Rhs<'a> {
-    pub params: RefCell<Parameters>,
+    /// The system's parameters, borrowed; copied only when an event switches a constant
+    /// (a copy per run was most of a short run's set-up).
+    pub params: RefCell<Cow<'a, Parameters>>,
     pub form: &'a Form,
     pub slots: Vec<Slot>,
     pub frictions: Vec<FrictionRun>,
@@ -227,7 +230,7 @@ pub(crate) struct Rhs<'a> {
 
 impl<'a> Rhs<'a> {
     pub(crate) fn new(
-        params: Parameters,
+        params: &'a Parameters,
         form: &'a Form,
         slots: Vec<Slot>,
         frictions: Vec<FrictionRun>,
@@ -239,7 +242,7 @@ impl<'a> Rhs<'a> {
                 .any(|f| f.slots.iter().any(|s| matches!(s, Slot::Measurement(_))));
         let k = frictions.len();
         let model = Self {
-            params: RefCell::new(params),
+            params: RefCell::new(Cow::Borrowed(params)),
             form,
             slots,
             modes: RefCell::new(vec![Mode::Slip(0.0); k]),

@@ -37,7 +37,7 @@ impl<'m> RightHandSide<'m> {
     pub(super) fn new(model: &'m Model) -> Result<Self> {
         let (form, slots) = model.equations()?;
         model.check_count(form)?;
-        let rhs = Rhs::new(model.parameters.clone(), form, slots.to_vec(), Vec::new());
+        let rhs = Rhs::new(&model.parameters, form, slots.to_vec(), Vec::new());
         Ok(Self { rhs, model })
     }
 

@@ -42,7 +42,7 @@ impl Model {
         }
         let p = &self.parameters;
         let n = p.count(Group::Coordinate);
-        let rhs = Rhs::new(p.clone(), form, slots.to_vec(), Vec::new());
+        let rhs = Rhs::new(p, form, slots.to_vec(), Vec::new());
         let (q, u) = p.state_values();
         let start: Vec<f64> = q.into_iter().chain(u).collect();
         let moved: Vec<f64> = start.iter().map(|v| v + 1e-3 * (1.0 + v.abs())).collect();
@@ -128,7 +128,7 @@ impl Model {
                 _ => {}
             }
         }
-        let model = Rhs::new(p.clone(), &form, slots, frictions);
+        let model = Rhs::new(p, &form, slots, frictions);
         let mut driver = Driver::new(&model, events, &times, friction_names);
         let (q0, u0) = p.state_values();
         let mut y0: Vec<f64> = q0.into_iter().chain(u0).collect();
@@ -175,8 +175,10 @@ impl Model {
         drop(driver);
         let speeds = states.split_off(n);
         let accelerations = rates.split_off(n);
+        let mut times = times;
+        times.truncate(kept);
         let history = StateHistory {
-            times: times[..kept].to_vec(),
+            times,
             coordinates: states,
             speeds,
             accelerations,

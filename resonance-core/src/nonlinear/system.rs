@@ -308,7 +308,7 @@ pub trait NonLinearSystem: System {
         model.check_count(form)?;
         let (q, u) = model.parameters.state_values();
         let y: Vec<f64> = q.into_iter().chain(u).collect();
-        let rhs = Rhs::new(model.parameters.clone(), form, slots.to_vec(), Vec::new());
+        let rhs = Rhs::new(&model.parameters, form, slots.to_vec(), Vec::new());
         let mut dy = vec![0.0; y.len()];
         rhs.eval(time, &y, &mut dy);
         if let Some(fatal) = rhs.fatal.borrow().clone() {
