@@ -208,8 +208,8 @@ mod tests {
 }
 
 /// The first `N` gathered arguments as the array a typed function takes: one length
-/// check, where `std::array::from_fn(|i| args[i])` checks every index (2 % of a clock
-/// pendulum's 10 s run went to that in its measurements).
+/// check, where `std::array::from_fn(|i| args[i])` checks every index (3 % of the clock
+/// pendulum's 10 s run in release: five measurements a sample, the equations each step).
 #[inline]
 pub(crate) fn array<T: Copy, const N: usize>(args: &[T]) -> [T; N] {
     args[..N].try_into().expect("a slice of N values")
