@@ -582,7 +582,9 @@ impl StepObserver for Driver<'_, '_> {
                 ResolvedAction::Switch { constant, value } => {
                     let mut params = self.model.params.borrow_mut();
                     // The value was checked finite when the event was added.
-                    let _ = params.to_mut().set_value_at(Slot::Constant(constant), value);
+                    let _ = params
+                        .to_mut()
+                        .set_value_at(Slot::Constant(constant), value);
                     drop(params);
                     self.model.refresh();
                 }

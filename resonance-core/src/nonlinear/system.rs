@@ -180,8 +180,7 @@ pub trait NonLinearSystem: System {
         F: Fn([f64; N]) -> (f64, f64) + Send + Sync + 'static,
     {
         let (names, levels) = levels.into_parts();
-        let levels: LevelsFn =
-            Arc::new(move |args: &[f64]| levels(crate::parameters::array(args)));
+        let levels: LevelsFn = Arc::new(move |args: &[f64]| levels(crate::parameters::array(args)));
         self.model_mut().attach_friction(speed, &names, levels)
     }
 

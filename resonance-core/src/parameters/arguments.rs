@@ -159,6 +159,14 @@ impl Parameters {
     }
 }
 
+/// The first `N` gathered arguments as the array a typed function takes: one length
+/// check, where `std::array::from_fn(|i| args[i])` checks every index (3 % of the clock
+/// pendulum's 10 s run in release: five measurements a sample, the equations each step).
+#[inline]
+pub(crate) fn array<T: Copy, const N: usize>(args: &[T]) -> [T; N] {
+    args[..N].try_into().expect("a slice of N values")
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -206,12 +214,3 @@ mod tests {
         Ok(())
     }
 }
-
-/// The first `N` gathered arguments as the array a typed function takes: one length
-/// check, where `std::array::from_fn(|i| args[i])` checks every index (3 % of the clock
-/// pendulum's 10 s run in release: five measurements a sample, the equations each step).
-#[inline]
-pub(crate) fn array<T: Copy, const N: usize>(args: &[T]) -> [T; N] {
-    args[..N].try_into().expect("a slice of N values")
-}
-
