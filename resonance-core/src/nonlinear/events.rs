@@ -101,7 +101,7 @@ impl EventAction {
             targets: targets.iter().map(|s| s.to_string()).collect(),
             arguments,
             f: Arc::new(move |args: &[f64], out: &mut [f64]| {
-                out.copy_from_slice(&f(std::array::from_fn(|i| args[i])));
+                out.copy_from_slice(&f(crate::parameters::array(args)));
             }),
         })
     }
@@ -582,7 +582,9 @@ impl StepObserver for Driver<'_, '_> {
                 ResolvedAction::Switch { constant, value } => {
                     let mut params = self.model.params.borrow_mut();
                     // The value was checked finite when the event was added.
-                    let _ = params.set_value_at(Slot::Constant(constant), value);
+                    let _ = params
+                        .to_mut()
+                        .set_value_at(Slot::Constant(constant), value);
                     drop(params);
                     self.model.refresh();
                 }

@@ -161,7 +161,7 @@ pub trait NonLinearSystem: System {
     {
         let (names, level) = level.into_parts();
         let levels: LevelsFn = Arc::new(move |args: &[f64]| {
-            let l = level(std::array::from_fn(|i| args[i]));
+            let l = level(crate::parameters::array(args));
             (l, l)
         });
         self.model_mut().attach_friction(speed, &names, levels)
@@ -180,8 +180,7 @@ pub trait NonLinearSystem: System {
         F: Fn([f64; N]) -> (f64, f64) + Send + Sync + 'static,
     {
         let (names, levels) = levels.into_parts();
-        let levels: LevelsFn =
-            Arc::new(move |args: &[f64]| levels(std::array::from_fn(|i| args[i])));
+        let levels: LevelsFn = Arc::new(move |args: &[f64]| levels(crate::parameters::array(args)));
         self.model_mut().attach_friction(speed, &names, levels)
     }
 
@@ -214,7 +213,7 @@ pub trait NonLinearSystem: System {
         F: Fn([f64; N]) -> f64 + Send + Sync + 'static,
     {
         let (names, g) = g.into_parts();
-        let g: EventFn = Arc::new(move |args: &[f64]| g(std::array::from_fn(|i| args[i])));
+        let g: EventFn = Arc::new(move |args: &[f64]| g(crate::parameters::array(args)));
         self.model_mut()
             .attach_event(name, &names, g, direction, action)
     }
@@ -308,7 +307,7 @@ pub trait NonLinearSystem: System {
         model.check_count(form)?;
         let (q, u) = model.parameters.state_values();
         let y: Vec<f64> = q.into_iter().chain(u).collect();
-        let rhs = Rhs::new(model.parameters.clone(), form, slots.to_vec(), Vec::new());
+        let rhs = Rhs::new(&model.parameters, form, slots.to_vec(), Vec::new());
         let mut dy = vec![0.0; y.len()];
         rhs.eval(time, &y, &mut dy);
         if let Some(fatal) = rhs.fatal.borrow().clone() {
