@@ -8,31 +8,8 @@
 //! 30.7 s (n = 10), over 120 s (n = 20).
 
 use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion};
-use resonance_sym::{dt_all, jacobian, Expr, Lagrange, Scope};
-
-fn chain(n: usize) -> (Scope, String, String) {
-    let mut s = Scope::new();
-    s.constant("g").unwrap();
-    for i in 1..=n {
-        s.constants([format!("m{i}").as_str(), format!("l{i}").as_str()])
-            .unwrap();
-        s.coordinate_with_speed(&format!("q{i}"), &format!("u{i}"))
-            .unwrap();
-    }
-    let (mut t, mut v) = (Vec::new(), Vec::new());
-    for i in 1..=n {
-        let vx: Vec<String> = (1..=i).map(|j| format!("l{j}*cos(q{j})*u{j}")).collect();
-        let vy: Vec<String> = (1..=i).map(|j| format!("l{j}*sin(q{j})*u{j}")).collect();
-        t.push(format!(
-            "m{i}*(({})^2 + ({})^2)/2",
-            vx.join(" + "),
-            vy.join(" + ")
-        ));
-        let y: Vec<String> = (1..=i).map(|j| format!("l{j}*cos(q{j})")).collect();
-        v.push(format!("-m{i}*g*({})", y.join(" + ")));
-    }
-    (s, t.join(" + "), v.join(" + "))
-}
+use resonance_sym::{dt_all, jacobian, Expr, Lagrange};
+use resonance_testing::n_link_pendulum as chain;
 
 fn derive(s: &Scope, t: &str, v: &str) -> resonance_sym::EquationsOfMotion {
     let mut lm = Lagrange::new(s).unwrap();

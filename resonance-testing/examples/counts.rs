@@ -28,7 +28,7 @@ use resonance_core::systems::{bicycle, four_story_building, nonlinear_clock_pend
 use resonance_core::System;
 use resonance_sym::{Lagrange, Scope};
 use resonance_testing::counts::{self, Counts, TOLERANCE};
-use resonance_testing::{forced_building, tutorial_msd};
+use resonance_testing::{forced_building, n_link_pendulum, tutorial_msd};
 
 /// The emitted 10-link pendulum (the file `emitted_rhs` benchmarks).
 #[allow(dead_code, clippy::all)]
@@ -266,33 +266,8 @@ fn counts_bicycle_modes(sys: &resonance_core::linear::MultiDoFLinearSystem) {
     black_box(sys.damped_modes().unwrap());
 }
 
-/// The n-link pendulum's scope and energies (the `lagrange` benchmark's chain).
-fn chain(n: usize) -> (Scope, String, String) {
-    let mut s = Scope::new();
-    s.constant("g").unwrap();
-    for i in 1..=n {
-        s.constants([format!("m{i}").as_str(), format!("l{i}").as_str()])
-            .unwrap();
-        s.coordinate_with_speed(&format!("q{i}"), &format!("u{i}"))
-            .unwrap();
-    }
-    let (mut t, mut v) = (Vec::new(), Vec::new());
-    for i in 1..=n {
-        let vx: Vec<String> = (1..=i).map(|j| format!("l{j}*cos(q{j})*u{j}")).collect();
-        let vy: Vec<String> = (1..=i).map(|j| format!("l{j}*sin(q{j})*u{j}")).collect();
-        t.push(format!(
-            "m{i}*(({})^2 + ({})^2)/2",
-            vx.join(" + "),
-            vy.join(" + ")
-        ));
-        let y: Vec<String> = (1..=i).map(|j| format!("l{j}*cos(q{j})")).collect();
-        v.push(format!("-m{i}*g*({})", y.join(" + ")));
-    }
-    (s, t.join(" + "), v.join(" + "))
-}
-
 fn lagrange_5() {
-    let (s, t, v) = chain(5);
+    let (s, t, v) = n_link_pendulum(5);
     counts_lagrange_5(&s, &t, &v);
 }
 
@@ -303,7 +278,7 @@ fn counts_lagrange_5(s: &Scope, t: &str, v: &str) {
 }
 
 fn lagrange_20() {
-    let (s, t, v) = chain(20);
+    let (s, t, v) = n_link_pendulum(20);
     counts_lagrange_20(&s, &t, &v);
 }
 
