@@ -8,7 +8,7 @@
 //! 30.7 s (n = 10), over 120 s (n = 20).
 
 use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion};
-use resonance_sym::{dt_all, jacobian, Expr, Lagrange};
+use resonance_sym::{dt_all, jacobian, Expr, Lagrange, Scope};
 use resonance_testing::n_link_pendulum as chain;
 
 fn derive(s: &Scope, t: &str, v: &str) -> resonance_sym::EquationsOfMotion {
