@@ -13,23 +13,7 @@ use std::f64::consts::PI;
 
 use resonance_core::measured::{DecayEstimate, Noise, PeriodEstimate, Preparation, Record};
 use resonance_core::Error;
-
-/// SplitMix64: uniform draws for the record parameters.
-struct Draw(u64);
-
-impl Draw {
-    fn next(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-    }
-
-    fn between(&mut self, a: f64, b: f64) -> f64 {
-        a + (b - a) * self.next()
-    }
-}
+use resonance_testing::Draw;
 
 /// One seeded record and its truth.
 struct Case {

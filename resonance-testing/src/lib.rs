@@ -8,11 +8,13 @@
 
 pub mod compare;
 pub mod counts;
+pub mod draw;
 pub mod energies;
 pub mod rk4;
 pub mod systems;
 
 pub use compare::{max_abs, max_diff, relative_error};
+pub use draw::Draw;
 pub use energies::n_link_pendulum;
 pub use rk4::State;
 pub use systems::{building_state, chain, forced_building, msd, tutorial_msd, BUILDING_STATE};
